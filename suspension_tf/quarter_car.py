@@ -1,0 +1,385 @@
+"""The equivalent linear quarter car of Eq. 24 and its transfer functions (Eq. 25–26)."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import control
+import numpy as np
+
+from .errors import ParameterError, check_positive
+from .parameters import STANDARD_GRAVITY
+
+__all__ = [
+    "DISPLACEMENT_OUTPUTS",
+    "RESPONSES",
+    "DimensionlessParameters",
+    "QuarterCar",
+    "transfer_polynomials",
+]
+
+RESPONSES = (
+    "body_acceleration",
+    "suspension_deflection",
+    "suspension_velocity",
+    "tire_deflection",
+    "relative_dynamic_load",
+)
+"""The five stationary responses: m/s², m, m/s, m and dimensionless (tire force / (m1+m2) g)."""
+
+DISPLACEMENT_OUTPUTS = ("unsprung_displacement", "sprung_displacement")
+"""Absolute displacements zu and zs, m (stationary only for a road of finite variance)."""
+
+RESPONSE_UNITS = {
+    "body_acceleration": "m/s^2",
+    "suspension_deflection": "m",
+    "suspension_velocity": "m/s",
+    "tire_deflection": "m",
+    "relative_dynamic_load": "1",
+    "unsprung_displacement": "m",
+    "sprung_displacement": "m",
+}
+
+
+@dataclass(frozen=True)
+class DimensionlessParameters:
+    """The paper's characteristic parameters (Section V).
+
+    Parameters
+    ----------
+    damping_ratio : float
+        ξe = λ / (2 m2 ω0), dimensionless.
+    frequency_ratio : float
+        γ = ω0 / ωt with ω0 = sqrt(k/m2), dimensionless.
+    mass_ratio : float
+        μ = m2 / m1, dimensionless.
+    tire_frequency : float
+        ωt = sqrt(kt / m1), rad/s.
+    """
+
+    damping_ratio: float
+    frequency_ratio: float
+    mass_ratio: float
+    tire_frequency: float
+
+    def __post_init__(self):
+        check_positive("damping_ratio", self.damping_ratio)
+        check_positive("frequency_ratio", self.frequency_ratio)
+        check_positive("mass_ratio", self.mass_ratio)
+        check_positive("tire_frequency", self.tire_frequency, "rad/s")
+
+    @property
+    def body_frequency(self) -> float:
+        """ω0 = γ ωt, rad/s."""
+        return self.frequency_ratio * self.tire_frequency
+
+
+def transfer_polynomials(p: DimensionlessParameters, gravity: float = STANDARD_GRAVITY):
+    """Numerators and common denominator of Eq. 25–26 (road displacement input).
+
+    Transcribes the paper's transfer functions in (ξe, γ, μ, ωt); they were re-derived from
+    Eq. 24 (see ``tests/test_quarter_car.py``). Coefficients are in descending powers of s.
+
+    Returns
+    -------
+    dict
+        ``{name: numerator}`` for the five responses and the two displacements, and
+        ``"denominator"``: D(s).
+    """
+    xi, g, mu, wt = p.damping_ratio, p.frequency_ratio, p.mass_ratio, p.tire_frequency
+    # Eq. 25: D(S)
+    den = np.array(
+        [1.0, 2 * g * xi * wt * (1 + mu), (1 + g**2 + mu * g**2) * wt**2, 2 * g * xi * wt**3,
+         g**2 * wt**4]
+    )
+    h_z1 = np.array([1.0, 2 * g * xi * wt * (1 + mu), g**2 * wt**2 * (1 + mu), 0.0, 0.0])
+    h_zu = wt**2 * np.array([0.0, 0.0, 1.0, 2 * g * xi * wt, g**2 * wt**2])
+    h_z2 = np.array([0.0, 0.0, wt**2, 0.0, 0.0])
+    h_zs = g * wt**3 * np.array([0.0, 0.0, 0.0, 2 * xi, g * wt])
+    h_acc = g * wt**3 * np.array([0.0, 2 * xi, g * wt, 0.0, 0.0])  # S² H_zs
+    h_vel = np.array([0.0, wt**2, 0.0, 0.0, 0.0])  # S H_z2
+    h_load = wt**2 / ((1 + mu) * gravity) * h_z1  # Eq. 26
+    return {
+        "body_acceleration": h_acc,
+        "suspension_deflection": h_z2,
+        "suspension_velocity": h_vel,
+        "tire_deflection": h_z1,
+        "relative_dynamic_load": h_load,
+        "unsprung_displacement": h_zu,
+        "sprung_displacement": h_zs,
+        "denominator": den,
+    }
+
+
+@dataclass(frozen=True)
+class QuarterCar:
+    """Linear two-degree-of-freedom quarter car (Eq. 24).
+
+    ``m1 z̈u + λ(żu - żs) + kt zu + k(zu - zs) = kt zr`` and
+    ``m2 z̈s - λ(żu - żs) - k(zu - zs) = 0``.
+
+    Parameters
+    ----------
+    sprung_mass : float
+        m2, kg.
+    unsprung_mass : float
+        m1, kg.
+    tire_stiffness : float
+        kt, N/m.
+    stiffness : float
+        Suspension stiffness k, N/m.
+    damping : float
+        Suspension viscous damping λ, N·s/m.
+    gravity : float, optional
+        g, m/s², used only to normalise the dynamic tire load by (m1 + m2) g.
+
+    Examples
+    --------
+    >>> car = QuarterCar(sprung_mass=3250.0, unsprung_mass=650.0, tire_stiffness=7.8e5,
+    ...                  stiffness=2.7e5, damping=3.0e4)
+    >>> round(car.dimensionless.frequency_ratio, 4)
+    0.2637
+    """
+
+    sprung_mass: float
+    unsprung_mass: float
+    tire_stiffness: float
+    stiffness: float
+    damping: float
+    gravity: float = STANDARD_GRAVITY
+
+    def __post_init__(self):
+        for name, unit in (
+            ("sprung_mass", "kg"),
+            ("unsprung_mass", "kg"),
+            ("tire_stiffness", "N/m"),
+            ("stiffness", "N/m"),
+            ("damping", "N·s/m"),
+            ("gravity", "m/s²"),
+        ):
+            object.__setattr__(self, name, check_positive(name, getattr(self, name), unit))
+
+    # --- parameter forms -----------------------------------------------------------------------
+    @classmethod
+    def from_dimensionless(
+        cls,
+        damping_ratio: float,
+        frequency_ratio: float,
+        mass_ratio: float,
+        tire_frequency: float,
+        unsprung_mass: float = 1.0,
+        gravity: float = STANDARD_GRAVITY,
+    ) -> QuarterCar:
+        """Build from (ξe, γ, μ, ωt) and a mass scale.
+
+        No response depends on the mass scale ``unsprung_mass`` (kg): the five responses are
+        functions of (ξe, γ, μ, ωt) alone.
+
+        Examples
+        --------
+        >>> car = QuarterCar.from_dimensionless(0.3, 0.2, 5.0, 60.0, unsprung_mass=650.0)
+        >>> round(car.stiffness)
+        374400
+        """
+        p = DimensionlessParameters(damping_ratio, frequency_ratio, mass_ratio, tire_frequency)
+        m1 = check_positive("unsprung_mass", unsprung_mass, "kg")
+        m2 = p.mass_ratio * m1
+        w0 = p.body_frequency
+        return cls(
+            sprung_mass=m2,
+            unsprung_mass=m1,
+            tire_stiffness=m1 * p.tire_frequency**2,
+            stiffness=m2 * w0**2,
+            damping=2.0 * p.damping_ratio * m2 * w0,
+            gravity=gravity,
+        )
+
+    @property
+    def dimensionless(self) -> DimensionlessParameters:
+        """(ξe, γ, μ, ωt) of Section V."""
+        w0 = math.sqrt(self.stiffness / self.sprung_mass)
+        wt = math.sqrt(self.tire_stiffness / self.unsprung_mass)
+        return DimensionlessParameters(
+            damping_ratio=self.damping / (2.0 * self.sprung_mass * w0),
+            frequency_ratio=w0 / wt,
+            mass_ratio=self.sprung_mass / self.unsprung_mass,
+            tire_frequency=wt,
+        )
+
+    # --- state space ---------------------------------------------------------------------------
+    def velocity_matrices(self):
+        """(A, B, C) with road *velocity* input and the five responses as outputs.
+
+        States: tire deflection z1 = zr - zu (m), suspension deflection z2 = zu - zs (m),
+        unsprung and sprung velocities (m/s). This realisation has no integrator, so it is
+        asymptotically stable and its Lyapunov equation is solvable even for a white road
+        velocity. Plain numpy arrays, for inner loops.
+        """
+        m1, m2, kt, k, lam = (
+            self.unsprung_mass,
+            self.sprung_mass,
+            self.tire_stiffness,
+            self.stiffness,
+            self.damping,
+        )
+        a = np.array(
+            [
+                [0.0, 0.0, -1.0, 0.0],
+                [0.0, 0.0, 1.0, -1.0],
+                [kt / m1, -k / m1, -lam / m1, lam / m1],
+                [0.0, k / m2, lam / m2, -lam / m2],
+            ]
+        )
+        b = np.array([[1.0], [0.0], [0.0], [0.0]])
+        c = np.array(
+            [
+                [0.0, k / m2, lam / m2, -lam / m2],
+                [0.0, 1.0, 0.0, 0.0],
+                [0.0, 0.0, 1.0, -1.0],
+                [1.0, 0.0, 0.0, 0.0],
+                [kt / ((m1 + m2) * self.gravity), 0.0, 0.0, 0.0],
+            ]
+        )
+        return a, b, c
+
+    def state_space(self, input: str = "road_displacement") -> control.StateSpace:  # noqa: A002
+        """Eq. 24 as a python-control system with named signals.
+
+        Parameters
+        ----------
+        input : {"road_displacement", "road_velocity"}, optional
+            ``"road_displacement"`` (m): states zu, zs, żu, żs, and outputs the five responses
+            plus the two absolute displacements. ``"road_velocity"`` (m/s): states z1, z2, żu,
+            żs (see :meth:`velocity_matrices`), outputs the five responses.
+
+        Returns
+        -------
+        control.StateSpace
+
+        Examples
+        --------
+        >>> car = QuarterCar.from_dimensionless(0.3, 0.2, 5.0, 60.0)
+        >>> car.state_space().output_labels[0]
+        'body_acceleration'
+        """
+        if input == "road_velocity":
+            a, b, c = self.velocity_matrices()
+            return control.ss(
+                a,
+                b,
+                c,
+                np.zeros((len(RESPONSES), 1)),
+                inputs=["road_velocity"],
+                outputs=list(RESPONSES),
+                states=[
+                    "tire_deflection",
+                    "suspension_deflection",
+                    "unsprung_velocity",
+                    "sprung_velocity",
+                ],
+                name="quarter_car",
+            )
+        if input != "road_displacement":
+            raise ParameterError(
+                f"input must be 'road_displacement' or 'road_velocity', got {input!r}"
+            )
+        m1, m2, kt, k, lam = (
+            self.unsprung_mass,
+            self.sprung_mass,
+            self.tire_stiffness,
+            self.stiffness,
+            self.damping,
+        )
+        a = np.array(
+            [
+                [0.0, 0.0, 1.0, 0.0],
+                [0.0, 0.0, 0.0, 1.0],
+                [-(kt + k) / m1, k / m1, -lam / m1, lam / m1],
+                [k / m2, -k / m2, lam / m2, -lam / m2],
+            ]
+        )
+        b = np.array([[0.0], [0.0], [kt / m1], [0.0]])
+        load = kt / ((m1 + m2) * self.gravity)
+        c = np.array(
+            [
+                [k / m2, -k / m2, lam / m2, -lam / m2],
+                [1.0, -1.0, 0.0, 0.0],
+                [0.0, 0.0, 1.0, -1.0],
+                [-1.0, 0.0, 0.0, 0.0],
+                [-load, 0.0, 0.0, 0.0],
+                [1.0, 0.0, 0.0, 0.0],
+                [0.0, 1.0, 0.0, 0.0],
+            ]
+        )
+        d = np.array([[0.0], [0.0], [0.0], [1.0], [load], [0.0], [0.0]])
+        return control.ss(
+            a,
+            b,
+            c,
+            d,
+            inputs=["road_displacement"],
+            outputs=list(RESPONSES + DISPLACEMENT_OUTPUTS),
+            states=[
+                "unsprung_displacement",
+                "sprung_displacement",
+                "unsprung_velocity",
+                "sprung_velocity",
+            ],
+            name="quarter_car",
+        )
+
+    def transfer_functions(self) -> dict[str, control.TransferFunction]:
+        """Eq. 25–26: transfer functions from road displacement (m) to each output.
+
+        Returns
+        -------
+        dict of control.TransferFunction
+            Keys: the five responses and ``unsprung_displacement``, ``sprung_displacement``.
+
+        Examples
+        --------
+        >>> tfs = QuarterCar.from_dimensionless(0.3, 0.2, 5.0, 60.0).transfer_functions()
+        >>> abs(complex(tfs["sprung_displacement"](0.0)))  # static gain 1: the body follows
+        1.0
+        """
+        polys = transfer_polynomials(self.dimensionless, self.gravity)
+        den = polys.pop("denominator")
+        return {
+            name: control.tf(
+                np.trim_zeros(num, "f"), den, inputs="road_displacement", outputs=name, name=name
+            )
+            for name, num in polys.items()
+        }
+
+    # --- responses (thin wrappers over spectra.py) ---------------------------------------------
+    def psd(self, road, frequencies):
+        """One-sided response PSDs per Hz on a frequency grid (Eq. 30, ISO convention).
+
+        See :func:`suspension_tf.spectra.response_psd`.
+        """
+        from .spectra import response_psd
+
+        return response_psd(self, road, frequencies)
+
+    def rms(self, road, method: str = "lyapunov") -> dict[str, float]:
+        """RMS of each of the five responses on ``road`` (SI units; load dimensionless).
+
+        Parameters
+        ----------
+        road : ISO8608Road
+        method : {"lyapunov", "james", "quadrature"}, optional
+            Lyapunov equation of the road-augmented system, James/Åström integral of the
+            rational spectrum, or adaptive quadrature of the PSD.
+
+        Examples
+        --------
+        >>> from suspension_tf import ISO8608Road
+        >>> car = QuarterCar.from_dimensionless(0.3, 0.2, 5.0, 60.0, unsprung_mass=650.0)
+        >>> r = car.rms(ISO8608Road("C"))
+        >>> sorted(r) == sorted(RESPONSES)
+        True
+        """
+        from .spectra import rms
+
+        return rms(self, road, method=method)

@@ -1,0 +1,302 @@
+"""Response spectra and RMS values of a linear quarter car on an ISO 8608 road.
+
+Three independent routes to each variance:
+
+``lyapunov``
+    the stationary covariance of the road-filter-augmented state-space system, from
+    ``A P + P Aᵀ + B W Bᵀ = 0`` (what MATLAB's ``covar`` does; python-control has none);
+``james``
+    the James/Åström integral of the rational spectrum built from the paper's transfer
+    functions (Eq. 25–26) and the road filter's polynomials;
+``quadrature``
+    adaptive quadrature of the one-sided PSD ``|H(j2πf)|² G_road(f)`` over f in [0, ∞).
+
+All PSDs here are **one-sided, per Hz, temporal** unless a name says otherwise.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+import scipy.integrate
+import scipy.linalg
+
+from .errors import ParameterError, UnstableSystemError
+from .james import james_integral
+from .quarter_car import RESPONSES, transfer_polynomials
+
+__all__ = [
+    "Covariance",
+    "ResponseSpectra",
+    "covar",
+    "output_covariance",
+    "response_psd",
+    "rms",
+    "rms_james",
+    "rms_lyapunov",
+    "rms_quadrature",
+]
+
+METHODS = ("lyapunov", "james", "quadrature")
+
+
+@dataclass(frozen=True)
+class Covariance:
+    """Stationary covariances of a system driven by white noise.
+
+    Attributes
+    ----------
+    output : ndarray
+        Output covariance ``C P Cᵀ`` (``inf`` where the output has white feedthrough).
+    state : ndarray
+        State covariance P.
+    """
+
+    output: np.ndarray
+    state: np.ndarray
+
+
+def _state_covariance(a, b, intensity):
+    """Solve ``A P + P Aᵀ + B W Bᵀ = 0`` for P (A must be Hurwitz)."""
+    a = np.asarray(a, dtype=float)
+    if a.size == 0:
+        return np.zeros((0, 0))
+    eig = np.linalg.eigvals(a)
+    if np.any(eig.real >= 0.0):
+        raise UnstableSystemError(
+            f"system is not asymptotically stable (eigenvalue with real part "
+            f"{eig.real.max():.3g} >= 0): no stationary covariance"
+        )
+    q = b @ intensity @ b.T
+    q = 0.5 * (q + q.T)  # symmetrize: the solver is picky about round-off asymmetry
+    p = scipy.linalg.solve_continuous_lyapunov(a, -q)
+    return 0.5 * (p + p.T)
+
+
+def covar(sys, intensity) -> Covariance:
+    """Stationary output and state covariance of ``sys`` driven by white noise (MATLAB ``covar``).
+
+    Parameters
+    ----------
+    sys : control.StateSpace
+        Continuous-time, asymptotically stable system.
+    intensity : float or array_like
+        Intensity W of the white-noise inputs, ``E[w(t) w(t+τ)ᵀ] = W δ(τ)``, in the input's
+        units squared times seconds. A scalar is applied to every input.
+
+    Returns
+    -------
+    Covariance
+        ``output = C P Cᵀ`` and ``state = P``; an output with feedthrough ``D W Dᵀ != 0`` has
+        infinite variance and gets ``inf``, as in MATLAB.
+
+    Examples
+    --------
+    >>> import control
+    >>> cov = covar(control.ss([[-2.0]], [[1.0]], [[1.0]], [[0.0]]), 1.0)
+    >>> float(cov.output[0, 0])  # W / (2 a)
+    0.25
+    """
+    if not sys.isctime():
+        raise ParameterError("covar needs a continuous-time system (sys.dt must be 0)")
+    a, b, c, d = (np.asarray(m, dtype=float) for m in (sys.A, sys.B, sys.C, sys.D))
+    w = np.atleast_2d(np.asarray(intensity, dtype=float))
+    if w.shape == (1, 1):
+        w = w[0, 0] * np.eye(b.shape[1])
+    if w.shape != (b.shape[1], b.shape[1]):
+        raise ParameterError(
+            f"intensity must be a scalar or a {b.shape[1]}x{b.shape[1]} matrix, got shape "
+            f"{w.shape}"
+        )
+    p = _state_covariance(a, b, w)
+    y = c @ p @ c.T
+    ddw = d @ w @ d.T
+    y = np.where(np.abs(ddw) > 0.0, np.inf, y)
+    return Covariance(output=y, state=p)
+
+
+def augmented_matrices(car, road):
+    """(A, B, C) from unit-intensity white noise to the five responses: road filter + car.
+
+    The road filter's velocity output drives the velocity-input realisation of the car
+    (:meth:`QuarterCar.velocity_matrices`).
+    """
+    ac, bc, cc = car.velocity_matrices()
+    af, bf, cf, df = road.velocity_filter_matrices()
+    nf = af.shape[0]
+    a = np.zeros((nf + 4, nf + 4))
+    a[:nf, :nf] = af
+    a[nf:, :nf] = bc @ cf
+    a[nf:, nf:] = ac
+    b = np.vstack([bf, bc @ df])
+    c = np.hstack([np.zeros((cc.shape[0], nf)), cc])
+    return a, b, c
+
+
+def output_covariance(car, road) -> np.ndarray:
+    """5×5 covariance of the responses (order of :data:`RESPONSES`), SI units squared."""
+    a, b, c = augmented_matrices(car, road)
+    p = _state_covariance(a, b, np.eye(1))
+    return c @ p @ c.T
+
+
+def rms_lyapunov(car, road) -> dict[str, float]:
+    """RMS of each response from the Lyapunov equation of the augmented system.
+
+    Examples
+    --------
+    >>> from suspension_tf import ISO8608Road, QuarterCar
+    >>> car = QuarterCar.from_dimensionless(0.3, 0.2, 5.0, 60.0)
+    >>> r = rms_lyapunov(car, ISO8608Road("C", model="white"))
+    >>> round(r["suspension_velocity"], 4)  # m/s
+    0.0724
+    """
+    y = output_covariance(car, road)
+    return {name: math.sqrt(y[i, i]) for i, name in enumerate(RESPONSES)}
+
+
+def _response_rational(car, road, name):
+    """Numerator and denominator (descending) from unit-intensity noise to ``name``."""
+    polys = transfer_polynomials(car.dimensionless, car.gravity)
+    num, den = polys[name], polys["denominator"]
+    gain = math.sqrt(road.velocity_intensity)
+    if road.model == "white":
+        # H(s)/s times sqrt(W): every response numerator vanishes at s = 0.
+        if num[-1] != 0.0:
+            raise UnstableSystemError(f"{name} has infinite variance on a white-velocity road")
+        return gain * num[:-1], den
+    a = road.cutoff_angular_frequency
+    return gain * num, np.polymul(den, [1.0, a])
+
+
+def rms_james(car, road) -> dict[str, float]:
+    """RMS of each response by the James/Åström integral of Eq. 25–26 times the road filter."""
+    out = {}
+    for name in RESPONSES:
+        num, den = _response_rational(car, road, name)
+        out[name] = math.sqrt(james_integral(num, den))
+    return out
+
+
+@dataclass(frozen=True)
+class ResponseSpectra:
+    """Response PSDs on a frequency grid.
+
+    Attributes
+    ----------
+    frequency : ndarray
+        Temporal frequency f, Hz.
+    road : ndarray
+        One-sided road displacement PSD G(f), m²/Hz.
+    responses : dict of ndarray
+        One-sided PSD per Hz of each response: (m/s²)²/Hz, m²/Hz, (m/s)²/Hz, m²/Hz, 1/Hz.
+    convention : str
+        The PSD convention, spelled out.
+    """
+
+    frequency: np.ndarray
+    road: np.ndarray
+    responses: dict = field(default_factory=dict)
+    convention: str = "one-sided, per Hz, temporal"
+
+    def __getitem__(self, name):
+        return self.responses[name]
+
+
+def _frequency_response(a, b, c, omega):
+    """C (jωI - A)^-1 B at each ω (rad/s): array of shape (n_outputs, len(omega))."""
+    n = a.shape[0]
+    m = 1j * omega[:, None, None] * np.eye(n)[None] - a[None]
+    x = np.linalg.solve(m, np.broadcast_to(b, (omega.size, n, 1)))
+    return (c[None] @ x)[:, :, 0].T
+
+
+def response_psd(car, road, frequencies) -> ResponseSpectra:
+    """One-sided response PSDs per Hz (Eq. 30): ``G_y(f) = |H_v(j2πf)|² G_v(f)``.
+
+    ``H_v`` is the transfer function from road velocity and ``G_v(f) = (2πf)² G(f)`` the
+    road velocity PSD, so the white model's ``1/f²`` causes no 0/0 at f = 0.
+
+    Parameters
+    ----------
+    car : QuarterCar
+    road : ISO8608Road
+    frequencies : array_like
+        Temporal frequencies f >= 0, Hz.
+
+    Returns
+    -------
+    ResponseSpectra
+
+    Examples
+    --------
+    >>> from suspension_tf import ISO8608Road, QuarterCar
+    >>> car = QuarterCar.from_dimensionless(0.3, 0.2, 5.0, 60.0)
+    >>> spec = response_psd(car, ISO8608Road("C"), [0.5, 1.0, 2.0])
+    >>> spec["body_acceleration"].shape
+    (3,)
+    """
+    f = np.atleast_1d(np.asarray(frequencies, dtype=float))
+    if np.any(~np.isfinite(f)) or np.any(f < 0):
+        raise ParameterError("frequencies must be finite and >= 0 Hz")
+    a, b, c = car.velocity_matrices()
+    h = _frequency_response(a, b, c, 2.0 * math.pi * f)
+    gv = road.velocity_psd(f)
+    psd = np.abs(h) ** 2 * gv[None, :]
+    with np.errstate(divide="ignore"):
+        g_road = road.temporal_psd(f)
+    conv = "one-sided, per Hz, temporal" + (
+        " (paper convention: 2x ISO)" if road.convention == "paper" else ""
+    )
+    return ResponseSpectra(
+        frequency=f,
+        road=g_road,
+        responses={name: psd[i] for i, name in enumerate(RESPONSES)},
+        convention=conv,
+    )
+
+
+def rms_quadrature(car, road, rtol: float = 1e-12) -> dict[str, float]:
+    """RMS of each response by adaptive quadrature of its one-sided PSD over [0, ∞) Hz.
+
+    The half line is split at the modal frequencies and at the modes' half-power points, so
+    that QUADPACK resolves lightly damped peaks; the last piece runs to infinity.
+    """
+    a, b, c = car.velocity_matrices()
+    poles = np.linalg.eigvals(a)
+    marks = set()
+    for p in poles:
+        wn, sig = abs(p), abs(p.real)
+        for w in (abs(p.imag), wn, abs(p.imag) - sig, abs(p.imag) + sig, wn + 5 * sig):
+            if w > 0:
+                marks.add(w / (2 * math.pi))
+    if road.model == "filtered":
+        marks.add(road.cutoff_angular_frequency / (2 * math.pi))
+    edges = [0.0, *sorted(marks)]
+
+    def integrand(f, i):
+        return response_psd(car, road, [f]).responses[RESPONSES[i]][0]
+
+    out = {}
+    for i, name in enumerate(RESPONSES):
+        total = 0.0
+        for lo, hi in zip(edges[:-1], edges[1:]):
+            total += scipy.integrate.quad(integrand, lo, hi, args=(i,), epsabs=0.0,
+                                          epsrel=rtol, limit=200)[0]
+        total += scipy.integrate.quad(integrand, edges[-1], np.inf, args=(i,), epsabs=0.0,
+                                      epsrel=rtol, limit=200)[0]
+        out[name] = math.sqrt(total)
+    return out
+
+
+def rms(car, road, method: str = "lyapunov") -> dict[str, float]:
+    """RMS of the five responses by ``method`` in {"lyapunov", "james", "quadrature"}."""
+    if method == "lyapunov":
+        return rms_lyapunov(car, road)
+    if method == "james":
+        return rms_james(car, road)
+    if method == "quadrature":
+        return rms_quadrature(car, road)
+    raise ParameterError(f"method must be one of {METHODS}, got {method!r}")
