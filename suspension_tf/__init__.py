@@ -1,5 +1,10 @@
-"""suspension_tf: statistical linearization of a hydropneumatic quarter car on ISO 8608 roads."""
+"""suspension_tf: statistical linearization of a hydropneumatic quarter car on ISO 8608 roads.
 
+The public names, in the order of the method: parameters → road → linear quarter car →
+spectra (with the James integral) → linearization.
+"""
+
+from .closed_forms import white_road_damping, white_road_variances
 from .errors import (
     ConvergenceError,
     GasVolumeExhaustedError,
@@ -10,9 +15,51 @@ from .errors import (
     UnstableSystemError,
 )
 from .james import james_integral
-from .parameters import HydropneumaticSuspension
-from .quarter_car import RESPONSES, DimensionlessParameters, QuarterCar
-from .road import ROAD_CLASSES, ISO8608Road
-from .spectra import Covariance, ResponseSpectra, covar, response_psd
+from .linearization import LinearizationResult, linearize
+from .parameters import STANDARD_GRAVITY, HydropneumaticSuspension
+from .quarter_car import RESPONSES, DimensionlessParameters, QuarterCar, transfer_polynomials
+from .road import REFERENCE_SPATIAL_FREQUENCY, ROAD_CLASSES, ISO8608Road
+from .spectra import (
+    Covariance,
+    ResponseSpectra,
+    covar,
+    output_covariance,
+    response_psd,
+    rms_james,
+    rms_lyapunov,
+    rms_quadrature,
+)
 
 __version__ = "0.1.0"
+
+__all__ = [
+    "REFERENCE_SPATIAL_FREQUENCY",
+    "RESPONSES",
+    "ROAD_CLASSES",
+    "STANDARD_GRAVITY",
+    "ConvergenceError",
+    "Covariance",
+    "DimensionlessParameters",
+    "GasVolumeExhaustedError",
+    "HydropneumaticSuspension",
+    "ISO8608Road",
+    "LinearizationError",
+    "LinearizationResult",
+    "NoRealSolutionError",
+    "ParameterError",
+    "QuarterCar",
+    "ResponseSpectra",
+    "SuspensionTFError",
+    "UnstableSystemError",
+    "covar",
+    "james_integral",
+    "linearize",
+    "output_covariance",
+    "response_psd",
+    "rms_james",
+    "rms_lyapunov",
+    "rms_quadrature",
+    "transfer_polynomials",
+    "white_road_damping",
+    "white_road_variances",
+]

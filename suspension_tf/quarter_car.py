@@ -32,7 +32,7 @@ DISPLACEMENT_OUTPUTS = ("unsprung_displacement", "sprung_displacement")
 """Absolute displacements zu and zs, m (stationary only for a road of finite variance)."""
 
 RESPONSE_UNITS = {
-    "body_acceleration": "m/s^2",
+    "body_acceleration": "m/s²",
     "suspension_deflection": "m",
     "suspension_velocity": "m/s",
     "tire_deflection": "m",
