@@ -65,7 +65,10 @@ def _add_suspension_arguments(p):
         "rho = --oil-density",
     )
     g.add_argument(
-        "--oil-density", type=float, default=880.0, help="oil density rho, kg/m^3 (with --orifice-area)"
+        "--oil-density",
+        type=float,
+        default=880.0,
+        help="oil density rho, kg/m^3 (with --orifice-area)",
     )
     g.add_argument(
         "--friction", type=float, default=d.friction_force, help="Coulomb friction force Ff, N"

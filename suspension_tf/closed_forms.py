@@ -45,7 +45,7 @@ def white_road_variances(
     >>> p = DimensionlessParameters(0.3, 0.2, 5.0, 60.0)
     >>> v = white_road_variances(p, intensity=1.0, gravity=9.81)
     >>> round(v["suspension_velocity"], 4)  # W ωt / (4 μ ξ γ)
-    5.0
+    50.0
     """
     xi, g, mu, wt = p.damping_ratio, p.frequency_ratio, p.mass_ratio, p.tire_frequency
     half_w = intensity / 2.0  # the paper's π S0 is W/2
@@ -85,7 +85,7 @@ def white_road_damping(
     --------
     >>> import math
     >>> lam = white_road_damping(1.7e5, 0.0, 7.8e5, intensity=math.pi * 0.01)
-    >>> round(lam / (4 * 1.7e5**2 * 7.8e5 * 0.01) ** (1 / 3), 12)
+    >>> round(float(lam / (4 * 1.7e5**2 * 7.8e5 * 0.01) ** (1 / 3)), 12)
     1.0
     """
     c = math.sqrt(intensity * tire_stiffness / 2.0)

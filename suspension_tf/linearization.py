@@ -303,8 +303,8 @@ def linearize(
     >>> res = st.linearize(st.HydropneumaticSuspension.paper(), st.ISO8608Road("C"))
     >>> res.converged, res.residual < 1e-10
     (True, True)
-    >>> 0.2 < res.damping_ratio < 0.4
-    True
+    >>> round(res.damping_ratio, 2), round(res.rms["body_acceleration"], 2)  # -, m/s²
+    (0.51, 1.25)
     """
     if road is None:
         road = ISO8608Road("C", speed=20.0)
@@ -316,7 +316,9 @@ def linearize(
         raise ParameterError(f"road must be an ISO8608Road, got {type(road).__name__}")
     _check_choice("spring", spring, SPRINGS)
     if not (isinstance(quadrature_nodes, int) and 2 <= quadrature_nodes <= 200):
-        raise ParameterError(f"quadrature_nodes must be an int in [2, 200], got {quadrature_nodes!r}")
+        raise ParameterError(
+            f"quadrature_nodes must be an int in [2, 200], got {quadrature_nodes!r}"
+        )
     if not (tol > 0 and math.isfinite(tol)):
         raise ParameterError(f"tol must be finite and > 0, got {tol!r}")
 
@@ -340,7 +342,7 @@ def linearize(
     f, extra = residual(x)
     converged = False
     iterations = 0
-    for iterations in range(1, max_iter + 1):  # noqa: B007
+    for iterations in range(1, max_iter + 1):
         err = float(np.max(np.abs(np.expm1(f))))
         history.append((float(np.exp(x[0])), float(np.exp(x[1])), err))
         if err <= tol:

@@ -214,4 +214,3 @@ class HydropneumaticSuspension:
     def paper_pressure_discrepancy(self) -> float:
         """Ratio of the paper's printed p0 = 5 MPa to the p0 = m2 g / A that Eq. 6 implies."""
         return PAPER_GAS_PRESSURE / self.static_gas_pressure
-

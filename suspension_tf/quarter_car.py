@@ -90,8 +90,13 @@ def transfer_polynomials(p: DimensionlessParameters, gravity: float = STANDARD_G
     xi, g, mu, wt = p.damping_ratio, p.frequency_ratio, p.mass_ratio, p.tire_frequency
     # Eq. 25: D(S)
     den = np.array(
-        [1.0, 2 * g * xi * wt * (1 + mu), (1 + g**2 + mu * g**2) * wt**2, 2 * g * xi * wt**3,
-         g**2 * wt**4]
+        [
+            1.0,
+            2 * g * xi * wt * (1 + mu),
+            (1 + g**2 + mu * g**2) * wt**2,
+            2 * g * xi * wt**3,
+            g**2 * wt**4,
+        ]
     )
     h_z1 = np.array([1.0, 2 * g * xi * wt * (1 + mu), g**2 * wt**2 * (1 + mu), 0.0, 0.0])
     h_zu = wt**2 * np.array([0.0, 0.0, 1.0, 2 * g * xi * wt, g**2 * wt**2])
@@ -139,7 +144,7 @@ class QuarterCar:
     >>> car = QuarterCar(sprung_mass=3250.0, unsprung_mass=650.0, tire_stiffness=7.8e5,
     ...                  stiffness=2.7e5, damping=3.0e4)
     >>> round(car.dimensionless.frequency_ratio, 4)
-    0.2637
+    0.2631
     """
 
     sprung_mass: float
@@ -180,7 +185,7 @@ class QuarterCar:
         --------
         >>> car = QuarterCar.from_dimensionless(0.3, 0.2, 5.0, 60.0, unsprung_mass=650.0)
         >>> round(car.stiffness)
-        374400
+        468000
         """
         p = DimensionlessParameters(damping_ratio, frequency_ratio, mass_ratio, tire_frequency)
         m1 = check_positive("unsprung_mass", unsprung_mass, "kg")
@@ -243,7 +248,7 @@ class QuarterCar:
         )
         return a, b, c
 
-    def state_space(self, input: str = "road_displacement") -> control.StateSpace:  # noqa: A002
+    def state_space(self, input: str = "road_displacement") -> control.StateSpace:
         """Eq. 24 as a python-control system with named signals.
 
         Parameters
@@ -340,7 +345,7 @@ class QuarterCar:
         Examples
         --------
         >>> tfs = QuarterCar.from_dimensionless(0.3, 0.2, 5.0, 60.0).transfer_functions()
-        >>> abs(complex(tfs["sprung_displacement"](0.0)))  # static gain 1: the body follows
+        >>> round(abs(complex(tfs["sprung_displacement"](0.0))), 12)  # the body follows
         1.0
         """
         polys = transfer_polynomials(self.dimensionless, self.gravity)

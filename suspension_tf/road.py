@@ -84,7 +84,7 @@ class ISO8608Road:
     >>> road.roughness_coefficient
     0.000256
     >>> round(float(road.temporal_psd(1.0)), 9)  # m²/Hz, one-sided, at 1 Hz
-    5.1e-05
+    4.8836e-05
     """
 
     road_class: str | None = None
@@ -207,8 +207,10 @@ class ISO8608Road:
         f = np.asarray(frequency, dtype=float)
         w = 2.0 * math.pi * f
         a = self.cutoff_angular_frequency
-        return 2.0 * self.velocity_intensity * w**2 / (w**2 + a**2) if a else (
-            np.full_like(f, 2.0 * self.velocity_intensity)
+        return (
+            2.0 * self.velocity_intensity * w**2 / (w**2 + a**2)
+            if a
+            else (np.full_like(f, 2.0 * self.velocity_intensity))
         )
 
     # --- shaping filters -----------------------------------------------------------------------

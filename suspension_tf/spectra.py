@@ -16,6 +16,7 @@ All PSDs here are **one-sided, per Hz, temporal** unless a name says otherwise.
 
 from __future__ import annotations
 
+import itertools
 import math
 from dataclasses import dataclass, field
 
@@ -107,8 +108,7 @@ def covar(sys, intensity) -> Covariance:
         w = w[0, 0] * np.eye(b.shape[1])
     if w.shape != (b.shape[1], b.shape[1]):
         raise ParameterError(
-            f"intensity must be a scalar or a {b.shape[1]}x{b.shape[1]} matrix, got shape "
-            f"{w.shape}"
+            f"intensity must be a scalar or a {b.shape[1]}x{b.shape[1]} matrix, got shape {w.shape}"
         )
     p = _state_covariance(a, b, w)
     y = c @ p @ c.T
@@ -151,7 +151,7 @@ def rms_lyapunov(car, road) -> dict[str, float]:
     >>> car = QuarterCar.from_dimensionless(0.3, 0.2, 5.0, 60.0)
     >>> r = rms_lyapunov(car, ISO8608Road("C", model="white"))
     >>> round(r["suspension_velocity"], 4)  # m/s
-    0.0724
+    0.2248
     """
     y = output_covariance(car, road)
     return {name: math.sqrt(y[i, i]) for i, name in enumerate(RESPONSES)}
@@ -275,18 +275,23 @@ def rms_quadrature(car, road, rtol: float = 1e-12) -> dict[str, float]:
     if road.model == "filtered":
         marks.add(road.cutoff_angular_frequency / (2 * math.pi))
     edges = [0.0, *sorted(marks)]
+    eye = np.eye(a.shape[0])
 
     def integrand(f, i):
-        return response_psd(car, road, [f]).responses[RESPONSES[i]][0]
+        w = 2.0 * math.pi * f
+        h = c[i] @ np.linalg.solve(1j * w * eye - a, b[:, 0])
+        return (h.real**2 + h.imag**2) * road.velocity_psd(f)
 
     out = {}
     for i, name in enumerate(RESPONSES):
         total = 0.0
-        for lo, hi in zip(edges[:-1], edges[1:]):
-            total += scipy.integrate.quad(integrand, lo, hi, args=(i,), epsabs=0.0,
-                                          epsrel=rtol, limit=200)[0]
-        total += scipy.integrate.quad(integrand, edges[-1], np.inf, args=(i,), epsabs=0.0,
-                                      epsrel=rtol, limit=200)[0]
+        for lo, hi in itertools.pairwise(edges):
+            total += scipy.integrate.quad(
+                integrand, lo, hi, args=(i,), epsabs=0.0, epsrel=rtol, limit=200
+            )[0]
+        total += scipy.integrate.quad(
+            integrand, edges[-1], np.inf, args=(i,), epsabs=0.0, epsrel=rtol, limit=200
+        )[0]
         out[name] = math.sqrt(total)
     return out
 

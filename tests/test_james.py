@@ -1,3 +1,4 @@
+import itertools
 import math
 
 import numpy as np
@@ -72,7 +73,7 @@ def test_recursion_equals_quadrature_any_order(cd):
     marks = sorted({abs(r.imag) for r in np.roots(d)} | {0.0})
     total = sum(
         scipy.integrate.quad(f, a, b, epsabs=0, epsrel=1e-12, limit=200)[0]
-        for a, b in zip(marks[:-1], marks[1:])
+        for a, b in itertools.pairwise(marks)
     )
     total += scipy.integrate.quad(f, marks[-1], np.inf, epsabs=0, epsrel=1e-12, limit=200)[0]
     ref = 2 * total / (2 * math.pi)

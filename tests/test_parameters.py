@@ -51,8 +51,13 @@ def test_spring_force_and_stiffness(paper):
 
 
 def test_from_orifice_derives_r():
-    kw = dict(sprung_mass=3250.0, unsprung_mass=650.0, tire_stiffness=7.8e5,
-              piston_area=0.0123, gas_volume=0.002)
+    kw = dict(
+        sprung_mass=3250.0,
+        unsprung_mass=650.0,
+        tire_stiffness=7.8e5,
+        piston_area=0.0123,
+        gas_volume=0.002,
+    )
     s = HydropneumaticSuspension.from_orifice(orifice_area=2e-4, oil_density=880.0, **kw)
     assert s.hydraulic_damping == pytest.approx((0.0123 / (0.65 * 2e-4)) ** 2 * 880 * 0.0123 / 2)
     with pytest.raises(ParameterError, match="flow_coefficient"):
@@ -89,3 +94,11 @@ def test_undamped_is_rejected():
 def test_frozen(paper):
     with pytest.raises(AttributeError):
         paper.sprung_mass = 1.0
+
+
+def test_orifice_coefficient_derived_from_eq2():
+    """A ż2 = Cd Ac sqrt(2 Δp / ρ)  =>  Δp A = (A/(Cd Ac))² ρ A / 2 · ż2²  (Eq. 5's R)."""
+    a, cd, ac, rho, v, dp = sp.symbols("A C_d A_c rho v Delta_p", positive=True)
+    sol = sp.solve(sp.Eq(a * v, cd * ac * sp.sqrt(2 * dp / rho)), dp)[0]
+    r = (a / (cd * ac)) ** 2 * rho * a / 2
+    assert sp.simplify(sol * a - r * v**2) == 0

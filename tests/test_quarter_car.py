@@ -73,7 +73,10 @@ def test_state_space_forms_and_transfer_functions_agree(car):
 def test_dimensionless_round_trip(car):
     p = car.dimensionless
     back = QuarterCar.from_dimensionless(
-        p.damping_ratio, p.frequency_ratio, p.mass_ratio, p.tire_frequency,
+        p.damping_ratio,
+        p.frequency_ratio,
+        p.mass_ratio,
+        p.tire_frequency,
         unsprung_mass=car.unsprung_mass,
     )
     for field in ("sprung_mass", "unsprung_mass", "tire_stiffness", "stiffness", "damping"):
@@ -81,8 +84,13 @@ def test_dimensionless_round_trip(car):
 
 
 def test_dimensionless_definitions():
-    car = QuarterCar(sprung_mass=3250.0, unsprung_mass=650.0, tire_stiffness=7.8e5,
-                     stiffness=2.7e5, damping=3.0e4)
+    car = QuarterCar(
+        sprung_mass=3250.0,
+        unsprung_mass=650.0,
+        tire_stiffness=7.8e5,
+        stiffness=2.7e5,
+        damping=3.0e4,
+    )
     p = car.dimensionless
     w0 = math.sqrt(2.7e5 / 3250)
     assert p.mass_ratio == 5.0
@@ -111,8 +119,9 @@ def test_transfer_polynomials_denominator_is_hurwitz():
 
 def test_bad_quarter_car():
     with pytest.raises(ParameterError, match="damping"):
-        QuarterCar(sprung_mass=1.0, unsprung_mass=1.0, tire_stiffness=1.0, stiffness=1.0,
-                   damping=0.0)
+        QuarterCar(
+            sprung_mass=1.0, unsprung_mass=1.0, tire_stiffness=1.0, stiffness=1.0, damping=0.0
+        )
     with pytest.raises(ParameterError, match="frequency_ratio"):
         QuarterCar.from_dimensionless(0.3, -0.2, 5.0, 60.0)
     with pytest.raises(ParameterError, match="input"):

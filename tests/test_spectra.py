@@ -127,10 +127,12 @@ def test_psd_integrates_to_rms_and_convention():
     for name in ("body_acceleration", "suspension_velocity"):
         assert math.sqrt(np.trapezoid(spec[name], f)) == pytest.approx(ref[name], rel=2e-4)
     paper = ISO8608Road("C", convention="paper")
-    assert np.allclose(response_psd(car, paper, f[1:50])["tire_deflection"],
-                       2 * spec["tire_deflection"][1:50])
+    assert np.allclose(
+        response_psd(car, paper, f[1:50])["tire_deflection"], 2 * spec["tire_deflection"][1:50]
+    )
     assert rms_lyapunov(car, paper)["tire_deflection"] == pytest.approx(
-        math.sqrt(2) * ref["tire_deflection"])
+        math.sqrt(2) * ref["tire_deflection"]
+    )
 
 
 def test_bad_spectra_inputs():

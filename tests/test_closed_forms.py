@@ -1,0 +1,132 @@
+"""Eq. 31 and Eq. 33 re-derived with sympy, and checked against the numerical methods."""
+
+import math
+
+import pytest
+import sympy as sp
+from hypothesis import given, settings
+
+from suspension_tf import (
+    DimensionlessParameters,
+    ISO8608Road,
+    QuarterCar,
+    rms_lyapunov,
+    white_road_damping,
+    white_road_variances,
+)
+from suspension_tf.quarter_car import RESPONSES
+
+from .strategies import quarter_cars
+
+xi, g, mu, wt, w_int, grav = sp.symbols("xi gamma mu omega_t W g", positive=True)
+s = sp.Symbol("s")
+D = s**4 + 2 * g * xi * wt * (1 + mu) * s**3 + (1 + g**2 + mu * g**2) * wt**2 * s**2
+D += 2 * g * xi * wt**3 * s + g**2 * wt**4
+
+
+def _i4(num):
+    """James table I4 for num/D (reference: shared/reference/road-and-integrals.md)."""
+    c = sp.Poly(num, s).all_coeffs()[::-1]
+    c = c + [0] * (4 - len(c))
+    d0, d1, d2, d3, d4 = sp.Poly(D, s).all_coeffs()[::-1]
+    c0, c1, c2, c3 = c
+    top = (
+        c3**2 * (d0 * d1 * d2 - d0**2 * d3)
+        + (c2**2 - 2 * c1 * c3) * d0 * d1 * d4
+        + (c1**2 - 2 * c0 * c2) * d0 * d3 * d4
+        + c0**2 * (d2 * d3 * d4 - d1 * d4**2)
+    )
+    return top / (2 * d0 * d4 * (d1 * d2 * d3 - d0 * d3**2 - d1**2 * d4))
+
+
+# Velocity-input numerators: H(s)/s of Eq. 25–26
+NUMS = {
+    "body_acceleration": g * wt**3 * s * (2 * xi * s + g * wt),
+    "suspension_deflection": wt**2 * s,
+    "suspension_velocity": wt**2 * s**2,
+    "tire_deflection": s**3 + 2 * g * xi * wt * (1 + mu) * s**2 + g**2 * wt**2 * (1 + mu) * s,
+}
+NUMS["relative_dynamic_load"] = wt**2 / ((1 + mu) * grav) * NUMS["tire_deflection"]
+
+
+def _sympy_variances():
+    return {name: sp.simplify(w_int * _i4(sp.expand(num))) for name, num in NUMS.items()}
+
+
+def test_closed_forms_equal_sympy_derivation():
+    derived = _sympy_variances()
+    vals = {xi: 0.37, g: 0.23, mu: 6.5, wt: 48.0, w_int: 0.013, grav: 9.80665}
+    got = white_road_variances(DimensionlessParameters(0.37, 0.23, 6.5, 48.0), 0.013, 9.80665)
+    for name in RESPONSES:
+        assert got[name] == pytest.approx(float(derived[name].subs(vals)), rel=1e-13)
+
+
+def test_paper_eq31_first_three_forms_hold_in_paper_convention():
+    """The paper's σ² = ∫_{-∞}^{∞} |H|² S0/ω² dω is W · I with W = 2π S0."""
+    s0 = sp.Symbol("S0", positive=True)
+    derived = {k: v.subs(w_int, 2 * sp.pi * s0) for k, v in _sympy_variances().items()}
+    paper_acc = sp.pi * s0 * wt**3 * (2 * g * xi / mu + (1 + 1 / mu) * g**3 / (2 * xi))
+    paper_vel = sp.pi * s0 * wt / (2 * mu * xi * g)
+    paper_defl = sp.pi * s0 * (1 + mu) / (2 * mu * g * xi * wt)
+    assert sp.simplify(derived["body_acceleration"] - paper_acc) == 0
+    assert sp.simplify(derived["suspension_velocity"] - paper_vel) == 0
+    assert sp.simplify(derived["suspension_deflection"] - paper_defl) == 0
+    # and in physical terms: σ_ż2² = π S0 kt / λ, σ_z2² = π S0 (m1 + m2) / λ
+    m1 = sp.Symbol("m1", positive=True)
+    lam = 2 * xi * mu * m1 * g * wt
+    assert sp.simplify(paper_vel - sp.pi * s0 * m1 * wt**2 / lam) == 0
+    assert sp.simplify(paper_defl - sp.pi * s0 * (m1 + mu * m1) / lam) == 0
+
+
+def test_paper_eq31_tire_load_as_printed_is_off_by_2_over_xi():
+    s0 = sp.Symbol("S0", positive=True)
+    derived = _sympy_variances()["relative_dynamic_load"].subs(w_int, 2 * sp.pi * s0)
+    bracket = (
+        1 / (2 * g * xi * (1 + mu) ** 2)
+        + g**3 * (1 + mu) / (2 * xi)
+        - g / (xi * (1 + mu))
+        + 2 * g * xi
+    )
+    printed = 2 * sp.pi * s0 * wt**3 / (mu * grav**2 * xi) * bracket
+    corrected = sp.pi * s0 * wt**3 / (mu * grav**2) * bracket
+    assert sp.simplify(printed / derived - 2 / xi) == 0
+    assert sp.simplify(corrected - derived) == 0
+
+
+@settings(max_examples=100)
+@given(quarter_cars())
+def test_closed_forms_equal_lyapunov(car):
+    road = ISO8608Road("C", speed=17.0, model="white")
+    var = white_road_variances(car.dimensionless, road.velocity_intensity, car.gravity)
+    lyap = rms_lyapunov(car, road)
+    for name in RESPONSES:
+        assert math.sqrt(var[name]) == pytest.approx(lyap[name], rel=1e-10)
+
+
+def test_eq33_damping_closed_form():
+    r, kt, w = 1.7e5, 7.8e5, 0.02
+    lam = white_road_damping(r, 0.0, kt, w)
+    assert lam == pytest.approx((4 * r**2 * w * kt / math.pi) ** (1 / 3), rel=1e-14)
+    # the paper's form with W = 2π S0: λ = (8 R² kt S0)^(1/3), tire stiffness, not k1
+    s0 = w / (2 * math.pi)
+    assert lam == pytest.approx((8 * r**2 * kt * s0) ** (1 / 3), rel=1e-14)
+    # with friction: λ = sqrt(8/π) R σ + sqrt(2/π) Ff / σ, σ² = W kt / (2 λ)
+    ff = 800.0
+    lam = white_road_damping(r, ff, kt, w)
+    sig = math.sqrt(w * kt / (2 * lam))
+    assert lam == pytest.approx(
+        math.sqrt(8 / math.pi) * r * sig + math.sqrt(2 / math.pi) * ff / sig, rel=1e-13
+    )
+    # friction alone: λ = 4 Ff² / (π W kt)
+    assert white_road_damping(0.0, ff, kt, w) == pytest.approx(4 * ff**2 / (math.pi * w * kt))
+
+
+def test_velocity_variance_does_not_depend_on_stiffness():
+    """Why Eq. 33 closes on λ alone: σ_ż2² = W kt / (2λ) for every k (white road)."""
+    road = ISO8608Road("C", model="white")
+    for k in (5e4, 2e5, 8e5):
+        car = QuarterCar(
+            sprung_mass=3250.0, unsprung_mass=650.0, tire_stiffness=7.8e5, stiffness=k, damping=3e4
+        )
+        v = rms_lyapunov(car, road)["suspension_velocity"] ** 2
+        assert v == pytest.approx(road.velocity_intensity * 7.8e5 / (2 * 3e4), rel=1e-12)

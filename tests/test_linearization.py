@@ -1,0 +1,280 @@
+import math
+
+import numpy as np
+import pytest
+import scipy.integrate
+import sympy as sp
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from suspension_tf import (
+    ConvergenceError,
+    GasVolumeExhaustedError,
+    HydropneumaticSuspension,
+    ISO8608Road,
+    LinearizationError,
+    NoRealSolutionError,
+    ParameterError,
+    linearize,
+    rms_james,
+    white_road_damping,
+)
+from suspension_tf.quarter_car import RESPONSES
+
+SQ8PI, SQ2PI = math.sqrt(8 / math.pi), math.sqrt(2 / math.pi)
+
+
+def _check_fixed_point(res, tol=1e-10):
+    """Re-evaluate Eq. 8, 15, 16 and 22 at the returned point with the James route."""
+    s = res.suspension
+    r = rms_james(res.car, res.road)
+    sv, sz = r["suspension_velocity"], r["suspension_deflection"]
+    lam = SQ8PI * s.hydraulic_damping * sv + SQ2PI * s.friction_force / sv
+    assert res.equivalent_damping == pytest.approx(lam, rel=tol)
+    if res.spring == "taylor":
+        k1, k2, _ = s.taylor_coefficients
+        k = math.sqrt(k1**2 - 4 * k2**2 * sz**2)
+        assert res.equivalent_stiffness == pytest.approx(k, rel=tol)
+        assert res.mean_deflection == pytest.approx((k - k1) / (2 * k2), rel=1e-8)
+        # E[k1 z + k2 z²] = 0 for z ~ N(m, σ²): the spring carries no mean force
+        m = res.mean_deflection
+        assert k1 * m + k2 * (sz**2 + m**2) == pytest.approx(0.0, abs=1e-9 * k1 * sz)
+    # res.rms is the Lyapunov route; it agrees with James to the 1e-8 of test_spectra
+    for name in RESPONSES:
+        assert res.rms[name] == pytest.approx(r[name], rel=1e-8)
+
+
+@pytest.mark.parametrize("spring", ["taylor", "gaussian"])
+@pytest.mark.parametrize("model", ["filtered", "white"])
+@pytest.mark.parametrize("friction", [0.0, 500.0])
+def test_fixed_point_satisfies_its_equations(spring, model, friction):
+    susp = HydropneumaticSuspension.paper(friction_force=friction)
+    res = linearize(susp, ISO8608Road("C", speed=20.0, model=model), spring=spring)
+    assert res.converged and res.residual <= 1e-10
+    _check_fixed_point(res)
+    assert res.equivalent_damping == pytest.approx(
+        res.hydraulic_equivalent_damping + res.friction_equivalent_damping
+    )
+    assert res.mean_deflection < 0  # the strut rides extended (Section VI)
+    assert len(res.history) == res.iterations + 1
+
+
+def _gaussian_moments(susp, m, sigma):
+    """E[F_k], E[F_k'] for z ~ N(m, σ²) by adaptive quadrature over ±12σ (limit is far)."""
+    lo, hi = m - 12 * sigma, m + 12 * sigma
+    assert hi < susp.gas_limit_deflection
+
+    def pdf(z):
+        return math.exp(-0.5 * ((z - m) / sigma) ** 2) / (sigma * math.sqrt(2 * math.pi))
+
+    ef = scipy.integrate.quad(
+        lambda z: susp.spring_force(z) * pdf(z), lo, hi, epsabs=0, epsrel=1e-13, limit=200
+    )[0]
+    ek = scipy.integrate.quad(
+        lambda z: susp.spring_stiffness(z) * pdf(z), lo, hi, epsabs=0, epsrel=1e-13, limit=200
+    )[0]
+    return ef, ek
+
+
+@pytest.mark.parametrize("model", ["filtered", "white"])
+def test_gaussian_spring_against_adaptive_quadrature(model):
+    susp = HydropneumaticSuspension.paper()
+    res = linearize(susp, ISO8608Road("C", model=model), spring="gaussian")
+    _check_fixed_point(res)
+    sz = rms_james(res.car, res.road)["suspension_deflection"]
+    ef, ek = _gaussian_moments(susp, res.mean_deflection, sz)
+    assert ef == pytest.approx(0.0, abs=1e-10 * susp.linear_stiffness * sz)
+    assert res.equivalent_stiffness == pytest.approx(ek, rel=1e-10)
+    assert res.gas_limit_probability < 1e-50
+
+
+def test_gaussian_and_taylor_differ_by_the_cubic_term():
+    """k_gauss - k_taylor ≈ 3 k3 σ² to leading order (the Taylor spring drops k3)."""
+    susp = HydropneumaticSuspension.paper()
+    road = ISO8608Road("C", model="white")
+    t = linearize(susp, road, spring="taylor")
+    g = linearize(susp, road, spring="gaussian")
+    k3 = susp.taylor_coefficients[2]
+    assert g.equivalent_stiffness - t.equivalent_stiffness == pytest.approx(
+        3 * k3 * t.deflection_std**2, rel=0.05
+    )
+
+
+@pytest.mark.parametrize("convention", ["iso", "paper"])
+@pytest.mark.parametrize("friction", [0.0, 700.0])
+def test_white_model_equals_closed_form(convention, friction):
+    susp = HydropneumaticSuspension.paper(friction_force=friction)
+    road = ISO8608Road("C", model="white", convention=convention)
+    res = linearize(susp, road)
+    lam = white_road_damping(
+        susp.hydraulic_damping, friction, susp.tire_stiffness, road.velocity_intensity
+    )
+    assert res.equivalent_damping == pytest.approx(lam, rel=1e-10)
+    # Eq. 33 (corrected): k = sqrt(k1² - 4 k2² σ_z2²), σ_z2² = W (m1 + m2) / (2 λ)
+    k1, k2, _ = susp.taylor_coefficients
+    var = road.velocity_intensity * (susp.sprung_mass + susp.unsprung_mass) / (2 * lam)
+    assert res.equivalent_stiffness == pytest.approx(math.sqrt(k1**2 - 4 * k2**2 * var), 1e-10)
+    if friction == 0.0 and convention == "paper":
+        s0 = road.paper_road_coefficient
+        assert res.equivalent_damping == pytest.approx(
+            (8 * susp.hydraulic_damping**2 * susp.tire_stiffness * s0) ** (1 / 3), rel=1e-10
+        )
+
+
+def test_plain_iteration_reaches_the_same_point():
+    """Successive substitution (no Newton), written independently with the James route."""
+    susp = HydropneumaticSuspension.paper(friction_force=300.0)
+    road = ISO8608Road("D", speed=15.0)
+    from suspension_tf import QuarterCar
+
+    k1, k2, _ = susp.taylor_coefficients
+    lam, k = 2e4, k1
+    for _ in range(200):
+        car = QuarterCar(
+            sprung_mass=susp.sprung_mass,
+            unsprung_mass=susp.unsprung_mass,
+            tire_stiffness=susp.tire_stiffness,
+            stiffness=k,
+            damping=lam,
+        )
+        r = rms_james(car, road)
+        sv, sz = r["suspension_velocity"], r["suspension_deflection"]
+        lam_new = SQ8PI * susp.hydraulic_damping * sv + SQ2PI * susp.friction_force / sv
+        k_new = math.sqrt(k1**2 - 4 * k2**2 * sz**2)
+        if abs(lam_new / lam - 1) < 1e-14 and abs(k_new / k - 1) < 1e-14:
+            break
+        lam, k = lam_new, k_new
+    res = linearize(susp, road)
+    assert res.equivalent_damping == pytest.approx(lam, rel=1e-10)
+    assert res.equivalent_stiffness == pytest.approx(k, rel=1e-10)
+
+
+def test_result_fields_and_system():
+    res = linearize(HydropneumaticSuspension.paper())
+    assert res.road == ISO8608Road("C", speed=20.0)
+    d = res.as_dict()
+    for key in (
+        "equivalent_damping",
+        "equivalent_stiffness",
+        "mean_deflection",
+        "damping_ratio",
+        "frequency_ratio",
+        "mass_ratio",
+        "iterations",
+        "converged",
+    ):
+        assert key in d
+    assert set(d["rms"]) == set(RESPONSES)
+    assert res.system.output_labels[0] == "body_acceleration"
+    assert res.mass_ratio == 5.0
+    assert res.damping_ratio == pytest.approx(
+        res.equivalent_damping / (2 * 3250 * math.sqrt(res.equivalent_stiffness / 3250))
+    )
+    assert res.body_frequency == pytest.approx(res.frequency_ratio * math.sqrt(7.8e5 / 650))
+
+
+def test_too_rough_for_taylor_has_no_real_solution():
+    with pytest.raises(NoRealSolutionError, match=r"imaginary.*exceeds k1/\(2 k2\) = 0.06775 m"):
+        linearize(HydropneumaticSuspension.paper(), ISO8608Road("H", model="white"))
+
+
+def test_too_rough_for_gas_volume():
+    with pytest.raises(GasVolumeExhaustedError, match=r"gas-volume limit V0/A = 0\.1626 m"):
+        linearize(HydropneumaticSuspension.paper(), ISO8608Road("F"), spring="gaussian")
+
+
+def test_no_convergence_raises_with_history():
+    with pytest.raises(ConvergenceError, match="did not converge in 1 iterations") as info:
+        linearize(HydropneumaticSuspension.paper(), ISO8608Road("C"), max_iter=1, tol=1e-300)
+    assert len(info.value.history) == 1
+
+
+@pytest.mark.parametrize(
+    "kwargs, match",
+    [
+        (dict(spring="cubic"), "spring must be one of"),
+        (dict(quadrature_nodes=1), "quadrature_nodes"),
+        (dict(tol=-1.0), "tol"),
+    ],
+)
+def test_bad_arguments(kwargs, match):
+    with pytest.raises(ParameterError, match=match):
+        linearize(HydropneumaticSuspension.paper(), ISO8608Road(), **kwargs)
+    with pytest.raises(ParameterError, match="suspension must be"):
+        linearize("paper")
+
+
+@st.composite
+def suspensions(draw):
+    """Road vehicles: mass ratio 2-15, tire mode 30-120 rad/s, seal friction <= 5% of m2 g."""
+    m2 = draw(st.floats(200.0, 8000.0))
+    m1 = m2 / draw(st.floats(2.0, 15.0))
+    return HydropneumaticSuspension(
+        sprung_mass=m2,
+        unsprung_mass=m1,
+        tire_stiffness=m1 * draw(st.floats(30.0, 120.0)) ** 2,
+        piston_area=draw(st.floats(2e-3, 3e-2)),
+        gas_volume=draw(st.floats(5e-4, 1e-2)),
+        polytropic_index=draw(st.floats(1.05, 1.67)),
+        hydraulic_damping=draw(st.floats(1e3, 1e6)),
+        friction_force=draw(st.floats(0.0, 0.05)) * m2 * 9.80665,
+    )
+
+
+@settings(max_examples=60)
+@given(
+    suspensions(),
+    st.sampled_from("ABCDE"),
+    st.floats(3.0, 35.0),
+    st.sampled_from(["filtered", "white"]),
+    st.sampled_from(["taylor", "gaussian"]),
+)
+def test_linearize_solves_or_says_why(susp, road_class, speed, model, spring):
+    road = ISO8608Road(road_class, speed=speed, model=model)
+    try:
+        res = linearize(susp, road, spring=spring)
+    except LinearizationError as exc:
+        assert str(exc)
+        return
+    assert res.converged and res.residual <= 1e-10
+    assert all(np.isfinite(v) and v > 0 for v in res.rms.values())
+    _check_fixed_point(res, tol=1e-9)
+
+
+def _gauss_expect(fun, sigma):
+    pdf = lambda v: math.exp(-0.5 * (v / sigma) ** 2) / (sigma * math.sqrt(2 * math.pi))  # noqa: E731
+    return sum(
+        scipy.integrate.quad(lambda v: fun(v) * pdf(v), lo, hi, epsabs=0, epsrel=1e-13)[0]
+        for lo, hi in ((-12 * sigma, 0.0), (0.0, 12 * sigma))
+    )
+
+
+def test_equivalent_damping_coefficients_by_quadrature():
+    """Eq. 8 (least squares) for R v|v| and Ff sign(v), and Eq. 13–15 (energy balance)."""
+    r, ff, sigma = 1.7e5, 500.0, 0.11
+    quad_r = _gauss_expect(lambda v: v * r * v * abs(v), sigma) / sigma**2
+    assert quad_r == pytest.approx(SQ8PI * r * sigma, rel=1e-11)
+    assert SQ8PI == pytest.approx(4 / math.sqrt(2 * math.pi), rel=1e-15)  # the paper's form
+    quad_f = _gauss_expect(lambda v: v * ff * math.copysign(1.0, v), sigma) / sigma**2
+    assert quad_f == pytest.approx(SQ2PI * ff / sigma, rel=1e-11)
+    # Eq. 13: E|v| = 0.798 σ; energy balance λ3 σ² = Ff E|v| gives the same λ3
+    e_abs = _gauss_expect(abs, sigma)
+    assert e_abs / sigma == pytest.approx(SQ2PI, rel=1e-11)
+    assert round(SQ2PI, 3) == 0.798
+    assert ff * e_abs / sigma**2 == pytest.approx(quad_f, rel=1e-11)
+    # λ1 = E[F] = 0 for both odd forces
+    assert _gauss_expect(lambda v: r * v * abs(v), sigma) == pytest.approx(0.0, abs=1e-9)
+
+
+def test_taylor_mean_and_stiffness_eq20_eq22_by_sympy():
+    k1, k2, s2 = sp.symbols("k1 k2 sigma2", positive=True)
+    z = sp.Symbol("z")
+    mz = sp.Symbol("m_z", real=True)
+    # Gaussian moments: E[z] = m, E[z²] = σ² + m²; k0 = E[F], k = E[F'] (Eq. 20)
+    f = k1 * z + k2 * z**2
+    k0 = k1 * mz + k2 * (s2 + mz**2)
+    k = sp.diff(f, z).subs(z, mz)  # E[k1 + 2 k2 z] = k1 + 2 k2 m
+    roots = sp.solve(sp.Eq(k0, 0), mz)
+    near_zero = next(r for r in roots if sp.limit(r, s2, 0) == 0)
+    assert sp.simplify(k.subs(mz, near_zero) - sp.sqrt(k1**2 - 4 * k2**2 * s2)) == 0
+    assert sp.simplify(near_zero - (sp.sqrt(k1**2 - 4 * k2**2 * s2) - k1) / (2 * k2)) == 0
