@@ -81,8 +81,10 @@ def main():
     ):
         t = best(fn, 200)
         tb = best(lambda: rms_with_control(car, road), 20)
-        print(f"{label} (5 outputs): {t * 1e6:8.1f} us; python-control norm per output: "
-              f"{tb * 1e6:8.1f} us; ratio {tb / t:6.1f}x")
+        print(
+            f"{label} (5 outputs): {t * 1e6:8.1f} us; python-control norm per output: "
+            f"{tb * 1e6:8.1f} us; ratio {tb / t:6.1f}x"
+        )
     print(f"numpy {np.__version__}, control {control.__version__}")
 
 

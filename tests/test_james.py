@@ -72,10 +72,10 @@ def test_recursion_equals_quadrature_any_order(cd):
 
     marks = sorted({abs(r.imag) for r in np.roots(d)} | {0.0})
     total = sum(
-        scipy.integrate.quad(f, a, b, epsabs=0, epsrel=1e-12, limit=200)[0]
+        scipy.integrate.quad(f, a, b, epsabs=0, epsrel=1e-12, limit=1000)[0]
         for a, b in itertools.pairwise(marks)
     )
-    total += scipy.integrate.quad(f, marks[-1], np.inf, epsabs=0, epsrel=1e-12, limit=200)[0]
+    total += scipy.integrate.quad(f, marks[-1], np.inf, epsabs=0, epsrel=1e-12, limit=1000)[0]
     ref = 2 * total / (2 * math.pi)
     assert james_integral(c, d) == pytest.approx(ref, rel=1e-7, abs=1e-14 * abs(ref) + 1e-300)
 

@@ -67,8 +67,14 @@ def _gaussian_moments(susp, m, sigma):
     def pdf(z):
         return math.exp(-0.5 * ((z - m) / sigma) ** 2) / (sigma * math.sqrt(2 * math.pi))
 
+    # E[F_k] is ~0 at the solution: ask for an absolute accuracy on the force scale k1 σ
     ef = scipy.integrate.quad(
-        lambda z: susp.spring_force(z) * pdf(z), lo, hi, epsabs=0, epsrel=1e-13, limit=200
+        lambda z: susp.spring_force(z) * pdf(z),
+        lo,
+        hi,
+        epsabs=1e-13 * susp.linear_stiffness * sigma,
+        epsrel=1e-13,
+        limit=200,
     )[0]
     ek = scipy.integrate.quad(
         lambda z: susp.spring_stiffness(z) * pdf(z), lo, hi, epsabs=0, epsrel=1e-13, limit=200
