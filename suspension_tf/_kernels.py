@@ -1,0 +1,198 @@
+"""Compiled inner loop of the time-domain simulation (numba).
+
+One function advances an ensemble of independent runs by a block of time steps. Each run
+owns its random stream (xoshiro256** seeded from a numpy ``SeedSequence`` child, normals by
+Box–Muller), so a run's numbers depend on its seed alone: not on the thread, the chunk or
+the machine it runs on. Statistics are accumulated per run; no history is kept unless a
+history buffer is passed.
+
+Model (Eq. 1–6, state x = [zr, zu, zs, żu, żs]):
+``m1 z̈u = kt (zr - zu) - F``, ``m2 z̈s = F`` with the strut force
+``F = spring(z2) + c ż2 + R ż2|ż2| + Ff sat(ż2/ε)``, z2 = zu - zs.
+Integrator: Heun (explicit trapezoidal, 2nd order) with the road displacement linear in time
+over a step between its exact samples.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+try:
+    import numba
+    from numba import njit, prange, uint64
+except ImportError:  # pragma: no cover - exercised only without the extra
+    numba = None
+
+__all__ = ["HAVE_NUMBA", "advance"]
+
+HAVE_NUMBA = numba is not None
+
+# Layout of the parameter vector p (see simulation._force_parameters)
+P_KIND, P_K1, P_K2, P_LIMIT, P_WEIGHT, P_INDEX, P_VISCOUS, P_QUADRATIC, P_EPS, P_FRICTION = range(
+    10
+)
+SPRING_LINEAR, SPRING_TAYLOR, SPRING_GAS = 0.0, 1.0, 2.0
+# Layout of q: m1, m2, kt, phi, road step std, dt, load normaliser kt/((m1+m2) g)
+N_OUT = 5  # body_acceleration, suspension_deflection, suspension_velocity, tire_deflection, load
+STATUS_OK, STATUS_GAS_LIMIT, STATUS_NONFINITE = 0, 1, 2
+
+if HAVE_NUMBA:
+
+    @njit(inline="always")
+    def _rotl(x, k):
+        return (x << uint64(k)) | (x >> uint64(64 - k))
+
+    @njit(inline="always")
+    def _next(s):
+        # xoshiro256** 1.0 (Blackman & Vigna)
+        result = _rotl(s[1] * uint64(5), 7) * uint64(9)
+        t = s[1] << uint64(17)
+        s[2] ^= s[0]
+        s[3] ^= s[1]
+        s[1] ^= s[2]
+        s[0] ^= s[3]
+        s[2] ^= t
+        s[3] = _rotl(s[3], 45)
+        return result
+
+    @njit(inline="always")
+    def _uniform(s):
+        # in (0, 1]: never 0, so log() below is finite
+        return ((_next(s) >> uint64(11)) + uint64(1)) * (1.0 / 9007199254740992.0)
+
+    @njit(inline="always")
+    def _normal(s, spare, i):
+        # Box–Muller; spare[i, 0] flags a cached second normal in spare[i, 1]
+        if spare[i, 0] != 0.0:
+            spare[i, 0] = 0.0
+            return spare[i, 1]
+        u1 = _uniform(s)
+        u2 = _uniform(s)
+        rad = np.sqrt(-2.0 * np.log(u1))
+        ang = 2.0 * np.pi * u2
+        spare[i, 0] = 1.0
+        spare[i, 1] = rad * np.sin(ang)
+        return rad * np.cos(ang)
+
+    @njit(inline="always")
+    def _force(z2, v2, p):
+        kind = p[P_KIND]
+        if kind == SPRING_LINEAR:
+            fs = p[P_K1] * z2
+        elif kind == SPRING_TAYLOR:
+            fs = p[P_K1] * z2 + p[P_K2] * z2 * z2
+        else:
+            r = 1.0 - z2 / p[P_LIMIT]
+            if r <= 0.0:
+                return np.inf
+            fs = p[P_WEIGHT] * (r ** (-p[P_INDEX]) - 1.0)
+        sat = v2 / p[P_EPS]
+        if sat > 1.0:
+            sat = 1.0
+        elif sat < -1.0:
+            sat = -1.0
+        return fs + p[P_VISCOUS] * v2 + p[P_QUADRATIC] * v2 * abs(v2) + p[P_FRICTION] * sat
+
+    @njit(parallel=True, cache=True)
+    def advance(x, rng, spare, n_steps, start, record_from, p, q, weights, acc, hist, status):
+        """Advance every run by ``n_steps`` steps of ``q[5]`` seconds.
+
+        x (R, 5) state; rng (R, 4) uint64 streams; spare (R, 2) Box–Muller cache; ``start`` the
+        global index of the first step; samples with global index >= ``record_from`` are
+        accumulated in acc (R, 2*N_OUT + 1): sums, sums of squares, count. hist (H, 10) gets
+        time, the five outputs, zr, zu, zs and the road velocity of run 0 (H may be 0).
+        status (R, 2): code and global step of a failure.
+        """
+        n_runs = x.shape[0]
+        m1, m2, kt, phi, road_std, dt, load = q[0], q[1], q[2], q[3], q[4], q[5], q[6]
+        n_sub = weights.shape[0]
+        n_hist = hist.shape[0]
+        for i in prange(n_runs):
+            if status[i, 0] != STATUS_OK:
+                continue
+            s = rng[i]
+            zr, zu, zs, vu, vs = x[i, 0], x[i, 1], x[i, 2], x[i, 3], x[i, 4]
+            for k in range(n_steps):
+                g = 0.0
+                for j in range(n_sub):  # several fine draws make one coarse step (dt checks)
+                    g += weights[j] * _normal(s, spare, i)
+                zr1 = phi * zr + road_std * g
+                z2 = zu - zs
+                v2 = vu - vs
+                f1 = _force(z2, v2, p)
+                if not np.isfinite(f1):
+                    status[i, 0] = STATUS_GAS_LIMIT if f1 == np.inf else STATUS_NONFINITE
+                    status[i, 1] = start + k
+                    break
+                gk = start + k
+                if gk >= record_from:
+                    y0 = f1 / m2
+                    y3 = zr - zu
+                    acc[i, 0] += y0
+                    acc[i, 1] += z2
+                    acc[i, 2] += v2
+                    acc[i, 3] += y3
+                    acc[i, 4] += load * y3
+                    acc[i, 5] += y0 * y0
+                    acc[i, 6] += z2 * z2
+                    acc[i, 7] += v2 * v2
+                    acc[i, 8] += y3 * y3
+                    acc[i, 9] += load * load * y3 * y3
+                    acc[i, 10] += 1.0
+                    h = gk - record_from
+                    if i == 0 and h < n_hist:
+                        hist[h, 0] = gk * dt
+                        hist[h, 1] = y0
+                        hist[h, 2] = z2
+                        hist[h, 3] = v2
+                        hist[h, 4] = y3
+                        hist[h, 5] = load * y3
+                        hist[h, 6] = zr
+                        hist[h, 7] = zu
+                        hist[h, 8] = zs
+                        hist[h, 9] = (zr1 - zr) / dt
+                a1u = (kt * (zr - zu) - f1) / m1
+                a1s = f1 / m2
+                zu2 = zu + dt * vu
+                zs2 = zs + dt * vs
+                vu2 = vu + dt * a1u
+                vs2 = vs + dt * a1s
+                f2 = _force(zu2 - zs2, vu2 - vs2, p)
+                if f2 == np.inf:
+                    status[i, 0] = STATUS_GAS_LIMIT
+                    status[i, 1] = start + k
+                    break
+                a2u = (kt * (zr1 - zu2) - f2) / m1
+                a2s = f2 / m2
+                zu += 0.5 * dt * (vu + vu2)
+                zs += 0.5 * dt * (vs + vs2)
+                vu += 0.5 * dt * (a1u + a2u)
+                vs += 0.5 * dt * (a1s + a2s)
+                zr = zr1
+                if not (np.isfinite(vu) and np.isfinite(vs)):
+                    status[i, 0] = STATUS_NONFINITE
+                    status[i, 1] = start + k
+                    break
+            x[i, 0] = zr
+            x[i, 1] = zu
+            x[i, 2] = zs
+            x[i, 3] = vu
+            x[i, 4] = vs
+
+    @njit(cache=True)
+    def first_normals(rng, spare, count):
+        """``count`` normals from each run's stream (initial conditions)."""
+        out = np.empty((rng.shape[0], count))
+        for i in range(rng.shape[0]):
+            for j in range(count):
+                out[i, j] = _normal(rng[i], spare, i)
+        return out
+
+else:  # pragma: no cover
+
+    def advance(*args, **kwargs):
+        raise ImportError(
+            "time-domain simulation needs numba: pip install 'suspension-tf[simulation]'"
+        )
+
+    first_normals = advance

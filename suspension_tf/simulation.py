@@ -1,0 +1,578 @@
+"""The nonlinear quarter car (Eq. 1–6) in time, and Monte Carlo validation of the linearization.
+
+The model, in absolute coordinates (zr road, zu wheel, zs body; z2 = zu - zs):
+
+``m1 z̈u = kt (zr - zu) - F``,  ``m2 z̈s = F``,
+``F = F_k(z2) + R ż2|ż2| + Ff sat(ż2 / ε)``,
+
+with the exact gas law ``F_k = [(V0/(V0 - A z2))**n - 1] m2 g`` (``spring="exact"``) or its
+two-term Taylor series (``spring="taylor"``, to separate truncation from linearization error).
+A linear :class:`QuarterCar` runs through the same code with ``F = k z2 + λ ż2``.
+
+Coulomb friction: ``sign(ż2)`` is replaced by the saturation ``sat(ż2/ε)``, linear for
+``|ż2| < ε``, with ``ε = max(1e-4 m/s, 2 Ff dt (1/m1 + 1/m2))``: the smallest band in which an
+explicit step does not chatter across ż2 = 0 (its stick-zone rate ``Ff/ε (1/m1+1/m2)`` stays
+below ``1/(2 dt)``). As dt → 0 it tends to the sign function with sign(0) = 0; at the default
+dt, ε is below 2 % of σ_ż2 for the paper's vehicle.
+
+Road: sampled exactly (:func:`suspension_tf.realisation.road_step_parameters`) and taken linear
+in time within a step. Integrator: Heun's method (2nd order) in a compiled loop (numba).
+"""
+
+from __future__ import annotations
+
+import concurrent.futures
+import math
+import sys
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from . import _kernels
+from .errors import GasVolumeExhaustedError, LinearizationError, ParameterError, SuspensionTFError
+from .linearization import linearize
+from .parameters import HydropneumaticSuspension
+from .quarter_car import RESPONSES, QuarterCar
+from .realisation import road_step_parameters
+from .road import ISO8608Road
+from .spectra import rms_lyapunov
+
+__all__ = [
+    "MonteCarloResult",
+    "SimulationError",
+    "TimeHistory",
+    "TimeStepCheck",
+    "check_time_step",
+    "max_time_step",
+    "simulate",
+    "time_history",
+]
+
+SIM_SPRINGS = ("exact", "taylor")
+_BLOCK = 1 << 14  # steps per kernel call (progress granularity); does not change any number
+_MIN_EPS = 1e-4  # m/s
+
+
+class SimulationError(SuspensionTFError, ArithmeticError):
+    """A time-domain run failed (non-finite state)."""
+
+
+# --- set-up -----------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class _Spec:
+    """Everything a chunk of runs needs; plain tuples so that it pickles to any executor."""
+
+    p: tuple
+    q: tuple
+    weights: tuple
+    n_transient: int
+    n_record: int
+    initial_road_std: float
+
+
+def _check_int(name, value, low):
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < low:
+        raise ParameterError(f"{name} must be an int >= {low}, got {value!r}")
+    return int(value)
+
+
+def _masses(system):
+    if isinstance(system, HydropneumaticSuspension):
+        return system.unsprung_mass, system.sprung_mass, system.tire_stiffness, system.gravity
+    if isinstance(system, QuarterCar):
+        return system.unsprung_mass, system.sprung_mass, system.tire_stiffness, system.gravity
+    raise ParameterError(
+        f"system must be a HydropneumaticSuspension or a QuarterCar, got {type(system).__name__}"
+    )
+
+
+def max_time_step(system, velocity_scale: float = 1.0) -> float:
+    """Largest time step allowed for ``system``, s.
+
+    ``min(0.2/ω, 1/r)``: ω = sqrt((kt + k)/m1) is the tire (wheel-hop) mode with k the
+    suspension's small-deflection stiffness, and ``r = c (1/m1 + 1/m2)`` the damping rate with
+    c = λ (linear car) or the quadratic damping's tangent ``2 R v`` at ``velocity_scale`` (m/s).
+
+    Examples
+    --------
+    >>> from suspension_tf import HydropneumaticSuspension
+    >>> round(max_time_step(HydropneumaticSuspension.paper()), 5)
+    0.00474
+    """
+    m1, m2, kt, _ = _masses(system)
+    if isinstance(system, QuarterCar):
+        k, c = system.stiffness, system.damping
+    else:
+        k, c = system.linear_stiffness, 2.0 * system.hydraulic_damping * velocity_scale
+    omega = math.sqrt((kt + k) / m1)
+    rate = c * (1.0 / m1 + 1.0 / m2)
+    return min(0.2 / omega, 1.0 / rate if rate > 0 else math.inf)
+
+
+def _spec(system, road, spring, dt, duration, transient, substeps=1):
+    m1, m2, kt, g = _masses(system)
+    if isinstance(system, QuarterCar):
+        p = [_kernels.SPRING_LINEAR, system.stiffness, 0.0, 1.0, 0.0, 1.0, system.damping, 0.0, 1.0,
+             0.0]  # fmt: skip
+        vscale = 0.0
+    else:
+        if spring not in SIM_SPRINGS:
+            raise ParameterError(f"spring must be one of {SIM_SPRINGS}, got {spring!r}")
+        k1, k2, _ = system.taylor_coefficients
+        ff = system.friction_force
+        eps = max(_MIN_EPS, 2.0 * ff * dt * (1.0 / m1 + 1.0 / m2))
+        kind = _kernels.SPRING_GAS if spring == "exact" else _kernels.SPRING_TAYLOR
+        p = [kind, k1, k2, system.gas_limit_deflection, m2 * g, system.polytropic_index, 0.0,
+             system.hydraulic_damping, eps, ff]  # fmt: skip
+        # velocity scale for the damping-rate limit: 4 σ of the white-road closed form
+        from .closed_forms import white_road_damping
+
+        lam = white_road_damping(system.hydraulic_damping, ff, kt, road.velocity_intensity)
+        vscale = 4.0 * math.sqrt(road.velocity_intensity * kt / (2.0 * lam))
+    limit = max_time_step(system, vscale)
+    if dt > limit:
+        omega = math.sqrt((kt + p[1]) / m1)
+        raise ParameterError(
+            f"dt = {dt:g} s is too large: the tire mode omega = sqrt((kt + k)/m1) = "
+            f"{omega:.4g} rad/s and the damping need dt <= {limit:.4g} s "
+            f"(dt <= 0.2/omega = {0.2 / omega:.4g} s)"
+        )
+    fine = dt / substeps
+    phi_f, s_f = road_step_parameters(road, fine)
+    phi, s = road_step_parameters(road, dt)
+    weights = tuple(phi_f ** (substeps - 1 - j) * s_f / s for j in range(substeps))
+    q = (m1, m2, kt, phi, s, dt, kt / ((m1 + m2) * g))
+    initial = 0.0 if road.model == "white" else math.sqrt(road.displacement_variance)
+    return _Spec(tuple(p), q, weights, int(round(transient / dt)), int(round(duration / dt)),
+                 initial)  # fmt: skip
+
+
+def _seed_states(seed, runs):
+    """One xoshiro256** state per run from ``SeedSequence(seed).spawn(runs)``."""
+    seed = _check_int("seed", seed, 0)
+    children = np.random.SeedSequence(seed).spawn(runs)
+    states = np.array([c.generate_state(4, np.uint64) for c in children], dtype=np.uint64)
+    bad = ~states.any(axis=1)
+    states[bad, 0] = np.uint64(0x9E3779B97F4A7C15)  # the all-zero state is a fixed point
+    return states
+
+
+# --- one chunk of runs (runs anywhere: threads, processes, a cluster) ---------------------------
+def _run_chunk(spec: _Spec, states, history_steps: int = 0, progress=None):
+    """Run the ensemble ``states`` (R, 4); returns (acc (R, 11), status (R, 2), history)."""
+    states = np.array(states, dtype=np.uint64, copy=True)
+    n_runs = states.shape[0]
+    spare = np.zeros((n_runs, 2))
+    g0 = _kernels.first_normals(states, spare, 1)[:, 0]
+    x = np.zeros((n_runs, 5))
+    x[:, 0] = x[:, 1] = x[:, 2] = spec.initial_road_std * g0  # body and wheel at rest on the road
+    p, q, w = (np.array(v, dtype=float) for v in (spec.p, spec.q, spec.weights))
+    acc = np.zeros((n_runs, 2 * _kernels.N_OUT + 1))
+    status = np.zeros((n_runs, 2), dtype=np.int64)
+    hist = np.zeros((history_steps, 10))
+    total = spec.n_transient + spec.n_record
+    for start in range(0, total, _BLOCK):
+        n = min(_BLOCK, total - start)
+        _kernels.advance(x, states, spare, n, start, spec.n_transient, p, q, w, acc, hist, status)
+        if progress is not None:
+            progress(n * n_runs)
+    return acc, status, hist
+
+
+def _raise_failures(status, dt, offset=0):
+    bad = np.nonzero(status[:, 0])[0]
+    if bad.size == 0:
+        return
+    i = int(bad[0])
+    t = status[i, 1] * dt
+    if status[i, 0] == _kernels.STATUS_GAS_LIMIT:
+        raise GasVolumeExhaustedError(
+            f"run {offset + i} reached the gas-volume limit A z2 >= V0 at t = {t:.4g} s "
+            f"({bad.size} run(s) failed): the road is too rough for this gas volume"
+        )
+    raise SimulationError(
+        f"run {offset + i} became non-finite at t = {t:.4g} s ({bad.size} run(s) failed)"
+    )
+
+
+class _Progress:
+    """A one-line progress bar on stderr."""
+
+    def __init__(self, total, enabled):
+        self.total, self.done, self.enabled = total, 0, enabled
+        self.t0 = time.perf_counter()
+
+    def __call__(self, n):
+        if not self.enabled:
+            return
+        self.done += n
+        frac = min(1.0, self.done / self.total)
+        bar = "#" * int(30 * frac)
+        rate = self.done / max(time.perf_counter() - self.t0, 1e-9)
+        sys.stderr.write(f"\r[{bar:<30s}] {100 * frac:5.1f}%  {rate:.3g} steps/s")
+        sys.stderr.flush()
+
+    def close(self):
+        if self.enabled:
+            sys.stderr.write("\n")
+
+
+# --- results ----------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class MonteCarloResult:
+    """Ensemble statistics of the nonlinear model, with the linearization beside them.
+
+    ``rms`` is the RMS of each response's fluctuation about its mean (its standard deviation),
+    the quantity the linearization predicts; ``mean`` is the mean. Standard errors come from the
+    spread between independent runs (jackknife for the RMS). Units: m/s², m, m/s, m, 1.
+
+    Attributes
+    ----------
+    rms, rms_stderr, mean, mean_stderr : dict
+    prediction : dict or None
+        RMS of the equivalent linear system (``None`` if the linearization has no solution).
+    prediction_mean_deflection : float or None
+        Its mean suspension deflection m_z2, m.
+    prediction_note : str
+        Which linearization made the prediction, or why there is none.
+    runs, duration, dt, transient, seed, spring : run settings (s for times)
+    elapsed : float
+        Wall time, s.
+    per_run_mean, per_run_mean_square : ndarray
+        (runs, 5) time averages of each run, for further statistics.
+    """
+
+    rms: dict
+    rms_stderr: dict
+    mean: dict
+    mean_stderr: dict
+    prediction: dict | None
+    prediction_mean_deflection: float | None
+    prediction_note: str
+    runs: int
+    duration: float
+    dt: float
+    transient: float
+    seed: int
+    spring: str
+    elapsed: float
+    per_run_mean: np.ndarray = field(repr=False)
+    per_run_mean_square: np.ndarray = field(repr=False)
+
+    @property
+    def mean_deflection(self) -> float:
+        """Mean suspension deflection, m."""
+        return self.mean["suspension_deflection"]
+
+    @property
+    def steps_per_second(self) -> float:
+        """Trajectory-steps per second of wall time (transient included)."""
+        steps = self.runs * round((self.duration + self.transient) / self.dt)
+        return steps / self.elapsed if self.elapsed > 0 else math.inf
+
+    @property
+    def relative_error(self) -> dict:
+        """(prediction - Monte Carlo) / Monte Carlo for each response's RMS."""
+        if self.prediction is None:
+            return {}
+        return {k: self.prediction[k] / self.rms[k] - 1.0 for k in RESPONSES}
+
+    def as_dict(self) -> dict:
+        """Plain numbers in SI units (the keys of ``suspension-tf simulate --json``)."""
+        return {
+            "rms": dict(self.rms),
+            "rms_stderr": dict(self.rms_stderr),
+            "mean": dict(self.mean),
+            "mean_stderr": dict(self.mean_stderr),
+            "mean_deflection": self.mean_deflection,
+            "mean_deflection_stderr": self.mean_stderr["suspension_deflection"],
+            "prediction": None if self.prediction is None else dict(self.prediction),
+            "prediction_mean_deflection": self.prediction_mean_deflection,
+            "prediction_note": self.prediction_note,
+            "relative_error": self.relative_error,
+            "runs": self.runs,
+            "duration": self.duration,
+            "dt": self.dt,
+            "transient": self.transient,
+            "seed": self.seed,
+            "spring": self.spring,
+            "elapsed": self.elapsed,
+        }
+
+
+def _statistics(acc):
+    n = acc[:, 10:11]
+    m = acc[:, :5] / n
+    ms = acc[:, 5:10] / n
+    runs = m.shape[0]
+    mean = m.mean(axis=0)
+    var = ms.mean(axis=0) - mean**2
+    rms = np.sqrt(np.maximum(var, 0.0))
+    # delete-one jackknife over runs
+    mean_j = (runs * mean - m) / (runs - 1)
+    var_j = (runs * ms.mean(axis=0) - ms) / (runs - 1) - mean_j**2
+    rms_j = np.sqrt(np.maximum(var_j, 0.0))
+    rms_se = np.sqrt((runs - 1) / runs * ((rms_j - rms_j.mean(axis=0)) ** 2).sum(axis=0))
+    mean_se = m.std(axis=0, ddof=1) / math.sqrt(runs)
+    return m, ms, mean, rms, rms_se, mean_se
+
+
+def _prediction(system, road, prediction):
+    if isinstance(system, QuarterCar):
+        return rms_lyapunov(system, road), 0.0, "linear system, Lyapunov equation"
+    try:
+        res = linearize(system, road, spring=prediction)
+    except LinearizationError as exc:
+        return None, None, f"no linearization: {exc}"
+    return dict(res.rms), res.mean_deflection, f"statistical linearization, {prediction} spring"
+
+
+def _validate(duration, dt, transient, runs):
+    from .errors import check_nonnegative, check_positive
+
+    duration = check_positive("duration", duration, "s")
+    dt = check_positive("dt", dt, "s")
+    transient = check_nonnegative("transient", transient, "s")
+    if duration < 2 * dt:
+        raise ParameterError(f"duration {duration} s must span at least 2 steps of dt = {dt} s")
+    return duration, dt, transient, _check_int("runs", runs, 2)
+
+
+def simulate(
+    system,
+    road: ISO8608Road | None = None,
+    *,
+    duration: float = 60.0,
+    dt: float = 1e-3,
+    runs: int = 16,
+    seed: int = 0,
+    transient: float = 5.0,
+    spring: str = "exact",
+    prediction: str = "taylor",
+    executor: concurrent.futures.Executor | None = None,
+    chunk_size: int | None = None,
+    progress: bool | None = None,
+) -> MonteCarloResult:
+    """Monte Carlo ensemble of the nonlinear quarter car on ``road``.
+
+    Parameters
+    ----------
+    system : HydropneumaticSuspension or QuarterCar
+        The nonlinear suspension, or a linear car (to check the simulator against Lyapunov).
+    road : ISO8608Road, optional
+        Defaults to ``ISO8608Road("C", speed=20.0)``.
+    duration : float, optional
+        Recorded length of each run after the transient, s.
+    dt : float, optional
+        Time step, s (see :func:`max_time_step`).
+    runs : int, optional
+        Independent runs (>= 2, for standard errors).
+    seed : int, optional
+        Root seed; run i uses child i of ``numpy.random.SeedSequence(seed)``, so the numbers do
+        not depend on how the runs are chunked or where they run.
+    transient : float, optional
+        Discarded start of each run, s.
+    spring : {"exact", "taylor"}, optional
+        Gas law, or its two-term Taylor series (ignored for a QuarterCar).
+    prediction : {"taylor", "gaussian"}, optional
+        Spring of the statistical linearization reported beside the Monte Carlo values.
+    executor : concurrent.futures.Executor, optional
+        Run chunks of runs on it (a process pool, or a Dask ``Client.get_executor()``). By
+        default the runs share this machine's cores through numba's threads.
+    chunk_size : int, optional
+        Runs per chunk; default: all runs in one chunk locally, 8 chunks on an executor.
+    progress : bool, optional
+        Progress bar on stderr; default: on for long runs when stderr is a terminal.
+
+    Returns
+    -------
+    MonteCarloResult
+
+    Examples
+    --------
+    >>> from suspension_tf import HydropneumaticSuspension, ISO8608Road
+    >>> mc = simulate(HydropneumaticSuspension.paper(), ISO8608Road("C"), duration=5.0,
+    ...               transient=1.0, runs=2, seed=1)
+    >>> sorted(mc.rms) == sorted(mc.prediction)
+    True
+    """
+    road = ISO8608Road("C", speed=20.0) if road is None else road
+    if not isinstance(road, ISO8608Road):
+        raise ParameterError(f"road must be an ISO8608Road, got {type(road).__name__}")
+    duration, dt, transient, runs = _validate(duration, dt, transient, runs)
+    if prediction not in ("taylor", "gaussian"):
+        raise ParameterError(f"prediction must be 'taylor' or 'gaussian', got {prediction!r}")
+    spec = _spec(system, road, spring, dt, duration, transient)
+    states = _seed_states(seed, runs)
+    if chunk_size is None:
+        chunk_size = runs if executor is None else max(1, math.ceil(runs / 8))
+    chunk_size = _check_int("chunk_size", chunk_size, 1)
+    total = runs * (spec.n_transient + spec.n_record)
+    if progress is None:
+        progress = sys.stderr.isatty() and total > 5e8
+    bar = _Progress(total, bool(progress))
+    t0 = time.perf_counter()
+    chunks = [slice(i, min(i + chunk_size, runs)) for i in range(0, runs, chunk_size)]
+    acc = np.zeros((runs, 2 * _kernels.N_OUT + 1))
+    status = np.zeros((runs, 2), dtype=np.int64)
+    if executor is None:
+        for sl in chunks:
+            acc[sl], status[sl], _ = _run_chunk(spec, states[sl], 0, bar)
+    else:
+        futures = {executor.submit(_run_chunk, spec, states[sl]): sl for sl in chunks}
+        for fut in concurrent.futures.as_completed(futures):
+            sl = futures[fut]
+            acc[sl], status[sl], _ = fut.result()
+            bar((sl.stop - sl.start) * (spec.n_transient + spec.n_record))
+    bar.close()
+    elapsed = time.perf_counter() - t0
+    _raise_failures(status, dt)
+    m, ms, mean, rms, rms_se, mean_se = _statistics(acc)
+    pred, pred_mean, note = _prediction(system, road, prediction)
+    names = list(RESPONSES)
+    return MonteCarloResult(
+        rms=dict(zip(names, rms.tolist())),
+        rms_stderr=dict(zip(names, rms_se.tolist())),
+        mean=dict(zip(names, mean.tolist())),
+        mean_stderr=dict(zip(names, mean_se.tolist())),
+        prediction=pred,
+        prediction_mean_deflection=pred_mean,
+        prediction_note=note,
+        runs=runs,
+        duration=duration,
+        dt=dt,
+        transient=transient,
+        seed=int(seed),
+        spring="linear" if isinstance(system, QuarterCar) else spring,
+        elapsed=elapsed,
+        per_run_mean=m,
+        per_run_mean_square=ms,
+    )
+
+
+# --- time histories ----------------------------------------------------------------------------
+@dataclass(frozen=True)
+class TimeHistory:
+    """Time histories of one run (Figs. 16–20 of the paper), SI units.
+
+    Attributes
+    ----------
+    time : ndarray, s
+    road_displacement, unsprung_displacement, sprung_displacement : ndarray, m
+    road_velocity : ndarray, m/s (forward difference of the exact road samples; for the white
+        model its variance is W/dt, i.e. it grows as dt shrinks)
+    body_acceleration : m/s²; suspension_deflection : m; suspension_velocity : m/s;
+    tire_deflection : m; relative_dynamic_load : dimensionless
+    """
+
+    time: np.ndarray
+    road_displacement: np.ndarray
+    road_velocity: np.ndarray
+    unsprung_displacement: np.ndarray
+    sprung_displacement: np.ndarray
+    body_acceleration: np.ndarray
+    suspension_deflection: np.ndarray
+    suspension_velocity: np.ndarray
+    tire_deflection: np.ndarray
+    relative_dynamic_load: np.ndarray
+
+
+def time_history(
+    system,
+    road: ISO8608Road | None = None,
+    *,
+    duration: float = 10.0,
+    dt: float = 1e-3,
+    seed: int = 0,
+    run: int = 0,
+    transient: float = 5.0,
+    spring: str = "exact",
+) -> TimeHistory:
+    """Record run ``run`` of the ensemble ``simulate(..., seed=seed)`` after its transient.
+
+    Examples
+    --------
+    >>> from suspension_tf import HydropneumaticSuspension
+    >>> h = time_history(HydropneumaticSuspension.paper(), duration=1.0, transient=0.5)
+    >>> h.body_acceleration.shape
+    (1000,)
+    """
+    road = ISO8608Road("C", speed=20.0) if road is None else road
+    duration, dt, transient, _ = _validate(duration, dt, transient, 2)
+    run = _check_int("run", run, 0)
+    spec = _spec(system, road, spring, dt, duration, transient)
+    states = _seed_states(seed, run + 1)[run : run + 1]
+    _, status, hist = _run_chunk(spec, states, spec.n_record)
+    _raise_failures(status, dt, offset=run)
+    return TimeHistory(
+        time=hist[:, 0],
+        road_displacement=hist[:, 6],
+        road_velocity=hist[:, 9],
+        unsprung_displacement=hist[:, 7],
+        sprung_displacement=hist[:, 8],
+        body_acceleration=hist[:, 1],
+        suspension_deflection=hist[:, 2],
+        suspension_velocity=hist[:, 3],
+        tire_deflection=hist[:, 4],
+        relative_dynamic_load=hist[:, 5],
+    )
+
+
+# --- integrator error ---------------------------------------------------------------------------
+@dataclass(frozen=True)
+class TimeStepCheck:
+    """RMS at dt and at dt/2 on the same road paths (common random numbers).
+
+    ``relative_difference[name] = rms(dt) / rms(dt/2) - 1`` with its jackknife standard error.
+    """
+
+    dt: float
+    rms: dict
+    rms_half: dict
+    relative_difference: dict
+    stderr: dict
+
+
+def check_time_step(
+    system,
+    road: ISO8608Road | None = None,
+    *,
+    dt: float = 1e-3,
+    duration: float = 60.0,
+    runs: int = 8,
+    seed: int = 0,
+    transient: float = 5.0,
+    spring: str = "exact",
+) -> TimeStepCheck:
+    """Integrator error: the same runs at dt and dt/2, driven by the same road paths.
+
+    The run at dt takes each road step from two fine draws combined exactly (the sum of two
+    half-steps of the exact recursion), so both runs see one realisation of the road.
+    """
+    road = ISO8608Road("C", speed=20.0) if road is None else road
+    duration, dt, transient, runs = _validate(duration, dt, transient, runs)
+    coarse = _spec(system, road, spring, dt, duration, transient, substeps=2)
+    fine = _spec(system, road, spring, dt / 2, duration, transient, substeps=1)
+    states = _seed_states(seed, runs)
+    acc_c, st_c, _ = _run_chunk(coarse, states)
+    acc_f, st_f, _ = _run_chunk(fine, states)
+    _raise_failures(st_c, dt)
+    _raise_failures(st_f, dt / 2)
+    *_, rms_c, _, _ = _statistics(acc_c)
+    *_, rms_f, _, _ = _statistics(acc_f)
+    # jackknife of the ratio over runs
+    ratios = []
+    for i in range(runs):
+        keep = np.arange(runs) != i
+        ratios.append(_statistics(acc_c[keep])[3] / _statistics(acc_f[keep])[3])
+    ratios = np.array(ratios)
+    se = np.sqrt((runs - 1) / runs * ((ratios - ratios.mean(axis=0)) ** 2).sum(axis=0))
+    names = list(RESPONSES)
+    return TimeStepCheck(
+        dt=dt,
+        rms=dict(zip(names, rms_c.tolist())),
+        rms_half=dict(zip(names, rms_f.tolist())),
+        relative_difference=dict(zip(names, (rms_c / rms_f - 1.0).tolist())),
+        stderr=dict(zip(names, se.tolist())),
+    )
