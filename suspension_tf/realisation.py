@@ -71,7 +71,7 @@ def road_step_parameters(road: ISO8608Road, dt: float) -> tuple[float, float]:
 def _samples(duration, dt):
     duration = check_positive("duration", duration, "s")
     dt = check_positive("dt", dt, "s")
-    n = int(round(duration / dt))
+    n = round(duration / dt)
     if n < 2:
         raise ParameterError(f"duration {duration} s must span at least 2 steps of dt = {dt} s")
     return n, dt
@@ -126,14 +126,15 @@ def sinusoid_profile(
     duration: float,
     dt: float,
     band: tuple[float, float] = (0.011, 2.83),
-    components: int | None = None,
     seed: int = 0,
 ) -> RoadProfile:
-    """ISO 8608 sum of sinusoids over a spatial band (Annex C style).
+    """ISO 8608 sum of sinusoids over a spatial band (ISO 8608 Annex C style).
 
-    ``zr(x) = Σ sqrt(2 Gd(n_i) Δn) cos(2π n_i x + φ_i)`` with the ``n_i`` at the centres of
-    equal bins of width Δn over ``band`` and φ_i uniform on [0, 2π); x = v t. Its one-sided PSD
-    equals ``Gd(n)`` (the road's spatial PSD, for either model) averaged over each bin.
+    ``zr(t) = Σ sqrt(2 G(f_m) Δf) cos(2π f_m t + φ_m)`` with one sinusoid per frequency bin
+    ``f_m = m Δf``, ``Δf = 1/duration`` (so the profile does not repeat within ``duration``),
+    over the temporal band ``v·band``; G is the road's one-sided temporal PSD (either model)
+    and φ_m is uniform on [0, 2π). Its one-sided PSD equals G(f) in the band. Synthesised by an
+    inverse FFT.
 
     Parameters
     ----------
@@ -142,14 +143,19 @@ def sinusoid_profile(
         Length and sample interval, s.
     band : (float, float), optional
         Spatial band (n_lo, n_hi), cycles/m; the default is ISO 8608's 0.011–2.83 cycles/m.
-    components : int, optional
-        Number of sinusoids; by default enough that the profile does not repeat within
-        ``duration`` (bin width ≤ 1/(v duration)).
+        ``v n_hi`` must be below the Nyquist frequency 1/(2 dt).
     seed : int, optional
 
     Returns
     -------
     RoadProfile
+
+    Examples
+    --------
+    >>> from suspension_tf import ISO8608Road
+    >>> prof = sinusoid_profile(ISO8608Road("C"), duration=20.0, dt=0.005, seed=1)
+    >>> prof.displacement.size
+    4000
     """
     n, dt = _samples(duration, dt)
     lo, hi = (float(b) for b in band)
@@ -162,19 +168,14 @@ def sinusoid_profile(
             f"or above the Nyquist frequency {nyquist:.4g} Hz of dt = {dt} s: it would alias; "
             f"lower the band or dt"
         )
-    length = road.speed * n * dt
-    if components is None:
-        components = max(64, math.ceil((hi - lo) * length))
-    if not isinstance(components, int) or components < 1:
-        raise ParameterError(f"components must be a positive int, got {components!r}")
     rng = _rng(seed)
-    dn = (hi - lo) / components
-    centres = lo + dn * (np.arange(components) + 0.5)
-    amp = np.sqrt(2.0 * road.spatial_psd(centres) * dn)
-    phase = rng.uniform(0.0, 2.0 * math.pi, components)
-    x = road.speed * np.arange(n) * dt
-    z = np.zeros(n)
-    for start in range(0, components, 256):  # bounded memory
-        sl = slice(start, start + 256)
-        z += (amp[sl, None] * np.cos(2 * math.pi * centres[sl, None] * x + phase[sl, None])).sum(0)
+    df = 1.0 / (n * dt)
+    m = np.arange(n // 2 + 1)
+    f = m * df
+    inside = (f >= road.speed * lo) & (f <= road.speed * hi)
+    amp = np.zeros(m.size)
+    amp[inside] = np.sqrt(2.0 * road.temporal_psd(f[inside]) * df)
+    phase = rng.uniform(0.0, 2.0 * math.pi, m.size)
+    # irfft: x[k] = (1/n) Σ X[m] e^{2πimk/n} with Hermitian doubling, so X[m] = n A e^{iφ} / 2
+    z = np.fft.irfft(0.5 * n * amp * np.exp(1j * phase), n)
     return RoadProfile(np.arange(n) * dt, z, dt, f"{road.describe()}; sinusoids {lo}-{hi} c/m")

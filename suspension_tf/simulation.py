@@ -22,6 +22,7 @@ in time within a step. Integrator: Heun's method (2nd order) in a compiled loop 
 from __future__ import annotations
 
 import concurrent.futures
+import concurrent.futures.process
 import math
 import sys
 import time
@@ -87,27 +88,41 @@ def _masses(system):
     )
 
 
-def max_time_step(system, velocity_scale: float = 1.0) -> float:
-    """Largest time step allowed for ``system``, s.
+def _time_step_limits(system, road):
+    """(tire limit, damping limit, ω, velocity scale): see :func:`max_time_step`."""
+    m1, m2, kt, _ = _masses(system)
+    if isinstance(system, QuarterCar):
+        k, c, vscale = system.stiffness, system.damping, 0.0
+    else:
+        from .closed_forms import white_road_damping
 
-    ``min(0.2/ω, 1/r)``: ω = sqrt((kt + k)/m1) is the tire (wheel-hop) mode with k the
-    suspension's small-deflection stiffness, and ``r = c (1/m1 + 1/m2)`` the damping rate with
-    c = λ (linear car) or the quadratic damping's tangent ``2 R v`` at ``velocity_scale`` (m/s).
+        lam = white_road_damping(
+            system.hydraulic_damping, system.friction_force, kt, road.velocity_intensity
+        )
+        vscale = 4.0 * math.sqrt(road.velocity_intensity * kt / (2.0 * lam))
+        k, c = system.linear_stiffness, 2.0 * system.hydraulic_damping * vscale
+    omega = math.sqrt((kt + k) / m1)
+    rate = c * (1.0 / m1 + 1.0 / m2)
+    return 0.2 / omega, (1.0 / rate if rate > 0 else math.inf), omega, vscale
+
+
+def max_time_step(system, road: ISO8608Road | None = None) -> float:
+    """Largest time step allowed for ``system`` on ``road``, s.
+
+    ``min(0.2/ω, 1/r)``. ω = sqrt((kt + k)/m1) is the tire (wheel-hop) mode, k the
+    suspension's small-deflection stiffness: 0.2 rad per step resolves it (31 steps a
+    period). ``r = c (1/m1 + 1/m2)`` is the damping rate, c = λ for a linear car, or the
+    quadratic damping's tangent ``2 R v`` at ``v = 4 σ_ż2`` (white-road closed form).
 
     Examples
     --------
     >>> from suspension_tf import HydropneumaticSuspension
-    >>> round(max_time_step(HydropneumaticSuspension.paper()), 5)
-    0.00474
+    >>> round(max_time_step(HydropneumaticSuspension.paper()), 5)  # class C, 20 m/s
+    0.00352
     """
-    m1, m2, kt, _ = _masses(system)
-    if isinstance(system, QuarterCar):
-        k, c = system.stiffness, system.damping
-    else:
-        k, c = system.linear_stiffness, 2.0 * system.hydraulic_damping * velocity_scale
-    omega = math.sqrt((kt + k) / m1)
-    rate = c * (1.0 / m1 + 1.0 / m2)
-    return min(0.2 / omega, 1.0 / rate if rate > 0 else math.inf)
+    road = ISO8608Road("C", speed=20.0) if road is None else road
+    tire, damping, _, _ = _time_step_limits(system, road)
+    return min(tire, damping)
 
 
 def _spec(system, road, spring, dt, duration, transient, substeps=1):
@@ -115,7 +130,6 @@ def _spec(system, road, spring, dt, duration, transient, substeps=1):
     if isinstance(system, QuarterCar):
         p = [_kernels.SPRING_LINEAR, system.stiffness, 0.0, 1.0, 0.0, 1.0, system.damping, 0.0, 1.0,
              0.0]  # fmt: skip
-        vscale = 0.0
     else:
         if spring not in SIM_SPRINGS:
             raise ParameterError(f"spring must be one of {SIM_SPRINGS}, got {spring!r}")
@@ -125,26 +139,26 @@ def _spec(system, road, spring, dt, duration, transient, substeps=1):
         kind = _kernels.SPRING_GAS if spring == "exact" else _kernels.SPRING_TAYLOR
         p = [kind, k1, k2, system.gas_limit_deflection, m2 * g, system.polytropic_index, 0.0,
              system.hydraulic_damping, eps, ff]  # fmt: skip
-        # velocity scale for the damping-rate limit: 4 σ of the white-road closed form
-        from .closed_forms import white_road_damping
-
-        lam = white_road_damping(system.hydraulic_damping, ff, kt, road.velocity_intensity)
-        vscale = 4.0 * math.sqrt(road.velocity_intensity * kt / (2.0 * lam))
-    limit = max_time_step(system, vscale)
-    if dt > limit:
-        omega = math.sqrt((kt + p[1]) / m1)
+    tire, damping, omega, vscale = _time_step_limits(system, road)
+    if dt > tire:
         raise ParameterError(
             f"dt = {dt:g} s is too large: the tire mode omega = sqrt((kt + k)/m1) = "
-            f"{omega:.4g} rad/s and the damping need dt <= {limit:.4g} s "
-            f"(dt <= 0.2/omega = {0.2 / omega:.4g} s)"
+            f"{omega:.4g} rad/s needs dt <= 0.2/omega = {tire:.4g} s"
         )
+    if dt > damping:
+        what = (
+            "the damping rate lambda (1/m1 + 1/m2)"
+            if isinstance(system, QuarterCar)
+            else f"the orifice damping's tangent 2 R v at v = 4 sigma = {vscale:.3g} m/s"
+        )
+        raise ParameterError(f"dt = {dt:g} s is too large: {what} needs dt <= {damping:.4g} s")
     fine = dt / substeps
     phi_f, s_f = road_step_parameters(road, fine)
     phi, s = road_step_parameters(road, dt)
     weights = tuple(phi_f ** (substeps - 1 - j) * s_f / s for j in range(substeps))
     q = (m1, m2, kt, phi, s, dt, kt / ((m1 + m2) * g))
     initial = 0.0 if road.model == "white" else math.sqrt(road.displacement_variance)
-    return _Spec(tuple(p), q, weights, int(round(transient / dt)), int(round(duration / dt)),
+    return _Spec(tuple(p), q, weights, round(transient / dt), round(duration / dt),
                  initial)  # fmt: skip
 
 
@@ -378,8 +392,10 @@ def simulate(
     prediction : {"taylor", "gaussian"}, optional
         Spring of the statistical linearization reported beside the Monte Carlo values.
     executor : concurrent.futures.Executor, optional
-        Run chunks of runs on it (a process pool, or a Dask ``Client.get_executor()``). By
-        default the runs share this machine's cores through numba's threads.
+        Run chunks of runs on it (a Dask ``Client.get_executor()``, or a process pool made with
+        ``mp_context=multiprocessing.get_context("spawn")``: numba's OpenMP threads do not
+        survive ``fork``). By default the runs share this machine's cores through numba's
+        threads.
     chunk_size : int, optional
         Runs per chunk; default: all runs in one chunk locally, 8 chunks on an executor.
     progress : bool, optional
@@ -421,10 +437,16 @@ def simulate(
             acc[sl], status[sl], _ = _run_chunk(spec, states[sl], 0, bar)
     else:
         futures = {executor.submit(_run_chunk, spec, states[sl]): sl for sl in chunks}
-        for fut in concurrent.futures.as_completed(futures):
-            sl = futures[fut]
-            acc[sl], status[sl], _ = fut.result()
-            bar((sl.stop - sl.start) * (spec.n_transient + spec.n_record))
+        try:
+            for fut in concurrent.futures.as_completed(futures):
+                sl = futures[fut]
+                acc[sl], status[sl], _ = fut.result()
+                bar((sl.stop - sl.start) * (spec.n_transient + spec.n_record))
+        except concurrent.futures.process.BrokenProcessPool as exc:
+            raise SimulationError(
+                "a worker process died. numba's OpenMP threads do not survive fork(): create the "
+                "pool with mp_context=multiprocessing.get_context('spawn') (or 'forkserver')"
+            ) from exc
     bar.close()
     elapsed = time.perf_counter() - t0
     _raise_failures(status, dt)
