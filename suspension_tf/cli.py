@@ -202,6 +202,74 @@ def _write_plots(res, folder):
     psd_plot(res.car, res.road).savefig(os.path.join(folder, "psd.png"), dpi=110)
 
 
+def _simulate(args) -> int:
+    from .simulation import simulate
+
+    res = simulate(
+        _suspension(args),
+        _road(args),
+        duration=args.duration,
+        dt=args.dt,
+        runs=args.runs,
+        seed=args.seed,
+        transient=args.transient,
+        spring=args.spring,
+        prediction=args.prediction,
+        progress=None if args.progress is None else args.progress == "on",
+    )
+    if args.plots:
+        _write_simulation_plots(res, args)
+    if args.json:
+        print(json.dumps(res.as_dict(), indent=2))
+        return 0
+    print(_simulation_report(res, args))
+    return 0
+
+
+def _simulation_report(res, args) -> str:
+    lines = [
+        "suspension_tf — Monte Carlo of the nonlinear hydropneumatic quarter car",
+        f"road: {_road(args).describe()}",
+        f"model: {res.spring} gas spring; {res.runs} runs x {res.duration:g} s after a "
+        f"{res.transient:g} s transient, dt = {res.dt:g} s, seed {res.seed}; "
+        f"{res.steps_per_second:.3g} steps/s",
+        f"prediction: {res.prediction_note}",
+        "",
+        f"  {'response':24s}{'Monte Carlo RMS':>17s}{'std. error':>12s}{'linearized':>12s}"
+        f"{'error':>9s}",
+    ]
+    err = res.relative_error
+    for name in RESPONSES:
+        unit = RESPONSE_UNITS[name]
+        pred = "" if res.prediction is None else f"{res.prediction[name]:12.5g}"
+        e = "" if not err else f"{100 * err[name]:+8.2f}%"
+        lines.append(
+            f"  {name:24s}{res.rms[name]:13.5g} {'' if unit == '1' else unit:5s}"
+            f"{res.rms_stderr[name]:10.2g}{pred}{e}"
+        )
+    pm = res.prediction_mean_deflection
+    lines.append(
+        f"  {'mean_deflection':24s}{res.mean_deflection:13.5g} m    "
+        f"{res.mean_stderr['suspension_deflection']:10.2g}" + ("" if pm is None else f"{pm:12.5g}")
+    )
+    return "\n".join(lines)
+
+
+def _write_simulation_plots(res, args):
+    import os
+
+    from .plots import monte_carlo_plot, time_history_plot
+    from .simulation import time_history
+
+    os.makedirs(args.plots, exist_ok=True)
+    monte_carlo_plot(res).savefig(os.path.join(args.plots, "monte_carlo.png"), dpi=110)
+    hist = time_history(
+        _suspension(args), _road(args), duration=min(args.duration, 10.0), dt=args.dt,
+        seed=args.seed, transient=args.transient, spring=args.spring,
+    )  # fmt: skip
+    time_history_plot(hist).savefig(os.path.join(args.plots, "time_history.png"), dpi=110)
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The ``suspension-tf`` argument parser."""
     parser = _Parser(
@@ -227,6 +295,49 @@ def build_parser() -> argparse.ArgumentParser:
     a.add_argument("--json", action="store_true", help="print one JSON object (SI units)")
     a.add_argument("--plots", metavar="DIR", help="write bode.png and psd.png to DIR")
     a.set_defaults(func=_analyze)
+
+    s = sub.add_parser(
+        "simulate",
+        help="Monte Carlo of the nonlinear model, beside the linearization",
+        description="Monte Carlo ensemble of the nonlinear quarter car (Eq. 1-6) in time, with "
+        "the statistical linearization's prediction beside it.",
+    )
+    _add_suspension_arguments(s)
+    _add_road_arguments(s)
+    s.add_argument(
+        "--spring",
+        choices=["exact", "taylor"],
+        default="exact",
+        help="gas spring simulated: exact gas law (default) or its two-term Taylor series",
+    )
+    s.add_argument(
+        "--prediction",
+        choices=["taylor", "gaussian"],
+        default="taylor",
+        help="spring of the linearization shown beside the Monte Carlo values",
+    )
+    s.add_argument("--runs", type=int, default=16, help="independent runs (>= 2; default 16)")
+    s.add_argument(
+        "--duration", type=float, default=60.0, help="recorded length of each run, s (default 60)"
+    )
+    s.add_argument("--dt", type=float, default=1e-3, help="time step, s (default 0.001)")
+    s.add_argument("--seed", type=int, default=0, help="root seed, a non-negative integer")
+    s.add_argument(
+        "--transient", type=float, default=5.0, help="discarded start of each run, s (default 5)"
+    )
+    s.add_argument(
+        "--progress",
+        choices=["on", "off"],
+        default=None,
+        help="progress bar on stderr (default: on for long runs on a terminal)",
+    )
+    s.add_argument(
+        "--json",
+        action="store_true",
+        help="print one JSON object (SI units): rms, rms_stderr, mean_deflection, ...",
+    )
+    s.add_argument("--plots", metavar="DIR", help="write monte_carlo.png and time_history.png")
+    s.set_defaults(func=_simulate)
     return parser
 
 

@@ -12,7 +12,7 @@ import numpy as np
 from .quarter_car import RESPONSE_UNITS, RESPONSES
 from .spectra import response_psd
 
-__all__ = ["bode_plot", "psd_plot"]
+__all__ = ["bode_plot", "monte_carlo_plot", "psd_plot", "time_history_plot"]
 
 _TITLES = {
     "body_acceleration": "Body acceleration",
@@ -123,4 +123,106 @@ def psd_plot(car, road, frequencies=None, outputs=None):
         ax.set_xlabel("Frequency f (Hz)")
         ax.grid(True, which="both", alpha=0.3)
     fig.suptitle(f"One-sided PSDs per Hz — {road.describe()}", fontsize=9)
+    return fig
+
+
+def time_history_plot(history):
+    """Time histories of one run in the layout of the paper's Figs. 16–20.
+
+    Parameters
+    ----------
+    history : TimeHistory
+        From :func:`suspension_tf.simulation.time_history`.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Six panels: road displacement and velocity (Fig. 16), sprung and unsprung
+        displacement (Fig. 17), tire and suspension deflection (Fig. 18), body acceleration
+        (Fig. 19) and relative dynamic tire load (Fig. 20).
+    """
+    t = history.time
+    fig = _figure(figsize=(11.0, 8.0), layout="constrained")
+    axes = fig.subplots(3, 2, sharex=True).ravel()
+    panels = [
+        ("Road (Fig. 16a)", [("road displacement", history.road_displacement * 1e3)], "mm"),
+        ("Road velocity (Fig. 16b)", [("road velocity", history.road_velocity)], "m/s"),
+        (
+            "Masses (Fig. 17)",
+            [
+                ("sprung zs", history.sprung_displacement * 1e3),
+                ("unsprung zu", history.unsprung_displacement * 1e3),
+            ],
+            "mm",
+        ),
+        (
+            "Deflections (Fig. 18)",
+            [
+                ("tire z1", history.tire_deflection * 1e3),
+                ("suspension z2", history.suspension_deflection * 1e3),
+            ],
+            "mm",
+        ),
+        ("Body acceleration (Fig. 19)", [("body", history.body_acceleration)], "m/s²"),
+        (
+            "Relative dynamic tire load (Fig. 20)",
+            [("kt z1 / ((m1+m2) g)", history.relative_dynamic_load)],
+            "1",
+        ),
+    ]
+    for ax, (title, lines, unit) in zip(axes, panels):
+        for label, y in lines:
+            ax.plot(t, y, lw=0.7, label=label)
+        ax.set_title(title, fontsize=9)
+        ax.set_ylabel(f"({unit})")
+        ax.grid(True, alpha=0.3)
+        if len(lines) > 1:
+            ax.legend(fontsize=8, loc="upper right")
+    for ax in axes[-2:]:
+        ax.set_xlabel("Time t (s)")
+    return fig
+
+
+def monte_carlo_plot(result, z: float = 1.96):
+    """Bar chart: Monte Carlo RMS (with ±z standard errors) beside the linearization.
+
+    Each response is normalised by its Monte Carlo RMS, so the five share one axis.
+
+    Parameters
+    ----------
+    result : MonteCarloResult
+    z : float, optional
+        Error-bar half-width in standard errors (1.96: 95 %).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    names = list(RESPONSES)
+    x = np.arange(len(names))
+    mc = np.array([result.rms[n] for n in names])
+    se = np.array([result.rms_stderr[n] for n in names])
+    fig = _figure(figsize=(8.0, 4.0), layout="constrained")
+    ax = fig.subplots()
+    ratios = [1.0]
+    ax.bar(x - 0.2, np.ones_like(mc), 0.4, yerr=z * se / mc, capsize=4, label="Monte Carlo")
+    if result.prediction is not None:
+        pred = np.array([result.prediction[n] for n in names]) / mc
+        ratios += list(pred)
+        ax.bar(x + 0.2, pred, 0.4, label="linearization")
+        for xi, r in zip(x, pred):
+            ax.annotate(f"{100 * (r - 1):+.1f} %", (xi + 0.2, r), ha="center", va="bottom",
+                        fontsize=8)  # fmt: skip
+    ax.set_xticks(x, [_TITLES[n] for n in names], rotation=20, ha="right", fontsize=8)
+    ax.set_ylabel("RMS / Monte Carlo RMS (-)")
+    ax.axhline(1.0, color="0.3", lw=0.8)
+    # a ratio chart: zoom on the differences (the axis does not start at 0)
+    spread = max(0.05, max(abs(r - 1.0) for r in ratios) + 3 * float(np.max(z * se / mc)))
+    ax.set_ylim(1.0 - 1.6 * spread, 1.0 + 1.4 * spread)
+    ax.legend(loc="lower right", fontsize=8)
+    ax.set_title(
+        f"{result.runs} runs x {result.duration:g} s, dt = {result.dt:g} s; "
+        f"error bars +/-{z:g} SE; {result.prediction_note}",
+        fontsize=8,
+    )
     return fig

@@ -168,3 +168,46 @@ def test_module_help_lists_units():
     ).stdout
     for unit in ("kg", "N/m", "m^2", "m^3", "m/s", "cycles/m", "N*s^2/m^2"):
         assert unit in out
+
+
+def test_simulate_json_keys_and_reproducible(capsys):
+    args = ("simulate", "--json", "--runs", "3", "--duration", "2", "--transient", "0.5",
+            "--seed", "11", "--friction", "200")  # fmt: skip
+    code, out, err = run(capsys, *args)
+    assert code == 0 and err == ""
+    data = json.loads(out)
+    assert set(data["rms"]) == set(RESPONSES) == set(data["rms_stderr"])
+    for key in ("mean_deflection", "mean_deflection_stderr", "prediction", "runs", "seed"):
+        assert key in data
+    assert data["runs"] == 3 and data["seed"] == 11
+    again = json.loads(run(capsys, *args)[1])
+    assert again["rms"] == data["rms"]  # same seed, same numbers
+
+
+def test_simulate_report_and_plots(tmp_path, capsys):
+    code, out, _ = run(capsys, "simulate", "--runs", "2", "--duration", "2", "--transient",
+                       "0.5", "--plots", str(tmp_path))  # fmt: skip
+    assert code == 0
+    assert "Monte Carlo RMS" in out and "linearized" in out
+    for name in ("monte_carlo.png", "time_history.png"):
+        assert (tmp_path / name).stat().st_size > 10_000
+
+
+@pytest.mark.parametrize(
+    "args, needle",
+    [
+        (["simulate", "--runs", "0"], "runs"),
+        (["simulate", "--runs", "1"], "runs"),
+        (["simulate", "--duration", "-1"], "duration"),
+        (["simulate", "--duration", "0"], "duration"),
+        (["simulate", "--seed", "abc"], "--seed"),
+        (["simulate", "--seed", "-4"], "seed"),
+        (["simulate", "--dt", "0.05"], "tire mode"),
+        (["simulate", "--transient", "-2"], "transient"),
+        (["simulate", "--spring", "gaussian"], "--spring"),
+    ],
+)
+def test_simulate_bad_input_exit_2(capsys, args, needle):
+    code, out, err = run(capsys, *args)
+    assert code == 2 and out == ""
+    assert err.count("\n") == 1 and needle in err
