@@ -77,15 +77,16 @@ def main():
     print("""
 ## Reading the table
 
-- Body acceleration, tire deflection and dynamic tire load are linearized to within about
-  half a percent. The suspension deflection and its velocity are underestimated by about
-  5 %. Simulating the Taylor spring instead of the gas law moves these errors little, so
+- Body acceleration, tire deflection and dynamic tire load are linearized to within 1 %
+  (within 0.4 % without friction, with the paper's Taylor spring). The suspension deflection
+  and its velocity come out low: by 5.5 % without friction and 4.1 % with Ff = 500 N.
+  Simulating the Taylor spring instead of the gas law leaves these two errors unchanged, so
   they come from the Gaussian equivalent of the quadratic orifice damping, not from the
   truncated spring: the real deflection velocity is not Gaussian.
-- The Gaussian (full gas law) spring changes the predictions by well under 1 % here: at
+- The Gaussian (full gas law) spring changes the predictions by under 0.3 % here: at
   σ_z2 ≈ 8 mm against V0/A = 163 mm the spring is nearly linear.
-- The mean deflection (the strut rides extended) is predicted to the right order but too
-  small.""")
+- The mean deflection (the strut rides extended) is predicted with the right sign and
+  order, but 12–16 % too small in magnitude.""")
 
 
 if __name__ == "__main__":
