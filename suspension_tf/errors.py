@@ -12,6 +12,7 @@ __all__ = [
     "ConvergenceError",
     "GasVolumeExhaustedError",
     "LinearizationError",
+    "MissingDependencyError",
     "NoRealSolutionError",
     "ParameterError",
     "SuspensionTFError",
@@ -26,6 +27,10 @@ class SuspensionTFError(Exception):
 
 class ParameterError(SuspensionTFError, ValueError):
     """A parameter is outside its valid range (non-positive, NaN, infinite, unknown name...)."""
+
+
+class MissingDependencyError(SuspensionTFError, ImportError):
+    """An optional dependency (an extra of the package) is not installed."""
 
 
 class UnstableSystemError(SuspensionTFError, ValueError):

@@ -31,7 +31,13 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import _kernels
-from .errors import GasVolumeExhaustedError, LinearizationError, ParameterError, SuspensionTFError
+from .errors import (
+    GasVolumeExhaustedError,
+    LinearizationError,
+    MissingDependencyError,
+    ParameterError,
+    SuspensionTFError,
+)
 from .linearization import linearize
 from .parameters import HydropneumaticSuspension
 from .quarter_car import RESPONSES, QuarterCar
@@ -126,6 +132,10 @@ def max_time_step(system, road: ISO8608Road | None = None) -> float:
 
 
 def _spec(system, road, spring, dt, duration, transient, substeps=1):
+    if not _kernels.HAVE_NUMBA:
+        raise MissingDependencyError(
+            "the time-domain simulation needs numba: pip install 'suspension-tf[simulation]'"
+        )
     m1, m2, kt, g = _masses(system)
     if isinstance(system, QuarterCar):
         p = [_kernels.SPRING_LINEAR, system.stiffness, 0.0, 1.0, 0.0, 1.0, system.damping, 0.0, 1.0,

@@ -204,3 +204,11 @@ def test_bad_input(kwargs, match):
         simulate(PAPER, **{"duration": 1.0, "transient": 0.0, **kwargs})
     with pytest.raises(ParameterError, match="system must be"):
         simulate("paper")
+
+
+def test_missing_numba_is_a_clear_error(monkeypatch):
+    from suspension_tf import MissingDependencyError, _kernels
+
+    monkeypatch.setattr(_kernels, "HAVE_NUMBA", False)
+    with pytest.raises(MissingDependencyError, match=r"pip install 'suspension-tf\[simulation\]'"):
+        simulate(PAPER, duration=1.0)
