@@ -213,6 +213,16 @@ class QuarterCar:
         )
 
     # --- state space ---------------------------------------------------------------------------
+    def _symbols(self):
+        """The paper's (m1, m2, kt, k, λ) of Eq. 24."""
+        return (
+            self.unsprung_mass,
+            self.sprung_mass,
+            self.tire_stiffness,
+            self.stiffness,
+            self.damping,
+        )
+
     def velocity_matrices(self):
         """(A, B, C) with road *velocity* input and the five responses as outputs.
 
@@ -221,13 +231,7 @@ class QuarterCar:
         asymptotically stable and its Lyapunov equation is solvable even for a white road
         velocity. Plain numpy arrays, for inner loops.
         """
-        m1, m2, kt, k, lam = (
-            self.unsprung_mass,
-            self.sprung_mass,
-            self.tire_stiffness,
-            self.stiffness,
-            self.damping,
-        )
+        m1, m2, kt, k, lam = self._symbols()
         a = np.array(
             [
                 [0.0, 0.0, -1.0, 0.0],
@@ -289,13 +293,7 @@ class QuarterCar:
             raise ParameterError(
                 f"input must be 'road_displacement' or 'road_velocity', got {input!r}"
             )
-        m1, m2, kt, k, lam = (
-            self.unsprung_mass,
-            self.sprung_mass,
-            self.tire_stiffness,
-            self.stiffness,
-            self.damping,
-        )
+        m1, m2, kt, k, lam = self._symbols()
         a = np.array(
             [
                 [0.0, 0.0, 1.0, 0.0],

@@ -85,9 +85,7 @@ def _check_int(name, value, low):
 
 
 def _masses(system):
-    if isinstance(system, HydropneumaticSuspension):
-        return system.unsprung_mass, system.sprung_mass, system.tire_stiffness, system.gravity
-    if isinstance(system, QuarterCar):
+    if isinstance(system, (HydropneumaticSuspension, QuarterCar)):
         return system.unsprung_mass, system.sprung_mass, system.tire_stiffness, system.gravity
     raise ParameterError(
         f"system must be a HydropneumaticSuspension or a QuarterCar, got {type(system).__name__}"
