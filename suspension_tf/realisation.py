@@ -86,8 +86,11 @@ def _rng(seed):
 def road_profile(road: ISO8608Road, duration: float, dt: float, seed: int = 0) -> RoadProfile:
     """A realisation of ``road``'s excitation model, sampled exactly (not by Euler steps).
 
-    The filtered model starts from its stationary distribution; the white model (a Brownian
-    motion, not stationary) starts at 0.
+    The filtered model is Eq. 34, ``ż_r = -2π n00 v z_r + sqrt(W) w(t)``. Here the white noise
+    ``w(t)`` (the paper's ``W(t)``) has unit intensity, ``E[w(t) w(t+τ)] = δ(τ)``, and
+    ``W = 2π² Gd(n0) n0² v`` (m²/s) is :attr:`ISO8608Road.velocity_intensity`; the recursion of
+    :func:`road_step_parameters` samples it exactly. The filtered model starts from its
+    stationary distribution; the white model (a Brownian motion, not stationary) starts at 0.
 
     Parameters
     ----------
