@@ -17,8 +17,9 @@ from .quarter_car import DimensionlessParameters
 
 __all__ = ["white_road_damping", "white_road_variances"]
 
-_SQRT_8_PI = math.sqrt(8.0 / math.pi)
-_SQRT_2_PI = math.sqrt(2.0 / math.pi)
+# Gaussian equivalents: E[v R v|v|]/σ² = sqrt(8/π) R σ; E[v Ff sign(v)]/σ² = sqrt(2/π) Ff/σ
+SQRT_8_OVER_PI = math.sqrt(8.0 / math.pi)
+SQRT_2_OVER_PI = math.sqrt(2.0 / math.pi)
 
 
 def white_road_variances(
@@ -89,8 +90,8 @@ def white_road_damping(
     1.0
     """
     c = math.sqrt(intensity * tire_stiffness / 2.0)
-    alpha = _SQRT_8_PI * hydraulic_damping * c
-    beta = _SQRT_2_PI * friction_force / c
+    alpha = SQRT_8_OVER_PI * hydraulic_damping * c
+    beta = SQRT_2_OVER_PI * friction_force / c
     roots = np.roots([1.0, -beta, 0.0, -alpha])
     u = max(r.real for r in roots if abs(r.imag) <= 1e-9 * max(1.0, abs(r)) and r.real > 0)
     # one Newton polish: np.roots is accurate to ~1e-15 relative, not better

@@ -33,9 +33,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 import scipy.linalg
-import scipy.special
 
-from .closed_forms import white_road_damping
+from .closed_forms import SQRT_2_OVER_PI, SQRT_8_OVER_PI, white_road_damping
 from .errors import (
     ConvergenceError,
     GasVolumeExhaustedError,
@@ -50,8 +49,6 @@ from .spectra import rms_lyapunov
 
 __all__ = ["LinearizationResult", "linearize"]
 
-_SQRT_8_PI = math.sqrt(8.0 / math.pi)
-_SQRT_2_PI = math.sqrt(2.0 / math.pi)
 SPRINGS = ("taylor", "gaussian")
 
 
@@ -198,8 +195,8 @@ class _Model:
     def damping(self, sigma_v):
         """(λ2, λ3) of Eq. 8 and Eq. 15, N·s/m."""
         return (
-            _SQRT_8_PI * self.s.hydraulic_damping * sigma_v,
-            _SQRT_2_PI * self.s.friction_force / sigma_v,
+            SQRT_8_OVER_PI * self.s.hydraulic_damping * sigma_v,
+            SQRT_2_OVER_PI * self.s.friction_force / sigma_v,
         )
 
     def spring_equivalent(self, sigma):
