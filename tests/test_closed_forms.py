@@ -130,3 +130,23 @@ def test_velocity_variance_does_not_depend_on_stiffness():
         )
         v = rms_lyapunov(car, road)["suspension_velocity"] ** 2
         assert v == pytest.approx(road.velocity_intensity * 7.8e5 / (2 * 3e4), rel=1e-12)
+
+
+def test_eq32_equivalent_damping_in_paper_terms():
+    """Eq. 32 (corrected, paper convention): λ2 = 2R sqrt(S0 ωt/(μ ξ γ)) and
+    λ3 = 0.798 Ff sqrt(2 μ ξ γ / (π S0 ωt)) — the printed '2R' in λ3 is spurious (E14)."""
+    r, ff = 1.7e5, 500.0
+    p = DimensionlessParameters(0.3, 0.2, 5.0, 60.0)
+    road = ISO8608Road("C", speed=20.0, model="white", convention="paper")
+    s0 = road.paper_road_coefficient
+    sigma_v = math.sqrt(white_road_variances(p, road.velocity_intensity, 9.80665)[
+        "suspension_velocity"])  # fmt: skip
+    xi, gam, mu, wt = p.damping_ratio, p.frequency_ratio, p.mass_ratio, p.tire_frequency
+    lam2 = math.sqrt(8 / math.pi) * r * sigma_v  # Eq. 8
+    lam3 = math.sqrt(2 / math.pi) * ff / sigma_v  # Eq. 15
+    assert lam2 == pytest.approx(2 * r * math.sqrt(s0 * wt / (mu * xi * gam)), rel=1e-13)
+    assert lam3 == pytest.approx(
+        math.sqrt(2 / math.pi) * ff * math.sqrt(2 * mu * xi * gam / (math.pi * s0 * wt)), rel=1e-13
+    )
+    printed = 0.798 * ff * 2 * r * math.sqrt(mu * xi * gam / (s0 * wt))
+    assert printed / lam3 > 1e4  # the printed form is not even dimensionally a damping
