@@ -4,7 +4,8 @@ The public names, in the order of the method: parameters → road → linear qua
 spectra (with the James integral) → linearization.
 """
 
-from .closed_forms import white_road_damping, white_road_variances
+from .batch import BatchResult, linearize_batch, sweep
+from .closed_forms import car_variances, white_road_damping, white_road_variances
 from .errors import (
     ConvergenceError,
     GasVolumeExhaustedError,
@@ -38,6 +39,7 @@ __all__ = [
     "RESPONSES",
     "ROAD_CLASSES",
     "STANDARD_GRAVITY",
+    "BatchResult",
     "ConvergenceError",
     "Covariance",
     "DimensionlessParameters",
@@ -53,14 +55,17 @@ __all__ = [
     "ResponseSpectra",
     "SuspensionTFError",
     "UnstableSystemError",
+    "car_variances",
     "covar",
     "james_integral",
     "linearize",
+    "linearize_batch",
     "output_covariance",
     "response_psd",
     "rms_james",
     "rms_lyapunov",
     "rms_quadrature",
+    "sweep",
     "transfer_polynomials",
     "white_road_damping",
     "white_road_variances",

@@ -1,25 +1,31 @@
-"""Closed forms for the white-velocity road (Eq. 31 and Eq. 33, corrected).
+"""Closed forms for the stationary variances of the linear quarter car (Eq. 31 and 33, corrected).
 
 With the road velocity a white noise of intensity W (m²/s), the variances of the Eq. 24
 responses have closed forms in (ξe, γ, μ, ωt). The paper prints them (Eq. 31) for its own
-convention, ``W = 2π S0``; ISO 8608's one-sided PSD gives ``W = π S0`` (errata E6). The
-relative-dynamic-load form is printed with a spurious factor 2/ξe (errata E8). Each form here
+convention, ``W = 2π S0``; ISO 8608's one-sided PSD gives ``W = π S0`` (errata E11). The
+relative-dynamic-load form is printed with a spurious factor 2/ξe (errata E13). Each form here
 is re-derived with sympy in ``tests/test_closed_forms.py``.
+
+:func:`car_variances` extends them to the filtered road (Eq. 34) and to arrays: the James
+integral of order 5 in the physical parameters (m1, m2, kt, k, λ, a). Every term of those
+forms is positive (the one difference of the tire-deflection form is rewritten as a sum of
+squares), so they lose no digits to cancellation, whatever the parameters; they are what the
+batched statistical linearization evaluates in its inner loop.
 """
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
+from .elements import SQRT_2_OVER_PI, SQRT_8_OVER_PI
 from .quarter_car import DimensionlessParameters
 
-__all__ = ["white_road_damping", "white_road_variances"]
-
-# Gaussian equivalents: E[v R v|v|]/σ² = sqrt(8/π) R σ; E[v Ff sign(v)]/σ² = sqrt(2/π) Ff/σ
-SQRT_8_OVER_PI = math.sqrt(8.0 / math.pi)
-SQRT_2_OVER_PI = math.sqrt(2.0 / math.pi)
+__all__ = [
+    "car_variances",
+    "deflection_variances",
+    "white_road_damping",
+    "white_road_variances",
+]
 
 
 def white_road_variances(
@@ -70,9 +76,7 @@ def white_road_variances(
     }
 
 
-def white_road_damping(
-    hydraulic_damping: float, friction_force: float, tire_stiffness: float, intensity: float
-) -> float:
+def white_road_damping(hydraulic_damping, friction_force, tire_stiffness, intensity):
     """Equivalent damping λ on a white-velocity road, N·s/m (Eq. 33, corrected).
 
     On this road ``σ_ż2² = W kt / (2 λ)`` whatever the stiffness, so
@@ -80,7 +84,23 @@ def white_road_damping(
     ``u³ - β u² - α = 0``, ``α = sqrt(8/π) R c``, ``β = sqrt(2/π) Ff / c``, ``c = sqrt(W kt/2)``,
     which has exactly one positive root. With Ff = 0, ``λ = (4 R² W kt / π)^(1/3)``; in the
     paper's convention (W = 2π S0) that is the printed ``(8 R² k S0)^(1/3)`` with the *tire*
-    stiffness kt where the paper prints k1 (errata E9).
+    stiffness kt where the paper prints k1 (errata E15). Arrays broadcast.
+
+    Parameters
+    ----------
+    hydraulic_damping : float or array_like
+        R, N·s²/m².
+    friction_force : float or array_like
+        Ff, N.
+    tire_stiffness : float or array_like
+        kt, N/m.
+    intensity : float or array_like
+        Intensity W of the road velocity, m²/s.
+
+    Returns
+    -------
+    float or ndarray
+        λ, N·s/m.
 
     Examples
     --------
@@ -89,11 +109,116 @@ def white_road_damping(
     >>> round(float(lam / (4 * 1.7e5**2 * 7.8e5 * 0.01) ** (1 / 3)), 12)
     1.0
     """
-    c = math.sqrt(intensity * tire_stiffness / 2.0)
-    alpha = SQRT_8_OVER_PI * hydraulic_damping * c
-    beta = SQRT_2_OVER_PI * friction_force / c
-    roots = np.roots([1.0, -beta, 0.0, -alpha])
-    u = max(r.real for r in roots if abs(r.imag) <= 1e-9 * max(1.0, abs(r)) and r.real > 0)
-    # one Newton polish: np.roots is accurate to ~1e-15 relative, not better
-    u -= (u**3 - beta * u**2 - alpha) / (3 * u**2 - 2 * beta * u)
-    return u * u
+    c = np.sqrt(np.multiply(intensity, tire_stiffness) / 2.0)
+    alpha = SQRT_8_OVER_PI * np.asarray(hydraulic_damping, dtype=float) * c
+    beta = SQRT_2_OVER_PI * np.asarray(friction_force, dtype=float) / c
+    # Newton from the upper bound β + α^(1/3): f = u³ - βu² - α is increasing and convex to the
+    # right of its only positive root, so the iterates fall monotonically onto it.
+    u = beta + np.cbrt(alpha)
+    for _ in range(100):
+        f = u * u * (u - beta) - alpha
+        df = u * (3.0 * u - 2.0 * beta)
+        step = np.divide(f, df, out=np.zeros_like(u), where=df > 0)
+        u = u - step
+        if not np.any(np.abs(step) > 4e-16 * u):
+            break
+    lam = u * u
+    return float(lam) if np.ndim(lam) == 0 else lam
+
+
+def deflection_variances(m1, m2, kt, k, lam, intensity, cutoff):
+    """Variances of the suspension deflection (m²) and its velocity (m²/s²): the map's input.
+
+    The filtered road (cutoff ``a = 2π n00 v`` > 0, rad/s) or the white-velocity road
+    (``a = 0``); arrays broadcast. See :func:`car_variances`.
+    """
+    a = cutoff
+    big_m = m1 + m2
+    q = _q(m1, m2, kt, k, lam, a)
+    scale = intensity * kt / (2.0 * lam * q)
+    var_z = scale * (a * a * m1 * m2 + a * lam * big_m + k * big_m)
+    var_v = scale * kt * (a * a * m2 + a * lam + k)
+    return var_z, var_v
+
+
+def _q(m1, m2, kt, k, lam, a):
+    """m1 m2 D(a) for the monic car denominator D: every term positive."""
+    big_m = m1 + m2
+    a2 = a * a
+    return (
+        a2 * a2 * m1 * m2
+        + a2 * a * lam * big_m
+        + a2 * (k * big_m + kt * m2)
+        + a * kt * lam
+        + k * kt
+    )
+
+
+def car_variances(m1, m2, kt, k, lam, intensity, cutoff, gravity):
+    """Variances of the five responses of the Eq. 24 car on an ISO 8608 road, in closed form.
+
+    The road velocity is white with intensity W (``cutoff = 0``, Eq. 28) or the output of the
+    first-order filter of Eq. 34 with pole ``a = cutoff`` (rad/s) driven by white noise of
+    intensity W. With ``M = m1 + m2`` and ``Q = m1 m2 D(a)``,
+    ``Q = a⁴ m1 m2 + a³ λ M + a² (k M + kt m2) + a kt λ + k kt``, the James integral of order
+    5 gives
+
+    * ``σ_z2² = W kt (a² m1 m2 + a λ M + k M) / (2 λ Q)``
+    * ``σ_ż2² = W kt² (a² m2 + a λ + k) / (2 λ Q)``
+    * ``σ_acc² = W kt [k² (a² m1 m2 + a λ M + k M) + λ² kt (a² m2 + a λ + k)] / (2 λ m2² Q)``
+    * ``σ_z1² = W P / (2 kt λ m2² Q)`` with
+      ``P = a³ kt λ m1 m2³ + a² (m1 m2 C + kt λ² m2 M²) + (a λ + k) E``,
+      ``E = B + kt λ² M²``, ``B = ((k M² - kt m1 m2)² + kt² m1 m2³) / M``,
+      ``C = (k M - kt m2 (2 m1 + m2)/(2M))² + kt² m2³ (4 m1 + 3 m2) / (4 M²)``
+    * relative dynamic load: ``(kt / (M g))² σ_z1²``.
+
+    At ``a = 0`` they reduce to the white-road forms of :func:`white_road_variances`.
+
+    Parameters
+    ----------
+    m1, m2 : array_like
+        Unsprung and sprung mass, kg.
+    kt, k : array_like
+        Tire and suspension stiffness, N/m.
+    lam : array_like
+        Suspension damping λ, N·s/m.
+    intensity : array_like
+        W, m²/s.
+    cutoff : array_like
+        Pole a of the road filter, rad/s (0 for the white-velocity road).
+    gravity : array_like
+        g, m/s².
+
+    Returns
+    -------
+    dict of ndarray
+        Keyed by :data:`~suspension_tf.quarter_car.RESPONSES`: (m/s²)², m², (m/s)², m², 1.
+
+    Examples
+    --------
+    >>> v = car_variances(650.0, 3250.0, 7.8e5, 2.7e5, 3.0e4, 0.01, 0.0, 9.81)
+    >>> float(v["suspension_velocity"]) == 0.01 * 7.8e5 / (2 * 3.0e4)   # W kt / (2 λ)
+    True
+    """
+    a = cutoff
+    big_m = m1 + m2
+    q = _q(m1, m2, kt, k, lam, a)
+    a2 = a * a
+    nz = a2 * m1 * m2 + a * lam * big_m + k * big_m
+    nv = a2 * m2 + a * lam + k
+    half = intensity / (2.0 * lam * q)
+    b = ((k * big_m * big_m - kt * m1 * m2) ** 2 + kt * kt * m1 * m2**3) / big_m
+    c = (k * big_m - kt * m2 * (2.0 * m1 + m2) / (2.0 * big_m)) ** 2 + kt * kt * m2**3 * (
+        4.0 * m1 + 3.0 * m2
+    ) / (4.0 * big_m * big_m)
+    e = b + kt * lam * lam * big_m * big_m
+    p = a2 * a * kt * lam * m1 * m2**3 + a2 * (m1 * m2 * c + kt * lam * lam * m2 * big_m**2)
+    p = p + (a * lam + k) * e
+    tire = half * p / (kt * m2 * m2)
+    return {
+        "body_acceleration": half * kt * (k * k * nz + lam * lam * kt * nv) / (m2 * m2),
+        "suspension_deflection": half * kt * nz,
+        "suspension_velocity": half * kt * kt * nv,
+        "tire_deflection": tire,
+        "relative_dynamic_load": tire * (kt / (big_m * gravity)) ** 2,
+    }

@@ -14,8 +14,9 @@ Each nonlinear force is replaced by its mean-square-optimal Gaussian equivalent:
     ``E[F_k(z2)] = 0`` for ``z2 ~ N(m_z2, σ_z2²)``, by Gauss–Hermite quadrature.
 
 The variances come from the linear system of Eq. 24 on the road, so (λ, k) is a fixed point,
-solved here by Newton's method on (log λ, log k) with a finite-difference Jacobian and
-backtracking.
+solved by Newton's method on (log λ, log k) with a finite-difference Jacobian and
+backtracking (:mod:`suspension_tf.fixed_point`, the engine that
+:func:`~suspension_tf.linearize_batch` runs on arrays: :func:`linearize` is its batch of one).
 
 Gas-volume limit (``spring="gaussian"``): ``F_k`` is infinite at ``A z2 = V0`` and its
 singularity ``(V0 - A z2)^-n`` with n > 1 is not integrable, so the true Gaussian expectation
@@ -32,20 +33,13 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
-import scipy.linalg
 
-from .closed_forms import SQRT_2_OVER_PI, SQRT_8_OVER_PI, white_road_damping
-from .errors import (
-    ConvergenceError,
-    GasVolumeExhaustedError,
-    NoRealSolutionError,
-    ParameterError,
-    UnstableSystemError,
-)
+from .errors import ParameterError, check_positive
+from .fixed_point import build_problem, solve
+from .metrics import lift_off_probability, response_rms, stroke_metrics
 from .parameters import HydropneumaticSuspension
 from .quarter_car import QuarterCar
 from .road import ISO8608Road
-from .spectra import rms_lyapunov
 
 __all__ = ["LinearizationResult", "linearize"]
 
@@ -71,11 +65,15 @@ class LinearizationResult:
     equivalent_stiffness : float
         k, N/m.
     mean_deflection : float
-        m_z2, m (negative: the strut rides extended, Section VI).
+        m_z2, m. Negative: the strut rides extended. The Taylor spring stiffens in
+        compression (k2 > 0), so a symmetric oscillation would push more than it pulls; the
+        mean shifts to extension until the expected spring force is zero again (Section VI).
     deflection_std, velocity_std : float
         σ_z2 (m) and σ_ż2 (m/s) of the equivalent linear system.
     rms : dict
-        RMS of the five responses (m/s², m, m/s, m, dimensionless), Lyapunov method.
+        RMS of the five responses (m/s², m, m/s, m, dimensionless) and of the ISO 2631-1
+        Wk-weighted body acceleration ``weighted_body_acceleration`` (m/s²), from the closed
+        forms of the equivalent linear system.
     car : QuarterCar
         The equivalent linear quarter car (Eq. 24).
     iterations : int
@@ -87,6 +85,14 @@ class LinearizationResult:
         ``(λ, k, residual)`` of each iterate.
     gas_limit_probability : float
         Gaussian probability that z2 exceeds the gas-volume limit V0/A.
+    lift_off_probability : float
+        P(relative dynamic load < -1): the fraction of time the tire would leave the road.
+    stroke : float or None
+        Available stroke from the static position, m (as given to :func:`linearize`).
+    bump_stop_rate : float or None
+        Expected stop contacts per km (Rice's formula); None without a stroke.
+    stroke_exceedance_probability : float or None
+        Fraction of time beyond either stop; None without a stroke.
     """
 
     suspension: HydropneumaticSuspension
@@ -106,6 +112,10 @@ class LinearizationResult:
     converged: bool
     history: tuple = field(repr=False, default=())
     gas_limit_probability: float = 0.0
+    lift_off_probability: float = 0.0
+    stroke: float | None = None
+    bump_stop_rate: float | None = None
+    stroke_exceedance_probability: float | None = None
 
     @property
     def system(self):
@@ -134,7 +144,7 @@ class LinearizationResult:
 
     def as_dict(self) -> dict:
         """Plain SI numbers, the keys of ``suspension-tf analyze --json``."""
-        return {
+        out = {
             "equivalent_damping": self.equivalent_damping,
             "equivalent_stiffness": self.equivalent_stiffness,
             "mean_deflection": self.mean_deflection,
@@ -145,114 +155,36 @@ class LinearizationResult:
             "converged": self.converged,
             "residual": self.residual,
             "rms": dict(self.rms),
+            "lift_off_probability": self.lift_off_probability,
         }
-
-
-class _Model:
-    """The fixed-point map (λ, k) → (λ', k'), with the pieces precomputed once."""
-
-    def __init__(self, susp: HydropneumaticSuspension, road: ISO8608Road, spring: str, nodes: int):
-        self.s = susp
-        self.road = road
-        self.spring = spring
-        self.k1, self.k2, _ = susp.taylor_coefficients
-        self.limit = susp.gas_limit_deflection
-        self.weight = susp.sprung_mass * susp.gravity
-        x, w = np.polynomial.hermite_e.hermegauss(nodes)
-        self.x, self.w = x, w / w.sum()
-        af, bf, cf, df = road.velocity_filter_matrices()
-        self.nf = af.shape[0]
-        n = self.nf + 4
-        self.a = np.zeros((n, n))
-        self.a[: self.nf, : self.nf] = af
-        self.b = np.zeros((n, 1))
-        self.b[: self.nf] = bf
-        self.b[self.nf, 0] = df[0, 0]  # road velocity drives ż1 = v_r - żu
-        self.cf = cf
-
-    def stds(self, lam, k):
-        """σ_z2 (m) and σ_ż2 (m/s) of the Eq. 24 system on the road."""
-        s, nf = self.s, self.nf
-        m1, m2, kt = s.unsprung_mass, s.sprung_mass, s.tire_stiffness
-        a = self.a
-        # velocity-input realisation (QuarterCar.velocity_matrices), written in place
-        a[nf:, nf:] = (
-            (0.0, 0.0, -1.0, 0.0),
-            (0.0, 0.0, 1.0, -1.0),
-            (kt / m1, -k / m1, -lam / m1, lam / m1),
-            (0.0, k / m2, lam / m2, -lam / m2),
-        )
-        if nf:
-            a[nf, :nf] = self.cf[0]
-        q = self.b @ self.b.T
-        p = scipy.linalg.solve_continuous_lyapunov(a, -q)
-        var_z2 = p[nf + 1, nf + 1]
-        var_v = p[nf + 2, nf + 2] + p[nf + 3, nf + 3] - 2.0 * p[nf + 2, nf + 3]
-        if not (var_z2 > 0.0 and var_v > 0.0) or not math.isfinite(var_z2 + var_v):
-            raise UnstableSystemError(f"no stationary response at λ={lam:.6g}, k={k:.6g}")
-        return math.sqrt(var_z2), math.sqrt(var_v)
-
-    def damping(self, sigma_v):
-        """(λ2, λ3) of Eq. 8 and Eq. 15, N·s/m."""
-        return (
-            SQRT_8_OVER_PI * self.s.hydraulic_damping * sigma_v,
-            SQRT_2_OVER_PI * self.s.friction_force / sigma_v,
-        )
-
-    def spring_equivalent(self, sigma):
-        """(k, m_z2) of the spring for a deflection std σ (m)."""
-        if self.spring == "taylor":
-            disc = self.k1**2 - 4.0 * self.k2**2 * sigma**2
-            if disc <= 0.0:
-                raise NoRealSolutionError(
-                    f"the Taylor spring's equivalent stiffness sqrt(k1^2 - 4 k2^2 sigma^2) is "
-                    f"imaginary: suspension deflection std {sigma:.4g} m exceeds "
-                    f"k1/(2 k2) = {self.k1 / (2 * self.k2):.4g} m; the road is too rough for "
-                    f"this suspension"
-                )
-            k = math.sqrt(disc)
-            return k, (k - self.k1) / (2.0 * self.k2)
-        return self._gaussian_spring(sigma)
-
-    def _gaussian_spring(self, sigma):
-        n, lim, x, w = self.s.polytropic_index, self.limit, self.x, self.w
-        reach = x[-1] * sigma
-        # E[(1 - z/L)^-n] = 1 with z = m + σ ξ; solve for m by Newton on its logarithm
-        m = -self.k2 * sigma**2 / self.k1
-        for _ in range(60):
-            r = 1.0 - (m + sigma * x) / lim
-            if m + reach >= lim:
-                raise GasVolumeExhaustedError(
-                    f"suspension deflection reaches the gas-volume limit V0/A = {lim:.4g} m: "
-                    f"mean {m:.4g} m + {x[-1]:.3g} x std {sigma:.4g} m; the road is too rough "
-                    f"for this gas volume"
-                )
-            e0 = w @ r**-n
-            e1 = w @ r ** (-n - 1.0)
-            step = math.log(e0) / (n * e1 / (lim * e0))
-            m -= step
-            if abs(step) <= 1e-15 * lim:
-                break
-        if m + reach >= lim:
-            raise GasVolumeExhaustedError(
-                f"suspension deflection reaches the gas-volume limit V0/A = {lim:.4g} m: "
-                f"mean {m:.4g} m + {x[-1]:.3g} x std {sigma:.4g} m"
-            )
-        r = 1.0 - (m + sigma * x) / lim
-        k = self.weight * n / lim * (w @ r ** (-n - 1.0))
-        return k, m
-
-    def step(self, lam, k):
-        """One application of the map, with the intermediate quantities."""
-        sz, sv = self.stds(lam, k)
-        l2, l3 = self.damping(sv)
-        k_new, m = self.spring_equivalent(sz)
-        return l2 + l3, k_new, (l2, l3, m, sz, sv)
+        if self.stroke is not None:
+            out["stroke"] = self.stroke
+            out["bump_stop_rate"] = self.bump_stop_rate
+            out["stroke_exceedance_probability"] = self.stroke_exceedance_probability
+        return out
 
 
 def _check_choice(name, value, choices):
     if value not in choices:
         raise ParameterError(f"{name} must be one of {choices}, got {value!r}")
+
+
+def _check_options(spring, tol, max_iter, quadrature_nodes):
+    _check_choice("spring", spring, SPRINGS)
+    if not (
+        isinstance(quadrature_nodes, (int, np.integer))
+        and not isinstance(quadrature_nodes, bool)
+        and 2 <= quadrature_nodes <= 200
+    ):
+        raise ParameterError(
+            f"quadrature_nodes must be an int in [2, 200], got {quadrature_nodes!r}"
+        )
+    if isinstance(tol, bool) or not (isinstance(tol, (int, float)) and 0 < tol < 1):
+        raise ParameterError(f"tol must be a number in (0, 1), got {tol!r}")
+    if isinstance(max_iter, bool) or not (
+        isinstance(max_iter, (int, np.integer)) and 1 <= max_iter <= 10_000
+    ):
+        raise ParameterError(f"max_iter must be an int in [1, 10000], got {max_iter!r}")
 
 
 def linearize(
@@ -263,6 +195,7 @@ def linearize(
     tol: float = 1e-10,
     max_iter: int = 50,
     quadrature_nodes: int = 20,
+    stroke: float | None = None,
 ) -> LinearizationResult:
     """Equivalent linear suspension of ``suspension`` on ``road`` (the paper's method).
 
@@ -280,6 +213,10 @@ def linearize(
         Newton iterations allowed.
     quadrature_nodes : int, optional
         Gauss–Hermite nodes for ``spring="gaussian"``.
+    stroke : float, optional
+        Available stroke from the static position in both directions, m: adds the bump-stop
+        contact rate (per km) and the stroke-exceedance probability. Must exceed the
+        magnitude of the mean deflection.
 
     Returns
     -------
@@ -302,6 +239,8 @@ def linearize(
     (True, True)
     >>> round(res.damping_ratio, 2), round(res.rms["body_acceleration"], 2)  # -, m/s²
     (0.51, 1.25)
+    >>> round(res.rms["weighted_body_acceleration"], 2)  # ISO 2631-1 Wk, m/s²
+    0.94
     """
     if road is None:
         road = ISO8608Road("C", speed=20.0)
@@ -311,104 +250,85 @@ def linearize(
         )
     if not isinstance(road, ISO8608Road):
         raise ParameterError(f"road must be an ISO8608Road, got {type(road).__name__}")
-    _check_choice("spring", spring, SPRINGS)
-    if not (isinstance(quadrature_nodes, int) and 2 <= quadrature_nodes <= 200):
-        raise ParameterError(
-            f"quadrature_nodes must be an int in [2, 200], got {quadrature_nodes!r}"
-        )
-    if not (tol > 0 and math.isfinite(tol)):
-        raise ParameterError(f"tol must be finite and > 0, got {tol!r}")
+    _check_options(spring, tol, max_iter, quadrature_nodes)
+    if stroke is not None:
+        stroke = check_positive("stroke", stroke, "m")
 
-    model = _Model(suspension, road, spring, quadrature_nodes)
-    # Start from the white-road closed form: exact for λ there, and close for a filtered road.
-    lam = white_road_damping(
-        suspension.hydraulic_damping,
-        suspension.friction_force,
-        suspension.tire_stiffness,
-        road.velocity_intensity,
+    s = suspension
+    params = {name: np.array([float(getattr(s, name))]) for name in _FIELDS}
+    problem = build_problem(
+        params,
+        np.array([road.velocity_intensity]),
+        np.array([road.cutoff_angular_frequency]),
+        spring,
+        quadrature_nodes,
     )
-    k = model.k1
-    x = np.log([lam, k])
+    sol = solve(problem, tol=tol, max_iter=max_iter, history=True)
+    sol.raise_for(0)
 
-    def residual(xv):
-        lam_, k_ = np.exp(xv)
-        lam_new, k_new, extra = model.step(lam_, k_)
-        return np.log([lam_new, k_new]) - xv, extra
-
-    history = []
-    f, extra = residual(x)
-    converged = False
-    iterations = 0
-    for iterations in range(1, max_iter + 1):
-        err = float(np.max(np.abs(np.expm1(f))))
-        history.append((float(np.exp(x[0])), float(np.exp(x[1])), err))
-        if err <= tol:
-            converged = True
-            iterations -= 1
-            break
-        jac = np.empty((2, 2))
-        h = 1e-7
-        for j in range(2):
-            xp = x.copy()
-            xp[j] += h
-            try:
-                jac[:, j] = (residual(xp)[0] - f) / h
-            except (NoRealSolutionError, GasVolumeExhaustedError):
-                xp[j] -= 2 * h
-                jac[:, j] = (f - residual(xp)[0]) / h
-        try:
-            dx = -np.linalg.solve(jac, f)
-        except np.linalg.LinAlgError:
-            dx = f  # plain fixed-point step
-        # backtrack until the map can be evaluated and the residual does not grow
-        t = 1.0
-        while True:
-            try:
-                f_new, extra_new = residual(x + t * dx)
-                if np.max(np.abs(f_new)) <= np.max(np.abs(f)) or t < 1e-3:
-                    break
-            except (NoRealSolutionError, GasVolumeExhaustedError, UnstableSystemError):
-                if t < 1e-3:
-                    raise
-            t *= 0.5
-        x, f, extra = x + t * dx, f_new, extra_new
-    if not converged:
-        raise ConvergenceError(
-            f"statistical linearization did not converge in {max_iter} iterations "
-            f"(relative residual {history[-1][2]:.3g} > tol {tol:.3g})",
-            history=tuple(history),
-        )
-
-    lam, k = (float(v) for v in np.exp(x))
-    l2, l3, m, sz, sv = extra
-    # Report the map's residual at the point returned, not at the previous iterate.
-    lam_new, k_new, _ = model.step(lam, k)
-    res = max(abs(lam_new / lam - 1.0), abs(k_new / k - 1.0))
+    lam, k = float(sol.damping[0]), float(sol.stiffness[0])
+    m, sz, sv = (float(v[0]) for v in (sol.mean_deflection, sol.deflection_std, sol.velocity_std))
     car = QuarterCar(
-        sprung_mass=suspension.sprung_mass,
-        unsprung_mass=suspension.unsprung_mass,
-        tire_stiffness=suspension.tire_stiffness,
+        sprung_mass=s.sprung_mass,
+        unsprung_mass=s.unsprung_mass,
+        tire_stiffness=s.tire_stiffness,
         stiffness=k,
         damping=lam,
-        gravity=suspension.gravity,
+        gravity=s.gravity,
     )
-    tail = 0.5 * math.erfc((suspension.gas_limit_deflection - m) / (sz * math.sqrt(2.0)))
+    rms = {
+        name: float(v[0])
+        for name, v in response_rms(
+            s.unsprung_mass, s.sprung_mass, s.tire_stiffness, k, lam, road.velocity_intensity,
+            road.cutoff_angular_frequency, s.gravity, filtered=road.model == "filtered",
+        ).items()
+    }  # fmt: skip
+    rate = exceed = None
+    if stroke is not None:
+        _check_stroke(stroke, m)
+        rate, exceed = (float(v) for v in stroke_metrics(stroke, m, sz, sv, road.speed))
+    tail = 0.5 * math.erfc((s.gas_limit_deflection - m) / (sz * math.sqrt(2.0)))
     return LinearizationResult(
-        suspension=suspension,
+        suspension=s,
         road=road,
         spring=spring,
         equivalent_damping=lam,
-        hydraulic_equivalent_damping=l2,
-        friction_equivalent_damping=l3,
+        hydraulic_equivalent_damping=float(sol.damping_parts[0][0]),
+        friction_equivalent_damping=float(sol.damping_parts[1][0]),
         equivalent_stiffness=k,
         mean_deflection=m,
         deflection_std=sz,
         velocity_std=sv,
-        rms=rms_lyapunov(car, road),
+        rms=rms,
         car=car,
-        iterations=iterations,
-        residual=res,
+        iterations=int(sol.iterations[0]),
+        residual=float(sol.residual[0]),
         converged=True,
-        history=tuple(history),
+        history=tuple(sol.history[0]),
         gas_limit_probability=tail,
+        lift_off_probability=float(lift_off_probability(rms["relative_dynamic_load"])),
+        stroke=stroke,
+        bump_stop_rate=rate,
+        stroke_exceedance_probability=exceed,
     )
+
+
+_FIELDS = (
+    "sprung_mass",
+    "unsprung_mass",
+    "tire_stiffness",
+    "piston_area",
+    "gas_volume",
+    "polytropic_index",
+    "hydraulic_damping",
+    "friction_force",
+    "gravity",
+)
+
+
+def _check_stroke(stroke, mean):
+    if not stroke > abs(mean):
+        raise ParameterError(
+            f"stroke must exceed the magnitude of the mean deflection |m_z2| = {abs(mean):.4g} m "
+            f"(the strut would sit on a stop), got {stroke!r} m"
+        )

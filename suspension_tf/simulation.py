@@ -347,7 +347,9 @@ def _prediction(system, road, prediction):
         res = linearize(system, road, spring=prediction)
     except LinearizationError as exc:
         return None, None, f"no linearization: {exc}"
-    return dict(res.rms), res.mean_deflection, f"statistical linearization, {prediction} spring"
+    # the five responses the simulator measures (the Wk-weighted one is not filtered in time)
+    pred = {name: res.rms[name] for name in RESPONSES}
+    return pred, res.mean_deflection, f"statistical linearization, {prediction} spring"
 
 
 def _validate(duration, dt, transient, runs):

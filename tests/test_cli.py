@@ -8,6 +8,7 @@ import pytest
 
 from suspension_tf import HydropneumaticSuspension, ISO8608Road, linearize
 from suspension_tf.cli import main
+from suspension_tf.metrics import RMS_NAMES
 from suspension_tf.quarter_car import RESPONSES
 
 
@@ -59,7 +60,9 @@ def test_analyze_json_matches_library(capsys):
     ):
         assert data[key] == pytest.approx(getattr(ref, key), rel=1e-12)
     assert data["iterations"] == ref.iterations and data["converged"] is True
-    assert set(data["rms"]) == set(RESPONSES)
+    assert set(data["rms"]) == set(RMS_NAMES)
+    for name in RMS_NAMES:
+        assert data["rms"][name] == pytest.approx(ref.rms[name], rel=1e-12)
 
 
 def test_every_parameter_flag(capsys):

@@ -19,6 +19,7 @@ from suspension_tf import (
     rms_james,
     white_road_damping,
 )
+from suspension_tf.metrics import RMS_NAMES
 from suspension_tf.quarter_car import RESPONSES
 
 SQ8PI, SQ2PI = math.sqrt(8 / math.pi), math.sqrt(2 / math.pi)
@@ -170,7 +171,7 @@ def test_result_fields_and_system():
         "converged",
     ):
         assert key in d
-    assert set(d["rms"]) == set(RESPONSES)
+    assert set(d["rms"]) == set(RMS_NAMES)
     assert res.system.output_labels[0] == "body_acceleration"
     assert res.mass_ratio == 5.0
     assert res.damping_ratio == pytest.approx(
@@ -180,7 +181,10 @@ def test_result_fields_and_system():
 
 
 def test_too_rough_for_taylor_has_no_real_solution():
-    with pytest.raises(NoRealSolutionError, match=r"imaginary.*exceeds k1/\(2 k2\) = 0.06775 m"):
+    with pytest.raises(
+        NoRealSolutionError,
+        match=r"imaginary.*exceeds the Taylor limit k1/\(2 k2\) = V0/\(\(n\+1\) A\) = 0.06775 m",
+    ):
         linearize(HydropneumaticSuspension.paper(), ISO8608Road("H", model="white"))
 
 

@@ -1,0 +1,577 @@
+"""Statistical linearization of many designs at once: :func:`linearize_batch` and :func:`sweep`.
+
+Parameters are given as arrays that broadcast together (numpy's rules); each element of the
+broadcast shape is one design, one row of the result. The fixed point is the engine of
+:func:`~suspension_tf.linearize` (:mod:`suspension_tf.fixed_point`) run on arrays, so every row
+equals the scalar call. A design whose linearization fails does not stop the batch: its row
+has NaN results and the exception class and message in ``error``.
+"""
+
+from __future__ import annotations
+
+import concurrent.futures
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .errors import MissingDependencyError, ParameterError
+from .fixed_point import build_problem, solve
+from .linearization import _check_options
+from .metrics import METRIC_UNITS, RMS_NAMES, lift_off_probability, response_rms, stroke_metrics
+from .parameters import HydropneumaticSuspension
+from .progress import progress_bar
+from .road import _CONVENTIONS, _MODELS, REFERENCE_SPATIAL_FREQUENCY, ROAD_CLASSES
+
+__all__ = ["BATCH_COLUMNS", "BatchResult", "linearize_batch", "sweep"]
+
+SUSPENSION_FIELDS = (
+    "sprung_mass",
+    "unsprung_mass",
+    "tire_stiffness",
+    "piston_area",
+    "gas_volume",
+    "polytropic_index",
+    "hydraulic_damping",
+    "friction_force",
+    "gravity",
+)
+ROAD_FIELDS = ("road_class", "roughness", "speed")
+INPUT_UNITS = {
+    "sprung_mass": "kg",
+    "unsprung_mass": "kg",
+    "tire_stiffness": "N/m",
+    "piston_area": "m^2",
+    "gas_volume": "m^3",
+    "polytropic_index": "1",
+    "hydraulic_damping": "N*s^2/m^2",
+    "friction_force": "N",
+    "gravity": "m/s^2",
+    "road_class": "",
+    "roughness": "m^3",
+    "speed": "m/s",
+    "stroke": "m",
+}
+RESULT_COLUMNS = (
+    "equivalent_damping",
+    "equivalent_stiffness",
+    "mean_deflection",
+    "damping_ratio",
+    "frequency_ratio",
+    "mass_ratio",
+    "hydraulic_equivalent_damping",
+    "friction_equivalent_damping",
+    "deflection_std",
+    "velocity_std",
+    "residual",
+    *RMS_NAMES,
+    "lift_off_probability",
+)
+STROKE_COLUMNS = ("bump_stop_rate", "stroke_exceedance_probability")
+BATCH_COLUMNS = (*RESULT_COLUMNS, "iterations", "converged", "error")
+"""Result columns of :func:`linearize_batch` (beside the inputs; the stroke columns only with a
+stroke)."""
+
+UNITS = {
+    **INPUT_UNITS,
+    **METRIC_UNITS,
+    "equivalent_damping": "N*s/m",
+    "hydraulic_equivalent_damping": "N*s/m",
+    "friction_equivalent_damping": "N*s/m",
+    "equivalent_stiffness": "N/m",
+    "mean_deflection": "m",
+    "damping_ratio": "1",
+    "frequency_ratio": "1",
+    "mass_ratio": "1",
+    "deflection_std": "m",
+    "velocity_std": "m/s",
+    "residual": "1",
+    "iterations": "1",
+    "converged": "",
+    "error": "",
+}
+"""SI unit of every column ("1": dimensionless; "": not a quantity)."""
+
+_POSITIVE = {
+    "sprung_mass",
+    "unsprung_mass",
+    "tire_stiffness",
+    "piston_area",
+    "gas_volume",
+    "gravity",
+    "roughness",
+    "speed",
+    "stroke",
+}
+_NONNEGATIVE = {"hydraulic_damping", "friction_force"}
+
+
+@dataclass
+class BatchResult:
+    """One row per design: columns by name, in SI units (see :data:`UNITS`).
+
+    ``res["equivalent_damping"]`` is an array over the rows; ``res.shape`` is the broadcast
+    shape of the inputs (``res.grid(name)`` reshapes a column to it); ``res.to_pandas()``
+    gives a DataFrame. Failed designs have NaN results, ``converged`` False and, in ``error``,
+    ``"ClassName: message"`` (empty elsewhere).
+
+    Attributes
+    ----------
+    columns : dict of ndarray
+    shape : tuple
+    options : dict
+        The batch-wide options (spring, model, convention, cutoff).
+    """
+
+    columns: dict
+    shape: tuple
+    options: dict = field(default_factory=dict)
+
+    def __getitem__(self, name):
+        try:
+            return self.columns[name]
+        except KeyError:
+            raise KeyError(
+                f"no column {name!r}; the columns are {', '.join(self.columns)}"
+            ) from None
+
+    def __len__(self):
+        return len(next(iter(self.columns.values())))
+
+    def __iter__(self):
+        return iter(self.columns)
+
+    def keys(self):
+        return self.columns.keys()
+
+    @property
+    def failed(self) -> np.ndarray:
+        """Boolean mask of the designs whose linearization failed."""
+        return ~self.columns["converged"]
+
+    def grid(self, name):
+        """Column ``name`` reshaped to the inputs' broadcast shape."""
+        return np.asarray(self[name]).reshape(self.shape)
+
+    def row(self, i: int) -> dict:
+        """Row ``i`` as a dict of plain Python values."""
+        return {k: _plain(v[i]) for k, v in self.columns.items()}
+
+    def to_records(self) -> list:
+        """All rows as a list of dicts (what ``suspension-tf sweep --json`` prints)."""
+        return [self.row(i) for i in range(len(self))]
+
+    def to_pandas(self):
+        """A pandas DataFrame with one row per design (needs pandas)."""
+        try:
+            import pandas as pd
+        except ImportError:  # pragma: no cover - pandas is in the test extra
+            raise MissingDependencyError(
+                "BatchResult.to_pandas needs pandas: pip install 'suspension-tf[tables]'"
+            ) from None
+        return pd.DataFrame(self.columns)
+
+    @classmethod
+    def concatenate(cls, parts, shape=None):
+        """Rows of several results, in order."""
+        parts = list(parts)
+        cols = {k: np.concatenate([p.columns[k] for p in parts]) for k in parts[0].columns}
+        n = len(next(iter(cols.values())))
+        return cls(cols, (n,) if shape is None else shape, dict(parts[0].options))
+
+
+def _plain(v):
+    if isinstance(v, np.generic):
+        return v.item()
+    return v
+
+
+# --- input handling ----------------------------------------------------------------------------
+def _columns_of(params):
+    if params is None:
+        return {}
+    if hasattr(params, "columns") and hasattr(params, "to_numpy"):  # a pandas DataFrame
+        return {str(c): params[c].to_numpy() for c in params.columns}
+    if not hasattr(params, "keys"):
+        raise ParameterError(
+            f"params must be a mapping of parameter names to values, got {type(params).__name__}"
+        )
+    return dict(params)
+
+
+def _numeric(name, value):
+    arr = np.asarray(value)
+    if arr.dtype == bool or arr.dtype.kind not in "iuf":
+        raise ParameterError(
+            f"{name} must be numeric (a number or an array of numbers), got {_describe(value, arr)}"
+        )
+    return arr.astype(float)
+
+
+def _describe(value, arr):
+    if arr.ndim == 0:
+        return repr(value)
+    return f"an array of dtype {arr.dtype}"
+
+
+def _first_bad(name, arr, ok, rule):
+    bad = np.argwhere(~ok)
+    if bad.size:
+        shown = [tuple(int(i) for i in b) if arr.ndim > 1 else int(b[0]) for b in bad[:5]]
+        first = arr[tuple(bad[0])] if arr.ndim else arr
+        more = f" (and {len(bad) - 5} more)" if len(bad) > 5 else ""
+        raise ParameterError(
+            f"{name} must be {rule}; {len(bad)} value(s) are not, first at index "
+            f"{shown[0] if arr.ndim else '()'}: {float(first)!r}; offending indices "
+            f"{shown}{more}"
+        )
+
+
+def _validate_array(name, arr):
+    finite = np.isfinite(arr)
+    if name in _POSITIVE:
+        _first_bad(name, arr, finite & (arr > 0), f"finite and > 0 {INPUT_UNITS[name]}")
+    elif name in _NONNEGATIVE:
+        _first_bad(name, arr, finite & (arr >= 0), f"finite and >= 0 {INPUT_UNITS[name]}")
+    elif name == "polytropic_index":
+        _first_bad(name, arr, finite & (arr > 1), "finite and > 1 (1 is isothermal)")
+
+
+def prepare(params, *, defaults=None, stroke=None):
+    """Validate and broadcast batch inputs: (dict of flat arrays, shape, road classes or None).
+
+    Raises :class:`ParameterError` (unknown names, non-numeric values, values out of range
+    with their indices, shapes that do not broadcast) before any work is done.
+    """
+    given = _columns_of(params)
+    valid = (*SUSPENSION_FIELDS, *ROAD_FIELDS)
+    unknown = [k for k in given if k not in valid]
+    if unknown:
+        raise ParameterError(
+            f"unknown parameter name(s) {', '.join(map(repr, unknown))}; the valid names are "
+            f"{', '.join(valid)}"
+        )
+    if "road_class" in given and "roughness" in given:
+        raise ParameterError("give road_class or roughness, not both")
+    base = HydropneumaticSuspension.paper() if defaults is None else defaults
+    arrays, shapes = {}, {}
+    for name in SUSPENSION_FIELDS:
+        if name in given:
+            arrays[name] = _numeric(name, given[name])
+            shapes[name] = arrays[name].shape
+        else:
+            arrays[name] = np.asarray(float(getattr(base, name)))
+    classes = None
+    if "road_class" in given:
+        raw = np.asarray(given["road_class"])
+        if raw.dtype.kind not in "UO":
+            raise ParameterError(
+                f"road_class must be strings 'A' ... 'H', got an array of dtype {raw.dtype}"
+            )
+        upper = np.char.upper(np.char.strip(raw.astype(str)))
+        known = np.isin(upper, list(ROAD_CLASSES))
+        if not known.all():
+            bad = np.argwhere(~known)
+            raise ParameterError(
+                f"road_class must be one of {', '.join(ROAD_CLASSES)}; first bad value "
+                f"{raw[tuple(bad[0])]!r} at index {tuple(int(i) for i in bad[0])}"
+            )
+        classes = upper
+        arrays["roughness"] = np.vectorize(ROAD_CLASSES.__getitem__, otypes=[float])(upper)
+        shapes["road_class"] = upper.shape
+    elif "roughness" in given:
+        arrays["roughness"] = _numeric("roughness", given["roughness"])
+        shapes["roughness"] = arrays["roughness"].shape
+    else:
+        arrays["roughness"] = np.asarray(ROAD_CLASSES["C"])
+    if "speed" in given:
+        arrays["speed"] = _numeric("speed", given["speed"])
+        shapes["speed"] = arrays["speed"].shape
+    else:
+        arrays["speed"] = np.asarray(20.0)
+    if stroke is not None:
+        arrays["stroke"] = _numeric("stroke", stroke)
+        shapes["stroke"] = arrays["stroke"].shape
+    for name, arr in arrays.items():
+        _validate_array(name, arr)
+    try:
+        shape = np.broadcast_shapes(*(a.shape for a in arrays.values()))
+    except ValueError:
+        listed = ", ".join(f"{k} {v}" for k, v in shapes.items())
+        raise ParameterError(f"the parameter arrays do not broadcast together: {listed}") from None
+    both_zero = (arrays["hydraulic_damping"] == 0) & (arrays["friction_force"] == 0)
+    if np.any(both_zero):
+        where = np.argwhere(np.broadcast_to(both_zero, shape))
+        raise ParameterError(
+            "hydraulic_damping and friction_force are both 0 (an undamped suspension has no "
+            f"stationary response) at index {tuple(int(i) for i in where[0])}"
+        )
+    flat = {k: np.broadcast_to(v, shape).ravel() for k, v in arrays.items()}
+    if classes is not None:
+        classes = np.broadcast_to(classes, shape).ravel()
+    return flat, shape, classes
+
+
+def _road_arrays(flat, model, convention, cutoff):
+    n0 = REFERENCE_SPATIAL_FREQUENCY
+    factor = 1.0 if convention == "iso" else 2.0
+    intensity = 2.0 * math.pi**2 * flat["roughness"] * n0**2 * flat["speed"] * factor
+    if model == "filtered":
+        a = 2.0 * math.pi * cutoff * flat["speed"]
+    else:
+        a = np.zeros_like(intensity)
+    return intensity, a
+
+
+def _run(flat, classes, spring, model, convention, cutoff, tol, max_iter, nodes):
+    """Linearize the designs of ``flat`` (a chunk) and compute every column."""
+    intensity, a = _road_arrays(flat, model, convention, cutoff)
+    problem = build_problem(flat, intensity, a, spring, nodes)
+    sol = solve(problem, tol=tol, max_iter=max_iter)
+    m1, m2, kt, g = (flat[k] for k in ("unsprung_mass", "sprung_mass", "tire_stiffness",
+                                       "gravity"))  # fmt: skip
+    lam, k = sol.damping, sol.stiffness
+    ok = sol.converged
+    cols = {}
+    if classes is not None:
+        cols["road_class"] = classes.astype(object)
+    for name in (*SUSPENSION_FIELDS, "roughness", "speed"):
+        cols[name] = flat[name].copy()
+    if "stroke" in flat:
+        cols["stroke"] = flat["stroke"].copy()
+    wt = np.sqrt(kt / m1)
+    w0 = np.sqrt(k / m2)
+    cols.update(
+        equivalent_damping=lam,
+        equivalent_stiffness=k,
+        mean_deflection=sol.mean_deflection,
+        damping_ratio=lam / (2.0 * m2 * w0),
+        frequency_ratio=w0 / wt,
+        mass_ratio=np.where(ok, m2 / m1, np.nan),
+        hydraulic_equivalent_damping=sol.damping_parts[0],
+        friction_equivalent_damping=sol.damping_parts[1],
+        deflection_std=sol.deflection_std,
+        velocity_std=sol.velocity_std,
+        residual=sol.residual,
+    )
+    rms = {name: np.full(lam.size, np.nan) for name in RMS_NAMES}
+    if ok.any():
+        sel = np.flatnonzero(ok)
+        got = response_rms(m1[sel], m2[sel], kt[sel], k[sel], lam[sel], intensity[sel], a[sel],
+                           g[sel], filtered=model == "filtered")  # fmt: skip
+        for name in RMS_NAMES:
+            rms[name][sel] = got[name]
+    cols.update(rms)
+    cols["lift_off_probability"] = lift_off_probability(rms["relative_dynamic_load"])
+    if "stroke" in flat:
+        s = flat["stroke"]
+        inside = ok & ~(s > np.abs(sol.mean_deflection))
+        rate, exceed = stroke_metrics(s, sol.mean_deflection, sol.deflection_std,
+                                      sol.velocity_std, flat["speed"])  # fmt: skip
+        cols["bump_stop_rate"] = np.where(inside, np.nan, rate)
+        cols["stroke_exceedance_probability"] = np.where(inside, np.nan, exceed)
+    cols["iterations"] = sol.iterations
+    cols["converged"] = ok
+    errors = np.full(lam.size, "", dtype=object)
+    for i in np.flatnonzero(~ok):
+        errors[i] = f"{sol.error[i].__name__}: {sol.message[i]}"
+    if "stroke" in flat:
+        for i in np.flatnonzero(inside):
+            errors[i] = (
+                f"ParameterError: stroke must exceed the magnitude of the mean deflection "
+                f"|m_z2| = {abs(sol.mean_deflection[i]):.4g} m (the strut would sit on a stop), "
+                f"got {flat['stroke'][i]!r} m"
+            )
+    cols["error"] = errors
+    return cols
+
+
+def _check_batch_options(spring, model, convention, cutoff, tol, max_iter, nodes):
+    if model not in _MODELS:
+        raise ParameterError(f"model must be one of {_MODELS}, got {model!r}")
+    if convention not in _CONVENTIONS:
+        raise ParameterError(f"convention must be one of {_CONVENTIONS}, got {convention!r}")
+    if isinstance(cutoff, bool) or not (
+        isinstance(cutoff, (int, float)) and math.isfinite(cutoff) and cutoff > 0
+    ):
+        raise ParameterError(f"cutoff must be finite and > 0 cycles/m, got {cutoff!r}")
+    _check_options(spring, tol, max_iter, nodes)
+
+
+def linearize_batch(
+    params=None,
+    *,
+    spring: str = "taylor",
+    model: str = "filtered",
+    convention: str = "iso",
+    cutoff: float = 0.011,
+    executor: concurrent.futures.Executor | None = None,
+    progress=None,
+    stroke=None,
+    chunk_size: int = 50_000,
+    tol: float = 1e-10,
+    max_iter: int = 50,
+    quadrature_nodes: int = 20,
+) -> BatchResult:
+    """Statistical linearization of many designs, one row each.
+
+    Parameters
+    ----------
+    params : mapping or pandas.DataFrame
+        Names → scalars or array-likes that broadcast together: the fields of
+        :class:`~suspension_tf.HydropneumaticSuspension` (``sprung_mass`` kg,
+        ``unsprung_mass`` kg, ``tire_stiffness`` N/m, ``piston_area`` m², ``gas_volume`` m³,
+        ``polytropic_index``, ``hydraulic_damping`` N·s²/m², ``friction_force`` N,
+        ``gravity`` m/s²) and of :class:`~suspension_tf.ISO8608Road` (``road_class`` 'A'…'H'
+        or ``roughness`` Gd(n0) m³, ``speed`` m/s). What is not given takes the paper's
+        defaults (Table 2; class C at 20 m/s).
+    spring : {"taylor", "gaussian"}, optional
+    model : {"filtered", "white"}, optional
+    convention : {"iso", "paper"}, optional
+    cutoff : float, optional
+        n00 of the filtered road, cycles/m.
+    executor : concurrent.futures.Executor, optional
+        Runs the chunks (threads, processes, a Dask cluster's executor); default: here.
+    progress : bool, optional
+        A tqdm progress bar over the chunks (default: on a terminal, for over 10 chunks).
+    stroke : float or array_like, optional
+        Available stroke from static in both directions, m: adds ``bump_stop_rate`` (1/km)
+        and ``stroke_exceedance_probability``.
+    chunk_size : int, optional
+        Designs per chunk (bounds the memory).
+    tol, max_iter, quadrature_nodes
+        As for :func:`~suspension_tf.linearize`.
+
+    Returns
+    -------
+    BatchResult
+        Columns: the inputs, then :data:`BATCH_COLUMNS`.
+
+    Examples
+    --------
+    >>> res = linearize_batch({"hydraulic_damping": [1e5, 1.7e5, 3e5], "road_class": "C"})
+    >>> res.shape, [round(float(x), 3) for x in res["damping_ratio"]]
+    ((3,), [0.362, 0.515, 0.751])
+    """
+    _check_batch_options(spring, model, convention, cutoff, tol, max_iter, quadrature_nodes)
+    chunk_size = _check_chunk(chunk_size)
+    flat, shape, classes = prepare(params, stroke=stroke)
+    n = int(np.prod(shape, dtype=np.int64))
+    opts = dict(spring=spring, model=model, convention=convention, cutoff=float(cutoff))
+    bounds = [(i, min(i + chunk_size, n)) for i in range(0, n, chunk_size)] or [(0, 0)]
+    args = (spring, model, convention, float(cutoff), tol, max_iter, quadrature_nodes)
+
+    def chunk(lo, hi):
+        sub = {k: v[lo:hi] for k, v in flat.items()}
+        return _run(sub, None if classes is None else classes[lo:hi], *args)
+
+    parts = _map_chunks(chunk, bounds, executor, progress, unit="design")
+    cols = {k: np.concatenate([p[k] for p in parts]) for k in parts[0]}
+    return BatchResult(cols, tuple(shape), opts)
+
+
+def _check_chunk(chunk_size):
+    if (
+        isinstance(chunk_size, bool)
+        or not isinstance(chunk_size, (int, np.integer))
+        or (chunk_size < 1)
+    ):
+        raise ParameterError(f"chunk_size must be an int >= 1, got {chunk_size!r}")
+    return int(chunk_size)
+
+
+def _map_chunks(fn, bounds, executor, progress, unit):
+    total = bounds[-1][1] - bounds[0][0]
+    bar = progress_bar(total=total, enabled=progress, unit=unit, auto_min=10 * (bounds[0][1] -
+                       bounds[0][0]) if len(bounds) > 10 else None)  # fmt: skip
+    try:
+        if executor is None:
+            out = []
+            for lo, hi in bounds:
+                out.append(fn(lo, hi))
+                bar.update(hi - lo)
+            return out
+        futures = {executor.submit(fn, lo, hi): i for i, (lo, hi) in enumerate(bounds)}
+        out = [None] * len(bounds)
+        for fut in concurrent.futures.as_completed(futures):
+            i = futures[fut]
+            out[i] = fut.result()
+            bar.update(bounds[i][1] - bounds[i][0])
+        return out
+    finally:
+        bar.close()
+
+
+def sweep(grid: dict, *, chunk_size: int = 50_000, executor=None, progress=None, **options):
+    """The Cartesian product of ``grid``'s value lists, through :func:`linearize_batch`.
+
+    Memory stays bounded: the product is generated chunk by chunk, never whole, so a sweep of
+    10^7 designs holds only its result columns. Rows come in ``itertools.product`` order (the
+    last parameter varies fastest); ``result.shape`` is the grid's shape.
+
+    Parameters
+    ----------
+    grid : dict
+        Parameter name → list of values (a scalar counts as a list of one).
+    chunk_size : int, optional
+        Designs per chunk.
+    executor, progress
+        As for :func:`linearize_batch`; the progress bar covers the whole sweep.
+    **options
+        ``spring``, ``model``, ``convention``, ``cutoff``, ``stroke``, ``tol``, ``max_iter``,
+        ``quadrature_nodes``.
+
+    Returns
+    -------
+    BatchResult
+
+    Examples
+    --------
+    >>> res = sweep({"hydraulic_damping": [1e5, 2e5], "speed": [10.0, 20.0, 30.0]})
+    >>> res.shape, len(res)
+    ((2, 3), 6)
+    """
+    if not hasattr(grid, "items"):
+        raise ParameterError(f"grid must be a dict of value lists, got {type(grid).__name__}")
+    names = list(grid)
+    columns = []
+    for name, v in grid.items():
+        col = np.atleast_1d(np.asarray(v))
+        if col.ndim != 1 or col.size == 0:
+            raise ParameterError(f"grid[{name!r}] must be a non-empty list of values, got {v!r}")
+        # each value list is checked on its own, before any work is done
+        prepare({name: col})
+        columns.append(col)
+    shape = tuple(col.size for col in columns)
+    n = int(np.prod(shape, dtype=np.int64))
+    chunk_size = _check_chunk(chunk_size)
+    stroke = options.pop("stroke", None)
+    extra = set(options) - {"spring", "model", "convention", "cutoff", "tol", "max_iter",
+                            "quadrature_nodes"}  # fmt: skip
+    if extra:
+        raise ParameterError(f"unknown sweep option(s): {', '.join(sorted(extra))}")
+    _check_batch_options(
+        options.get("spring", "taylor"), options.get("model", "filtered"),
+        options.get("convention", "iso"), options.get("cutoff", 0.011),
+        options.get("tol", 1e-10), options.get("max_iter", 50),
+        options.get("quadrature_nodes", 20),
+    )  # fmt: skip
+    if stroke is not None:
+        prepare({}, stroke=stroke)
+    bounds = [(i, min(i + chunk_size, n)) for i in range(0, n, chunk_size)]
+
+    def chunk(lo, hi):
+        idx = np.unravel_index(np.arange(lo, hi), shape)
+        params = {name: col[i] for name, col, i in zip(names, columns, idx)}
+        res = linearize_batch(params, stroke=stroke, chunk_size=max(hi - lo, 1), **options)
+        return res.columns
+
+    parts = _map_chunks(chunk, bounds, executor, progress, unit="design")
+    cols = {k: np.concatenate([p[k] for p in parts]) for k in parts[0]}
+    opts = {
+        "spring": options.get("spring", "taylor"),
+        "model": options.get("model", "filtered"),
+        "convention": options.get("convention", "iso"),
+        "cutoff": float(options.get("cutoff", 0.011)),
+    }
+    return BatchResult(cols, shape, opts)

@@ -1,0 +1,252 @@
+"""Force elements of the strut and their Gaussian equivalents: the seam of the linearization.
+
+The strut force is a sum of elements, each a function of the suspension deflection z2 (m,
+positive in compression) *or* of its velocity ż2 (m/s). The statistical linearization replaces
+the sum by ``k (z2 - m) + λ ż2`` with, for z2 ~ N(m, σz²) and ż2 ~ N(0, σv²) independent
+(a stationary response):
+
+* ``λ = Σ E[∂F/∂ż2]`` over the velocity elements (the mean-square-optimal damping: for a
+  Gaussian ż2, ``E[ż2 F]/σv² = E[F']`` by Stein's lemma);
+* ``k = Σ E[∂F/∂z2]`` over the displacement elements, which is ``dE[F]/dm``;
+* ``m`` such that the expected strut force carries no load beyond the static one:
+  ``Σ E[F] = 0`` (the gas pressure p0 A = m2 g already carries the body).
+
+Every element works on arrays: it holds one parameter array per field, one entry per design,
+and its methods take ``idx`` (the designs being evaluated, an integer array, repeated entries
+allowed) with arrays of statistics of the same length. A new element (an asymmetric or
+tabulated damper, a bump stop) plugs in by providing the same methods.
+
+A failure (no real solution, gas volume exhausted) is returned, not raised, as a
+:class:`Failure` whose message is formatted only if the engine keeps it.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+
+from .errors import GasVolumeExhaustedError, NoRealSolutionError
+
+__all__ = [
+    "SQRT_2_OVER_PI",
+    "SQRT_8_OVER_PI",
+    "CoulombFriction",
+    "Failure",
+    "GaussianGasSpring",
+    "OrificeDamper",
+    "TaylorGasSpring",
+]
+
+# Gaussian equivalents: E[v R v|v|]/σ² = sqrt(8/π) R σ; E[v Ff sign(v)]/σ² = sqrt(2/π) Ff/σ
+SQRT_8_OVER_PI = math.sqrt(8.0 / math.pi)
+SQRT_2_OVER_PI = math.sqrt(2.0 / math.pi)
+
+
+@dataclass(frozen=True)
+class Failure:
+    """Points of an evaluation where an element has no valid equivalent.
+
+    Attributes
+    ----------
+    mask : ndarray of bool
+        Over the evaluated points.
+    error : type
+        The :class:`~suspension_tf.errors.LinearizationError` subclass to raise.
+    message : callable
+        ``message(j)`` gives the sentence for evaluated point ``j`` (only called for points
+        whose failure is final, so building it costs nothing otherwise).
+    """
+
+    mask: np.ndarray
+    error: type
+    message: Callable[[int], str]
+
+
+def _as_array(value, n):
+    return np.broadcast_to(np.asarray(value, dtype=float), (n,)).copy()
+
+
+# --- velocity elements ------------------------------------------------------------------------
+class OrificeDamper:
+    """Quadratic orifice damping ``R ż2|ż2|`` (Eq. 3–5): ``λ2 = sqrt(8/π) R σv`` (Eq. 8).
+
+    Parameters
+    ----------
+    coefficient : array_like
+        R, N·s²/m², one per design.
+    """
+
+    def __init__(self, coefficient):
+        self.coefficient = np.atleast_1d(np.asarray(coefficient, dtype=float))
+
+    def damping(self, idx, sigma_v):
+        """(E[∂F/∂ż2] in N·s/m, E[F] in N or None if 0) for ż2 ~ N(0, σv²)."""
+        return SQRT_8_OVER_PI * self.coefficient[idx] * sigma_v, None
+
+
+class CoulombFriction:
+    """Coulomb friction ``Ff sign(ż2)``: ``λ3 = sqrt(2/π) Ff / σv`` (Eq. 15).
+
+    Parameters
+    ----------
+    force : array_like
+        Ff, N, one per design.
+    """
+
+    def __init__(self, force):
+        self.force = np.atleast_1d(np.asarray(force, dtype=float))
+
+    def damping(self, idx, sigma_v):
+        """(E[∂F/∂ż2] in N·s/m, E[F] in N or None if 0) for ż2 ~ N(0, σv²)."""
+        return SQRT_2_OVER_PI * self.force[idx] / sigma_v, None
+
+
+# --- displacement elements ----------------------------------------------------------------------
+class TaylorGasSpring:
+    """The paper's two-term Taylor gas spring ``k1 z2 + k2 z2²`` (Eq. 17–18).
+
+    For z2 ~ N(m, σ²): ``E[F] = k1 m + k2 (σ² + m²)`` and ``E[F'] = k1 + 2 k2 m`` (Eq. 20). With
+    ``E[F] = load`` the root that vanishes with σ is
+    ``m = (sqrt(k1² - 4 k2 (k2 σ² - load)) - k1) / (2 k2)`` and ``k = sqrt(...)`` (Eq. 22 for
+    load 0).
+
+    Parameters
+    ----------
+    k1, k2 : array_like
+        Taylor coefficients, N/m and N/m², one per design.
+    volume, area, index : array_like
+        V0 (m³), A (m²) and n, only for the messages.
+    """
+
+    def __init__(self, k1, k2, volume, area, index):
+        self.k1, self.k2 = np.atleast_1d(k1).astype(float), np.atleast_1d(k2).astype(float)
+        self.volume = np.atleast_1d(volume).astype(float)
+        self.area = np.atleast_1d(area).astype(float)
+        self.index = np.atleast_1d(index).astype(float)
+
+    def mean_force(self, idx, m, sigma):
+        return self.k1[idx] * m + self.k2[idx] * (sigma * sigma + m * m)
+
+    def stiffness(self, idx, m, sigma):
+        return self.k1[idx] + 2.0 * self.k2[idx] * m
+
+    def solve_mean(self, idx, sigma, load):
+        """(m, k, failures) with ``E[F](m) = load`` on the branch through m = 0 at σ = 0."""
+        k1, k2 = self.k1[idx], self.k2[idx]
+        disc = k1 * k1 - 4.0 * k2 * (k2 * sigma * sigma - load)
+        bad = ~(disc > 0.0)
+        k = np.sqrt(np.where(bad, 1.0, disc) if bad.any() else disc)
+        m = (k - k1) / (2.0 * k2)
+        failures = []
+        if bad.any():
+            limit = k1 / (2.0 * k2)
+            v0, area, n = self.volume[idx], self.area[idx], self.index[idx]
+
+            def message(j):
+                need = (n[j] + 1.0) * area[j] * sigma[j]
+                return (
+                    f"the Taylor spring's equivalent stiffness sqrt(k1^2 - 4 k2^2 sigma^2) is "
+                    f"imaginary: the suspension deflection std sigma = {sigma[j]:.4g} m exceeds "
+                    f"the Taylor limit k1/(2 k2) = V0/((n+1) A) = {limit[j]:.4g} m. The gas "
+                    f"volume V0 = {v0[j]:.4g} m^3 is too small for this road at piston area "
+                    f"A = {area[j]:.4g} m^2 (it would need V0 > (n+1) A sigma = {need:.3g} m^3 "
+                    f"at this sigma), or the road is too rough for this suspension"
+                )
+
+            failures.append(Failure(bad, NoRealSolutionError, message))
+        return m, k, failures
+
+
+class GaussianGasSpring:
+    """The full gas law ``[(1 - z2/L)^-n - 1] m2 g``, L = V0/A, in the Gaussian sense.
+
+    ``E[F] = load`` and ``k = E[F']`` for z2 ~ N(m, σ²) by an N-node Gauss–Hermite rule. The
+    exact expectation diverges (the singularity at z2 = L is not integrable), so the rule
+    stands for it and every node must lie inside the gas volume (``m + x_N σ < L``).
+
+    Parameters
+    ----------
+    index : array_like
+        Polytropic index n.
+    limit : array_like
+        Gas-volume limit L = V0/A, m.
+    weight : array_like
+        Static load m2 g, N.
+    k1, k2 : array_like
+        Taylor coefficients, for the starting mean ``-k2 σ²/k1``.
+    volume, area : array_like
+        V0 (m³) and A (m²), for the messages.
+    nodes : int, optional
+        Gauss–Hermite nodes.
+    """
+
+    def __init__(self, index, limit, weight, k1, k2, volume, area, nodes=20):
+        self.index = np.atleast_1d(index).astype(float)
+        self.limit = np.atleast_1d(limit).astype(float)
+        self.weight = np.atleast_1d(weight).astype(float)
+        self.k1, self.k2 = np.atleast_1d(k1).astype(float), np.atleast_1d(k2).astype(float)
+        self.volume = np.atleast_1d(volume).astype(float)
+        self.area = np.atleast_1d(area).astype(float)
+        x, w = np.polynomial.hermite_e.hermegauss(nodes)
+        self.nodes, self.weights = x, w / w.sum()
+
+    def _moments(self, idx, m, sigma):
+        """E[r^-n] and E[r^(-n-1)] with r = 1 - z/L, and the logarithm of r (points × nodes)."""
+        n, lim = self.index[idx][:, None], self.limit[idx][:, None]
+        r = 1.0 - (m[:, None] + sigma[:, None] * self.nodes[None, :]) / lim
+        p = np.exp(-n * np.log(r))  # r^-n
+        return p @ self.weights, (p / r) @ self.weights
+
+    def mean_force(self, idx, m, sigma):
+        e0, _ = self._moments(idx, m, sigma)
+        return self.weight[idx] * (e0 - 1.0)
+
+    def stiffness(self, idx, m, sigma):
+        _, e1 = self._moments(idx, m, sigma)
+        return self.weight[idx] * self.index[idx] / self.limit[idx] * e1
+
+    def solve_mean(self, idx, sigma, load):
+        """(m, k, failures) with ``E[F](m) = load``, by Newton's method on log E[r^-n]."""
+        n, lim, wgt = self.index[idx], self.limit[idx], self.weight[idx]
+        reach = self.nodes[-1] * sigma
+        target = np.log1p(load / wgt) if np.any(load) else np.zeros_like(sigma)
+        m0 = -self.k2[idx] * sigma * sigma / self.k1[idx]
+        m = m0.copy()
+        bad = np.zeros(m.shape, dtype=bool)
+        todo = np.arange(m.size)
+        for _ in range(60):
+            out = m[todo] + reach[todo] >= lim[todo]
+            bad[todo[out]] = True
+            todo = todo[~out]
+            if todo.size == 0:
+                break
+            e0, e1 = self._moments(idx[todo], m[todo], sigma[todo])
+            step = (np.log(e0) - target[todo]) / (n[todo] * e1 / (lim[todo] * e0))
+            m[todo] -= step
+            todo = todo[np.abs(step) > 1e-15 * lim[todo]]
+            if todo.size == 0:
+                break
+        bad |= m + reach >= lim
+        # harmless values (r = 1) where the rule left the gas volume: those points fail anyway
+        _, e1 = self._moments(idx, np.where(bad, 0.0, m), np.where(bad, 0.0, sigma))
+        k = wgt * n / lim * e1
+        failures = []
+        if bad.any():
+            v0, area = self.volume[idx], self.area[idx]
+            x_n = float(self.nodes[-1])
+
+            def message(j):
+                return (
+                    f"the gas volume V0 = {v0[j]:.4g} m^3 is too small for this load and road: "
+                    f"the suspension deflection std sigma = {sigma[j]:.4g} m puts the "
+                    f"{self.nodes.size}-node Gauss-Hermite rule of the full gas law "
+                    f"(mean about -k2 sigma^2/k1 = {m0[j]:.3g} m, nodes to +{x_n:.3g} sigma) "
+                    f"at or beyond the gas-volume limit V0/A = {lim[j]:.4g} m "
+                    f"(A = {area[j]:.4g} m^2)"
+                )
+
+            failures.append(Failure(bad, GasVolumeExhaustedError, message))
+        return m, k, failures

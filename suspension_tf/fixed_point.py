@@ -1,0 +1,380 @@
+"""The statistical-linearization fixed point, solved for many designs at once.
+
+One implementation serves :func:`~suspension_tf.linearize` (a batch of one) and
+:func:`~suspension_tf.linearize_batch`. Each design's iterates depend on that design alone
+(every operation is elementwise), so a row of a batch equals the scalar call to rounding:
+numpy's vectorised exp and log may differ from their scalar path in the last bit, which the
+iterations carry to at most a few 1e-11 (measured in ``tests/test_batch.py``).
+
+The map (λ, k) → (λ', k'), Eq. 7–24:
+
+1. the deflection and velocity variances of the Eq. 24 car on the road, in closed form
+   (:func:`~suspension_tf.closed_forms.deflection_variances`);
+2. the velocity elements' equivalent damping at σ_ż2 (Eq. 8, 15) and their mean force;
+3. the displacement elements' mean deflection m and equivalent stiffness k at σ_z2
+   (Eq. 20–22, or the full gas law), with the expected strut force zero.
+
+Newton's method on x = (log λ, log k) with a forward-difference Jacobian and backtracking,
+started from the white-road closed form of λ (Eq. 33) and k = k1.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .closed_forms import deflection_variances, white_road_damping
+from .errors import (
+    ConvergenceError,
+    GasVolumeExhaustedError,
+    NoRealSolutionError,
+    UnstableSystemError,
+)
+
+__all__ = ["Problem", "Solution", "build_problem", "solve"]
+
+_FD_STEP = 1e-7  # forward-difference step in log λ and log k
+_MIN_STEP = 1e-3  # smallest backtracking factor before giving up
+_RETRYABLE = (NoRealSolutionError, GasVolumeExhaustedError)
+
+
+@dataclass
+class Problem:
+    """The designs: car and road arrays of length n, and the strut's force elements.
+
+    Attributes
+    ----------
+    m1, m2, kt, gravity : ndarray
+        Unsprung and sprung mass (kg), tire stiffness (N/m), g (m/s²).
+    intensity : ndarray
+        Road-velocity intensity W, m²/s.
+    cutoff : ndarray
+        Road filter pole a, rad/s (0: white-velocity road).
+    velocity_elements : list
+        Elements with ``damping(idx, sigma_v) -> (λ_i, mean force)``.
+    spring : object
+        The displacement element, with ``solve_mean(idx, sigma_z, load) -> (m, k, failures)``.
+    k1 : ndarray
+        Small-deflection stiffness, N/m: the starting k.
+    start_damping : ndarray
+        Starting λ, N·s/m.
+    """
+
+    m1: np.ndarray
+    m2: np.ndarray
+    kt: np.ndarray
+    gravity: np.ndarray
+    intensity: np.ndarray
+    cutoff: np.ndarray
+    velocity_elements: list
+    spring: object
+    k1: np.ndarray
+    start_damping: np.ndarray
+
+    @property
+    def n(self) -> int:
+        return self.m1.size
+
+
+@dataclass
+class Solution:
+    """Per-design results of :func:`solve` (NaN where a design failed).
+
+    ``damping_parts`` holds each velocity element's share of λ (N·s/m), in the order of
+    ``Problem.velocity_elements``. ``error`` is the exception class (None where solved) and
+    ``message`` its sentence. ``history`` (if asked for) lists, per design, the iterates
+    ``(λ, k, residual)``.
+    """
+
+    damping: np.ndarray
+    stiffness: np.ndarray
+    mean_deflection: np.ndarray
+    deflection_std: np.ndarray
+    velocity_std: np.ndarray
+    damping_parts: list
+    iterations: np.ndarray
+    converged: np.ndarray
+    residual: np.ndarray
+    error: np.ndarray
+    message: np.ndarray
+    history: list | None = field(default=None)
+
+    def raise_for(self, i: int):
+        """Raise design i's error, if it has one."""
+        err = self.error[i]
+        if err is None:
+            return
+        if err is ConvergenceError:
+            raise ConvergenceError(self.message[i], history=tuple(self.history[i] or ()))
+        raise err(self.message[i])
+
+
+class _Evaluation:
+    """The map at a set of points: residual f = log(map(x)) - x and the intermediate values.
+
+    ``fail`` marks the points where the map has no value; ``error`` and ``message`` (None
+    when nothing failed) give each failing point's exception class and message.
+    """
+
+    __slots__ = ("error", "f", "fail", "m", "message", "parts", "sv", "sz")
+
+    def __init__(self, problem: Problem, idx, x):
+        ex = np.exp(x)
+        lam, k = ex[:, 0], ex[:, 1]
+        p = problem
+        var_z, var_v = deflection_variances(
+            p.m1[idx], p.m2[idx], p.kt[idx], k, lam, p.intensity[idx], p.cutoff[idx]
+        )
+        good = (var_z > 0.0) & (var_v > 0.0) & np.isfinite(var_z * var_v)
+        if not good.all():
+            var_z = np.where(good, var_z, 1.0)
+            var_v = np.where(good, var_v, 1.0)
+        sz, sv = np.sqrt(var_z), np.sqrt(var_v)
+        parts = []
+        load = None
+        for element in p.velocity_elements:
+            lam_i, mean_force = element.damping(idx, sv)
+            parts.append(lam_i)
+            if mean_force is not None:
+                load = -mean_force if load is None else load - mean_force
+        lam_new = parts[0] if len(parts) == 1 else sum(parts[1:], parts[0])
+        m, k_new, failures = p.spring.solve_mean(idx, sz, 0.0 if load is None else load)
+        f = np.empty_like(x)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            f[:, 0] = np.log(lam_new)
+            f[:, 1] = np.log(k_new)
+        f -= x
+        self.fail = ~good
+        self.error = self.message = None
+        if failures or not good.all():
+            self.error = np.full(idx.size, None, dtype=object)
+            self.message = np.full(idx.size, None, dtype=object)
+            if not good.all():
+                self.error[~good] = UnstableSystemError
+                self.message[~good] = _unstable_messages(p, idx, lam, k, ~good)
+            for failure in failures:
+                new = failure.mask & ~self.fail
+                if new.any():
+                    self.error[new] = failure.error
+                    for j in np.flatnonzero(new):
+                        self.message[j] = failure.message
+                    self.fail |= new
+            f[self.fail] = np.nan
+        self.f, self.parts, self.m, self.sz, self.sv = f, parts, m, sz, sv
+
+    def retryable(self):
+        """Points that failed with no real solution or an exhausted gas volume."""
+        if self.error is None:
+            return self.fail
+        return np.array([e in _RETRYABLE for e in self.error], dtype=bool)
+
+    def text(self, j) -> str:
+        """The message of failing point j (element messages are formatted here, once)."""
+        msg = self.message[j]
+        return msg(j) if callable(msg) else msg
+
+
+def _unstable_messages(p, idx, lam, k, mask):
+    out = []
+    for j in np.flatnonzero(mask):
+        i = idx[j]
+        out.append(
+            f"the equivalent linear system has no finite stationary variance at "
+            f"lambda = {lam[j]:.6g} N*s/m, k = {k[j]:.6g} N/m: with sprung mass "
+            f"m2 = {p.m2[i]:.6g} kg, unsprung mass m1 = {p.m1[i]:.6g} kg, tire stiffness "
+            f"kt = {p.kt[i]:.6g} N/m and road intensity W = {p.intensity[i]:.6g} m^2/s "
+            f"its variances over- or underflow double precision"
+        )
+    return out
+
+
+def _worst(f):
+    """Largest relative mismatch max |λ'/λ - 1|, |k'/k - 1| of each row of residuals."""
+    return np.max(np.abs(np.expm1(f)), axis=1)
+
+
+def solve(problem: Problem, *, tol: float, max_iter: int, history: bool = False) -> Solution:
+    """Newton's method on (log λ, log k) for every design of ``problem``; failures are marked.
+
+    A design fails with the error its map raised at the current point (or, in the
+    finite-difference Jacobian, at both the forward and the backward point; or in
+    backtracking, once the step has been halved below 1e-3), or with
+    :class:`ConvergenceError` after ``max_iter`` iterations.
+    """
+    n = problem.n
+    x = np.column_stack([np.log(problem.start_damping), np.log(problem.k1)])
+    everyone = np.arange(n)
+    ev = _Evaluation(problem, everyone, x)
+    f = ev.f
+    parts = [q.copy() for q in ev.parts]
+    m, sz, sv = ev.m.copy(), ev.sz.copy(), ev.sv.copy()
+    error = np.full(n, None, dtype=object)
+    message = np.full(n, None, dtype=object)
+    for j in np.flatnonzero(ev.fail):
+        error[j], message[j] = ev.error[j], ev.text(j)
+    active = ~ev.fail
+    converged = np.zeros(n, dtype=bool)
+    iterations = np.zeros(n, dtype=np.int64)
+    hist = [[] for _ in range(n)] if history else None
+    last_err = np.full(n, np.nan)
+
+    def fail(i_designs, ev_points, evaluation):
+        # the first failure of a design is the one it reports (the scalar loop raised there)
+        for i, j in zip(i_designs, ev_points):
+            if error[i] is None:
+                error[i], message[i] = evaluation.error[j], evaluation.text(j)
+                active[i] = False
+
+    for it in range(1, max_iter + 1):
+        act = np.flatnonzero(active)
+        if act.size == 0:
+            break
+        err = _worst(f[act])
+        last_err[act] = err
+        if hist is not None:
+            lk = np.exp(x[act])
+            for i, (lam_i, k_i), e in zip(act, lk, err):
+                hist[i].append((float(lam_i), float(k_i), float(e)))
+        done = err <= tol
+        converged[act[done]] = True
+        iterations[act[done]] = it - 1
+        active[act[done]] = False
+        act = act[~done]
+        if act.size == 0:
+            break
+        # forward-difference Jacobian, both columns in one evaluation; where the forward point
+        # has no real solution or leaves the gas volume, a backward difference instead
+        na = act.size
+        xp = np.concatenate([x[act], x[act]])
+        xp[:na, 0] += _FD_STEP
+        xp[na:, 1] += _FD_STEP
+        evp = _Evaluation(problem, np.concatenate([act, act]), xp)
+        retryable = evp.retryable()
+        jac = np.empty((na, 2, 2))
+        jac[:, :, 0] = (evp.f[:na] - f[act]) / _FD_STEP
+        jac[:, :, 1] = (evp.f[na:] - f[act]) / _FD_STEP
+        retry = np.flatnonzero(evp.fail & retryable)
+        evb = None
+        if retry.size:
+            xb = xp[retry].copy()
+            xb[np.arange(retry.size), retry // na] -= 2.0 * _FD_STEP
+            evb = _Evaluation(problem, act[retry % na], xb)
+            jac[retry % na, :, retry // na] = (f[act[retry % na]] - evb.f) / _FD_STEP
+        for col in (0, 1):
+            points = np.arange(col * na, (col + 1) * na)
+            hard = points[evp.fail[points] & ~retryable[points]]
+            fail(act[hard % na], hard, evp)
+            if evb is not None:
+                back = np.flatnonzero(evb.fail & (retry // na == col))
+                fail(act[retry[back] % na], back, evb)
+        sel = active[act]
+        act, jac = act[sel], jac[sel]
+        if act.size == 0:
+            continue
+        fa = f[act]
+        det = jac[:, 0, 0] * jac[:, 1, 1] - jac[:, 0, 1] * jac[:, 1, 0]
+        ok = np.isfinite(det) & (det != 0.0)
+        safe = np.where(ok, det, 1.0)
+        dx = np.empty_like(fa)
+        dx[:, 0] = -(jac[:, 1, 1] * fa[:, 0] - jac[:, 0, 1] * fa[:, 1]) / safe
+        dx[:, 1] = -(-jac[:, 1, 0] * fa[:, 0] + jac[:, 0, 0] * fa[:, 1]) / safe
+        dx[~ok] = fa[~ok]  # a singular Jacobian: one plain fixed-point step
+        # backtracking: halve t until the map can be evaluated and the residual does not grow
+        t = np.ones(act.size)
+        pending = np.arange(act.size)
+        fmax = np.max(np.abs(fa), axis=1)
+        while pending.size:
+            rows = act[pending]
+            xt = x[rows] + t[pending, None] * dx[pending]
+            evt = _Evaluation(problem, rows, xt)
+            small = t[pending] < _MIN_STEP
+            grew = np.max(np.abs(evt.f), axis=1) > fmax[pending]
+            accept = ~evt.fail & (~grew | small)
+            terminal = evt.fail & small
+            if accept.any():
+                a = np.flatnonzero(accept)
+                ia = rows[a]
+                x[ia] = xt[a]
+                f[ia] = evt.f[a]
+                for q_all, q_new in zip(parts, evt.parts):
+                    q_all[ia] = q_new[a]
+                m[ia], sz[ia], sv[ia] = evt.m[a], evt.sz[a], evt.sv[a]
+            if terminal.any():
+                tj = np.flatnonzero(terminal)
+                fail(rows[tj], tj, evt)
+            again = ~accept & ~terminal
+            t[pending[again]] *= 0.5
+            pending = pending[again]
+
+    for i in np.flatnonzero(active):
+        error[i] = ConvergenceError
+        message[i] = (
+            f"statistical linearization did not converge in {max_iter} iterations "
+            f"(relative residual {last_err[i]:.3g} > tol {tol:.3g})"
+        )
+    solved = converged
+    nan = np.where(solved, 0.0, np.nan)
+    lam, k = np.exp(x[:, 0]) + nan, np.exp(x[:, 1]) + nan
+    return Solution(
+        damping=lam,
+        stiffness=k,
+        mean_deflection=m + nan,
+        deflection_std=sz + nan,
+        velocity_std=sv + nan,
+        damping_parts=[q + nan for q in parts],
+        iterations=iterations,
+        converged=converged,
+        residual=np.where(solved, _worst(np.where(np.isfinite(f), f, 0.0)), np.nan),
+        error=error,
+        message=message,
+        history=hist,
+    )
+
+
+def start_damping(hydraulic_damping, friction_force, tire_stiffness, intensity):
+    """Starting λ: the white-road closed form (exact there, close on a filtered road)."""
+    return np.atleast_1d(
+        white_road_damping(hydraulic_damping, friction_force, tire_stiffness, intensity)
+    )
+
+
+def build_problem(params: dict, intensity, cutoff, spring: str, nodes: int = 20) -> Problem:
+    """The paper's strut (gas spring, orifice, Coulomb friction) for arrays of designs.
+
+    Parameters
+    ----------
+    params : dict of ndarray
+        The fields of :class:`~suspension_tf.HydropneumaticSuspension`, equal-length arrays.
+    intensity, cutoff : ndarray
+        Road-velocity intensity W (m²/s) and filter pole a (rad/s, 0 for a white road).
+    spring : {"taylor", "gaussian"}
+    nodes : int
+        Gauss–Hermite nodes of the Gaussian spring.
+    """
+    from .elements import CoulombFriction, GaussianGasSpring, OrificeDamper, TaylorGasSpring
+
+    m1, m2, kt = params["unsprung_mass"], params["sprung_mass"], params["tire_stiffness"]
+    g, n = params["gravity"], params["polytropic_index"]
+    area, volume = params["piston_area"], params["gas_volume"]
+    weight = m2 * g
+    ratio = area / volume
+    k1 = weight * n * ratio
+    k2 = weight * n * (n + 1.0) / 2.0 * ratio * ratio
+    if spring == "taylor":
+        element = TaylorGasSpring(k1, k2, volume, area, n)
+    else:
+        element = GaussianGasSpring(n, volume / area, weight, k1, k2, volume, area, nodes)
+    r, ff = params["hydraulic_damping"], params["friction_force"]
+    return Problem(
+        m1=m1,
+        m2=m2,
+        kt=kt,
+        gravity=g,
+        intensity=intensity,
+        cutoff=cutoff,
+        velocity_elements=[OrificeDamper(r), CoulombFriction(ff)],
+        spring=element,
+        k1=k1,
+        start_damping=start_damping(r, ff, kt, intensity),
+    )
