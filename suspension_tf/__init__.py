@@ -23,6 +23,7 @@ from .quarter_car import RESPONSES, DimensionlessParameters, QuarterCar, transfe
 from .road import REFERENCE_SPATIAL_FREQUENCY, ROAD_CLASSES, ISO8608Road
 from .spectra import (
     Covariance,
+    batch_rms,
     ResponseSpectra,
     covar,
     output_covariance,
@@ -30,6 +31,7 @@ from .spectra import (
     rms_james,
     rms_lyapunov,
     rms_quadrature,
+    weighted_rms,
 )
 
 __version__ = "0.1.0"
@@ -55,6 +57,7 @@ __all__ = [
     "ResponseSpectra",
     "SuspensionTFError",
     "UnstableSystemError",
+    "batch_rms",
     "car_variances",
     "covar",
     "james_integral",
@@ -68,5 +71,6 @@ __all__ = [
     "sweep",
     "transfer_polynomials",
     "white_road_damping",
+    "weighted_rms",
     "white_road_variances",
 ]

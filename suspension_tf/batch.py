@@ -215,16 +215,18 @@ def _describe(value, arr):
 
 
 def _first_bad(name, arr, ok, rule):
+    ok = np.asarray(ok)
+    if ok.all():
+        return
+    if arr.ndim == 0:
+        raise ParameterError(f"{name} must be {rule}, got {float(arr)!r}")
     bad = np.argwhere(~ok)
-    if bad.size:
-        shown = [tuple(int(i) for i in b) if arr.ndim > 1 else int(b[0]) for b in bad[:5]]
-        first = arr[tuple(bad[0])] if arr.ndim else arr
-        more = f" (and {len(bad) - 5} more)" if len(bad) > 5 else ""
-        raise ParameterError(
-            f"{name} must be {rule}; {len(bad)} value(s) are not, first at index "
-            f"{shown[0] if arr.ndim else '()'}: {float(first)!r}; offending indices "
-            f"{shown}{more}"
-        )
+    shown = [tuple(int(i) for i in b) if arr.ndim > 1 else int(b[0]) for b in bad[:5]]
+    more = f" (and {len(bad) - 5} more)" if len(bad) > 5 else ""
+    raise ParameterError(
+        f"{name} must be {rule}; {len(bad)} value(s) are not, first at index {shown[0]}: "
+        f"{float(arr[tuple(bad[0])])!r}; offending indices {shown}{more}"
+    )
 
 
 def _validate_array(name, arr):
@@ -274,7 +276,7 @@ def prepare(params, *, defaults=None, stroke=None):
             bad = np.argwhere(~known)
             raise ParameterError(
                 f"road_class must be one of {', '.join(ROAD_CLASSES)}; first bad value "
-                f"{raw[tuple(bad[0])]!r} at index {tuple(int(i) for i in bad[0])}"
+                f"{str(raw[tuple(bad[0])])!r} at index {tuple(int(i) for i in bad[0])}"
             )
         classes = upper
         arrays["roughness"] = np.vectorize(ROAD_CLASSES.__getitem__, otypes=[float])(upper)

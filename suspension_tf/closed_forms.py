@@ -114,15 +114,21 @@ def white_road_damping(hydraulic_damping, friction_force, tire_stiffness, intens
     beta = SQRT_2_OVER_PI * np.asarray(friction_force, dtype=float) / c
     # Newton from the upper bound β + α^(1/3): f = u³ - βu² - α is increasing and convex to the
     # right of its only positive root, so the iterates fall monotonically onto it.
-    u = beta + np.cbrt(alpha)
+    shape = np.shape(beta + np.cbrt(alpha))
+    u = np.array(beta + np.cbrt(alpha), dtype=float, ndmin=1)
+    beta, alpha = np.broadcast_to(beta, u.shape), np.broadcast_to(alpha, u.shape)
+    todo = np.arange(u.size)
     for _ in range(100):
-        f = u * u * (u - beta) - alpha
-        df = u * (3.0 * u - 2.0 * beta)
-        step = np.divide(f, df, out=np.zeros_like(u), where=df > 0)
-        u = u - step
-        if not np.any(np.abs(step) > 4e-16 * u):
+        # each element stops on its own, so its root does not depend on the others
+        ut, bt = u.flat[todo], beta.flat[todo]
+        f = ut * ut * (ut - bt) - alpha.flat[todo]
+        df = ut * (3.0 * ut - 2.0 * bt)
+        step = np.divide(f, df, out=np.zeros_like(ut), where=df > 0)
+        u.flat[todo] = ut - step
+        todo = todo[np.abs(step) > 4e-16 * ut]
+        if todo.size == 0:
             break
-    lam = u * u
+    lam = (u * u).reshape(shape)
     return float(lam) if np.ndim(lam) == 0 else lam
 
 
@@ -200,6 +206,8 @@ def car_variances(m1, m2, kt, k, lam, intensity, cutoff, gravity):
     >>> float(v["suspension_velocity"]) == 0.01 * 7.8e5 / (2 * 3.0e4)   # W kt / (2 λ)
     True
     """
+    if np.ndim(cutoff) == 0 and cutoff == 0.0:
+        return _white_car_variances(m1, m2, kt, k, lam, intensity, gravity)
     a = cutoff
     big_m = m1 + m2
     q = _q(m1, m2, kt, k, lam, a)
@@ -219,6 +227,22 @@ def car_variances(m1, m2, kt, k, lam, intensity, cutoff, gravity):
         "body_acceleration": half * kt * (k * k * nz + lam * lam * kt * nv) / (m2 * m2),
         "suspension_deflection": half * kt * nz,
         "suspension_velocity": half * kt * kt * nv,
+        "tire_deflection": tire,
+        "relative_dynamic_load": tire * (kt / (big_m * gravity)) ** 2,
+    }
+
+
+def _white_car_variances(m1, m2, kt, k, lam, intensity, gravity):
+    """:func:`car_variances` at a = 0 (white road velocity): the short forms."""
+    big_m = m1 + m2
+    h = intensity / (2.0 * lam)  # W / (2 λ)
+    hm = h / (m2 * m2)
+    b = ((k * big_m * big_m - kt * m1 * m2) ** 2 + kt * kt * m1 * m2**3) / big_m
+    tire = hm * (b + kt * lam * lam * big_m * big_m) / (kt * kt)
+    return {
+        "body_acceleration": hm * (k * k * big_m + lam * lam * kt),
+        "suspension_deflection": h * big_m,
+        "suspension_velocity": h * kt,
         "tire_deflection": tire,
         "relative_dynamic_load": tire * (kt / (big_m * gravity)) ** 2,
     }

@@ -139,7 +139,8 @@ class TaylorGasSpring:
         disc = k1 * k1 - 4.0 * k2 * (k2 * sigma * sigma - load)
         bad = ~(disc > 0.0)
         k = np.sqrt(np.where(bad, 1.0, disc) if bad.any() else disc)
-        m = (k - k1) / (2.0 * k2)
+        # (k - k1)/(2 k2) without its cancellation: k - k1 = (disc - k1²)/(k + k1)
+        m = -2.0 * (k2 * sigma * sigma - load) / (k + k1)
         failures = []
         if bad.any():
             limit = k1 / (2.0 * k2)
@@ -194,39 +195,51 @@ class GaussianGasSpring:
         self.nodes, self.weights = x, w / w.sum()
 
     def _moments(self, idx, m, sigma):
-        """E[r^-n] and E[r^(-n-1)] with r = 1 - z/L, and the logarithm of r (points × nodes)."""
+        """E[r^-n] - 1 and E[r^(-n-1)] by the rule, with r = 1 - z/L (points × nodes).
+
+        The first is summed as expm1(-n log1p(-z/L)), so that it keeps its relative precision
+        when the deflections are small against L (it is then of order (σ/L)²).
+        """
         n, lim = self.index[idx][:, None], self.limit[idx][:, None]
-        r = 1.0 - (m[:, None] + sigma[:, None] * self.nodes[None, :]) / lim
-        p = np.exp(-n * np.log(r))  # r^-n
-        return p @ self.weights, (p / r) @ self.weights
+        u = (m[:, None] + sigma[:, None] * self.nodes[None, :]) / lim
+        t = -n * np.log1p(-u)
+        # sums per row, not BLAS: a row then does not depend on how many rows there are
+        w = self.weights
+        return (np.expm1(t) * w).sum(axis=1), (np.exp(t) / (1.0 - u) * w).sum(axis=1)
 
     def mean_force(self, idx, m, sigma):
-        e0, _ = self._moments(idx, m, sigma)
-        return self.weight[idx] * (e0 - 1.0)
+        e0m1, _ = self._moments(idx, m, sigma)
+        return self.weight[idx] * e0m1
 
     def stiffness(self, idx, m, sigma):
         _, e1 = self._moments(idx, m, sigma)
         return self.weight[idx] * self.index[idx] / self.limit[idx] * e1
 
     def solve_mean(self, idx, sigma, load):
-        """(m, k, failures) with ``E[F](m) = load``, by Newton's method on log E[r^-n]."""
+        """(m, k, failures) with ``E[F](m) = load``, by Newton's method on E[r^-n] - 1."""
         n, lim, wgt = self.index[idx], self.limit[idx], self.weight[idx]
         reach = self.nodes[-1] * sigma
-        target = np.log1p(load / wgt) if np.any(load) else np.zeros_like(sigma)
+        target = load / wgt if np.any(load) else np.zeros_like(sigma)
         m0 = -self.k2[idx] * sigma * sigma / self.k1[idx]
         m = m0.copy()
         bad = np.zeros(m.shape, dtype=bool)
         todo = np.arange(m.size)
+        last = np.full(m.size, np.inf)
         for _ in range(60):
             out = m[todo] + reach[todo] >= lim[todo]
             bad[todo[out]] = True
             todo = todo[~out]
             if todo.size == 0:
                 break
-            e0, e1 = self._moments(idx[todo], m[todo], sigma[todo])
-            step = (np.log(e0) - target[todo]) / (n[todo] * e1 / (lim[todo] * e0))
+            e0m1, e1 = self._moments(idx[todo], m[todo], sigma[todo])
+            step = (e0m1 - target[todo]) / (n[todo] * e1 / lim[todo])
             m[todo] -= step
-            todo = todo[np.abs(step) > 1e-15 * lim[todo]]
+            size = np.abs(step)
+            # quadratic convergence: stop at a relative step of 1e-13, or once the steps stop
+            # shrinking (the rounding floor of the node sum)
+            going = (size > 1e-13 * np.abs(m[todo])) & (size < 0.5 * last[todo])
+            last[todo] = size
+            todo = todo[going]
             if todo.size == 0:
                 break
         bad |= m + reach >= lim

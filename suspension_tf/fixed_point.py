@@ -2,9 +2,10 @@
 
 One implementation serves :func:`~suspension_tf.linearize` (a batch of one) and
 :func:`~suspension_tf.linearize_batch`. Each design's iterates depend on that design alone
-(every operation is elementwise), so a row of a batch equals the scalar call to rounding:
-numpy's vectorised exp and log may differ from their scalar path in the last bit, which the
-iterations carry to at most a few 1e-11 (measured in ``tests/test_batch.py``).
+(every operation is elementwise or a per-row sum, each design stops iterating on its own),
+so a row of a batch equals the scalar call bit for bit (``tests/test_batch.py``). Keep it so:
+a BLAS product over rows, or an iteration that runs on until the slowest design converges,
+would make a design's last bits depend on its neighbours.
 
 The map (λ, k) → (λ', k'), Eq. 7–24:
 

@@ -365,7 +365,7 @@ class QuarterCar:
 
         return response_psd(self, road, frequencies)
 
-    def rms(self, road, method: str = "lyapunov") -> dict[str, float]:
+    def rms(self, road, method: str = "lyapunov", weighted: bool = False) -> dict[str, float]:
         """RMS of each of the five responses on ``road`` (SI units; load dimensionless).
 
         Parameters
@@ -374,6 +374,8 @@ class QuarterCar:
         method : {"lyapunov", "james", "quadrature"}, optional
             Lyapunov equation of the road-augmented system, James/Åström integral of the
             rational spectrum, or adaptive quadrature of the PSD.
+        weighted : bool, optional
+            Add ``weighted_body_acceleration``, the ISO 2631-1 Wk-weighted RMS (m/s²).
 
         Examples
         --------
@@ -385,4 +387,4 @@ class QuarterCar:
         """
         from .spectra import rms
 
-        return rms(self, road, method=method)
+        return rms(self, road, method=method, weighted=weighted)

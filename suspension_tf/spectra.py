@@ -30,6 +30,7 @@ from .quarter_car import RESPONSES, transfer_polynomials
 
 __all__ = [
     "Covariance",
+    "batch_rms",
     "ResponseSpectra",
     "covar",
     "output_covariance",
@@ -38,6 +39,7 @@ __all__ = [
     "rms_james",
     "rms_lyapunov",
     "rms_quadrature",
+    "weighted_rms",
 ]
 
 METHODS = ("lyapunov", "james", "quadrature")
@@ -296,12 +298,196 @@ def rms_quadrature(car, road, rtol: float = 1e-12) -> dict[str, float]:
     return out
 
 
-def rms(car, road, method: str = "lyapunov") -> dict[str, float]:
-    """RMS of the five responses by ``method`` in {"lyapunov", "james", "quadrature"}."""
+def rms(car, road, method: str = "lyapunov", weighted: bool = False) -> dict[str, float]:
+    """RMS of the five responses by ``method`` in {"lyapunov", "james", "quadrature"}.
+
+    With ``weighted=True`` the dict also has ``weighted_body_acceleration`` (m/s², ISO 2631-1
+    Wk), by the same route (``"james"`` uses the causal-spectrum solve of
+    :func:`~suspension_tf.weighting.weighted_variance`).
+    """
     if method == "lyapunov":
-        return rms_lyapunov(car, road)
-    if method == "james":
-        return rms_james(car, road)
-    if method == "quadrature":
-        return rms_quadrature(car, road)
-    raise ParameterError(f"method must be one of {METHODS}, got {method!r}")
+        out = rms_lyapunov(car, road)
+    elif method == "james":
+        out = rms_james(car, road)
+    elif method == "quadrature":
+        out = rms_quadrature(car, road)
+    else:
+        raise ParameterError(f"method must be one of {METHODS}, got {method!r}")
+    if weighted:
+        wmethod = "closed_form" if method == "james" else method
+        out["weighted_body_acceleration"] = weighted_rms(car, road, method=wmethod)
+    return out
+
+
+WEIGHTED_METHODS = ("lyapunov", "quadrature", "closed_form")
+
+
+def weighted_rms(car, road, method: str = "lyapunov", weighting: str = "k") -> float:
+    """ISO 2631-1 frequency-weighted RMS of the body acceleration, m/s².
+
+    Parameters
+    ----------
+    car : QuarterCar
+    road : ISO8608Road
+    method : {"lyapunov", "quadrature", "closed_form"}, optional
+        ``"lyapunov"``: the weighting as a cascade of second-order sections
+        (:func:`~suspension_tf.weighting.weighting_filter`) in series with the road-driven
+        car, and the Lyapunov equation of the whole. ``"quadrature"``: adaptive quadrature of
+        ``|W(j2πf)|² G_acc(f)`` over [0, ∞) Hz. ``"closed_form"``: the causal-spectrum solve
+        of :func:`~suspension_tf.weighting.weighted_variance` (what the batched engine uses).
+    weighting : {"k", "d"}, optional
+        Wk (vertical, the default) or Wd.
+
+    Examples
+    --------
+    >>> from suspension_tf import ISO8608Road, QuarterCar
+    >>> car = QuarterCar.from_dimensionless(0.3, 0.2, 5.0, 60.0)
+    >>> road = ISO8608Road("C")
+    >>> a = weighted_rms(car, road)
+    >>> round(a / weighted_rms(car, road, method="closed_form"), 8)
+    1.0
+    """
+    from .weighting import frequency_weighting, weighting_matrices
+
+    if method == "closed_form":
+        from .metrics import weighted_acceleration_variance
+
+        if weighting not in ("k", "Wk", "wk"):
+            raise ParameterError("method='closed_form' is implemented for Wk only")
+        var = weighted_acceleration_variance(
+            car.unsprung_mass, car.sprung_mass, car.tire_stiffness, car.stiffness,
+            car.damping, road.velocity_intensity, road.cutoff_angular_frequency,
+            filtered=road.model == "filtered",
+        )  # fmt: skip
+        return math.sqrt(float(var[0]))
+    a, b, c = augmented_matrices(car, road)
+    c_acc = c[RESPONSES.index("body_acceleration") : RESPONSES.index("body_acceleration") + 1]
+    if method == "lyapunov":
+        aw, bw, cw, dw = weighting_matrices(weighting)
+        n, nw = a.shape[0], aw.shape[0]
+        big_a = np.block([[a, np.zeros((n, nw))], [bw @ c_acc, aw]])
+        big_b = np.vstack([b, np.zeros((nw, 1))])
+        big_c = np.hstack([dw @ c_acc, cw])
+        p = _state_covariance(big_a, big_b, np.eye(1))
+        return math.sqrt(float((big_c @ p @ big_c.T)[0, 0]))
+    if method != "quadrature":
+        raise ParameterError(f"method must be one of {WEIGHTED_METHODS}, got {method!r}")
+    poles = np.linalg.eigvals(a)
+    marks = {0.4, 2.37, 3.35, 12.5, 100.0}
+    for p_ in poles:
+        for w in (abs(p_.imag), abs(p_)):
+            if w > 0:
+                marks.add(w / (2 * math.pi))
+    edges = [0.0, *sorted(marks)]
+    eye = np.eye(a.shape[0])
+
+    def integrand(f):
+        s = 2j * math.pi * f
+        h = c_acc[0] @ np.linalg.solve(s * eye - a, b[:, 0])
+        wk = frequency_weighting(f, weighting)
+        return 2.0 * (abs(h) ** 2) * abs(wk) ** 2  # one-sided per Hz, unit intensity: 2|H|²
+
+    total = sum(
+        scipy.integrate.quad(integrand, lo, hi, epsabs=0.0, epsrel=1e-12, limit=400)[0]
+        for lo, hi in itertools.pairwise(edges)
+    )
+    total += scipy.integrate.quad(integrand, edges[-1], np.inf, epsabs=0.0, epsrel=1e-12,
+                                  limit=400)[0]  # fmt: skip
+    return math.sqrt(total)
+
+
+def batch_rms(
+    road,
+    *,
+    sprung_mass=None,
+    unsprung_mass=None,
+    tire_stiffness=None,
+    stiffness=None,
+    damping=None,
+    damping_ratio=None,
+    frequency_ratio=None,
+    mass_ratio=None,
+    tire_frequency=None,
+    gravity=None,
+    weighted: bool = False,
+) -> dict:
+    """RMS of the five responses of arrays of linear cars on ``road``, in closed form.
+
+    Give the cars either physically, (``sprung_mass`` kg, ``unsprung_mass`` kg,
+    ``tire_stiffness`` N/m, ``stiffness`` N/m, ``damping`` N·s/m), or by the paper's
+    characteristic parameters (``damping_ratio`` ξe, ``frequency_ratio`` γ, ``mass_ratio`` μ,
+    ``tire_frequency`` ωt in rad/s), which fix every response. Arrays broadcast.
+
+    Parameters
+    ----------
+    road : ISO8608Road
+    gravity : array_like, optional
+        g, m/s² (for the relative dynamic load); standard gravity by default.
+    weighted : bool, optional
+        Also the ISO 2631-1 Wk-weighted body acceleration (costs a 5×5 solve per car).
+
+    Returns
+    -------
+    dict of ndarray
+        The responses of :data:`~suspension_tf.quarter_car.RESPONSES` (m/s², m, m/s, m, 1),
+        of the broadcast shape; equal to :meth:`QuarterCar.rms` to about 1e-14.
+
+    Examples
+    --------
+    >>> from suspension_tf import ISO8608Road
+    >>> r = batch_rms(ISO8608Road("C"), damping_ratio=[0.2, 0.3], frequency_ratio=0.2,
+    ...               mass_ratio=5.0, tire_frequency=60.0)
+    >>> r["body_acceleration"].shape
+    (2,)
+    """
+    from .closed_forms import car_variances
+    from .metrics import weighted_acceleration_variance
+    from .parameters import STANDARD_GRAVITY
+
+    physical = (sprung_mass, unsprung_mass, tire_stiffness, stiffness, damping)
+    dimless = (damping_ratio, frequency_ratio, mass_ratio, tire_frequency)
+    names_p = ("sprung_mass", "unsprung_mass", "tire_stiffness", "stiffness", "damping")
+    names_d = ("damping_ratio", "frequency_ratio", "mass_ratio", "tire_frequency")
+    if all(v is not None for v in physical) and all(v is None for v in dimless):
+        arrays = [_positive_array(n, v) for n, v in zip(names_p, physical)]
+        m2, m1, kt, k, lam = arrays
+    elif all(v is not None for v in dimless) and all(v is None for v in physical):
+        xi, gam, mu, wt = (_positive_array(n, v) for n, v in zip(names_d, dimless))
+        m1 = np.ones(())
+        m2 = mu * m1
+        kt = m1 * wt**2
+        w0 = gam * wt
+        k = m2 * w0**2
+        lam = 2.0 * xi * m2 * w0
+    else:
+        raise ParameterError(
+            "give either all of sprung_mass, unsprung_mass, tire_stiffness, stiffness, damping "
+            "or all of damping_ratio, frequency_ratio, mass_ratio, tire_frequency"
+        )
+    g = STANDARD_GRAVITY if gravity is None else _positive_array("gravity", gravity)
+    try:
+        m1, m2, kt, k, lam, g = np.broadcast_arrays(m1, m2, kt, k, lam, g)
+    except ValueError:
+        raise ParameterError("the car parameter arrays do not broadcast together") from None
+    w, a = road.velocity_intensity, road.cutoff_angular_frequency
+    out = {n: np.sqrt(v) for n, v in car_variances(m1, m2, kt, k, lam, w, a, g).items()}
+    if weighted:
+        flat = [x.ravel() for x in (m1, m2, kt, k, lam)]
+        var = weighted_acceleration_variance(*flat, w, a, filtered=road.model == "filtered")
+        out["weighted_body_acceleration"] = np.sqrt(var).reshape(m1.shape)
+    return out
+
+
+def _positive_array(name, value):
+    arr = np.asarray(value)
+    if arr.dtype == bool or arr.dtype.kind not in "iuf":
+        raise ParameterError(f"{name} must be numeric, got {value!r}")
+    arr = arr.astype(float)
+    bad = ~(np.isfinite(arr) & (arr > 0))
+    if bad.any():
+        first = np.argwhere(bad)[0] if arr.ndim else ()
+        raise ParameterError(
+            f"{name} must be finite and > 0; first bad value {arr[tuple(first)]!r} at index "
+            f"{tuple(int(i) for i in first)}"
+        )
+    return arr

@@ -2,15 +2,19 @@
 
 import math
 
+import numpy as np
 import pytest
 import sympy as sp
 from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from suspension_tf import (
     DimensionlessParameters,
     ISO8608Road,
     QuarterCar,
+    car_variances,
     rms_lyapunov,
+    rms_quadrature,
     white_road_damping,
     white_road_variances,
 )
@@ -150,3 +154,94 @@ def test_eq32_equivalent_damping_in_paper_terms():
     )
     printed = 0.798 * ff * 2 * r * math.sqrt(mu * xi * gam / (s0 * wt))
     assert printed / lam3 > 1e4  # the printed form is not even dimensionally a damping
+
+
+# --- the filtered road: car_variances --------------------------------------------------------
+roads_any = st.builds(
+    ISO8608Road,
+    road_class=st.sampled_from("ABCDEF"),
+    speed=st.floats(2.0, 40.0),
+    model=st.sampled_from(["white", "filtered"]),
+    cutoff=st.floats(0.005, 0.05),
+)
+
+
+def _cf(car, road):
+    return car_variances(
+        car.unsprung_mass,
+        car.sprung_mass,
+        car.tire_stiffness,
+        car.stiffness,
+        car.damping,
+        road.velocity_intensity,
+        road.cutoff_angular_frequency,
+        car.gravity,
+    )
+
+
+@settings(max_examples=150)
+@given(quarter_cars(), roads_any)
+def test_car_variances_equal_quadrature_and_lyapunov(car, road):
+    """Independent references: adaptive quadrature of the PSD, and the Lyapunov equation."""
+    var = _cf(car, road)
+    quad = rms_quadrature(car, road)
+    lyap = rms_lyapunov(car, road)
+    for name in RESPONSES:
+        assert math.sqrt(var[name]) == pytest.approx(quad[name], rel=1e-9)
+        assert math.sqrt(var[name]) == pytest.approx(lyap[name], rel=1e-9)
+
+
+@pytest.mark.parametrize("model", ["filtered", "white"])
+@pytest.mark.parametrize("case", range(3))
+def test_car_variances_equal_octave_covar(model, case):
+    from .test_spectra import OCTAVE_CASES, _octave_reference
+
+    m2, m1, kt, k, c, gd, v, n00 = OCTAVE_CASES[case]
+    road = ISO8608Road(roughness=gd, speed=v, model=model, cutoff=n00)
+    car = QuarterCar(sprung_mass=m2, unsprung_mass=m1, tire_stiffness=kt, stiffness=k, damping=c)
+    var = _cf(car, road)
+    for name, ref in zip(RESPONSES, _octave_reference()[(model, case)]):
+        assert math.sqrt(var[name]) == pytest.approx(ref, rel=1e-12)
+
+
+def test_car_variances_lose_no_digits_over_extreme_parameters():
+    """Every term of the forms is positive: float64 agrees with 40-digit arithmetic to 1e-13
+    over 12 decades of each parameter (where the Lyapunov solver drifts by up to 1e-7)."""
+    mpmath = pytest.importorskip("mpmath")
+    mpmath.mp.dps = 40
+    rng = np.random.default_rng(42)
+    worst = 0.0
+    for _ in range(300):
+        m1, m2 = 10 ** rng.uniform(-1, 4, 2)
+        kt, k = 10 ** rng.uniform(2, 8, 2)
+        lam = 10 ** rng.uniform(0, 6)
+        w, a = 10 ** rng.uniform(-6, 0), rng.choice([0.0, 10 ** rng.uniform(-2, 1)])
+        got = car_variances(m1, m2, kt, k, lam, w, a, 9.81)
+        exact = car_variances(*(mpmath.mpf(float(x)) for x in (m1, m2, kt, k, lam, w, a)),
+                              mpmath.mpf(9.81))  # fmt: skip
+        for name in RESPONSES:
+            worst = max(worst, abs(float(got[name] / exact[name]) - 1.0))
+    assert worst < 1e-13
+
+
+def test_white_road_forms_are_the_limit_of_the_filtered_ones():
+    args = (650.0, 3250.0, 7.8e5, 2.7e5, 3.0e4, 0.013)
+    white = car_variances(*args, 0.0, 9.81)
+    near = car_variances(*args, 1e-9, 9.81)
+    # the general form evaluated at a = 0 (the white branch is a shortcut of it)
+    general = car_variances(*args, np.array([0.0]), 9.81)
+    for name in RESPONSES:
+        assert near[name] == pytest.approx(white[name], rel=1e-8)
+        assert float(general[name][0]) == pytest.approx(white[name], rel=1e-14)
+
+
+def test_white_road_damping_vectorised_equals_scalar_roots():
+    r = np.array([1.7e5, 0.0, 5e4, 1e6])
+    ff = np.array([0.0, 800.0, 300.0, 20.0])
+    lam = white_road_damping(r, ff, 7.8e5, 0.02)
+    for i in range(4):
+        c = math.sqrt(0.02 * 7.8e5 / 2)
+        alpha, beta = math.sqrt(8 / math.pi) * r[i] * c, math.sqrt(2 / math.pi) * ff[i] / c
+        roots = np.roots([1.0, -beta, 0.0, -alpha])
+        u = max(x.real for x in roots if abs(x.imag) < 1e-9 and x.real > 0)
+        assert lam[i] == pytest.approx(u * u, rel=1e-13)
