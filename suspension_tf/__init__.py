@@ -23,8 +23,8 @@ from .quarter_car import RESPONSES, DimensionlessParameters, QuarterCar, transfe
 from .road import REFERENCE_SPATIAL_FREQUENCY, ROAD_CLASSES, ISO8608Road
 from .spectra import (
     Covariance,
-    batch_rms,
     ResponseSpectra,
+    batch_rms,
     covar,
     output_covariance,
     response_psd,
@@ -70,7 +70,7 @@ __all__ = [
     "rms_quadrature",
     "sweep",
     "transfer_polynomials",
-    "white_road_damping",
     "weighted_rms",
+    "white_road_damping",
     "white_road_variances",
 ]

@@ -30,8 +30,8 @@ from .quarter_car import RESPONSES, transfer_polynomials
 
 __all__ = [
     "Covariance",
-    "batch_rms",
     "ResponseSpectra",
+    "batch_rms",
     "covar",
     "output_covariance",
     "response_psd",

@@ -95,7 +95,7 @@ def test_columns_units_and_shape():
     assert res.shape == (2, 3) and len(res) == 6
     for name in BATCH_COLUMNS:
         assert name in res.keys() and name in UNITS
-    for name in SUSPENSION_FIELDS + ("roughness", "speed"):
+    for name in (*SUSPENSION_FIELDS, "roughness", "speed"):
         assert name in res.keys()
     grid = res.grid("hydraulic_damping")
     assert np.all(grid[0] == 1e5) and np.all(grid[1] == 2e5)

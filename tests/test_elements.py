@@ -20,13 +20,16 @@ K1, K2, K3 = PAPER.taylor_coefficients
 ONE = np.array([0])
 
 
-def _taylor(**kw):
+def _taylor():
     return TaylorGasSpring([K1], [K2], [PAPER.gas_volume], [PAPER.piston_area], [1.4])
 
 
 def _gauss(nodes=20):
-    return GaussianGasSpring([1.4], [PAPER.gas_limit_deflection], [PAPER.sprung_mass * 9.80665],
-                             [K1], [K2], [PAPER.gas_volume], [PAPER.piston_area], nodes)  # fmt: skip
+    weight = PAPER.sprung_mass * 9.80665
+    return GaussianGasSpring(
+        [1.4], [PAPER.gas_limit_deflection], [weight], [K1], [K2], [PAPER.gas_volume],
+        [PAPER.piston_area], nodes,
+    )  # fmt: skip
 
 
 @pytest.mark.parametrize("sigma", [1e-9, 1e-6, 1e-3, 0.03, 0.067])
@@ -52,7 +55,7 @@ def test_taylor_mean_and_stiffness_to_full_precision(sigma, load):
 def test_taylor_beyond_its_limit_fails_with_the_numbers():
     limit = K1 / (2 * K2)
     assert limit == pytest.approx(PAPER.gas_volume / (2.4 * PAPER.piston_area), rel=1e-14)
-    m, k, fails = _taylor().solve_mean(ONE, np.array([1.01 * limit]), np.array([0.0]))
+    _, _, fails = _taylor().solve_mean(ONE, np.array([1.01 * limit]), np.array([0.0]))
     assert len(fails) == 1 and fails[0].error is NoRealSolutionError and fails[0].mask[0]
     text = fails[0].message(0)
     assert f"{limit:.4g} m" in text and "V0 = 0.002 m^3" in text and "A = 0.0123 m^2" in text
@@ -102,7 +105,7 @@ def test_gaussian_spring_rule_against_adaptive_quadrature():
 
 
 def test_gaussian_spring_leaving_the_gas_volume_fails_without_a_diverged_iterate():
-    m, k, fails = _gauss().solve_mean(ONE, np.array([0.03]), np.zeros(1))
+    _, _, fails = _gauss().solve_mean(ONE, np.array([0.03]), np.zeros(1))
     assert fails and fails[0].error is GasVolumeExhaustedError
     text = fails[0].message(0)
     assert "gas volume V0 = 0.002 m^3 is too small" in text
