@@ -32,8 +32,15 @@ P_KIND, P_K1, P_K2, P_LIMIT, P_WEIGHT, P_INDEX, P_VISCOUS, P_QUADRATIC, P_EPS, P
     10
 )
 SPRING_LINEAR, SPRING_TAYLOR, SPRING_GAS = 0.0, 1.0, 2.0
-# Layout of q: m1, m2, kt, phi, road step std, dt, load normaliser kt/((m1+m2) g)
+# Layout of q: m1, m2, kt, phi, road step std, dt, load normaliser kt/((m1+m2) g), stroke S
 N_OUT = 5  # body_acceleration, suspension_deflection, suspension_velocity, tire_deflection, load
+# Layout of acc: sums (5), sums of squares (5), count, then event counts of the recorded
+# samples: up-crossings of +S, down-crossings of -S, samples beyond ±S, samples with the
+# relative dynamic load below -1 (the tire force would be negative)
+N_ACC = 2 * N_OUT + 5
+A_COUNT, A_UP, A_DOWN, A_BEYOND, A_LIFT = 10, 11, 12, 13, 14
+# Layout of x: zr, zu, zs, żu, żs and the deflection z2 of the previous step (for crossings)
+N_STATE = 6
 STATUS_OK, STATUS_GAS_LIMIT, STATUS_NONFINITE = 0, 1, 2
 
 if HAVE_NUMBA:
@@ -99,12 +106,14 @@ if HAVE_NUMBA:
 
         x (R, 5) state; rng (R, 4) uint64 streams; spare (R, 2) Box–Muller cache; ``start`` the
         global index of the first step; samples with global index >= ``record_from`` are
-        accumulated in acc (R, 2*N_OUT + 1): sums, sums of squares, count. hist (H, 10) gets
+        accumulated in acc (R, N_ACC): sums, sums of squares, count and the event counts (see
+        the layout above; a crossing counts when both of its samples are recorded). hist (H, 10) gets
         time, the five outputs, zr, zu, zs and the road velocity of run 0 (H may be 0).
         status (R, 2): code and global step of a failure.
         """
         n_runs = x.shape[0]
         m1, m2, kt, phi, road_std, dt, load = q[0], q[1], q[2], q[3], q[4], q[5], q[6]
+        stroke = q[7]
         n_sub = weights.shape[0]
         n_hist = hist.shape[0]
         for i in prange(n_runs):
@@ -112,6 +121,7 @@ if HAVE_NUMBA:
                 continue
             s = rng[i]
             zr, zu, zs, vu, vs = x[i, 0], x[i, 1], x[i, 2], x[i, 3], x[i, 4]
+            z2_prev = x[i, 5]
             for k in range(n_steps):
                 g = 0.0
                 for j in range(n_sub):  # several fine draws make one coarse step (dt checks)
@@ -139,6 +149,15 @@ if HAVE_NUMBA:
                     acc[i, 8] += y3 * y3
                     acc[i, 9] += load * load * y3 * y3
                     acc[i, 10] += 1.0
+                    if gk > record_from:
+                        if z2_prev < stroke <= z2:
+                            acc[i, 11] += 1.0
+                        if z2_prev > -stroke >= z2:
+                            acc[i, 12] += 1.0
+                    if z2 > stroke or z2 < -stroke:
+                        acc[i, 13] += 1.0
+                    if load * y3 < -1.0:
+                        acc[i, 14] += 1.0
                     h = gk - record_from
                     if i == 0 and h < n_hist:
                         hist[h, 0] = gk * dt
@@ -151,6 +170,7 @@ if HAVE_NUMBA:
                         hist[h, 7] = zu
                         hist[h, 8] = zs
                         hist[h, 9] = (zr1 - zr) / dt
+                z2_prev = z2
                 a1u = (kt * (zr - zu) - f1) / m1
                 a1s = f1 / m2
                 zu2 = zu + dt * vu
@@ -178,6 +198,7 @@ if HAVE_NUMBA:
             x[i, 2] = zs
             x[i, 3] = vu
             x[i, 4] = vs
+            x[i, 5] = z2_prev
 
     @njit(cache=True)
     def first_normals(rng, spare, count):

@@ -37,9 +37,12 @@ from .errors import (
     MissingDependencyError,
     ParameterError,
     SuspensionTFError,
+    check_nonnegative,
+    check_positive,
 )
 from .linearization import linearize
 from .parameters import HydropneumaticSuspension
+from .progress import progress_bar
 from .quarter_car import RESPONSES, QuarterCar
 from .realisation import road_step_parameters
 from .road import ISO8608Road
@@ -129,7 +132,7 @@ def max_time_step(system, road: ISO8608Road | None = None) -> float:
     return min(tire, damping)
 
 
-def _spec(system, road, spring, dt, duration, transient, substeps=1):
+def _spec(system, road, spring, dt, duration, transient, substeps=1, stroke=None):
     if not _kernels.HAVE_NUMBA:
         raise MissingDependencyError(
             "the time-domain simulation needs numba: pip install 'suspension-tf[simulation]'"
@@ -164,7 +167,7 @@ def _spec(system, road, spring, dt, duration, transient, substeps=1):
     phi_f, s_f = road_step_parameters(road, fine)
     phi, s = road_step_parameters(road, dt)
     weights = tuple(phi_f ** (substeps - 1 - j) * s_f / s for j in range(substeps))
-    q = (m1, m2, kt, phi, s, dt, kt / ((m1 + m2) * g))
+    q = (m1, m2, kt, phi, s, dt, kt / ((m1 + m2) * g), math.inf if stroke is None else stroke)
     initial = 0.0 if road.model == "white" else math.sqrt(road.displacement_variance)
     return _Spec(tuple(p), q, weights, round(transient / dt), round(duration / dt),
                  initial)  # fmt: skip
@@ -182,15 +185,15 @@ def _seed_states(seed, runs):
 
 # --- one chunk of runs (runs anywhere: threads, processes, a cluster) ---------------------------
 def _run_chunk(spec: _Spec, states, history_steps: int = 0, progress=None):
-    """Run the ensemble ``states`` (R, 4); returns (acc (R, 11), status (R, 2), history)."""
+    """Run the ensemble ``states`` (R, 4); returns (acc (R, N_ACC), status (R, 2), history)."""
     states = np.array(states, dtype=np.uint64, copy=True)
     n_runs = states.shape[0]
     spare = np.zeros((n_runs, 2))
     g0 = _kernels.first_normals(states, spare, 1)[:, 0]
-    x = np.zeros((n_runs, 5))
+    x = np.zeros((n_runs, _kernels.N_STATE))
     x[:, 0] = x[:, 1] = x[:, 2] = spec.initial_road_std * g0  # body and wheel at rest on the road
     p, q, w = (np.array(v, dtype=float) for v in (spec.p, spec.q, spec.weights))
-    acc = np.zeros((n_runs, 2 * _kernels.N_OUT + 1))
+    acc = np.zeros((n_runs, _kernels.N_ACC))
     status = np.zeros((n_runs, 2), dtype=np.int64)
     hist = np.zeros((history_steps, 10))
     total = spec.n_transient + spec.n_record
@@ -219,25 +222,16 @@ def _raise_failures(status, dt, offset=0):
 
 
 class _Progress:
-    """A one-line progress bar on stderr."""
+    """Counts trajectory-steps into a tqdm bar (rate and ETA), or does nothing."""
 
     def __init__(self, total, enabled):
-        self.total, self.done, self.enabled = total, 0, enabled
-        self.t0 = time.perf_counter()
+        self.bar = progress_bar(total=total, enabled=enabled, unit="step")
 
     def __call__(self, n):
-        if not self.enabled:
-            return
-        self.done += n
-        frac = min(1.0, self.done / self.total)
-        bar = "#" * int(30 * frac)
-        rate = self.done / max(time.perf_counter() - self.t0, 1e-9)
-        sys.stderr.write(f"\r[{bar:<30s}] {100 * frac:5.1f}%  {rate:.3g} steps/s")
-        sys.stderr.flush()
+        self.bar.update(n)
 
     def close(self):
-        if self.enabled:
-            sys.stderr.write("\n")
+        self.bar.close()
 
 
 # --- results ----------------------------------------------------------------------------------
@@ -263,6 +257,15 @@ class MonteCarloResult:
         Wall time, s.
     per_run_mean, per_run_mean_square : ndarray
         (runs, 5) time averages of each run, for further statistics.
+    events, events_stderr : dict
+        Counted in time, with standard errors over runs: ``lift_off_probability`` (fraction
+        of samples with the relative dynamic load below -1) and, with a stroke,
+        ``bump_stop_rate`` (up-crossings of +S and down-crossings of -S by the deflection, per
+        km) and ``stroke_exceedance_probability`` (fraction of samples beyond ±S).
+    prediction_events : dict or None
+        The same metrics from the linearization's Gaussian response.
+    stroke : float or None
+        Available stroke S from static, m.
     """
 
     rms: dict
@@ -281,6 +284,10 @@ class MonteCarloResult:
     elapsed: float
     per_run_mean: np.ndarray = field(repr=False)
     per_run_mean_square: np.ndarray = field(repr=False)
+    events: dict = field(default_factory=dict)
+    events_stderr: dict = field(default_factory=dict)
+    prediction_events: dict | None = None
+    stroke: float | None = None
 
     @property
     def mean_deflection(self) -> float:
@@ -320,6 +327,12 @@ class MonteCarloResult:
             "seed": self.seed,
             "spring": self.spring,
             "elapsed": self.elapsed,
+            **{k: v for k, v in self.events.items()},
+            **{f"{k}_stderr": v for k, v in self.events_stderr.items()},
+            "prediction_events": None
+            if self.prediction_events is None
+            else dict(self.prediction_events),
+            "stroke": self.stroke,
         }
 
 
@@ -340,21 +353,74 @@ def _statistics(acc):
     return m, ms, mean, rms, rms_se, mean_se
 
 
-def _prediction(system, road, prediction):
+def _events(acc, dt, speed, stroke):
+    """Per-run event fractions and rates: (means, standard errors over runs)."""
+    k = _kernels
+    n = acc[:, k.A_COUNT]
+    per_run = {"lift_off_probability": acc[:, k.A_LIFT] / n}
+    if stroke is not None:
+        seconds = (n - 1.0) * dt  # a crossing needs two recorded samples
+        crossings = acc[:, k.A_UP] + acc[:, k.A_DOWN]
+        per_run["bump_stop_rate"] = crossings / seconds * 1000.0 / speed
+        per_run["stroke_exceedance_probability"] = acc[:, k.A_BEYOND] / n
+    runs = acc.shape[0]
+    mean = {k: float(v.mean()) for k, v in per_run.items()}
+    se = {k: float(v.std(ddof=1) / math.sqrt(runs)) for k, v in per_run.items()}
+    return mean, se
+
+
+def _prediction(system, road, prediction, stroke=None):
+    """(RMS dict, mean deflection, note, event metrics) of the linear prediction."""
     if isinstance(system, QuarterCar):
-        return rms_lyapunov(system, road), 0.0, "linear system, Lyapunov equation"
+        from .metrics import lift_off_probability, stroke_metrics
+
+        pred = rms_lyapunov(system, road)
+        events = {"lift_off_probability": float(lift_off_probability(
+            pred["relative_dynamic_load"]))}  # fmt: skip
+        if stroke is not None:
+            rate, exceed = stroke_metrics(stroke, 0.0, pred["suspension_deflection"],
+                                          pred["suspension_velocity"], road.speed)  # fmt: skip
+            events.update(bump_stop_rate=float(rate), stroke_exceedance_probability=float(exceed))
+        return pred, 0.0, "linear system, Lyapunov equation", events
     try:
-        res = linearize(system, road, spring=prediction)
+        res = linearize(system, road, spring=prediction, stroke=stroke)
     except LinearizationError as exc:
-        return None, None, f"no linearization: {exc}"
+        return None, None, f"no linearization: {exc}", None
+    except ParameterError as exc:  # a stroke inside the mean deflection
+        res = linearize(system, road, spring=prediction)
+        stroke_note = f" ({exc})"
+    else:
+        stroke_note = ""
     # the five responses the simulator measures (the Wk-weighted one is not filtered in time)
     pred = {name: res.rms[name] for name in RESPONSES}
-    return pred, res.mean_deflection, f"statistical linearization, {prediction} spring"
+    events = {"lift_off_probability": res.lift_off_probability}
+    if res.stroke is not None:
+        events.update(bump_stop_rate=res.bump_stop_rate,
+                      stroke_exceedance_probability=res.stroke_exceedance_probability)  # fmt: skip
+    note = f"statistical linearization, {prediction} spring{stroke_note}"
+    return pred, res.mean_deflection, note, events
+
+
+DEFAULT_MAX_STEPS = 2e11
+MAX_HISTORY_SAMPLES = 2e7
+_STEP_RATE = 3e7  # trajectory-steps/s on two cores (benchmarks/bench_simulation.py)
+
+
+def _check_step_count(runs, duration, transient, dt, max_steps):
+    """Refuse a run whose step count is absurd before allocating or starting anything."""
+    if isinstance(max_steps, bool) or not (isinstance(max_steps, (int, float)) and max_steps > 0):
+        raise ParameterError(f"max_steps must be a number > 0, got {max_steps!r}")
+    steps = runs * (duration + transient) / dt
+    if steps > max_steps:
+        hours = steps / _STEP_RATE / 3600.0
+        raise ParameterError(
+            f"{runs} runs x ({duration:g} s + {transient:g} s transient) / dt {dt:g} s is "
+            f"{steps:.3g} trajectory-steps, above max_steps = {max_steps:.3g} (about "
+            f"{hours:.3g} h at {_STEP_RATE:.0e} steps/s); shorten the run or raise max_steps"
+        )
 
 
 def _validate(duration, dt, transient, runs):
-    from .errors import check_nonnegative, check_positive
-
     duration = check_positive("duration", duration, "s")
     dt = check_positive("dt", dt, "s")
     transient = check_nonnegative("transient", transient, "s")
@@ -377,6 +443,8 @@ def simulate(
     executor: concurrent.futures.Executor | None = None,
     chunk_size: int | None = None,
     progress: bool | None = None,
+    stroke: float | None = None,
+    max_steps: float = DEFAULT_MAX_STEPS,
 ) -> MonteCarloResult:
     """Monte Carlo ensemble of the nonlinear quarter car on ``road``.
 
@@ -409,7 +477,15 @@ def simulate(
     chunk_size : int, optional
         Runs per chunk; default: all runs in one chunk locally, 8 chunks on an executor.
     progress : bool, optional
-        Progress bar on stderr; default: on for long runs when stderr is a terminal.
+        Progress bar on stderr (tqdm, with rate and ETA); default: on for long runs when
+        stderr is a terminal.
+    stroke : float, optional
+        Available stroke S from the static position, m: count stop contacts and the time
+        beyond ±S (``events``), beside the linearization's Rice prediction.
+    max_steps : float, optional
+        Largest number of trajectory-steps (runs × steps per run, transient included) that
+        the call may take; the default, 2e11, is about an hour and a half on two cores.
+        Raise it on purpose for longer runs.
 
     Returns
     -------
@@ -429,7 +505,10 @@ def simulate(
     duration, dt, transient, runs = _validate(duration, dt, transient, runs)
     if prediction not in ("taylor", "gaussian"):
         raise ParameterError(f"prediction must be 'taylor' or 'gaussian', got {prediction!r}")
-    spec = _spec(system, road, spring, dt, duration, transient)
+    if stroke is not None:
+        stroke = check_positive("stroke", stroke, "m")
+    _check_step_count(runs, duration, transient, dt, max_steps)
+    spec = _spec(system, road, spring, dt, duration, transient, stroke=stroke)
     states = _seed_states(seed, runs)
     if chunk_size is None:
         chunk_size = runs if executor is None else max(1, math.ceil(runs / 8))
@@ -440,7 +519,7 @@ def simulate(
     bar = _Progress(total, bool(progress))
     t0 = time.perf_counter()
     chunks = [slice(i, min(i + chunk_size, runs)) for i in range(0, runs, chunk_size)]
-    acc = np.zeros((runs, 2 * _kernels.N_OUT + 1))
+    acc = np.zeros((runs, _kernels.N_ACC))
     status = np.zeros((runs, 2), dtype=np.int64)
     if executor is None:
         for sl in chunks:
@@ -461,7 +540,8 @@ def simulate(
     elapsed = time.perf_counter() - t0
     _raise_failures(status, dt)
     m, ms, mean, rms, rms_se, mean_se = _statistics(acc)
-    pred, pred_mean, note = _prediction(system, road, prediction)
+    pred, pred_mean, note, pred_events = _prediction(system, road, prediction, stroke)
+    events, events_se = _events(acc, dt, road.speed, stroke)
     names = list(RESPONSES)
     return MonteCarloResult(
         rms=dict(zip(names, rms.tolist())),
@@ -480,6 +560,10 @@ def simulate(
         elapsed=elapsed,
         per_run_mean=m,
         per_run_mean_square=ms,
+        events=events,
+        events_stderr=events_se,
+        prediction_events=pred_events,
+        stroke=stroke,
     )
 
 
@@ -533,6 +617,14 @@ def time_history(
     road = ISO8608Road("C", speed=20.0) if road is None else road
     duration, dt, transient, _ = _validate(duration, dt, transient, 2)
     run = _check_int("run", run, 0)
+    _check_step_count(1, duration, transient, dt, DEFAULT_MAX_STEPS)
+    samples = round(duration / dt)
+    if samples > MAX_HISTORY_SAMPLES:
+        raise ParameterError(
+            f"a time history of {duration:g} s at dt = {dt:g} s keeps {samples:.3g} samples "
+            f"(10 signals, {samples * 80 / 1e9:.3g} GB), above {MAX_HISTORY_SAMPLES:.0e}; "
+            f"record less or use simulate(), which keeps no history"
+        )
     spec = _spec(system, road, spring, dt, duration, transient)
     states = _seed_states(seed, run + 1)[run : run + 1]
     _, status, hist = _run_chunk(spec, states, spec.n_record)
@@ -584,6 +676,7 @@ def check_time_step(
     """
     road = ISO8608Road("C", speed=20.0) if road is None else road
     duration, dt, transient, runs = _validate(duration, dt, transient, runs)
+    _check_step_count(3 * runs, duration, transient, dt, DEFAULT_MAX_STEPS)  # dt and dt/2
     coarse = _spec(system, road, spring, dt, duration, transient, substeps=2)
     fine = _spec(system, road, spring, dt / 2, duration, transient, substeps=1)
     states = _seed_states(seed, runs)

@@ -23,6 +23,7 @@ from suspension_tf.simulation import (
     simulate,
     time_history,
 )
+from suspension_tf.spectra import rms_lyapunov
 
 PAPER = HydropneumaticSuspension.paper()
 CAR = QuarterCar(sprung_mass=3250.0, unsprung_mass=650.0, tire_stiffness=7.8e5,
@@ -177,7 +178,33 @@ def test_progress_bar_only_when_asked(capsys):
     assert capsys.readouterr().err == ""  # not a terminal: off
     simulate(PAPER, duration=1.0, transient=0.0, runs=2, progress=True)
     err = capsys.readouterr().err
-    assert "100.0%" in err and "steps/s" in err
+    # tqdm: percentage, count, elapsed<remaining (the ETA) and the rate
+    assert "100%" in err and "2.00k/2.00k" in err and "step/s" in err and "<" in err
+
+
+def test_linear_car_stop_contacts_exceedance_and_lift_off_match_the_gaussian_formulas():
+    """Rice's rate, the exceedance and the lift-off fraction, counted in time, within 3 SE."""
+    car = QuarterCar(sprung_mass=3250.0, unsprung_mass=650.0, tire_stiffness=7.8e5,
+                     stiffness=2.7e5, damping=1.5e4)  # fmt: skip
+    road = ISO8608Road("E", speed=20.0)
+    sz = rms_lyapunov(car, road)["suspension_deflection"]
+    mc = simulate(car, road, duration=100.0, runs=32, seed=3, stroke=1.5 * sz)
+    for name in ("bump_stop_rate", "stroke_exceedance_probability", "lift_off_probability"):
+        got, se, pred = mc.events[name], mc.events_stderr[name], mc.prediction_events[name]
+        assert abs(got - pred) < 3 * se, (name, got, pred, se)
+        assert se < 0.05 * got  # the counts are informative
+    assert set(mc.as_dict()) >= {"bump_stop_rate", "bump_stop_rate_stderr", "stroke"}
+
+
+def test_absurd_step_counts_are_refused_before_running():
+    with pytest.raises(
+        ParameterError, match=r"trajectory-steps, above max_steps = 2e\+11 \(about 148 h"
+    ):
+        simulate(PAPER, transient=1e9)
+    with pytest.raises(ParameterError, match="time history of"):
+        time_history(PAPER, duration=1e5)
+    with pytest.raises(ParameterError, match="max_steps"):
+        simulate(PAPER, max_steps=-1)
 
 
 @pytest.mark.parametrize(
