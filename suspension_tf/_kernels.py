@@ -107,8 +107,9 @@ if HAVE_NUMBA:
         x (R, 5) state; rng (R, 4) uint64 streams; spare (R, 2) Box–Muller cache; ``start`` the
         global index of the first step; samples with global index >= ``record_from`` are
         accumulated in acc (R, N_ACC): sums, sums of squares, count and the event counts (see
-        the layout above; a crossing counts when both of its samples are recorded). hist (H, 10) gets
-        time, the five outputs, zr, zu, zs and the road velocity of run 0 (H may be 0).
+        the layout above; a crossing counts when both of its samples are recorded). hist
+        (H, 10) gets time, the five outputs, zr, zu, zs and the road velocity of run 0 (H may
+        be 0).
         status (R, 2): code and global step of a failure.
         """
         n_runs = x.shape[0]
