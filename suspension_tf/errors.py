@@ -10,12 +10,15 @@ import math
 
 __all__ = [
     "ConvergenceError",
+    "DesignError",
     "GasVolumeExhaustedError",
+    "InfeasibleDesignError",
     "LinearizationError",
     "MissingDependencyError",
     "NoRealSolutionError",
     "ParameterError",
     "SuspensionTFError",
+    "UnreachableTargetError",
     "UnstableSystemError",
     "check_positive",
 ]
@@ -60,6 +63,18 @@ class ConvergenceError(LinearizationError):
     def __init__(self, message: str, history: tuple = ()):
         super().__init__(message)
         self.history = history
+
+
+class DesignError(SuspensionTFError, ValueError):
+    """A design task (matching, optimisation) has no answer."""
+
+
+class UnreachableTargetError(DesignError):
+    """No hardware reaches the target (ξe, γ); the message names the limit that stops it."""
+
+
+class InfeasibleDesignError(DesignError):
+    """No design within the bounds satisfies the constraints; the message names them."""
 
 
 def check_positive(name: str, value, unit: str = "") -> float:

@@ -153,6 +153,30 @@ class HydropneumaticSuspension:
         r = (area / (cd * ac)) ** 2 * rho * area / 2.0
         return cls(hydraulic_damping=r, **kwargs)
 
+    def orifice_area(self, oil_density: float = 880.0, flow_coefficient: float = 0.65) -> float:
+        """Orifice cross-section Ac that gives this ``hydraulic_damping`` (Eq. 5 inverted), m².
+
+        ``Ac = (A / Cd) sqrt(ρ A / (2 R))``: the inverse of :meth:`from_orifice`, with the same
+        default oil density (880 kg/m³) and discharge coefficient (0.65).
+
+        Examples
+        --------
+        >>> s = HydropneumaticSuspension.paper()
+        >>> s2 = HydropneumaticSuspension.from_orifice(orifice_area=s.orifice_area(),
+        ...     sprung_mass=3250.0, unsprung_mass=650.0, tire_stiffness=7.8e5,
+        ...     piston_area=0.0123, gas_volume=0.002)
+        >>> round(s2.hydraulic_damping / s.hydraulic_damping, 12)
+        1.0
+        """
+        rho = check_positive("oil_density", oil_density, "kg/m³")
+        cd = check_positive("flow_coefficient", flow_coefficient)
+        if cd > 1.0:
+            raise ParameterError(f"flow_coefficient must be in (0, 1], got {cd!r}")
+        if self.hydraulic_damping == 0.0:
+            return float("inf")
+        area = self.piston_area
+        return area / cd * (rho * area / (2.0 * self.hydraulic_damping)) ** 0.5
+
     # --- derived quantities ------------------------------------------------------------------
     @property
     def static_gas_pressure(self) -> float:

@@ -1,0 +1,524 @@
+"""Design tasks: hardware for a target (ξe, γ), and optimisation over a duty cycle of roads.
+
+:func:`match` inverts the statistical linearization. A target damping ratio ξe and frequency
+ratio γ fix the equivalent linear car (λ = 2 ξe m2 ω0, k = m2 ω0², ω0 = γ ωt), hence its
+deflection and velocity standard deviations on the road; the orifice coefficient R then follows
+from λ = sqrt(8/π) R σv + sqrt(2/π) Ff/σv (Eq. 8, 15) and the gas volume V0 from the spring's
+equivalent stiffness at σz (Eq. 22, or the full gas law). No iteration over the fixed point is
+needed, and the re-linearized design lands on the target.
+
+:func:`optimize` minimises a response or metric over chosen parameters within bounds, subject
+to constraints, on one road or a duty cycle of several: a coarse batched grid
+(:func:`~suspension_tf.linearize_batch`) finds a start, SLSQP refines it.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.optimize
+
+from .closed_forms import deflection_variances
+from .elements import SQRT_2_OVER_PI, SQRT_8_OVER_PI, GaussianGasSpring
+from .errors import InfeasibleDesignError, ParameterError, UnreachableTargetError, check_positive
+from .linearization import SPRINGS, linearize
+from .metrics import RMS_NAMES
+from .parameters import HydropneumaticSuspension
+from .road import ISO8608Road
+
+__all__ = ["OBJECTIVES", "OptimizationResult", "match", "optimize"]
+
+OBJECTIVES = (*RMS_NAMES, "lift_off_probability", "bump_stop_rate", "stroke_exceedance_probability")
+"""What :func:`optimize` can minimise."""
+
+_FIELDS = tuple(f.name for f in dataclasses.fields(HydropneumaticSuspension))
+
+
+def _number(name, value, unit=""):
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, float, np.number)):
+        raise ParameterError(f"{name} must be a number, got {value!r}")
+    return check_positive(name, value, unit)
+
+
+# --- matching ------------------------------------------------------------------------------------
+def match(
+    suspension: HydropneumaticSuspension,
+    road: ISO8608Road,
+    *,
+    damping_ratio: float,
+    frequency_ratio: float,
+    spring: str = "taylor",
+    quadrature_nodes: int = 20,
+) -> HydropneumaticSuspension:
+    """The suspension with ``hydraulic_damping`` and ``gas_volume`` set to hit (ξe, γ).
+
+    Parameters
+    ----------
+    suspension : HydropneumaticSuspension
+        Everything else (masses, tire, piston area, polytropic index, friction) is kept.
+    road : ISO8608Road
+        The linearization's road.
+    damping_ratio : float
+        Target ξe = λ / (2 m2 ω0), dimensionless.
+    frequency_ratio : float
+        Target γ = ω0 / ωt, dimensionless.
+    spring : {"taylor", "gaussian"}, optional
+        The spring model of the linearization that must hit the target.
+    quadrature_nodes : int, optional
+        Gauss–Hermite nodes of the Gaussian spring.
+
+    Returns
+    -------
+    HydropneumaticSuspension
+        Its :meth:`~HydropneumaticSuspension.orifice_area` gives the orifice of Eq. 5.
+
+    Raises
+    ------
+    UnreachableTargetError
+        If friction alone damps more than the target, or the gas spring cannot be that stiff
+        at the road's deflection (the Taylor spring's maximum n² m2 g / (2 n (n+1) σz), the
+        gas law's gas-volume limit); the message gives the numbers.
+
+    Examples
+    --------
+    >>> import suspension_tf as st
+    >>> road = st.ISO8608Road("C")
+    >>> s = match(st.HydropneumaticSuspension.paper(), road, damping_ratio=0.3,
+    ...           frequency_ratio=0.25)
+    >>> res = st.linearize(s, road)
+    >>> round(res.damping_ratio, 9), round(res.frequency_ratio, 9)
+    (0.3, 0.25)
+    """
+    if not isinstance(suspension, HydropneumaticSuspension):
+        raise ParameterError(
+            f"suspension must be a HydropneumaticSuspension, got {type(suspension).__name__}"
+        )
+    if not isinstance(road, ISO8608Road):
+        raise ParameterError(f"road must be an ISO8608Road, got {type(road).__name__}")
+    if spring not in SPRINGS:
+        raise ParameterError(f"spring must be one of {SPRINGS}, got {spring!r}")
+    xi = _number("damping_ratio", damping_ratio)
+    gam = _number("frequency_ratio", frequency_ratio)
+    s = suspension
+    m1, m2, kt = s.unsprung_mass, s.sprung_mass, s.tire_stiffness
+    wt = math.sqrt(kt / m1)
+    w0 = gam * wt
+    k = m2 * w0 * w0
+    lam = 2.0 * xi * m2 * w0
+    var_z, var_v = deflection_variances(
+        m1, m2, kt, k, lam, road.velocity_intensity, road.cutoff_angular_frequency
+    )
+    sz, sv = math.sqrt(var_z), math.sqrt(var_v)
+    friction = SQRT_2_OVER_PI * s.friction_force / sv
+    if friction >= lam:
+        raise UnreachableTargetError(
+            f"damping_ratio {xi:g} is below what the Coulomb friction alone gives on this road: "
+            f"Ff = {s.friction_force:g} N at a deflection velocity std {sv:.4g} m/s is an "
+            f"equivalent damping sqrt(2/pi) Ff/sigma = {friction:.6g} N*s/m, the target needs "
+            f"lambda = {lam:.6g} N*s/m in all (xi_e >= {xi * friction / lam:.4g} at gamma "
+            f"{gam:g}); lower the friction or raise the target"
+        )
+    r = (lam - friction) / (SQRT_8_OVER_PI * sv)
+    volume = _gas_volume(s, k, sz, spring, quadrature_nodes, gam)
+    return dataclasses.replace(s, hydraulic_damping=r, gas_volume=volume)
+
+
+def _gas_volume(s, k, sigma, spring, nodes, gam):
+    """V0 (m³) whose spring has equivalent stiffness k at deflection std sigma."""
+    n, weight, area = s.polytropic_index, s.sprung_mass * s.gravity, s.piston_area
+    c2 = n * (n + 1.0) / 2.0
+    # Taylor: k² = (n W u)² - 4 (c2 W u²)² σ², u = A/V0: a quadratic in y = u²
+    big, small = (n * weight) ** 2, 4.0 * c2 * weight * sigma * k
+    k_max = n * n * weight / (4.0 * c2 * sigma)
+    if spring == "taylor":
+        if big * big - small * small < 0.0:
+            raise UnreachableTargetError(
+                f"frequency_ratio {gam:g} needs an equivalent stiffness k = {k:.6g} N/m, above "
+                f"the most the Taylor gas spring reaches at this road's deflection std "
+                f"sigma = {sigma:.4g} m: n^2 m2 g / (2 n (n+1) sigma) = {k_max:.6g} N/m, at "
+                f"V0 = {area * 2 * c2 * sigma * math.sqrt(2) / n:.4g} m^3"
+            )
+        # the root on the branch through k = k1 (the smaller y), without cancellation
+        y = 2.0 * k * k / (big + math.sqrt(big * big - small * small))
+        return area / math.sqrt(y)
+    spring_of = _gaussian_stiffness(s, sigma, nodes)
+    # k falls as V0 grows; the rule must stay inside the gas volume: L = V0/A > x_N σ + |m|
+    x_n = float(np.polynomial.hermite_e.hermegauss(nodes)[0][-1])
+    lo = area * x_n * sigma * (1.0 + 1e-9)
+    k_lo = spring_of(lo)
+    while k_lo is None:
+        lo *= 1.001
+        k_lo = spring_of(lo)
+    if k > k_lo:
+        raise UnreachableTargetError(
+            f"frequency_ratio {gam:g} needs an equivalent stiffness k = {k:.6g} N/m; the full "
+            f"gas law reaches at most {k_lo:.6g} N/m at this road's deflection std "
+            f"sigma = {sigma:.4g} m before its Gauss-Hermite rule leaves the gas volume "
+            f"(V0 = {lo:.4g} m^3, V0/A = {lo / area:.4g} m)"
+        )
+    hi = n * weight * area / k  # where k1 alone equals k: the gas law is stiffer, k(hi) > k
+    while spring_of(hi) > k:
+        hi *= 2.0
+    return scipy.optimize.brentq(lambda v: spring_of(v) - k, lo, hi, xtol=1e-15, rtol=1e-14)
+
+
+def _gaussian_stiffness(s, sigma, nodes):
+    n, weight, area = s.polytropic_index, s.sprung_mass * s.gravity, s.piston_area
+
+    def stiffness(volume):
+        ratio = area / volume
+        k1, k2 = weight * n * ratio, weight * n * (n + 1.0) / 2.0 * ratio * ratio
+        el = GaussianGasSpring([n], [volume / area], [weight], [k1], [k2], [volume], [area], nodes)
+        _, k, fails = el.solve_mean(np.array([0]), np.array([sigma]), np.zeros(1))
+        return None if fails else float(k[0])
+
+    return stiffness
+
+
+# --- optimisation --------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class OptimizationResult:
+    """The outcome of :func:`optimize`.
+
+    Attributes
+    ----------
+    suspension : HydropneumaticSuspension
+        The optimal design.
+    objective : float
+        Its objective value, in the unit of the objective (m/s², m, ..., 1/km), combined over
+        the duty cycle.
+    margins : dict
+        Constraint name → relative margin ``1 - value/limit`` on the worst road (positive when
+        satisfied).
+    active : tuple of str
+        The constraints with a margin below 1e-3, and the bounds reached
+        (``"gas_volume:upper"``).
+    objective_name : str
+    roads : tuple of ISO8608Road
+    weights : tuple of float
+        The duty-cycle time fractions (summing to 1).
+    linearizations : tuple of LinearizationResult
+        The optimal design on each road.
+    grid_objective : float
+        The best feasible point of the starting grid (the optimum is at or below it).
+    evaluations : int
+        Designs linearized in all.
+    message : str
+    """
+
+    suspension: HydropneumaticSuspension
+    objective: float
+    margins: dict
+    active: tuple
+    objective_name: str
+    roads: tuple
+    weights: tuple
+    linearizations: tuple
+    grid_objective: float
+    evaluations: int
+    message: str
+
+
+def _combine(name, values, weights, speeds):
+    """Duty-cycle value of ``name`` from its per-road values (arrays over designs)."""
+    if name in RMS_NAMES:
+        return np.sqrt(np.sum(weights[:, None] * values**2, axis=0))  # time-weighted mean square
+    if name == "bump_stop_rate":  # contacts per km: weighted by the distance on each road
+        dist = weights * speeds
+        return np.sum(dist[:, None] * values, axis=0) / dist.sum()
+    return np.sum(weights[:, None] * values, axis=0)  # fractions of time
+
+
+class _Evaluator:
+    """Objective and constraint margins of arrays of designs, over the roads."""
+
+    def __init__(self, base, roads, weights, objective, over, stroke, limits, spring):
+        self.base, self.roads, self.weights = base, roads, weights
+        self.objective, self.over, self.stroke = objective, over, stroke
+        self.limits, self.spring = limits, spring
+        self.speeds = np.array([r.speed for r in roads])
+        self.count = 0
+
+    def __call__(self, values):
+        """values (M, d) of the ``over`` parameters → (objective (M,), margins dict of (M,))."""
+        from .batch import linearize_batch
+
+        m = values.shape[0]
+        params = {f: np.full(m, float(getattr(self.base, f))) for f in _FIELDS}
+        for j, name in enumerate(self.over):
+            params[name] = values[:, j]
+        per_road = {name: [] for name in (self.objective, *self.limits)}
+        failed = np.zeros(m, dtype=bool)
+        for road in self.roads:
+            p = dict(params, roughness=road.roughness_coefficient, speed=road.speed)
+            res = linearize_batch(p, spring=self.spring, model=road.model,
+                                  convention=road.convention, cutoff=road.cutoff,
+                                  stroke=self.stroke)  # fmt: skip
+            self.count += m
+            failed |= ~res["converged"]
+            for name in per_road:
+                col = "relative_dynamic_load" if name == "max_relative_dynamic_load" else (
+                    "bump_stop_rate" if name == "max_bump_stop_rate" else name)  # fmt: skip
+                per_road[name].append(np.asarray(res[col], dtype=float))
+        obj = _combine(self.objective, np.array(per_road[self.objective]), self.weights,
+                       self.speeds)  # fmt: skip
+        margins = {}
+        for name, limit in self.limits.items():
+            worst = np.max(np.array(per_road[name]), axis=0)
+            margins[name] = 1.0 - worst / limit
+        obj = np.where(failed | ~np.isfinite(obj), np.inf, obj)
+        for name in margins:
+            margins[name] = np.where(failed | ~np.isfinite(margins[name]), -np.inf,
+                                     margins[name])  # fmt: skip
+        return obj, margins, failed
+
+
+def optimize(
+    suspension: HydropneumaticSuspension,
+    roads,
+    *,
+    objective: str = "weighted_body_acceleration",
+    over=("hydraulic_damping", "gas_volume"),
+    bounds: dict | None = None,
+    max_bump_stop_rate: float | None = None,
+    stroke: float | None = None,
+    max_relative_dynamic_load: float | None = None,
+    weights=None,
+    spring: str = "taylor",
+    grid_points: int | None = None,
+) -> OptimizationResult:
+    """Minimise ``objective`` over the parameters ``over``, subject to the constraints given.
+
+    Parameters
+    ----------
+    suspension : HydropneumaticSuspension
+        The design to start from; the parameters not in ``over`` stay as they are.
+    roads : ISO8608Road or sequence of ISO8608Road
+        One road, or several (roads or speeds) making a duty cycle.
+    objective : str, optional
+        One of :data:`OBJECTIVES`: an RMS response (m/s², m, m/s, m, 1) or a metric. Over a
+        duty cycle, RMS values combine as the root of the time-weighted mean square,
+        fractions of time as their time-weighted mean, and ``bump_stop_rate`` (1/km) weighted
+        by the distance driven on each road.
+    over : sequence of str, optional
+        Fields of :class:`HydropneumaticSuspension` to vary.
+    bounds : dict, optional
+        Field → (low, high), in the field's SI unit. Default: a factor of 10 either way of the
+        starting value (friction: 0 to 10× the value or 5 % of m2 g; polytropic index: 1.01 to
+        1.67).
+    max_bump_stop_rate : float, optional
+        Largest stop contacts per km on every road (needs ``stroke``).
+    stroke : float, optional
+        Available stroke from static, m.
+    max_relative_dynamic_load : float, optional
+        Largest RMS of the relative dynamic tire load on every road, dimensionless.
+    weights : sequence of float, optional
+        Time fraction of each road (normalised to sum 1); equal by default.
+    spring : {"taylor", "gaussian"}, optional
+    grid_points : int, optional
+        Points per parameter of the starting grid (default: about 600 designs in all).
+
+    Returns
+    -------
+    OptimizationResult
+
+    Raises
+    ------
+    InfeasibleDesignError
+        No point of the grid satisfies the constraints; the message names the constraint and
+        the best value found.
+
+    Examples
+    --------
+    >>> import suspension_tf as st
+    >>> res = optimize(st.HydropneumaticSuspension.paper(), st.ISO8608Road("C"),
+    ...                stroke=0.05, max_bump_stop_rate=1.0)
+    >>> res.margins["max_bump_stop_rate"] >= -1e-6, "max_bump_stop_rate" in res.active
+    (True, True)
+    """
+    if not isinstance(suspension, HydropneumaticSuspension):
+        raise ParameterError(
+            f"suspension must be a HydropneumaticSuspension, got {type(suspension).__name__}"
+        )
+    roads = (roads,) if isinstance(roads, ISO8608Road) else tuple(roads)
+    if not roads or not all(isinstance(r, ISO8608Road) for r in roads):
+        raise ParameterError("roads must be an ISO8608Road or a non-empty sequence of them")
+    if objective not in OBJECTIVES:
+        raise ParameterError(f"objective must be one of {', '.join(OBJECTIVES)}, got {objective!r}")
+    if spring not in SPRINGS:
+        raise ParameterError(f"spring must be one of {SPRINGS}, got {spring!r}")
+    over = (over,) if isinstance(over, str) else tuple(over)
+    numeric = [f for f in _FIELDS if f != "gravity"]
+    bad = [name for name in over if name not in numeric]
+    if not over or bad or len(set(over)) != len(over):
+        raise ParameterError(
+            f"over must name distinct fields among {', '.join(numeric)}, got {over!r}"
+        )
+    if stroke is not None:
+        stroke = _number("stroke", stroke, "m")
+    needs_stroke = max_bump_stop_rate is not None or objective in (
+        "bump_stop_rate", "stroke_exceedance_probability")  # fmt: skip
+    if needs_stroke and stroke is None:
+        raise ParameterError(
+            "a stroke (m) is needed for the bump-stop rate and the stroke-exceedance "
+            "probability: give stroke="
+        )
+    limits = {}
+    if max_bump_stop_rate is not None:
+        limits["max_bump_stop_rate"] = _number("max_bump_stop_rate", max_bump_stop_rate, "1/km")
+    if max_relative_dynamic_load is not None:
+        limits["max_relative_dynamic_load"] = _number(
+            "max_relative_dynamic_load", max_relative_dynamic_load
+        )
+    if weights is None:
+        w = np.full(len(roads), 1.0 / len(roads))
+    else:
+        w = np.asarray(weights, dtype=float)
+        if w.shape != (len(roads),) or not np.all(np.isfinite(w)) or np.any(w < 0) or w.sum() <= 0:
+            raise ParameterError(
+                f"weights must be {len(roads)} finite non-negative numbers with a positive sum, "
+                f"got {weights!r}"
+            )
+        w = w / w.sum()
+    box = _bounds(suspension, over, bounds)
+    ev = _Evaluator(suspension, roads, w, objective, over, stroke, limits, spring)
+
+    # 1. a coarse batched grid, log-spaced (linear where a bound is 0)
+    d = len(over)
+    per = grid_points or max(3, round(600 ** (1.0 / d)))
+    axes = [_axis(lo, hi, per) for lo, hi in box]
+    mesh = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, d)
+    obj, margins, _ = ev(mesh)
+    feasible = np.isfinite(obj)
+    for name in margins:
+        feasible &= margins[name] >= 0.0
+    if not feasible.any():
+        raise InfeasibleDesignError(_infeasible_message(mesh, obj, margins, over, limits))
+    start = mesh[np.flatnonzero(feasible)[np.argmin(obj[feasible])]]
+    grid_best = float(obj[feasible].min())
+
+    # 2. SLSQP from the best grid point, in unit-box coordinates
+    to_x, from_x = _box_maps(box)
+    cache = {}
+
+    def evaluate(t):
+        key = tuple(np.round(t, 15))
+        if key not in cache:
+            o, mg, _ = ev(from_x(np.clip(t, 0.0, 1.0))[None, :])
+            cache[key] = (float(o[0]), {k: float(v[0]) for k, v in mg.items()})
+        return cache[key]
+
+    def fun(t):
+        o = evaluate(t)[0]
+        return o / grid_best if math.isfinite(o) else 1e6
+
+    cons = [
+        {"type": "ineq", "fun": (lambda t, name=name: max(evaluate(t)[1][name], -1e3))}
+        for name in limits
+    ]
+    sol = scipy.optimize.minimize(fun, to_x(start), method="SLSQP", bounds=[(0.0, 1.0)] * d,
+                                  constraints=cons, options={"maxiter": 200, "ftol": 1e-12,
+                                                             "eps": 1e-7})  # fmt: skip
+    t_best = np.clip(sol.x, 0.0, 1.0)
+    o_best, m_best = evaluate(t_best)
+    ok = math.isfinite(o_best) and all(v >= -1e-9 for v in m_best.values())
+    if not ok or o_best > grid_best:
+        t_best = to_x(start)
+        o_best, m_best = evaluate(t_best)
+        message = f"SLSQP did not improve on the grid ({sol.message}); the best grid point"
+    else:
+        message = f"SLSQP: {sol.message}"
+    values = from_x(t_best)
+    design = dataclasses.replace(suspension, **dict(zip(over, (float(v) for v in values))))
+    lins = tuple(linearize(design, road, spring=spring, stroke=stroke) for road in roads)  # type: tuple[LinearizationResult, ...]
+    active = [name for name, v in m_best.items() if v < 1e-3]
+    for name, tj in zip(over, t_best):
+        if tj <= 1e-6:
+            active.append(f"{name}:lower")
+        elif tj >= 1.0 - 1e-6:
+            active.append(f"{name}:upper")
+    return OptimizationResult(
+        suspension=design,
+        objective=o_best,
+        margins=m_best,
+        active=tuple(active),
+        objective_name=objective,
+        roads=roads,
+        weights=tuple(float(x) for x in w),
+        linearizations=lins,
+        grid_objective=grid_best,
+        evaluations=ev.count,
+        message=message,
+    )
+
+
+def _bounds(s, over, bounds):
+    bounds = {} if bounds is None else dict(bounds)
+    unknown = [k for k in bounds if k not in over]
+    if unknown:
+        raise ParameterError(f"bounds given for {unknown}, which are not in over={over!r}")
+    box = []
+    for name in over:
+        v = float(getattr(s, name))
+        if name in bounds:
+            lo, hi = bounds[name]
+            if isinstance(lo, bool) or isinstance(hi, bool):
+                raise ParameterError(f"bounds[{name!r}] must be numbers, got {bounds[name]!r}")
+            lo, hi = float(lo), float(hi)
+        elif name == "friction_force":
+            lo, hi = 0.0, max(10.0 * v, 0.05 * s.sprung_mass * s.gravity)
+        elif name == "polytropic_index":
+            lo, hi = 1.01, 1.67
+        else:
+            lo, hi = v / 10.0, v * 10.0
+        floor = 0.0 if name in ("friction_force", "hydraulic_damping") else 1e-300
+        if name == "polytropic_index":
+            floor = 1.0 + 1e-12
+        if not (math.isfinite(lo) and math.isfinite(hi) and floor <= lo < hi):
+            raise ParameterError(
+                f"bounds[{name!r}] must be finite with {floor:g} <= low < high, got ({lo}, {hi})"
+            )
+        box.append((lo, hi))
+    return box
+
+
+def _axis(lo, hi, n):
+    return np.linspace(lo, hi, n) if lo <= 0.0 else np.geomspace(lo, hi, n)
+
+
+def _box_maps(box):
+    logs = [lo > 0.0 for lo, _ in box]
+
+    def to_x(values):
+        out = []
+        for (lo, hi), lg, v in zip(box, logs, values):
+            out.append(math.log(v / lo) / math.log(hi / lo) if lg else (v - lo) / (hi - lo))
+        return np.array(out)
+
+    def from_x(t):
+        out = []
+        for (lo, hi), lg, tj in zip(box, logs, t):
+            out.append(lo * (hi / lo) ** tj if lg else lo + tj * (hi - lo))
+        return np.array(out)
+
+    return to_x, from_x
+
+
+def _infeasible_message(mesh, obj, margins, over, limits):
+    if not np.isfinite(obj).any():
+        return (
+            f"no design of the {len(mesh)}-point grid over {', '.join(over)} could be "
+            "linearized on every road (no real solution or gas volume exhausted); narrow the "
+            "bounds"
+        )
+    parts = []
+    for name, limit in limits.items():
+        mg = margins[name]
+        i = int(np.argmax(mg))
+        best = (1.0 - mg[i]) * limit
+        at = ", ".join(f"{n} = {v:.4g}" for n, v in zip(over, mesh[i]))
+        parts.append(f"{name} = {limit:g}: the lowest value found is {best:.4g} (at {at})")
+    return "no design within the bounds satisfies the constraints; " + "; ".join(parts)
