@@ -14,6 +14,7 @@ from .errors import (
     NoRealSolutionError,
     ParameterError,
     SuspensionTFError,
+    SuspensionTFWarning,
     UnstableSystemError,
 )
 from .james import james_integral
@@ -34,7 +35,7 @@ from .spectra import (
     weighted_rms,
 )
 
-__version__ = "0.1.0"
+__version__ = "0.2.0"
 
 __all__ = [
     "REFERENCE_SPATIAL_FREQUENCY",
@@ -56,6 +57,7 @@ __all__ = [
     "QuarterCar",
     "ResponseSpectra",
     "SuspensionTFError",
+    "SuspensionTFWarning",
     "UnstableSystemError",
     "batch_rms",
     "car_variances",

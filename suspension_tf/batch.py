@@ -22,6 +22,7 @@ from .metrics import METRIC_UNITS, RMS_NAMES, lift_off_probability, response_rms
 from .parameters import HydropneumaticSuspension
 from .progress import progress_bar
 from .road import _CONVENTIONS, _MODELS, REFERENCE_SPATIAL_FREQUENCY, ROAD_CLASSES
+from .validity import check
 
 __all__ = ["BATCH_COLUMNS", "BatchResult", "linearize_batch", "sweep"]
 
@@ -68,7 +69,7 @@ RESULT_COLUMNS = (
     "lift_off_probability",
 )
 STROKE_COLUMNS = ("bump_stop_rate", "stroke_exceedance_probability")
-BATCH_COLUMNS = (*RESULT_COLUMNS, "iterations", "converged", "error")
+BATCH_COLUMNS = (*RESULT_COLUMNS, "warnings", "iterations", "converged", "error")
 """Result columns of :func:`linearize_batch` (beside the inputs; the stroke columns only with a
 stroke)."""
 
@@ -89,6 +90,11 @@ UNITS = {
     "iterations": "1",
     "converged": "",
     "error": "",
+    "warnings": "",
+    "orifice_area": "m^2",
+    "oil_density": "kg/m^3",
+    "flow_coefficient": "1",
+    "cutoff": "cycles/m",
 }
 """SI unit of every column ("1": dimensionless; "": not a quantity)."""
 
@@ -113,7 +119,8 @@ class BatchResult:
     ``res["equivalent_damping"]`` is an array over the rows; ``res.shape`` is the broadcast
     shape of the inputs (``res.grid(name)`` reshapes a column to it); ``res.to_pandas()``
     gives a DataFrame. Failed designs have NaN results, ``converged`` False and, in ``error``,
-    ``"ClassName: message"`` (empty elsewhere).
+    ``"ClassName: message"`` (empty elsewhere). ``warnings`` holds the codes of the validity
+    checks a solved design fails (:mod:`suspension_tf.validity`), separated by ";".
 
     Attributes
     ----------
@@ -372,6 +379,24 @@ def _run(flat, classes, spring, model, convention, cutoff, tol, max_iter, nodes)
                                       sol.velocity_std, flat["speed"])  # fmt: skip
         cols["bump_stop_rate"] = np.where(inside, np.nan, rate)
         cols["stroke_exceedance_probability"] = np.where(inside, np.nan, exceed)
+    flags = check(
+        friction_force=flat["friction_force"],
+        sprung_mass=m2,
+        gravity=g,
+        lift_off_probability=cols["lift_off_probability"],
+        mean_deflection=sol.mean_deflection,
+        deflection_std=sol.deflection_std,
+        gas_limit=flat["gas_volume"] / flat["piston_area"],
+        taylor_limit=flat["gas_volume"] / ((flat["polytropic_index"] + 1.0) * flat["piston_area"]),
+        damping_ratio=cols["damping_ratio"],
+        body_acceleration=rms["body_acceleration"],
+        taylor=spring == "taylor",
+    )
+    warn = np.full(lam.size, "", dtype=object)
+    for code, mask in flags.items():
+        for i in np.flatnonzero(mask & ok):
+            warn[i] = code if not warn[i] else f"{warn[i]};{code}"
+    cols["warnings"] = warn
     cols["iterations"] = sol.iterations
     cols["converged"] = ok
     errors = np.full(lam.size, "", dtype=object)
@@ -504,6 +529,12 @@ def _map_chunks(fn, bounds, executor, progress, unit):
         bar.close()
 
 
+GRID_EXTRAS = ("orifice_area", "oil_density", "flow_coefficient", "cutoff", "stroke")
+"""Names a :func:`sweep` grid may vary beside the parameters of :func:`linearize_batch`: the
+orifice geometry of Eq. 5 (m², kg/m³, 1; they set ``hydraulic_damping``), the road filter's
+n00 (cycles/m) and the stroke (m)."""
+
+
 def sweep(grid: dict, *, chunk_size: int = 50_000, executor=None, progress=None, **options):
     """The Cartesian product of ``grid``'s value lists, through :func:`linearize_batch`.
 
@@ -514,14 +545,15 @@ def sweep(grid: dict, *, chunk_size: int = 50_000, executor=None, progress=None,
     Parameters
     ----------
     grid : dict
-        Parameter name → list of values (a scalar counts as a list of one).
+        Parameter name → list of values (a scalar counts as a list of one): the parameters of
+        :func:`linearize_batch`, and those of :data:`GRID_EXTRAS`.
     chunk_size : int, optional
         Designs per chunk.
     executor, progress
         As for :func:`linearize_batch`; the progress bar covers the whole sweep.
     **options
         ``spring``, ``model``, ``convention``, ``cutoff``, ``stroke``, ``tol``, ``max_iter``,
-        ``quadrature_nodes``.
+        ``quadrature_nodes`` (a value here applies to every row; in ``grid`` it varies).
 
     Returns
     -------
@@ -542,8 +574,16 @@ def sweep(grid: dict, *, chunk_size: int = 50_000, executor=None, progress=None,
         if col.ndim != 1 or col.size == 0:
             raise ParameterError(f"grid[{name!r}] must be a non-empty list of values, got {v!r}")
         # each value list is checked on its own, before any work is done
-        prepare({name: col})
+        if name in GRID_EXTRAS:
+            _check_extra(name, col)
+        else:
+            prepare({name: col})
         columns.append(col)
+    if "hydraulic_damping" in grid and "orifice_area" in grid:
+        raise ParameterError("give hydraulic_damping or orifice_area, not both")
+    for name in ("oil_density", "flow_coefficient"):
+        if name in grid and "orifice_area" not in grid:
+            raise ParameterError(f"{name} needs orifice_area (it sets hydraulic_damping by Eq. 5)")
     shape = tuple(col.size for col in columns)
     n = int(np.prod(shape, dtype=np.int64))
     chunk_size = _check_chunk(chunk_size)
@@ -552,6 +592,9 @@ def sweep(grid: dict, *, chunk_size: int = 50_000, executor=None, progress=None,
                             "quadrature_nodes"}  # fmt: skip
     if extra:
         raise ParameterError(f"unknown sweep option(s): {', '.join(sorted(extra))}")
+    for name in ("stroke", "cutoff"):
+        if name in grid and (stroke if name == "stroke" else options.get(name)) is not None:
+            raise ParameterError(f"{name} is in the grid and given as an option: give it once")
     _check_batch_options(
         options.get("spring", "taylor"), options.get("model", "filtered"),
         options.get("convention", "iso"), options.get("cutoff", 0.011),
@@ -565,8 +608,7 @@ def sweep(grid: dict, *, chunk_size: int = 50_000, executor=None, progress=None,
     def chunk(lo, hi):
         idx = np.unravel_index(np.arange(lo, hi), shape)
         params = {name: col[i] for name, col, i in zip(names, columns, idx)}
-        res = linearize_batch(params, stroke=stroke, chunk_size=max(hi - lo, 1), **options)
-        return res.columns
+        return _sweep_chunk(params, stroke, options)
 
     parts = _map_chunks(chunk, bounds, executor, progress, unit="design")
     cols = {k: np.concatenate([p[k] for p in parts]) for k in parts[0]}
@@ -577,3 +619,48 @@ def sweep(grid: dict, *, chunk_size: int = 50_000, executor=None, progress=None,
         "cutoff": float(options.get("cutoff", 0.011)),
     }
     return BatchResult(cols, shape, opts)
+
+
+def _check_extra(name, col):
+    arr = _numeric(name, col)
+    if name == "flow_coefficient":
+        _first_bad(name, arr, np.isfinite(arr) & (arr > 0) & (arr <= 1), "in (0, 1]")
+    else:
+        unit = {"orifice_area": "m^2", "oil_density": "kg/m^3", "cutoff": "cycles/m",
+                "stroke": "m"}[name]  # fmt: skip
+        _first_bad(name, arr, np.isfinite(arr) & (arr > 0), f"finite and > 0 {unit}")
+
+
+def _sweep_chunk(params, stroke, options):
+    """One chunk of a sweep: derive R from an orifice, split by cutoff, linearize."""
+    extras = {}
+    if "orifice_area" in params:
+        ac = params.pop("orifice_area").astype(float)
+        rho = params.pop("oil_density", np.full(ac.shape, 880.0)).astype(float)
+        cd = params.pop("flow_coefficient", np.full(ac.shape, 0.65)).astype(float)
+        area = params.get("piston_area", HydropneumaticSuspension.paper().piston_area)
+        params["hydraulic_damping"] = (np.asarray(area) / (cd * ac)) ** 2 * rho * area / 2.0
+        extras.update(orifice_area=ac, oil_density=rho, flow_coefficient=cd)
+    if "stroke" in params:
+        stroke = params.pop("stroke").astype(float)
+    cutoffs = params.pop("cutoff", None)
+    if cutoffs is None:
+        res = linearize_batch(params, stroke=stroke, **options).columns
+        n = len(res["equivalent_damping"])
+    else:
+        cutoffs = cutoffs.astype(float)
+        n = cutoffs.size
+        res = None
+        for value in np.unique(cutoffs):
+            rows = np.flatnonzero(cutoffs == value)
+            sub = {k: v[rows] for k, v in params.items()}
+            st = stroke[rows] if isinstance(stroke, np.ndarray) else stroke
+            part = linearize_batch(sub, stroke=st, cutoff=float(value), **options).columns
+            if res is None:
+                res = {k: np.empty(n, dtype=v.dtype) for k, v in part.items()}
+            for k, v in part.items():
+                res[k][rows] = v
+        extras["cutoff"] = cutoffs
+    for k, v in extras.items():
+        res[k] = np.broadcast_to(v, (n,)).copy()
+    return res

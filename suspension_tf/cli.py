@@ -1,19 +1,30 @@
-"""Command line: ``suspension-tf analyze`` (statistical linearization on a road)."""
+"""Command line: ``suspension-tf analyze | simulate | sweep | match``.
+
+Every quantity is in SI units (the help of each flag names its unit and default). Bad input
+exits with code 2 and one line on stderr; validity warnings go one per line to stderr with exit
+code 0.
+"""
 
 from __future__ import annotations
 
 import argparse
+import csv
+import io
 import json
 import math
+import os
 import sys
+import warnings
 
-from .errors import SuspensionTFError
-from .linearization import linearize
+import numpy as np
+
+from .errors import ParameterError, SuspensionTFError, SuspensionTFWarning
 from .parameters import STANDARD_GRAVITY, HydropneumaticSuspension
-from .quarter_car import RESPONSE_UNITS, RESPONSES
 from .road import ROAD_CLASSES, ISO8608Road
 
-__all__ = ["main"]
+__all__ = ["build_parser", "main"]
+
+_PAPER = HydropneumaticSuspension.paper()
 
 
 class _Parser(argparse.ArgumentParser):
@@ -27,174 +38,233 @@ class _UsageError(Exception):
     pass
 
 
-def _add_suspension_arguments(p):
-    d = HydropneumaticSuspension.paper()
+class _Formatter(argparse.RawDescriptionHelpFormatter):
+    def __init__(self, prog):
+        super().__init__(prog, max_help_position=34, width=100)
+
+
+# --- arguments --------------------------------------------------------------------------------
+_SUSPENSION_FLAGS = (
+    # flag, field, unit, help
+    ("--sprung-mass", "sprung_mass", "kg", "sprung (body) mass m2"),
+    ("--unsprung-mass", "unsprung_mass", "kg", "unsprung (wheel) mass m1"),
+    ("--tire-stiffness", "tire_stiffness", "N/m", "tire stiffness kt"),
+    ("--piston-area", "piston_area", "m^2", "equivalent piston area A"),
+    ("--gas-volume", "gas_volume", "m^3", "gas volume at static equilibrium V0"),
+    ("--polytropic-index", "polytropic_index", "-", "polytropic index n of the gas (> 1)"),
+)
+
+
+def _number(text):
+    try:
+        return float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"invalid float value: {text!r}") from None
+
+
+def _values(text):
+    """A sweep value: one number, a comma list, or start:stop:num (inclusive linspace)."""
+    text = text.strip()
+    if ":" in text:
+        parts = text.split(":")
+        if len(parts) != 3:
+            raise argparse.ArgumentTypeError(f"expected start:stop:num, got {text!r}")
+        start, stop = _number(parts[0]), _number(parts[1])
+        try:
+            num = int(parts[2])
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"num must be an integer in {text!r}") from None
+        if num < 1:
+            raise argparse.ArgumentTypeError(f"num must be >= 1 in {text!r}")
+        return list(np.linspace(start, stop, num))
+    return [_number(t) for t in text.split(",")]
+
+
+def _add_suspension_arguments(p, sweep=False):
+    conv = _values if sweep else _number
+    metavar = "V[,V...|A:B:N]" if sweep else None
     g = p.add_argument_group("suspension (defaults: the paper's Table 2, masses unswapped)")
-    g.add_argument("--sprung-mass", type=float, default=d.sprung_mass, help="sprung mass m2, kg")
-    g.add_argument(
-        "--unsprung-mass", type=float, default=d.unsprung_mass, help="unsprung mass m1, kg"
-    )
-    g.add_argument(
-        "--tire-stiffness", type=float, default=d.tire_stiffness, help="tire stiffness kt, N/m"
-    )
-    g.add_argument("--piston-area", type=float, default=d.piston_area, help="piston area A, m^2")
-    g.add_argument(
-        "--gas-volume",
-        type=float,
-        default=d.gas_volume,
-        help="gas volume at static equilibrium V0, m^3",
-    )
-    g.add_argument(
-        "--polytropic-index",
-        type=float,
-        default=d.polytropic_index,
-        help="polytropic index n of the gas (> 1), dimensionless",
-    )
+    for flag, field, unit, text in _SUSPENSION_FLAGS:
+        g.add_argument(
+            flag,
+            type=conv,
+            default=None,
+            metavar=metavar,
+            help=f"{text}, {unit} (default {getattr(_PAPER, field):g})",
+        )
     damp = g.add_mutually_exclusive_group()
     damp.add_argument(
         "--hydraulic-damping",
-        type=float,
+        type=conv,
         default=None,
-        help=f"quadratic orifice damping R, N*s^2/m^2 (default {d.hydraulic_damping:g})",
+        metavar=metavar,
+        help=f"quadratic orifice damping R, N*s^2/m^2 (default {_PAPER.hydraulic_damping:g})",
     )
     damp.add_argument(
         "--orifice-area",
-        type=float,
+        type=conv,
         default=None,
-        help="orifice area Ac, m^2: derive R = (A/(Cd*Ac))^2*rho*A/2 with Cd = 0.65, "
-        "rho = --oil-density",
+        metavar=metavar,
+        help="orifice area Ac, m^2: sets R = (A/(Cd Ac))^2 rho A/2 (Eq. 5) with Cd = 0.65 and "
+        "the oil density below (default: R is given)",
     )
     g.add_argument(
         "--oil-density",
-        type=float,
-        default=880.0,
-        help="oil density rho, kg/m^3 (with --orifice-area)",
+        type=conv,
+        default=None,
+        metavar=metavar,
+        help="oil density rho, kg/m^3, with --orifice-area (default 880)",
     )
     g.add_argument(
-        "--friction", type=float, default=d.friction_force, help="Coulomb friction force Ff, N"
+        "--friction",
+        type=conv,
+        default=None,
+        metavar=metavar,
+        help=f"Coulomb friction force Ff, N (default {_PAPER.friction_force:g})",
     )
-    g.add_argument("--gravity", type=float, default=STANDARD_GRAVITY, help="gravity g, m/s^2")
+    g.add_argument(
+        "--gravity",
+        type=conv,
+        default=None,
+        metavar=metavar,
+        help=f"gravity g, m/s^2 (default {STANDARD_GRAVITY:g})",
+    )
 
 
-def _add_road_arguments(p):
+def _add_road_arguments(p, sweep=False):
+    conv = _values if sweep else _number
+    metavar = "V[,V...|A:B:N]" if sweep else None
     g = p.add_argument_group("road (ISO 8608)")
     which = g.add_mutually_exclusive_group()
-    which.add_argument(
-        "--road-class",
-        default=None,
-        choices=list(ROAD_CLASSES),
-        help="ISO 8608 class at its geometric-mean roughness (default C)",
-    )
+    if sweep:
+        which.add_argument(
+            "--road-class",
+            default=None,
+            metavar="C[,C...]",
+            help="ISO 8608 classes A-H at their geometric-mean roughness, comma list (default C)",
+        )
+    else:
+        which.add_argument(
+            "--road-class",
+            default=None,
+            choices=list(ROAD_CLASSES),
+            help="ISO 8608 class at its geometric-mean roughness (default C)",
+        )
     which.add_argument(
         "--road-roughness",
-        type=float,
+        type=conv,
         default=None,
-        help="roughness Gd(n0) at n0 = 0.1 cycles/m, m^3 (one-sided spatial PSD)",
+        metavar=metavar,
+        help="roughness Gd(n0) at n0 = 0.1 cycles/m, m^3, one-sided spatial PSD "
+        "(default: the class's)",
     )
-    g.add_argument("--speed", type=float, default=20.0, help="vehicle speed v, m/s (default 20)")
+    g.add_argument(
+        "--speed",
+        type=conv,
+        default=None,
+        metavar=metavar,
+        help="vehicle speed v, m/s (default 20)",
+    )
     g.add_argument(
         "--road-model",
         choices=["filtered", "white"],
         default="filtered",
-        help="filtered: first-order filtered noise (Eq. 34, default); white: white road velocity",
+        help="filtered: first-order filtered noise (Eq. 34); white: white road "
+        "velocity (Eq. 28) (default filtered)",
     )
     g.add_argument(
         "--cutoff",
-        type=float,
-        default=0.011,
+        type=conv,
+        default=None,
+        metavar=metavar,
         help="low cut-off n00 of the filtered model, cycles/m (default 0.011)",
     )
     g.add_argument(
         "--convention",
         choices=["iso", "paper"],
         default="iso",
-        help="PSD convention: iso = ISO 8608 one-sided (default); paper = 2x, as Eq. 31",
+        help="PSD convention: iso = ISO 8608 one-sided; paper = 2x, as Eq. 31 (default iso)",
+    )
+
+
+def _add_stroke(p, sweep=False):
+    p.add_argument(
+        "--stroke",
+        type=_values if sweep else _number,
+        default=None,
+        metavar="V[,V...|A:B:N]" if sweep else None,
+        help="available stroke from static in both directions, m: adds the bump-stop "
+        "contact rate per km and the time beyond the stops (default: none)",
     )
 
 
 def _suspension(args) -> HydropneumaticSuspension:
-    common = dict(
-        sprung_mass=args.sprung_mass,
-        unsprung_mass=args.unsprung_mass,
-        tire_stiffness=args.tire_stiffness,
-        piston_area=args.piston_area,
-        gas_volume=args.gas_volume,
-        polytropic_index=args.polytropic_index,
-        friction_force=args.friction,
-        gravity=args.gravity,
-    )
+    common = {
+        field: (getattr(_PAPER, field) if getattr(args, field) is None else getattr(args, field))
+        for _, field, _, _ in _SUSPENSION_FLAGS
+    }
+    common["friction_force"] = _PAPER.friction_force if args.friction is None else args.friction
+    common["gravity"] = STANDARD_GRAVITY if args.gravity is None else args.gravity
     if args.orifice_area is not None:
+        rho = 880.0 if args.oil_density is None else args.oil_density
         return HydropneumaticSuspension.from_orifice(
-            orifice_area=args.orifice_area, oil_density=args.oil_density, **common
+            orifice_area=args.orifice_area, oil_density=rho, **common
         )
-    r = HydropneumaticSuspension.paper().hydraulic_damping
-    return HydropneumaticSuspension(
-        hydraulic_damping=r if args.hydraulic_damping is None else args.hydraulic_damping,
-        **common,
-    )
+    if args.oil_density is not None:
+        raise ParameterError("--oil-density needs --orifice-area (it sets R by Eq. 5)")
+    r = _PAPER.hydraulic_damping if args.hydraulic_damping is None else args.hydraulic_damping
+    return HydropneumaticSuspension(hydraulic_damping=r, **common)
 
 
 def _road(args) -> ISO8608Road:
     return ISO8608Road(
         road_class=args.road_class,
         roughness=args.road_roughness,
-        speed=args.speed,
+        speed=20.0 if args.speed is None else args.speed,
         model=args.road_model,
-        cutoff=args.cutoff,
+        cutoff=0.011 if args.cutoff is None else args.cutoff,
         convention=args.convention,
     )
 
 
-def _report(res) -> str:
-    s, d = res.suspension, res.car.dimensionless
-    lines = [
-        "suspension_tf — statistical linearization of a hydropneumatic quarter car",
-        f"road: {res.road.describe()}",
-        f"spring: {res.spring}; converged in {res.iterations} Newton iterations, "
-        f"relative residual {res.residual:.2e}",
-        "",
-        "equivalent linear suspension (Eq. 24)",
-        f"  damping lambda        {res.equivalent_damping:12.6g} N*s/m   "
-        f"(orifice {res.hydraulic_equivalent_damping:.6g}, friction "
-        f"{res.friction_equivalent_damping:.6g})",
-        f"  stiffness k           {res.equivalent_stiffness:12.6g} N/m     "
-        f"(small-deflection k1 = {s.linear_stiffness:.6g})",
-        f"  mean deflection m_z2  {res.mean_deflection * 1e3:12.6g} mm",
-        f"  damping ratio xi_e    {d.damping_ratio:12.6g}",
-        f"  frequency ratio gamma {d.frequency_ratio:12.6g}   "
-        f"(body {res.body_frequency / (2 * math.pi):.4g} Hz, "
-        f"tire {d.tire_frequency / (2 * math.pi):.4g} Hz)",
-        f"  mass ratio mu         {d.mass_ratio:12.6g}",
-        "",
-        "RMS responses",
-    ]
-    for name in RESPONSES:
-        unit = RESPONSE_UNITS[name]
-        lines.append(f"  {name:24s}{res.rms[name]:12.6g} {'' if unit == '1' else unit}")
-    lines += [
-        "",
-        f"static gas pressure p0 = m2 g / A = {s.static_gas_pressure / 1e6:.4g} MPa "
-        f"(the paper's Table 2 prints 5 MPa; see docs/errata.md)",
-    ]
-    return "\n".join(lines)
+# --- commands ---------------------------------------------------------------------------------
+def _version():
+    from . import __version__
+
+    return __version__
+
+
+def _emit_warnings(ws):
+    for w in ws:
+        print(f"suspension-tf: warning: {w}", file=sys.stderr)
+
+
+def _check_plot_folder(folder):
+    if folder and os.path.exists(folder) and not os.path.isdir(folder):
+        raise ParameterError(f"--plots {folder}: exists and is not a directory")
 
 
 def _analyze(args) -> int:
-    res = linearize(_suspension(args), _road(args), spring=args.spring)
+    from .linearization import linearize
+    from .report import analyze_json, analyze_text
+
+    _check_plot_folder(args.plots)
+    susp, road = _suspension(args), _road(args)
+    res = linearize(susp, road, spring=args.spring, stroke=args.stroke)
     if args.plots:
         _write_plots(res, args.plots)
+    extra = {"stroke": args.stroke} if args.stroke is not None else {}
     if args.json:
-        print(json.dumps(res.as_dict(), indent=2))
+        print(json.dumps(analyze_json(res, **extra), indent=2))
     else:
-        print(_report(res))
+        print(analyze_text(res, _version()))
         if args.plots:
             print(f"\nplots written to {args.plots}/")
+    _emit_warnings(res.warnings)
     return 0
 
 
 def _write_plots(res, folder):
-    import os
-
     from .plots import bode_plot, psd_plot
 
     os.makedirs(folder, exist_ok=True)
@@ -203,11 +273,14 @@ def _write_plots(res, folder):
 
 
 def _simulate(args) -> int:
+    from .report import simulate_json, simulate_text
     from .simulation import simulate
 
+    _check_plot_folder(args.plots)
+    susp, road = _suspension(args), _road(args)
     res = simulate(
-        _suspension(args),
-        _road(args),
+        susp,
+        road,
         duration=args.duration,
         dt=args.dt,
         runs=args.runs,
@@ -216,73 +289,213 @@ def _simulate(args) -> int:
         spring=args.spring,
         prediction=args.prediction,
         progress=None if args.progress is None else args.progress == "on",
+        stroke=args.stroke,
+        max_steps=args.max_steps,
     )
     if args.plots:
         _write_simulation_plots(res, args)
+    extra = dict(spring=args.spring, prediction=args.prediction)
+    if args.stroke is not None:
+        extra["stroke"] = args.stroke
     if args.json:
-        print(json.dumps(res.as_dict(), indent=2))
-        return 0
-    print(_simulation_report(res, args))
+        print(json.dumps(simulate_json(res, susp, road, **extra), indent=2))
+    else:
+        print(simulate_text(res, susp, road, _version()))
+    _emit_warnings(res.warnings)
     return 0
 
 
-def _simulation_report(res, args) -> str:
-    lines = [
-        "suspension_tf — Monte Carlo of the nonlinear hydropneumatic quarter car",
-        f"road: {_road(args).describe()}",
-        f"model: {res.spring} gas spring; {res.runs} runs x {res.duration:g} s after a "
-        f"{res.transient:g} s transient, dt = {res.dt:g} s, seed {res.seed}; "
-        f"{res.steps_per_second:.3g} steps/s",
-        f"prediction: {res.prediction_note}",
-        "",
-        f"  {'response':24s}{'Monte Carlo RMS':>17s}{'std. error':>12s}{'linearized':>12s}"
-        f"{'error':>9s}",
-    ]
-    err = res.relative_error
-    for name in RESPONSES:
-        unit = RESPONSE_UNITS[name]
-        pred = "" if res.prediction is None else f"{res.prediction[name]:12.5g}"
-        e = "" if not err else f"{100 * err[name]:+8.2f}%"
-        lines.append(
-            f"  {name:24s}{res.rms[name]:13.5g} {'' if unit == '1' else unit:5s}"
-            f"{res.rms_stderr[name]:10.2g}{pred}{e}"
-        )
-    pm = res.prediction_mean_deflection
-    lines.append(
-        f"  {'mean_deflection':24s}{res.mean_deflection:13.5g} m    "
-        f"{res.mean_stderr['suspension_deflection']:10.2g}" + ("" if pm is None else f"{pm:12.5g}")
-    )
-    return "\n".join(lines)
-
-
 def _write_simulation_plots(res, args):
-    import os
-
     from .plots import monte_carlo_plot, time_history_plot
     from .simulation import time_history
 
     os.makedirs(args.plots, exist_ok=True)
     monte_carlo_plot(res).savefig(os.path.join(args.plots, "monte_carlo.png"), dpi=110)
     hist = time_history(
-        _suspension(args), _road(args), duration=min(args.duration, 10.0), dt=args.dt,
-        seed=args.seed, transient=args.transient, spring=args.spring,
-    )  # fmt: skip
+        _suspension(args),
+        _road(args),
+        duration=min(args.duration, 10.0),
+        dt=args.dt,
+        seed=args.seed,
+        transient=args.transient,
+        spring=args.spring,
+    )
     time_history_plot(hist).savefig(os.path.join(args.plots, "time_history.png"), dpi=110)
 
 
+_SWEEP_FIELDS = {
+    "sprung_mass": "sprung_mass",
+    "unsprung_mass": "unsprung_mass",
+    "tire_stiffness": "tire_stiffness",
+    "piston_area": "piston_area",
+    "gas_volume": "gas_volume",
+    "polytropic_index": "polytropic_index",
+    "hydraulic_damping": "hydraulic_damping",
+    "orifice_area": "orifice_area",
+    "oil_density": "oil_density",
+    "friction": "friction_force",
+    "gravity": "gravity",
+    "road_roughness": "roughness",
+    "speed": "speed",
+    "cutoff": "cutoff",
+    "stroke": "stroke",
+}
+
+
+def _sweep(args) -> int:
+    from .batch import sweep
+
+    if args.oil_density is not None and args.orifice_area is None:
+        raise ParameterError("--oil-density needs --orifice-area (it sets R by Eq. 5)")
+    # the product's order: suspension flags, then the road (class first), then the stroke;
+    # the last varies fastest
+    grid = {}
+    for attr, name in _SWEEP_FIELDS.items():
+        if attr == "road_roughness" and args.road_class is not None:
+            classes = [c.strip().upper() for c in args.road_class.split(",")]
+            bad = [c for c in classes if c not in ROAD_CLASSES]
+            if bad:
+                raise ParameterError(
+                    f"--road-class must be a comma list of {', '.join(ROAD_CLASSES)}, got "
+                    f"{bad[0]!r}"
+                )
+            grid["road_class"] = classes
+        value = getattr(args, attr)
+        if value is not None:
+            grid[name] = value
+    if not grid:
+        grid = {"speed": [20.0]}
+    if args.output and os.path.isdir(args.output):
+        raise ParameterError(f"--output {args.output}: is a directory")
+    res = sweep(
+        grid,
+        spring=args.spring,
+        model=args.road_model,
+        convention=args.convention,
+        progress=sys.stderr.isatty() if args.progress is None else args.progress == "on",
+        chunk_size=args.chunk_size,
+    )
+    if args.json:
+        text = json.dumps(_json_rows(res), indent=1, allow_nan=False)
+    else:
+        text = _csv(res)
+    if args.output:
+        with open(args.output, "w", encoding="utf-8", newline="") as fh:
+            fh.write(text if text.endswith("\n") else text + "\n")
+    else:
+        sys.stdout.write(text if text.endswith("\n") else text + "\n")
+    failed = int(np.count_nonzero(res.failed))
+    if failed:
+        print(
+            f"suspension-tf: warning: {failed} of {len(res)} designs have no linearization "
+            "(see the error column)",
+            file=sys.stderr,
+        )
+    warned = int(np.count_nonzero(np.asarray(res["warnings"], dtype=str) != ""))
+    if warned:
+        print(
+            f"suspension-tf: warning: {warned} of {len(res)} designs fail a validity check "
+            "(see the warnings column; docs/validity.md)",
+            file=sys.stderr,
+        )
+    return 0
+
+
+def _cell(v):
+    if isinstance(v, (bool, np.bool_)):
+        return "true" if v else "false"
+    if isinstance(v, (float, np.floating)):
+        return "" if not math.isfinite(v) else repr(float(v))
+    if isinstance(v, (int, np.integer)):
+        return str(int(v))
+    return str(v)
+
+
+def _csv(res) -> str:
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    names = list(res.keys())
+    w.writerow(names)
+    cols = [res[n] for n in names]
+    for i in range(len(res)):
+        w.writerow([_cell(c[i]) for c in cols])
+    return buf.getvalue()
+
+
+def _json_rows(res):
+    rows = []
+    for row in res.to_records():
+        rows.append(
+            {
+                k: (None if isinstance(v, float) and not math.isfinite(v) else v)
+                for k, v in row.items()
+            }
+        )
+    return rows
+
+
+def _match(args) -> int:
+    from .design import match
+    from .linearization import linearize
+    from .report import analyze_json, analyze_text
+
+    susp, road = _suspension(args), _road(args)
+    design = match(
+        susp,
+        road,
+        damping_ratio=args.damping_ratio,
+        frequency_ratio=args.frequency_ratio,
+        spring=args.spring,
+    )
+    res = linearize(design, road, spring=args.spring, stroke=args.stroke)
+    ac = design.orifice_area()
+    if args.json:
+        out = analyze_json(
+            res, damping_ratio=args.damping_ratio, frequency_ratio=args.frequency_ratio
+        )
+        out["matched"] = {
+            "hydraulic_damping": design.hydraulic_damping,
+            "orifice_area": ac,
+            "gas_volume": design.gas_volume,
+        }
+        out["units"]["matched"] = {
+            "hydraulic_damping": "N*s^2/m^2",
+            "orifice_area": "m^2",
+            "gas_volume": "m^3",
+        }
+        print(json.dumps(out, indent=2))
+    else:
+        print(
+            f"matched design for xi_e = {args.damping_ratio:g}, gamma = "
+            f"{args.frequency_ratio:g} ({args.spring} spring)\n"
+            f"  orifice coefficient R  {design.hydraulic_damping:.6g} N*s^2/m^2\n"
+            f"  orifice area Ac        {ac * 1e6:.6g} mm^2 (Eq. 5, rho 880 kg/m^3, Cd 0.65)\n"
+            f"  gas volume V0          {design.gas_volume * 1e3:.6g} L "
+            f"({design.gas_volume:.6g} m^3)\n"
+        )
+        print(analyze_text(res, _version()))
+    _emit_warnings(res.warnings)
+    return 0
+
+
+# --- parser -----------------------------------------------------------------------------------
 def build_parser() -> argparse.ArgumentParser:
     """The ``suspension-tf`` argument parser."""
     parser = _Parser(
         prog="suspension-tf",
+        formatter_class=_Formatter,
         description="Nonlinear hydropneumatic suspension on an ISO 8608 random road, by "
         "statistical linearization (Zhang, Cao & Ruan 2018). SI units throughout.",
     )
+    parser.add_argument("--version", action="version", version=f"suspension-tf {_version()}")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+
     a = sub.add_parser(
         "analyze",
+        formatter_class=_Formatter,
         help="equivalent linear suspension and RMS responses",
-        description="Equivalent linear suspension and RMS responses on the paper's defaults "
-        "unless told otherwise.",
+        description="Equivalent linear suspension and RMS responses, on the paper's vehicle "
+        "(Table 2) on a class C road at 20 m/s unless told otherwise.",
     )
     _add_suspension_arguments(a)
     _add_road_arguments(a)
@@ -290,14 +503,21 @@ def build_parser() -> argparse.ArgumentParser:
         "--spring",
         choices=["taylor", "gaussian"],
         default="taylor",
-        help="taylor: the paper's two-term Taylor gas spring; gaussian: the full gas law",
+        help="taylor: the paper's two-term Taylor gas spring; gaussian: the full "
+        "gas law (default taylor)",
     )
-    a.add_argument("--json", action="store_true", help="print one JSON object (SI units)")
+    _add_stroke(a)
+    a.add_argument(
+        "--json",
+        action="store_true",
+        help="print one JSON object (SI units, with inputs and units)",
+    )
     a.add_argument("--plots", metavar="DIR", help="write bode.png and psd.png to DIR")
     a.set_defaults(func=_analyze)
 
     s = sub.add_parser(
         "simulate",
+        formatter_class=_Formatter,
         help="Monte Carlo of the nonlinear model, beside the linearization",
         description="Monte Carlo ensemble of the nonlinear quarter car (Eq. 1-6) in time, with "
         "the statistical linearization's prediction beside it.",
@@ -308,22 +528,33 @@ def build_parser() -> argparse.ArgumentParser:
         "--spring",
         choices=["exact", "taylor"],
         default="exact",
-        help="gas spring simulated: exact gas law (default) or its two-term Taylor series",
+        help="gas spring simulated: the exact gas law or its two-term Taylor series "
+        "(default exact)",
     )
     s.add_argument(
         "--prediction",
         choices=["taylor", "gaussian"],
         default="taylor",
-        help="spring of the linearization shown beside the Monte Carlo values",
+        help="spring of the linearization shown beside the Monte Carlo values (default taylor)",
     )
+    _add_stroke(s)
     s.add_argument("--runs", type=int, default=16, help="independent runs (>= 2; default 16)")
     s.add_argument(
-        "--duration", type=float, default=60.0, help="recorded length of each run, s (default 60)"
+        "--duration", type=_number, default=60.0, help="recorded length of each run, s (default 60)"
     )
-    s.add_argument("--dt", type=float, default=1e-3, help="time step, s (default 0.001)")
-    s.add_argument("--seed", type=int, default=0, help="root seed, a non-negative integer")
+    s.add_argument("--dt", type=_number, default=1e-3, help="time step, s (default 0.001)")
     s.add_argument(
-        "--transient", type=float, default=5.0, help="discarded start of each run, s (default 5)"
+        "--seed", type=int, default=0, help="root seed, a non-negative integer (default 0)"
+    )
+    s.add_argument(
+        "--transient", type=_number, default=5.0, help="discarded start of each run, s (default 5)"
+    )
+    s.add_argument(
+        "--max-steps",
+        type=_number,
+        default=2e11,
+        help="refuse runs of more trajectory-steps (runs x steps) than this "
+        "(default 2e11, about 1.5 h)",
     )
     s.add_argument(
         "--progress",
@@ -334,10 +565,80 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument(
         "--json",
         action="store_true",
-        help="print one JSON object (SI units): rms, rms_stderr, mean_deflection, ...",
+        help="print one JSON object (SI units): rms, rms_stderr, inputs, units, ...",
     )
     s.add_argument("--plots", metavar="DIR", help="write monte_carlo.png and time_history.png")
     s.set_defaults(func=_simulate)
+
+    w = sub.add_parser(
+        "sweep",
+        formatter_class=_Formatter,
+        help="linearize every combination of the given values (CSV or JSON rows)",
+        description="Statistical linearization of the Cartesian product of the values given. "
+        "Every numeric flag takes one value, a comma list or start:stop:num (inclusive "
+        "linspace); --road-class a comma list. One row per combination with the columns of "
+        "linearize_batch (inputs under their field names: friction_force for --friction, "
+        "roughness for --road-roughness), in the order of the flags below, the last varying "
+        "fastest.",
+    )
+    _add_suspension_arguments(w, sweep=True)
+    _add_road_arguments(w, sweep=True)
+    w.add_argument(
+        "--spring",
+        choices=["taylor", "gaussian"],
+        default="taylor",
+        help="spring of the linearization (default taylor)",
+    )
+    _add_stroke(w, sweep=True)
+    w.add_argument(
+        "--json", action="store_true", help="print a JSON array of row objects instead of CSV"
+    )
+    w.add_argument("--output", metavar="FILE", help="write to FILE instead of stdout")
+    w.add_argument(
+        "--chunk-size",
+        type=int,
+        default=50_000,
+        help="designs per chunk, bounds the memory (default 50000)",
+    )
+    w.add_argument(
+        "--progress",
+        choices=["on", "off"],
+        default=None,
+        help="progress bar on stderr (default: on when stderr is a terminal)",
+    )
+    w.set_defaults(func=_sweep)
+
+    m = sub.add_parser(
+        "match",
+        formatter_class=_Formatter,
+        help="orifice and gas volume for a target damping ratio and frequency ratio",
+        description="The orifice coefficient R (and orifice area) and gas volume V0 that give "
+        "the target equivalent damping ratio and frequency ratio on the road, and the "
+        "linearization of that design.",
+    )
+    m.add_argument(
+        "--damping-ratio",
+        type=_number,
+        required=True,
+        help="target equivalent damping ratio xi_e, dimensionless",
+    )
+    m.add_argument(
+        "--frequency-ratio",
+        type=_number,
+        required=True,
+        help="target frequency ratio gamma = omega_0/omega_t, dimensionless",
+    )
+    _add_suspension_arguments(m)
+    _add_road_arguments(m)
+    m.add_argument(
+        "--spring",
+        choices=["taylor", "gaussian"],
+        default="taylor",
+        help="spring of the linearization to match (default taylor)",
+    )
+    _add_stroke(m)
+    m.add_argument("--json", action="store_true", help="print one JSON object (SI units)")
+    m.set_defaults(func=_match)
     return parser
 
 
@@ -346,14 +647,20 @@ def main(argv=None) -> int:
     parser = build_parser()
     try:
         args = parser.parse_args(argv)
-        return args.func(args)
+        with warnings.catch_warnings():
+            # the commands print their validity warnings themselves, one line each
+            warnings.simplefilter("ignore", SuspensionTFWarning)
+            return args.func(args)
     except _UsageError as exc:
         print(f"suspension-tf: error: {exc}", file=sys.stderr)
         return 2
-    except (SuspensionTFError, ValueError, OSError) as exc:
+    except (SuspensionTFError, ValueError, OSError, ArithmeticError) as exc:
         msg = " ".join(str(exc).split())
         print(f"suspension-tf: error: {msg}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt:
+        print("suspension-tf: interrupted", file=sys.stderr)
+        return 130
 
 
 if __name__ == "__main__":  # pragma: no cover

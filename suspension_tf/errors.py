@@ -18,6 +18,7 @@ __all__ = [
     "NoRealSolutionError",
     "ParameterError",
     "SuspensionTFError",
+    "SuspensionTFWarning",
     "UnreachableTargetError",
     "UnstableSystemError",
     "check_positive",
@@ -26,6 +27,11 @@ __all__ = [
 
 class SuspensionTFError(Exception):
     """Base class of every error raised on purpose by suspension_tf."""
+
+
+class SuspensionTFWarning(UserWarning):
+    """A result was computed but lies where the method should not be trusted (see
+    :mod:`suspension_tf.validity`); the message starts with the check's code."""
 
 
 class ParameterError(SuspensionTFError, ValueError):
@@ -77,6 +83,17 @@ class InfeasibleDesignError(DesignError):
     """No design within the bounds satisfies the constraints; the message names them."""
 
 
+def _as_number(name, value) -> float:
+    """A real number as a float; booleans, strings and other objects are refused."""
+    import numbers
+
+    if isinstance(value, (bool, str, bytes)) or not isinstance(value, numbers.Real):
+        if not (hasattr(value, "dtype") and getattr(value, "shape", None) == ()
+                and value.dtype.kind in "iuf"):  # fmt: skip
+            raise ParameterError(f"{name} must be a number, got {value!r}")
+    return float(value)
+
+
 def check_positive(name: str, value, unit: str = "") -> float:
     """Return ``value`` as a float if it is finite and > 0, else raise :class:`ParameterError`.
 
@@ -99,10 +116,7 @@ def check_positive(name: str, value, unit: str = "") -> float:
     >>> check_positive("speed", 20.0, "m/s")
     20.0
     """
-    try:
-        x = float(value)
-    except (TypeError, ValueError):
-        raise ParameterError(f"{name} must be a number, got {value!r}") from None
+    x = _as_number(name, value)
     if not math.isfinite(x) or x <= 0.0:
         suffix = f" {unit}" if unit else ""
         raise ParameterError(f"{name} must be finite and > 0{suffix}, got {value!r}")
@@ -111,10 +125,7 @@ def check_positive(name: str, value, unit: str = "") -> float:
 
 def check_nonnegative(name: str, value, unit: str = "") -> float:
     """Return ``value`` as a float if it is finite and >= 0, else raise :class:`ParameterError`."""
-    try:
-        x = float(value)
-    except (TypeError, ValueError):
-        raise ParameterError(f"{name} must be a number, got {value!r}") from None
+    x = _as_number(name, value)
     if not math.isfinite(x) or x < 0.0:
         suffix = f" {unit}" if unit else ""
         raise ParameterError(f"{name} must be finite and >= 0{suffix}, got {value!r}")

@@ -30,16 +30,18 @@ limit, :class:`GasVolumeExhaustedError` is raised.
 from __future__ import annotations
 
 import math
+import warnings
 from dataclasses import dataclass, field
 
 import numpy as np
 
-from .errors import ParameterError, check_positive
+from .errors import ParameterError, SuspensionTFWarning, check_positive
 from .fixed_point import build_problem, solve
 from .metrics import lift_off_probability, response_rms, stroke_metrics
 from .parameters import HydropneumaticSuspension
 from .quarter_car import QuarterCar
 from .road import ISO8608Road
+from .validity import check, messages
 
 __all__ = ["LinearizationResult", "linearize"]
 
@@ -93,6 +95,9 @@ class LinearizationResult:
         Expected stop contacts per km (Rice's formula); None without a stroke.
     stroke_exceedance_probability : float or None
         Fraction of time beyond either stop; None without a stroke.
+    warnings : tuple of ValidityWarning
+        The validity checks this result fails (:mod:`suspension_tf.validity`); each was also
+        issued as a :class:`~suspension_tf.SuspensionTFWarning`. Empty in the paper's case.
     """
 
     suspension: HydropneumaticSuspension
@@ -116,6 +121,7 @@ class LinearizationResult:
     stroke: float | None = None
     bump_stop_rate: float | None = None
     stroke_exceedance_probability: float | None = None
+    warnings: tuple = ()
 
     @property
     def system(self):
@@ -156,6 +162,7 @@ class LinearizationResult:
             "residual": self.residual,
             "rms": dict(self.rms),
             "lift_off_probability": self.lift_off_probability,
+            "warnings": [{"code": w.code, "message": w.message} for w in self.warnings],
         }
         if self.stroke is not None:
             out["stroke"] = self.stroke
@@ -288,6 +295,26 @@ def linearize(
         _check_stroke(stroke, m)
         rate, exceed = (float(v) for v in stroke_metrics(stroke, m, sz, sv, road.speed))
     tail = 0.5 * math.erfc((s.gas_limit_deflection - m) / (sz * math.sqrt(2.0)))
+    lift = float(lift_off_probability(rms["relative_dynamic_load"]))
+    k1, k2, _ = s.taylor_coefficients
+    w0 = math.sqrt(k / s.sprung_mass)
+    values = dict(
+        friction_force=s.friction_force,
+        sprung_mass=s.sprung_mass,
+        gravity=s.gravity,
+        lift_off_probability=lift,
+        relative_dynamic_load=rms["relative_dynamic_load"],
+        mean_deflection=m,
+        deflection_std=sz,
+        gas_limit=s.gas_limit_deflection,
+        taylor_limit=k1 / (2.0 * k2),
+        damping_ratio=lam / (2.0 * s.sprung_mass * w0),
+        body_acceleration=rms["body_acceleration"],
+    )
+    flags = check(**{key: values[key] for key in _CHECKED}, taylor=spring == "taylor")
+    found = tuple(messages([c for c, f in flags.items() if f], values))
+    for w in found:
+        warnings.warn(SuspensionTFWarning(str(w)), stacklevel=2)
     return LinearizationResult(
         suspension=s,
         road=road,
@@ -306,11 +333,26 @@ def linearize(
         converged=True,
         history=tuple(sol.history[0]),
         gas_limit_probability=tail,
-        lift_off_probability=float(lift_off_probability(rms["relative_dynamic_load"])),
+        lift_off_probability=lift,
         stroke=stroke,
         bump_stop_rate=rate,
         stroke_exceedance_probability=exceed,
+        warnings=found,
     )
+
+
+_CHECKED = (
+    "friction_force",
+    "sprung_mass",
+    "gravity",
+    "lift_off_probability",
+    "mean_deflection",
+    "deflection_std",
+    "gas_limit",
+    "taylor_limit",
+    "damping_ratio",
+    "body_acceleration",
+)
 
 
 _FIELDS = (

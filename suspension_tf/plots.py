@@ -12,7 +12,15 @@ import numpy as np
 from .quarter_car import RESPONSE_UNITS, RESPONSES
 from .spectra import response_psd
 
-__all__ = ["bode_plot", "monte_carlo_plot", "psd_plot", "time_history_plot"]
+__all__ = [
+    "bode_plot",
+    "design_chart_plot",
+    "friction_share_plot",
+    "monte_carlo_plot",
+    "psd_plot",
+    "stiffness_plot",
+    "time_history_plot",
+]
 
 _TITLES = {
     "body_acceleration": "Body acceleration",
@@ -224,5 +232,153 @@ def monte_carlo_plot(result, z: float = 1.96):
         f"{result.runs} runs x {result.duration:g} s, dt = {result.dt:g} s; "
         f"error bars +/-{z:g} SE; {result.prediction_note}",
         fontsize=8,
+    )
+    return fig
+
+
+# --- the paper's studies (suspension_tf.studies) -------------------------------------------------
+_QUANTITY = {
+    "body_acceleration": ("Body acceleration RMS", "m/s²"),
+    "weighted_body_acceleration": ("Wk-weighted body acceleration RMS", "m/s²"),
+    "suspension_deflection": ("Suspension deflection RMS", "mm"),
+    "suspension_velocity": ("Suspension velocity RMS", "m/s"),
+    "tire_deflection": ("Tire deflection RMS", "mm"),
+    "relative_dynamic_load": ("Relative dynamic tire load RMS", "-"),
+}
+_SCALE = {"suspension_deflection": 1e3, "tire_deflection": 1e3}
+_SYMBOL = {"damping_ratio": "ξe", "frequency_ratio": "γ", "mass_ratio": "μ"}
+_AXIS_LABEL = {
+    "damping_ratio": "Damping ratio ξe (-)",
+    "frequency_ratio": "Frequency ratio γ (-)",
+    "mass_ratio": "Mass ratio μ (-)",
+}
+
+
+def _road_classes(ax, lo, hi):
+    """Shade and name the ISO 8608 classes across a roughness axis (m³)."""
+    from .road import ROAD_CLASSES
+
+    for i, (name, gd) in enumerate(ROAD_CLASSES.items()):
+        a, b = gd / 2, gd * 2
+        if b < lo or a > hi:
+            continue
+        if i % 2 == 0:
+            ax.axvspan(max(a, lo), min(b, hi), color="0.93", zorder=0)
+        ax.text(math.sqrt(max(a, lo) * min(b, hi)), 1.0, name, transform=ax.get_xaxis_transform(),
+                ha="center", va="bottom", fontsize=8, color="0.35")  # fmt: skip
+
+
+def friction_share_plot(study):
+    """Share of Coulomb friction in the equivalent damping against roughness (Fig. 8).
+
+    Parameters
+    ----------
+    study : FrictionShare
+        From :func:`suspension_tf.studies.friction_share`.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    fig = _figure(figsize=(7.5, 4.0), layout="constrained")
+    ax = fig.subplots()
+    for value, share in zip(study.values, study.share):
+        label = f"Ff = {value:g} N" if study.parameter == "friction_force" else f"m2 = {value:g} kg"
+        ax.semilogx(study.roughness, share, label=label)
+    _road_classes(ax, study.roughness.min(), study.roughness.max())
+    ax.set_xlabel("Road roughness Gd(n0) at n0 = 0.1 cycles/m (m³)")
+    ax.set_ylabel("Friction share of damping λ3/λ (-)")
+    ax.set_ylim(0.0, 1.0)
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)
+    loop = "fixed point" if study.batch is not None else "paper's shortcut, ξe = 0.3, γ = 0.2"
+    ax.set_title(f"Share of Coulomb friction in the equivalent damping ({loop}) [Fig. 8]",
+                 fontsize=9, pad=14)  # fmt: skip
+    return fig
+
+
+def stiffness_plot(study):
+    """Equivalent stiffness against roughness for several loads (Fig. 9).
+
+    Dashed lines: the small-deflection stiffness k1 of each load.
+
+    Parameters
+    ----------
+    study : StiffnessStudy
+        From :func:`suspension_tf.studies.stiffness_study`.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    fig = _figure(figsize=(7.5, 4.0), layout="constrained")
+    ax = fig.subplots()
+    for m2, k, k1 in zip(study.sprung_mass, study.stiffness, study.linear_stiffness):
+        (line,) = ax.semilogx(study.roughness, k / 1e3, label=f"m2 = {m2:g} kg")
+        ax.axhline(k1 / 1e3, color=line.get_color(), ls="--", lw=0.8)
+    _road_classes(ax, study.roughness.min(), study.roughness.max())
+    ax.set_xlabel("Road roughness Gd(n0) at n0 = 0.1 cycles/m (m³)")
+    ax.set_ylabel("Equivalent stiffness k (kN/m)")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)
+    ax.set_title("Equivalent stiffness against road roughness; dashed: k1 [Fig. 9]", fontsize=9,
+                 pad=14)  # fmt: skip
+    return fig
+
+
+def design_chart_plot(chart, response="relative_dynamic_load", against="damping_ratio"):
+    """A response against ξe or γ, two panels as in the paper's Figs. 10–15.
+
+    (a) one curve per Table 1 value of the other ratio at μ = 10; (b) one curve per mass ratio
+    μ with the other ratio at 0.2.
+
+    Parameters
+    ----------
+    chart : DesignChart
+        From :func:`suspension_tf.studies.design_chart`.
+    response : str, optional
+        A key of ``chart.rms``.
+    against : {"damping_ratio", "frequency_ratio"}, optional
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    from .studies import TABLE_1
+
+    if against not in ("damping_ratio", "frequency_ratio"):
+        raise ValueError(f"against must be 'damping_ratio' or 'frequency_ratio', got {against!r}")
+    other = "frequency_ratio" if against == "damping_ratio" else "damping_ratio"
+    name, unit = _QUANTITY[response]
+    scale = _SCALE.get(response, 1.0)
+    fig = _figure(figsize=(10.0, 3.8), layout="constrained")
+    axes = fig.subplots(1, 2, sharey=True)
+    for value in TABLE_1[other]:
+        x, y = chart.curve(response, against, **{other: value, "mass_ratio": 10.0})
+        axes[0].plot(x, y * scale, label=f"{_SYMBOL[other]} = {value:g}")
+    for mu in chart.mass_ratio:
+        x, y = chart.curve(response, against, **{other: 0.2, "mass_ratio": mu})
+        axes[1].plot(x, y * scale, label=f"μ = {mu:g}")
+    axes[0].set_ylabel(f"{name} ({unit})")
+    axes[0].set_title(f"(a) μ = 10, curves of {_SYMBOL[other]}", fontsize=9)
+    axes[1].set_title(f"(b) {_SYMBOL[other]} = 0.2, curves of μ", fontsize=9)
+    for ax in axes:
+        ax.set_xlabel(_AXIS_LABEL[against])
+        ax.grid(True, alpha=0.3)
+        ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)
+    figs = {
+        ("relative_dynamic_load", "damping_ratio"): 10,
+        ("relative_dynamic_load", "frequency_ratio"): 11,
+        ("body_acceleration", "damping_ratio"): 12,
+        ("body_acceleration", "frequency_ratio"): 13,
+        ("suspension_deflection", "damping_ratio"): 14,
+        ("suspension_deflection", "frequency_ratio"): 15,
+    }
+    num = figs.get((response, against))
+    fig.suptitle(
+        f"{name} against {_AXIS_LABEL[against].split(' (')[0].lower()}"
+        + (f" [Fig. {num}]" if num else "")
+        + f"\nωt = {chart.tire_frequency:g} rad/s; {chart.road.describe()}",
+        fontsize=9,
     )
     return fig

@@ -355,6 +355,32 @@ class QuarterCar:
             for name, num in polys.items()
         }
 
+    def modes(self) -> tuple:
+        """The two modes of the coupled system, body first: (natural frequency Hz, damping
+        ratio) each.
+
+        From the poles p of Eq. 24 (roots of D(s)): a complex pair gives ``|p|/(2π)`` and
+        ``-Re p/|p|``; two real poles r1, r2 (an overdamped mode) give ``sqrt(r1 r2)/(2π)``
+        and ``(r1 + r2)/(2 sqrt(r1 r2))``. These differ from the uncoupled frequencies
+        sqrt(k/m2) and sqrt(kt/m1).
+
+        Examples
+        --------
+        >>> car = QuarterCar(sprung_mass=3250.0, unsprung_mass=650.0, tire_stiffness=7.8e5,
+        ...                  stiffness=2.7e5, damping=3.0e4)
+        >>> [(round(f, 2), round(z, 2)) for f, z in car.modes()]
+        [(1.37, 0.32), (5.85, 0.68)]
+        """
+        a, _, _ = self.velocity_matrices()
+        poles = np.linalg.eigvals(a)
+        pairs = [p for p in poles if p.imag > 0]
+        real = sorted(-p.real for p in poles if p.imag == 0)
+        out = [(float(abs(p) / (2 * math.pi)), float(-p.real / abs(p))) for p in pairs]
+        for r1, r2 in zip(real[::2], real[1::2]):
+            wn = math.sqrt(r1 * r2)
+            out.append((float(wn / (2 * math.pi)), float((r1 + r2) / (2 * wn))))
+        return tuple(sorted(out))
+
     # --- responses (thin wrappers over spectra.py) ---------------------------------------------
     def psd(self, road, frequencies):
         """One-sided response PSDs per Hz on a frequency grid (Eq. 30, ISO convention).

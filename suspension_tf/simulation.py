@@ -26,6 +26,7 @@ import concurrent.futures.process
 import math
 import sys
 import time
+import warnings
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -37,6 +38,7 @@ from .errors import (
     MissingDependencyError,
     ParameterError,
     SuspensionTFError,
+    SuspensionTFWarning,
     check_nonnegative,
     check_positive,
 )
@@ -47,6 +49,7 @@ from .quarter_car import RESPONSES, QuarterCar
 from .realisation import road_step_parameters
 from .road import ISO8608Road
 from .spectra import rms_lyapunov
+from .validity import ValidityWarning, monte_carlo_warnings
 
 __all__ = [
     "MonteCarloResult",
@@ -266,6 +269,10 @@ class MonteCarloResult:
         The same metrics from the linearization's Gaussian response.
     stroke : float or None
         Available stroke S from static, m.
+    warnings : tuple of ValidityWarning
+        The linearization's validity warnings and ``prediction-disagrees`` where the
+        prediction is off the Monte Carlo by more than the documented accuracy (each also
+        issued as a :class:`~suspension_tf.SuspensionTFWarning`).
     """
 
     rms: dict
@@ -288,6 +295,7 @@ class MonteCarloResult:
     events_stderr: dict = field(default_factory=dict)
     prediction_events: dict | None = None
     stroke: float | None = None
+    warnings: tuple = ()
 
     @property
     def mean_deflection(self) -> float:
@@ -333,6 +341,7 @@ class MonteCarloResult:
             if self.prediction_events is None
             else dict(self.prediction_events),
             "stroke": self.stroke,
+            "warnings": [{"code": w.code, "message": w.message} for w in self.warnings],
         }
 
 
@@ -540,9 +549,19 @@ def simulate(
     elapsed = time.perf_counter() - t0
     _raise_failures(status, dt)
     m, ms, mean, rms, rms_se, mean_se = _statistics(acc)
-    pred, pred_mean, note, pred_events = _prediction(system, road, prediction, stroke)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", SuspensionTFWarning)
+        pred, pred_mean, note, pred_events = _prediction(system, road, prediction, stroke)
+    found = [w.message for w in caught if isinstance(w.message, SuspensionTFWarning)]
     events, events_se = _events(acc, dt, road.speed, stroke)
     names = list(RESPONSES)
+    rms_d, se_d = dict(zip(names, rms.tolist())), dict(zip(names, rms_se.tolist()))
+    checks = []
+    if pred is not None:
+        checks = monte_carlo_warnings({k: pred[k] / rms_d[k] - 1.0 for k in names}, rms_d, se_d)
+    valid = tuple(_as_validity(w) for w in found) + tuple(checks)
+    for w in valid:
+        warnings.warn(SuspensionTFWarning(str(w)), stacklevel=2)
     return MonteCarloResult(
         rms=dict(zip(names, rms.tolist())),
         rms_stderr=dict(zip(names, rms_se.tolist())),
@@ -564,7 +583,13 @@ def simulate(
         events_stderr=events_se,
         prediction_events=pred_events,
         stroke=stroke,
+        warnings=valid,
     )
+
+
+def _as_validity(w):
+    code, _, message = str(w).partition(": ")
+    return ValidityWarning(code, message)
 
 
 # --- time histories ----------------------------------------------------------------------------

@@ -1,0 +1,329 @@
+"""Reports that stand alone: the text and JSON of ``suspension-tf analyze``, ``simulate`` and
+``match``.
+
+Text: the inputs used, the static quantities, the equivalent system with its coupled modes,
+the responses (displacements in mm), the definitions of γ, μ, ξe and the relative dynamic
+load, and the validity warnings. JSON: SI throughout, the inputs echoed under ``inputs``, and
+a ``units`` map with the unit of every key.
+"""
+
+from __future__ import annotations
+
+import math
+import textwrap
+
+from .batch import UNITS
+from .metrics import RMS_NAMES
+from .quarter_car import RESPONSES
+from .weighting import comfort_reaction
+
+__all__ = ["analyze_json", "analyze_text", "inputs_of", "simulate_json", "simulate_text"]
+
+SUSPENSION_UNITS = {
+    "sprung_mass": "kg",
+    "unsprung_mass": "kg",
+    "tire_stiffness": "N/m",
+    "piston_area": "m^2",
+    "gas_volume": "m^3",
+    "polytropic_index": "1",
+    "hydraulic_damping": "N*s^2/m^2",
+    "friction_force": "N",
+    "gravity": "m/s^2",
+}
+ROAD_UNITS = {
+    "road_class": "",
+    "roughness": "m^3",
+    "speed": "m/s",
+    "model": "",
+    "cutoff": "cycles/m",
+    "convention": "",
+}
+DEFINITIONS = (
+    "definitions: mu = m2/m1 (mass ratio); omega_t = sqrt(kt/m1) and omega_0 = sqrt(k/m2); "
+    "gamma = omega_0/omega_t (frequency ratio); xi_e = lambda/(2 m2 omega_0) (equivalent "
+    "damping ratio); relative dynamic load = dynamic tire force / static load (m1+m2) g "
+    "(below -1 the tire leaves the road). RMS values are standard deviations about the mean; "
+    "PSDs are ISO 8608 one-sided (or the paper's 2x with --convention paper)."
+)
+_LABELS = {
+    "body_acceleration": ("body acceleration", "m/s^2", 1.0),
+    "weighted_body_acceleration": ("ISO 2631-1 Wk-weighted body accel.", "m/s^2", 1.0),
+    "suspension_deflection": ("suspension deflection", "mm", 1e3),
+    "suspension_velocity": ("suspension deflection velocity", "m/s", 1.0),
+    "tire_deflection": ("tire deflection", "mm", 1e3),
+    "relative_dynamic_load": ("relative dynamic tire load", "-", 1.0),
+}
+
+
+def inputs_of(suspension, road, **extra) -> dict:
+    """The inputs of a run as plain SI numbers (the ``inputs`` object of ``--json``)."""
+    out = {name: float(getattr(suspension, name)) for name in SUSPENSION_UNITS}
+    out.update(
+        road_class=road.road_class,
+        roughness=road.roughness_coefficient,
+        speed=road.speed,
+        model=road.model,
+        cutoff=road.cutoff if road.model == "filtered" else None,
+        convention=road.convention,
+    )
+    out.update(extra)
+    return out
+
+
+def _input_units(inputs):
+    units = {**SUSPENSION_UNITS, **ROAD_UNITS, "spring": "", "stroke": "m", "closure": "",
+             "prediction": "", "runs": "1", "duration": "s", "dt": "s", "transient": "s",
+             "seed": "", "damping_ratio": "1", "frequency_ratio": "1"}  # fmt: skip
+    return {k: units.get(k, "") for k in inputs}
+
+
+def _fmt(x, digits=5):
+    return "-" if x is None else f"{x:.{digits}g}"
+
+
+def _inputs_lines(s, road, spring_text):
+    where = f"ISO 8608 class {road.road_class}" if road.road_class else "explicit roughness"
+    items = [
+        ("vehicle", f"sprung mass m2 {s.sprung_mass:g} kg, unsprung mass m1 "
+                    f"{s.unsprung_mass:g} kg, tire stiffness kt {s.tire_stiffness:g} N/m, "
+                    f"g {s.gravity:g} m/s^2"),
+        ("strut", f"piston area A {s.piston_area:g} m^2, gas volume V0 {s.gas_volume:g} m^3, "
+                  f"polytropic index n {s.polytropic_index:g}, orifice coefficient R "
+                  f"{s.hydraulic_damping:g} N*s^2/m^2 (orifice area "
+                  f"{_fmt(s.orifice_area(), 4)} m^2 at 880 kg/m^3, Cd 0.65), Coulomb "
+                  f"friction Ff {s.friction_force:g} N"),
+        ("road", f"{where}: Gd(n0) = {road.roughness_coefficient:.4g} m^3 at n0 = 0.1 "
+                 f"cycles/m, v = {road.speed:g} m/s, {road.model} model"
+                 + (f" (n00 = {road.cutoff:g} cycles/m)" if road.model == "filtered" else "")
+                 + (", ISO 8608 one-sided PSD" if road.convention == "iso"
+                    else ", the paper's 2x PSD")),
+        ("model", spring_text),
+    ]  # fmt: skip
+    lines = ["inputs"]
+    for head, text in items:
+        lines += _wrap(text, f"  {head:9s}")
+    return lines
+
+
+def _wrap(text, first, width=96):
+    return textwrap.wrap(text, width=width, initial_indent=first,
+                         subsequent_indent=" " * len(first))  # fmt: skip
+
+
+def _static_lines(s):
+    k1, k2, _ = s.taylor_coefficients
+    body = math.sqrt(k1 / s.sprung_mass) / (2 * math.pi)
+    wheel = math.sqrt((s.tire_stiffness + k1) / s.unsprung_mass) / (2 * math.pi)
+    return [
+        "static (at rest)",
+        f"  gas pressure p0 = m2 g / A {s.static_gas_pressure / 1e6:.4g} MPa (Table 2 prints "
+        f"5 MPa; docs/errata.md E3)",
+        f"  static load m2 g {s.sprung_mass * s.gravity:.5g} N",
+        f"  Taylor coefficients k1 = n m2 g A/V0 {k1:.6g} N/m, k2 = n(n+1)/2 m2 g (A/V0)^2 "
+        f"{k2:.6g} N/m^2",
+        f"  gas-volume limit V0/A {s.gas_limit_deflection * 1e3:.5g} mm; Taylor limit "
+        f"k1/(2 k2) = V0/((n+1) A) {k1 / (2 * k2) * 1e3:.5g} mm",
+        f"  uncoupled frequencies: body sqrt(k1/m2) {body:.4g} Hz, wheel sqrt((kt+k1)/m1) "
+        f"{wheel:.4g} Hz",
+    ]
+
+
+def _warning_lines(warnings):
+    if not warnings:
+        return ["validity: no warning (docs/validity.md lists the checks)"]
+    out = ["validity warnings (also on stderr):"]
+    for w in warnings:
+        out += _wrap(str(w), "  ! ")
+    return out
+
+
+def analyze_text(res, version: str = "") -> str:
+    """The text report of ``suspension-tf analyze``."""
+    s, d = res.suspension, res.car.dimensionless
+    spring = (
+        "two-term Taylor gas spring (the paper)"
+        if res.spring == "taylor"
+        else "full gas law, Gaussian expectations"
+    )
+    modes = res.car.modes()
+    lines = [
+        f"suspension_tf {version} - statistical linearization of a hydropneumatic quarter car",
+        "",
+        *_inputs_lines(
+            s,
+            res.road,
+            f"{spring}; Newton converged in {res.iterations} "
+            f"iterations, relative residual {res.residual:.1e}",
+        ),
+        "",
+        *_static_lines(s),
+        "",
+        "equivalent linear suspension (Eq. 24)",
+        f"  damping lambda            {res.equivalent_damping:12.6g} N*s/m (orifice "
+        f"{res.hydraulic_equivalent_damping:.6g}, friction {res.friction_equivalent_damping:.6g})",
+        f"  stiffness k               {res.equivalent_stiffness:12.6g} N/m",
+        f"  mean deflection m_z2      {res.mean_deflection * 1e3:12.5g} mm   (negative: the "
+        f"strut rides extended;",
+        "                                            the gas spring is stiffer in compression)",
+        f"  damping ratio xi_e        {d.damping_ratio:12.5g}",
+        f"  frequency ratio gamma     {d.frequency_ratio:12.5g}   (omega_0/2pi = "
+        f"{res.body_frequency / (2 * math.pi):.4g} Hz, omega_t/2pi = "
+        f"{d.tire_frequency / (2 * math.pi):.4g} Hz: uncoupled)",
+        f"  mass ratio mu             {d.mass_ratio:12.5g}",
+        "  coupled modes             "
+        + "; ".join(
+            f"{name} {f:.4g} Hz, damping ratio {z:.3g}"
+            for name, (f, z) in zip(("body", "wheel hop"), modes)
+        ),
+        "",
+        "RMS responses",
+    ]
+    for name in RMS_NAMES:
+        label, unit, scale = _LABELS[name]
+        extra = ""
+        if name == "weighted_body_acceleration":
+            extra = f"  ISO 2631-1 Annex C: {comfort_reaction(res.rms[name])}"
+        lines.append(f"  {label:34s}{res.rms[name] * scale:12.5g} {unit}{extra}")
+    lines.append(f"  tire lift-off probability P(load < -1)  {res.lift_off_probability:.3g}")
+    if res.stroke is not None:
+        lines += [
+            f"  stroke S = {res.stroke * 1e3:g} mm from static: bump-stop contacts "
+            f"{res.bump_stop_rate:.4g} per km, time beyond +/-S "
+            f"{100 * res.stroke_exceedance_probability:.3g} %",
+        ]
+    lines += ["", *_warning_lines(res.warnings), "", *_wrap(DEFINITIONS, "")]
+    return "\n".join(lines)
+
+
+def _units_of(obj, key_units):
+    """The unit of every key of a JSON object (nested objects get nested maps)."""
+    out = {}
+    for k, v in obj.items():
+        if k in ("units",):
+            continue
+        if isinstance(v, dict) and k in ("rms", "rms_stderr", "mean", "mean_stderr",
+                                         "prediction", "relative_error"):  # fmt: skip
+            unit = "1" if k == "relative_error" else None
+            out[k] = {n: unit or UNITS.get(n, "") for n in v}
+        elif isinstance(v, dict) and k == "inputs":
+            out[k] = _input_units(v)
+        elif isinstance(v, dict):
+            out[k] = _units_of(v, key_units)
+        else:
+            out[k] = key_units.get(k, UNITS.get(k, ""))
+    return out
+
+
+_EXTRA_UNITS = {
+    "modes": "Hz, 1",
+    "comfort_reaction": "",
+    "warnings": "",
+    "bump_stop_rate": "1/km",
+    "stroke": "m",
+    "static_gas_pressure": "Pa",
+    "linear_stiffness": "N/m",
+    "gas_limit_deflection": "m",
+    "taylor_limit_deflection": "m",
+    "elapsed": "s",
+    "runs": "1",
+    "duration": "s",
+    "dt": "s",
+    "transient": "s",
+    "seed": "",
+    "spring": "",
+    "closure": "",
+    "prediction_note": "",
+    "prediction_mean_deflection": "m",
+    "mean_deflection_stderr": "m",
+    "orifice_area": "m^2",
+    "bump_stop_rate_stderr": "1/km",
+    "lift_off_probability_stderr": "1",
+    "stroke_exceedance_probability_stderr": "1",
+    "prediction_events": "",
+}
+
+
+def analyze_json(res, **extra_inputs) -> dict:
+    """The object printed by ``suspension-tf analyze --json`` (SI units)."""
+    s = res.suspension
+    k1, k2, _ = s.taylor_coefficients
+    out = res.as_dict()
+    out["comfort_reaction"] = comfort_reaction(res.rms["weighted_body_acceleration"])
+    out["modes"] = [
+        {"name": name, "frequency": f, "damping_ratio": z}
+        for name, (f, z) in zip(("body", "wheel_hop"), res.car.modes())
+    ]
+    out["static"] = {
+        "static_gas_pressure": s.static_gas_pressure,
+        "linear_stiffness": k1,
+        "gas_limit_deflection": s.gas_limit_deflection,
+        "taylor_limit_deflection": k1 / (2 * k2),
+    }
+    out["inputs"] = inputs_of(s, res.road, spring=res.spring, **extra_inputs)
+    units = _units_of(out, _EXTRA_UNITS)
+    units["modes"] = {"frequency": "Hz", "damping_ratio": "1", "name": ""}
+    units["warnings"] = {"code": "", "message": ""}
+    out["units"] = units
+    return out
+
+
+def simulate_text(mc, suspension, road, version: str = "") -> str:
+    """The text report of ``suspension-tf simulate``."""
+    model = f"{mc.spring} gas spring" if mc.spring != "linear" else "linear car"
+    lines = [
+        f"suspension_tf {version} - Monte Carlo of the nonlinear hydropneumatic quarter car",
+        "",
+        *_inputs_lines(
+            suspension,
+            road,
+            f"{model} in time (Heun, dt = {mc.dt:g} s); "
+            f"{mc.runs} runs x {mc.duration:g} s after a "
+            f"{mc.transient:g} s transient, seed {mc.seed}; "
+            f"{mc.steps_per_second:.3g} steps/s",
+        ),
+        f"  prediction  {mc.prediction_note}",
+        "",
+        *_static_lines(suspension),
+        "",
+        f"  {'response':34s}{'Monte Carlo':>13s}{'std. err.':>11s}{'linearized':>12s}{'error':>9s}",
+    ]
+    err = mc.relative_error
+    for name in RESPONSES:
+        label, unit, scale = _LABELS[name]
+        pred = "" if mc.prediction is None else f"{mc.prediction[name] * scale:12.5g}"
+        e = "" if not err else f"{100 * err[name]:+8.2f}%"
+        lines.append(
+            f"  {label + ' (' + unit + ')':34s}{mc.rms[name] * scale:13.5g}"
+            f"{mc.rms_stderr[name] * scale:11.2g}{pred}{e}"
+        )
+    pm = mc.prediction_mean_deflection
+    lines.append(
+        f"  {'mean deflection m_z2 (mm)':34s}{mc.mean_deflection * 1e3:13.5g}"
+        f"{mc.mean_stderr['suspension_deflection'] * 1e3:11.2g}"
+        + ("" if pm is None else f"{pm * 1e3:12.5g}")
+    )
+    pe = mc.prediction_events or {}
+    for name, label, unit in (
+        ("lift_off_probability", "tire lift-off P(load < -1)", "-"),
+        ("bump_stop_rate", "bump-stop contacts", "1/km"),
+        ("stroke_exceedance_probability", "time beyond +/- stroke", "-"),
+    ):
+        if name in mc.events:
+            pred = f"{pe[name]:12.4g}" if name in pe else ""
+            lines.append(f"  {label + ' (' + unit + ')':34s}{mc.events[name]:13.4g}"
+                         f"{mc.events_stderr[name]:11.2g}{pred}")  # fmt: skip
+    lines += ["", *_warning_lines(getattr(mc, "warnings", ())), "", *_wrap(DEFINITIONS, "")]
+    return "\n".join(lines)
+
+
+def simulate_json(mc, suspension, road, **extra_inputs) -> dict:
+    """The object printed by ``suspension-tf simulate --json`` (SI units)."""
+    out = mc.as_dict()
+    out["warnings"] = [{"code": w.code, "message": w.message} for w in getattr(mc, "warnings", ())]
+    out["inputs"] = inputs_of(suspension, road, **extra_inputs)
+    units = _units_of(out, _EXTRA_UNITS)
+    units["warnings"] = {"code": "", "message": ""}
+    if isinstance(out.get("prediction_events"), dict):
+        units["prediction_events"] = {k: UNITS.get(k, "") for k in out["prediction_events"]}
+    out["units"] = units
+    return out

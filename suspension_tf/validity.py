@@ -1,0 +1,175 @@
+"""Validity checks: when a linearization is computed but should not be trusted, say so.
+
+Each check has a code, a threshold and a reason (``docs/validity.md`` gives them in a table):
+
+``friction-holds-load``
+    Ff >= m2 g. Seal friction able to carry the static load means the strut sticks for long
+    spells; the Gaussian equivalent sqrt(2/π) Ff/σ assumes it slides almost always.
+``tire-lift-off``
+    P(relative dynamic load < -1) > 1e-3. The linear tire pulls the wheel down when the real
+    one leaves the road; beyond 0.1 % of the time the load and deflection statistics, and
+    road holding, are outside the model.
+``gas-volume-limit``
+    |m_z2| + 3 σ_z2 > V0/(2A): three-sigma strokes compress more than half the gas volume,
+    where the gas law's stiffness has grown by 2^(n+1) (5.3 for n = 1.4) and a Gaussian
+    linearization of it is questionable.
+``taylor-limit``
+    σ_z2 > k1/(4 k2) (Taylor spring): half of the limit beyond which the Taylor spring has no
+    real equivalent stiffness; its truncation error is no longer small there.
+``damping-ratio``
+    ξe < 0.05 or ξe > 2: far outside the range of vehicle suspensions (0.1–1).
+``body-acceleration``
+    RMS body acceleration > 10 m/s² (about 1 g): beyond what a body on a road can sustain
+    while the tire stays on the road.
+
+:func:`check` works on arrays of designs; :func:`messages` turns the codes of one into
+sentences with its numbers. The default case (the paper's vehicle, class C, 20 m/s) raises
+none.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+__all__ = [
+    "DOCUMENTED_ACCURACY",
+    "THRESHOLDS",
+    "ValidityWarning",
+    "check",
+    "messages",
+    "monte_carlo_warnings",
+]
+
+THRESHOLDS = {
+    "friction-holds-load": 1.0,  # Ff / (m2 g)
+    "tire-lift-off": 1e-3,  # P(relative dynamic load < -1)
+    "gas-volume-limit": 0.5,  # (|m| + 3σ) / (V0/A)
+    "taylor-limit": 0.5,  # σ / (k1 / (2 k2))
+    "damping-ratio": (0.05, 2.0),  # ξe
+    "body-acceleration": 10.0,  # m/s² RMS
+}
+"""The thresholds of the checks (see the module docstring for the reasons)."""
+
+
+@dataclass(frozen=True)
+class ValidityWarning:
+    """One validity warning: a code of :data:`THRESHOLDS` and a sentence with the numbers."""
+
+    code: str
+    message: str
+
+    def __str__(self):
+        return f"{self.code}: {self.message}"
+
+
+def check(
+    *,
+    friction_force,
+    sprung_mass,
+    gravity,
+    lift_off_probability,
+    mean_deflection,
+    deflection_std,
+    gas_limit,
+    taylor_limit,
+    damping_ratio,
+    body_acceleration,
+    taylor=True,
+):
+    """Codes of the checks each design fails: a dict code → boolean array (NaN rows False)."""
+    t = THRESHOLDS
+    with np.errstate(invalid="ignore"):
+        out = {
+            "friction-holds-load": friction_force >= t["friction-holds-load"] * sprung_mass
+            * gravity,
+            "tire-lift-off": lift_off_probability > t["tire-lift-off"],
+            "gas-volume-limit": np.abs(mean_deflection) + 3.0 * deflection_std
+            > t["gas-volume-limit"] * gas_limit,
+            "taylor-limit": (deflection_std > t["taylor-limit"] * taylor_limit)
+            & bool(taylor),
+            "damping-ratio": (damping_ratio < t["damping-ratio"][0])
+            | (damping_ratio > t["damping-ratio"][1]),
+            "body-acceleration": body_acceleration > t["body-acceleration"],
+        }  # fmt: skip
+    return {k: np.asarray(v, dtype=bool) for k, v in out.items()}
+
+
+def messages(codes, v: dict) -> list[ValidityWarning]:
+    """The warnings of one design: ``codes`` it fails, ``v`` its scalar values (SI)."""
+    out = []
+    for code in codes:
+        if code == "friction-holds-load":
+            text = (
+                f"the Coulomb friction Ff = {v['friction_force']:.4g} N is at or above the "
+                f"static load m2 g = {v['sprung_mass'] * v['gravity']:.4g} N: the strut sticks "
+                f"for long spells, which the Gaussian equivalent sqrt(2/pi) Ff/sigma (sliding "
+                f"friction) does not describe; expect the Monte Carlo to disagree"
+            )
+        elif code == "tire-lift-off":
+            text = (
+                f"the relative dynamic tire load has RMS {v['relative_dynamic_load']:.3g}: the "
+                f"tire would leave the road {100 * v['lift_off_probability']:.3g} % of the time "
+                f"(P(load < -1) > {100 * THRESHOLDS['tire-lift-off']:g} %), which the linear "
+                f"tire of the model cannot do"
+            )
+        elif code == "gas-volume-limit":
+            text = (
+                f"|m_z2| + 3 sigma_z2 = {abs(v['mean_deflection']) + 3 * v['deflection_std']:.4g}"
+                f" m is more than half the gas-volume limit V0/A = {v['gas_limit']:.4g} m: the "
+                f"gas spring is strongly nonlinear over the strokes"
+            )
+        elif code == "taylor-limit":
+            text = (
+                f"the deflection std {v['deflection_std']:.4g} m is more than half the Taylor "
+                f"limit k1/(2 k2) = {v['taylor_limit']:.4g} m: the two-term series is no longer "
+                f"close to the gas law; prefer spring='gaussian'"
+            )
+        elif code == "damping-ratio":
+            lo, hi = THRESHOLDS["damping-ratio"]
+            text = (
+                f"the equivalent damping ratio xi_e = {v['damping_ratio']:.4g} is far outside "
+                f"what a vehicle suspension has ({lo:g} to {hi:g}); check the damping, masses "
+                f"and stiffnesses"
+            )
+        elif code == "body-acceleration":
+            text = (
+                f"the RMS body acceleration {v['body_acceleration']:.4g} m/s^2 is beyond "
+                f"{THRESHOLDS['body-acceleration']:g} m/s^2 (about 1 g), physically implausible "
+                f"for a body on a road; check the inputs"
+            )
+        else:  # pragma: no cover - codes come from check()
+            raise KeyError(code)
+        out.append(ValidityWarning(code, text))
+    return out
+
+
+DOCUMENTED_ACCURACY = {
+    "body_acceleration": 0.02,
+    "suspension_deflection": 0.07,
+    "suspension_velocity": 0.07,
+    "tire_deflection": 0.02,
+    "relative_dynamic_load": 0.02,
+}
+"""Relative accuracy of the Gaussian (paper's) linearization against Monte Carlo that the
+docs claim (``docs/validation.md`` checks it on its grid). ``simulate`` warns with code
+``prediction-disagrees`` when a measured error exceeds it by more than 3 standard errors."""
+
+
+def monte_carlo_warnings(relative_error, rms, rms_stderr, accuracy=None):
+    """``prediction-disagrees`` warnings of a Monte Carlo result (empty if all agree)."""
+    accuracy = DOCUMENTED_ACCURACY if accuracy is None else accuracy
+    out = []
+    for name, err in relative_error.items():
+        se = rms_stderr[name] / rms[name]
+        if abs(err) > accuracy[name] + 3.0 * se:
+            out.append(
+                ValidityWarning(
+                    "prediction-disagrees",
+                    f"the linearized {name} RMS is {100 * err:+.2f} % off the Monte Carlo "
+                    f"(standard error {100 * se:.2f} %), beyond the documented accuracy "
+                    f"+/-{100 * accuracy[name]:g} % (docs/validation.md)",
+                )
+            )
+    return out
