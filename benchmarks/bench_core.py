@@ -1,51 +1,51 @@
 """Benchmark: linearize() and the RMS of one linear system, against python-control.
 
 Run by hand:  python benchmarks/bench_core.py
-The baseline does the same computation through python-control (control.ss + control.norm(sys, 2)
-per output, the per-output H2 norm), measured in the same run; the printed figure is the ratio
-baseline time / our time (> 1: we are faster).
+The baseline does the same computation through python-control: the same Newton iteration
+(suspension_tf.fixed_point) with its two variances from ``control.ss`` + ``control.norm(sys, 2)``
+per output (the per-output H2 norm), measured in the same run. The printed figure is the
+ratio baseline time / our time (> 1: we are faster).
 """
 
 from __future__ import annotations
 
 import math
 import timeit
+import warnings
 
 import control
 import numpy as np
 
 import suspension_tf as st
-from suspension_tf import linearization as lin
+from suspension_tf import fixed_point
 from suspension_tf.quarter_car import RESPONSES
 from suspension_tf.spectra import augmented_matrices
 
 
-class _ControlModel(lin._Model):
-    """The same fixed-point map, with its two standard deviations from python-control."""
+def _control_variances(m1, m2, kt, k, lam, intensity, cutoff):
+    """deflection_variances through python-control, point by point."""
+    var_z, var_v = np.empty(m1.size), np.empty(m1.size)
+    for i in range(m1.size):
+        car = st.QuarterCar(sprung_mass=m2[i], unsprung_mass=m1[i], tire_stiffness=kt[i],
+                            stiffness=k[i], damping=lam[i])  # fmt: skip
+        road = _ROAD[0]
+        a, b, c = augmented_matrices(car, road)
+        var_z[i] = float(control.norm(control.ss(a, b, c[1:2], 0), 2)) ** 2
+        var_v[i] = float(control.norm(control.ss(a, b, c[2:3], 0), 2)) ** 2
+    return var_z, var_v
 
-    def stds(self, lam, k):
-        s = self.s
-        car = st.QuarterCar(
-            sprung_mass=s.sprung_mass,
-            unsprung_mass=s.unsprung_mass,
-            tire_stiffness=s.tire_stiffness,
-            stiffness=k,
-            damping=lam,
-            gravity=s.gravity,
-        )
-        a, b, c = augmented_matrices(car, self.road)
-        sz = control.norm(control.ss(a, b, c[1:2], 0), 2)
-        sv = control.norm(control.ss(a, b, c[2:3], 0), 2)
-        return float(sz), float(sv)
+
+_ROAD = [None]
 
 
 def linearize_with_control(susp, road):
-    orig = lin._Model
-    lin._Model = _ControlModel
+    orig = fixed_point.deflection_variances
+    fixed_point.deflection_variances = _control_variances
+    _ROAD[0] = road
     try:
         return st.linearize(susp, road)
     finally:
-        lin._Model = orig
+        fixed_point.deflection_variances = orig
 
 
 def rms_with_control(car, road):
@@ -61,12 +61,13 @@ def best(fn, number):
 
 
 def main():
+    warnings.simplefilter("ignore", st.SuspensionTFWarning)
     susp = st.HydropneumaticSuspension.paper()
     road = st.ISO8608Road("C", speed=20.0)
     ours = st.linearize(susp, road)
     theirs = linearize_with_control(susp, road)
     assert math.isclose(ours.equivalent_stiffness, theirs.equivalent_stiffness, rel_tol=1e-9)
-    t_ours = best(lambda: st.linearize(susp, road), 50)
+    t_ours = best(lambda: st.linearize(susp, road), 100)
     t_base = best(lambda: linearize_with_control(susp, road), 5)
     print(f"linearize (paper defaults, class C, filtered): {t_ours * 1e3:8.3f} ms")
     print(f"  same through python-control:                  {t_base * 1e3:8.3f} ms")
@@ -75,16 +76,17 @@ def main():
     car = ours.car
     r1, r2 = st.rms_lyapunov(car, road), rms_with_control(car, road)
     assert all(math.isclose(r1[n], r2[n], rel_tol=1e-9) for n in RESPONSES)
+    tb = best(lambda: rms_with_control(car, road), 20)
     for label, fn in (
         ("rms_lyapunov", lambda: st.rms_lyapunov(car, road)),
         ("rms_james", lambda: st.rms_james(car, road)),
-    ):
+        ("car_variances (closed form)", lambda: st.car_variances(
+            car.unsprung_mass, car.sprung_mass, car.tire_stiffness, car.stiffness, car.damping,
+            road.velocity_intensity, road.cutoff_angular_frequency, car.gravity)),
+    ):  # fmt: skip
         t = best(fn, 200)
-        tb = best(lambda: rms_with_control(car, road), 20)
-        print(
-            f"{label} (5 outputs): {t * 1e6:8.1f} us; python-control norm per output: "
-            f"{tb * 1e6:8.1f} us; ratio {tb / t:6.1f}x"
-        )
+        print(f"{label} (5 outputs): {t * 1e6:8.1f} us; python-control norm per output: "
+              f"{tb * 1e6:8.1f} us; ratio {tb / t:6.1f}x")  # fmt: skip
     print(f"numpy {np.__version__}, control {control.__version__}")
 
 

@@ -112,23 +112,17 @@ def white_road_damping(hydraulic_damping, friction_force, tire_stiffness, intens
     c = np.sqrt(np.multiply(intensity, tire_stiffness) / 2.0)
     alpha = SQRT_8_OVER_PI * np.asarray(hydraulic_damping, dtype=float) * c
     beta = SQRT_2_OVER_PI * np.asarray(friction_force, dtype=float) / c
-    # Newton from the upper bound β + α^(1/3): f = u³ - βu² - α is increasing and convex to the
-    # right of its only positive root, so the iterates fall monotonically onto it.
-    shape = np.shape(beta + np.cbrt(alpha))
-    u = np.array(beta + np.cbrt(alpha), dtype=float, ndmin=1)
-    beta, alpha = np.broadcast_to(beta, u.shape), np.broadcast_to(alpha, u.shape)
-    todo = np.arange(u.size)
-    for _ in range(100):
-        # each element stops on its own, so its root does not depend on the others
-        ut, bt = u.flat[todo], beta.flat[todo]
-        f = ut * ut * (ut - bt) - alpha.flat[todo]
-        df = ut * (3.0 * ut - 2.0 * bt)
-        step = np.divide(f, df, out=np.zeros_like(ut), where=df > 0)
-        u.flat[todo] = ut - step
-        todo = todo[np.abs(step) > 4e-16 * ut]
-        if todo.size == 0:
-            break
-    lam = (u * u).reshape(shape)
+    # Cardano for the one real root, written so that every term is positive (no cancellation):
+    # u = β/3 + c + β²/(9c), c = cbrt(A + sqrt(D)), A = α/2 + β³/27, D = α²/4 + α β³/27;
+    # then one Newton step, elementwise, for the last bits
+    b3 = beta * beta * beta / 27.0
+    c = np.cbrt(alpha / 2.0 + b3 + np.sqrt(alpha * alpha / 4.0 + alpha * b3))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        u = np.where(c > 0.0, beta / 3.0 + c + beta * beta / (9.0 * c), beta)
+        f = u * u * (u - beta) - alpha
+        df = u * (3.0 * u - 2.0 * beta)
+        u = np.where(df > 0.0, u - f / df, u)
+    lam = u * u
     return float(lam) if np.ndim(lam) == 0 else lam
 
 

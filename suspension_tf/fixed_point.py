@@ -142,9 +142,8 @@ class _Evaluation:
         lam_new = parts[0] if len(parts) == 1 else sum(parts[1:], parts[0])
         m, k_new, failures = p.spring.solve_mean(idx, sz, 0.0 if load is None else load)
         f = np.empty_like(x)
-        with np.errstate(invalid="ignore", divide="ignore"):
-            f[:, 0] = np.log(lam_new)
-            f[:, 1] = np.log(k_new)
+        f[:, 0] = np.log(lam_new)  # λ' > 0 and k' > 0 (failed points carry k' = 1)
+        f[:, 1] = np.log(k_new)
         f -= x
         self.fail = ~good
         self.error = self.message = None

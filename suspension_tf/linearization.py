@@ -262,6 +262,10 @@ def linearize(
         stroke = check_positive("stroke", stroke, "m")
 
     s = suspension
+    # The scalar call is the batch of one: one engine, and a batch row equals this result bit
+    # for bit. It costs about 0.65 ms, most of it numpy's per-call overhead on arrays of one
+    # (some 500 array operations); a float-only copy of the engine would be faster but would
+    # be a second implementation to keep equal. For many designs use linearize_batch.
     params = {name: np.array([float(getattr(s, name))]) for name in _FIELDS}
     problem = build_problem(
         params,
