@@ -1,5 +1,6 @@
 import re
 
+import numpy as np
 import pytest
 
 from suspension_tf import ISO8608Road, QuarterCar
@@ -58,3 +59,38 @@ def test_time_history_and_monte_carlo_plots():
     assert heights[:5] == [1.0] * 5
     pred = [mc.prediction[n] / mc.rms[n] for n in mc.rms]
     assert heights[5:] == pytest.approx(pred)
+
+
+def test_study_plots_label_and_plot_the_data():
+    from suspension_tf.plots import design_chart_plot, friction_share_plot, stiffness_plot
+    from suspension_tf.studies import design_chart, friction_share, stiffness_study
+
+    fs = friction_share(roughness=np.geomspace(1e-5, 1e-2, 9), friction_forces=[500.0, 1000.0])
+    fig = friction_share_plot(fs)
+    ax = fig.axes[0]
+    assert ax.get_xscale() == "log" and ax.get_ylim() == (0.0, 1.0)
+    assert ax.get_xlabel() == "Road roughness Gd(n0) at n0 = 0.1 cycles/m (m³)"
+    assert ax.get_ylabel() == "Friction share of damping λ3/λ (-)"
+    assert "Fig. 8" in ax.get_title() and "friction" in ax.get_title()
+    assert np.allclose(ax.lines[1].get_ydata(), fs.share[1])
+    assert [t.get_text() for t in ax.get_legend().get_texts()] == ["Ff = 500 N", "Ff = 1000 N"]
+
+    sty = stiffness_study(roughness=np.geomspace(1e-5, 1e-3, 5), sprung_masses=[3250.0])
+    ax = stiffness_plot(sty).axes[0]
+    assert ax.get_ylabel() == "Equivalent stiffness k (kN/m)"
+    assert np.allclose(ax.lines[0].get_ydata(), sty.stiffness[0] / 1e3)
+
+    chart = design_chart(damping_ratio=np.linspace(0.1, 0.8, 8))
+    fig = design_chart_plot(chart, "suspension_deflection", "damping_ratio")
+    a, b = fig.axes[:2]
+    assert a.get_ylabel() == "Suspension deflection RMS (mm)"
+    assert a.get_xlabel() == b.get_xlabel() == "Damping ratio ξe (-)"
+    assert "[Fig. 14]" in fig._suptitle.get_text()
+    x, y = chart.curve("suspension_deflection", "damping_ratio", frequency_ratio=0.3)
+    assert np.allclose(a.lines[2].get_ydata(), y * 1e3)  # γ = 0.3 is Table 1's third value
+    x, y = chart.curve("suspension_deflection", "damping_ratio", frequency_ratio=0.2,
+                       mass_ratio=18.0)  # fmt: skip
+    assert np.allclose(b.lines[3].get_ydata(), y * 1e3)
+    # legends sit outside the axes (right of them), not over the data
+    for ax in (a, b):
+        assert ax.get_legend()._bbox_to_anchor.x0 > ax.get_window_extent().x1 - 1
