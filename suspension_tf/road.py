@@ -18,7 +18,7 @@ Two excitation models are offered:
     ``Gd(n) = Gd(n0) n0**2 / (n**2 + n00**2)``, with the low cut-off ``n00`` (cycles/m).
 
 ``convention="paper"`` reproduces the paper's figures: it integrates the one-sided level over
-``(-∞, ∞)`` (Eq. 31), which doubles every variance (errata E6).
+``(-∞, ∞)`` (Eq. 31), which doubles every variance (errata E11).
 """
 
 from __future__ import annotations

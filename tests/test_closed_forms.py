@@ -29,7 +29,7 @@ D += 2 * g * xi * wt**3 * s + g**2 * wt**4
 
 
 def _i4(num):
-    """James table I4 for num/D (reference: shared/reference/road-and-integrals.md)."""
+    """James table I4 for num/D (docs/reference.md)."""
     c = sp.Poly(num, s).all_coeffs()[::-1]
     c = c + [0] * (4 - len(c))
     d0, d1, d2, d3, d4 = sp.Poly(D, s).all_coeffs()[::-1]

@@ -10,7 +10,7 @@ from hypothesis import strategies as st
 from suspension_tf import UnstableSystemError, james_integral
 
 # The table of James, Nichols & Phillips (1947), ascending coefficients c0.., d0..
-# (shared/reference/road-and-integrals.md).
+# (docs/reference.md, with its source).
 
 
 def table(c, d):

@@ -288,3 +288,37 @@ def test_taylor_mean_and_stiffness_eq20_eq22_by_sympy():
     near_zero = next(r for r in roots if sp.limit(r, s2, 0) == 0)
     assert sp.simplify(k.subs(mz, near_zero) - sp.sqrt(k1**2 - 4 * k2**2 * s2)) == 0
     assert sp.simplify(near_zero - (sp.sqrt(k1**2 - 4 * k2**2 * s2) - k1) / (2 * k2)) == 0
+
+
+def test_truncation_flips_the_sign_of_the_stiffness_change():
+    """Errata E21: k = E[F'] for the gas law rises with σ; the two-term Taylor series falls."""
+    z, s, m = sp.symbols("z sigma m", real=True)
+    u, w, n = sp.symbols("u W n", positive=True)
+    k = [w * u**j * sp.rf(n, j) / sp.factorial(j) for j in range(1, 5)]  # k1..k4
+    force = sum(kj * z ** (j + 1) for j, kj in enumerate(k))
+    # moments of the standard normal ξ, with z = m + σ ξ
+    moments = {0: 1, 1: 0, 2: 1, 3: 0, 4: 3, 5: 0}
+    xi = sp.Symbol("xi")
+
+    def expect(expr):
+        poly = sp.Poly(sp.expand(expr.subs(z, m + s * xi)), xi)
+        return sum(c * moments[e[0]] for e, c in zip(poly.monoms(), poly.coeffs()))
+
+    mean = sp.solve(sp.series(expect(force).subs(m, -k[1] * s**2 / k[0] + sp.Symbol("d") * s**4),
+                              s, 0, 5).removeO(), sp.Symbol("d"))  # fmt: skip
+    assert mean  # m = -k2 σ²/k1 + O(σ⁴) solves E[F] = 0 to order σ⁴
+    stiffness = expect(sp.diff(force, z)).subs(m, -k[1] * s**2 / k[0])
+    slope = sp.simplify(sp.series(stiffness, s, 0, 3).removeO().coeff(s, 2))
+    assert sp.simplify(slope - w * u**3 * n * (n + 1) / 2) == 0  # > 0: the gas law stiffens
+    taylor = sp.sqrt(k[0] ** 2 - 4 * k[1] ** 2 * s**2)
+    t_slope = sp.simplify(sp.series(taylor, s, 0, 3).removeO().coeff(s, 2))
+    assert sp.simplify(t_slope + w * u**3 * n * (n + 1) ** 2 / 2) == 0  # < 0: Taylor softens
+    # and numerically, over roughness, on the paper's strut
+    susp = HydropneumaticSuspension.paper()
+    rough = [16e-6, 256e-6, 1024e-6, 4096e-6]
+    kt = [linearize(susp, ISO8608Road(roughness=g), spring="taylor").equivalent_stiffness
+          for g in rough]  # fmt: skip
+    kg = [linearize(susp, ISO8608Road(roughness=g), spring="gaussian").equivalent_stiffness
+          for g in rough]  # fmt: skip
+    assert all(np.diff(kt) < 0) and kt[0] < susp.linear_stiffness
+    assert all(np.diff(kg) > 0) and kg[0] > susp.linear_stiffness

@@ -1,0 +1,78 @@
+"""The docs agree with the code: errata references resolve, cited tests exist, generated docs
+are current, and nothing in the repository points outside it."""
+
+import ast
+import pathlib
+import re
+import subprocess
+import sys
+
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+ERRATA = (ROOT / "docs" / "errata.md").read_text(encoding="utf-8")
+
+
+def _errata_rows():
+    rows = {}
+    for line in ERRATA.splitlines():
+        m = re.match(r"\| (E\d+) \| (.*)", line)
+        if m:
+            rows[m.group(1)] = m.group(2)
+    return rows
+
+
+def _repo_text_files():
+    for path in ROOT.rglob("*"):
+        if any(part.startswith(".") for part in path.relative_to(ROOT).parts):
+            continue
+        if path.suffix in (".py", ".md", ".ipynb", ".toml") and path.is_file():
+            yield path
+
+
+def test_every_erratum_cites_tests_that_exist():
+    rows = _errata_rows()
+    assert len(rows) >= 21
+    for key, row in rows.items():
+        cited = re.findall(r"`(?:tests/)?(test_\w+\.py)::(\w+)`|`::(\w+)`", row)
+        current = None
+        for file, name, short in cited:
+            if file:
+                current = file
+            name = name or short
+            assert current, f"{key}: '::{name}' with no file before it"
+            source = (ROOT / "tests" / current).read_text(encoding="utf-8")
+            names = {n.name for n in ast.walk(ast.parse(source)) if isinstance(n, ast.FunctionDef)}
+            assert name in names, f"{key} cites {current}::{name}, which does not exist"
+
+
+def test_errata_references_in_the_code_resolve_to_the_same_equation():
+    rows = _errata_rows()
+    for path in _repo_text_files():
+        text = path.read_text(encoding="utf-8")
+        for ref in re.findall(r"errata (E\d+)", text):
+            assert ref in rows, f"{path.name} cites {ref}, which docs/errata.md lacks"
+        for eq, ref in re.findall(r"Eq\. (\d+)[^.()]*\(errata (E\d+)\)", text):
+            assert f"Eq. {eq}" in rows[ref] or f"Eq. {eq}–" in rows[ref], (path.name, eq, ref)
+
+
+def test_nothing_points_outside_the_repository():
+    shared = "sha" + "red"  # spelled apart so that this file does not match itself
+    needles = ("../" + shared, shared + "/reference", shared + "/seed", "/wo" + "rk/")
+    for path in _repo_text_files():
+        text = path.read_text(encoding="utf-8")
+        for needle in needles:
+            assert needle not in text, f"{path.relative_to(ROOT)} mentions {needle!r}"
+
+
+@pytest.mark.parametrize(
+    "script, target",
+    [("make_convergence.py", "convergence.md"), ("make_design_rules.py", "design-rules.md")],
+)
+def test_generated_docs_are_current(script, target):
+    """Each number these docs quote comes from their script: regenerate and compare."""
+    out = subprocess.run([sys.executable, str(ROOT / "docs" / script)], capture_output=True,
+                         text=True, check=True, cwd=ROOT).stdout  # fmt: skip
+    assert out == (ROOT / "docs" / target).read_text(encoding="utf-8"), (
+        f"docs/{target} is stale: run python docs/{script} > docs/{target}"
+    )
