@@ -86,9 +86,9 @@ def test_study_plots_label_and_plot_the_data():
     assert a.get_ylabel() == "Suspension deflection RMS (mm)"
     assert a.get_xlabel() == b.get_xlabel() == "Damping ratio ξe (-)"
     assert "[Fig. 14]" in fig._suptitle.get_text()
-    x, y = chart.curve("suspension_deflection", "damping_ratio", frequency_ratio=0.3)
+    _, y = chart.curve("suspension_deflection", "damping_ratio", frequency_ratio=0.3)
     assert np.allclose(a.lines[2].get_ydata(), y * 1e3)  # γ = 0.3 is Table 1's third value
-    x, y = chart.curve("suspension_deflection", "damping_ratio", frequency_ratio=0.2,
+    _, y = chart.curve("suspension_deflection", "damping_ratio", frequency_ratio=0.2,
                        mass_ratio=18.0)  # fmt: skip
     assert np.allclose(b.lines[3].get_ydata(), y * 1e3)
     # legends sit outside the axes (right of them), not over the data
