@@ -16,27 +16,15 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .errors import MissingDependencyError, ParameterError
-from .fixed_point import build_problem, solve
+from .evaluation import SUSPENSION_FIELDS, evaluate
 from .linearization import _check_options
-from .metrics import METRIC_UNITS, RMS_NAMES, lift_off_probability, response_rms, stroke_metrics
+from .metrics import METRIC_UNITS, RMS_NAMES
 from .parameters import HydropneumaticSuspension
 from .progress import progress_bar
-from .road import _CONVENTIONS, _MODELS, REFERENCE_SPATIAL_FREQUENCY, ROAD_CLASSES
-from .validity import check
+from .road import _CONVENTIONS, _MODELS, ROAD_CLASSES
 
 __all__ = ["BATCH_COLUMNS", "BatchResult", "linearize_batch", "sweep"]
 
-SUSPENSION_FIELDS = (
-    "sprung_mass",
-    "unsprung_mass",
-    "tire_stiffness",
-    "piston_area",
-    "gas_volume",
-    "polytropic_index",
-    "hydraulic_damping",
-    "friction_force",
-    "gravity",
-)
 ROAD_FIELDS = ("road_class", "roughness", "speed")
 INPUT_UNITS = {
     "sprung_mass": "kg",
@@ -321,98 +309,6 @@ def prepare(params, *, defaults=None, stroke=None):
     return flat, shape, classes
 
 
-def _road_arrays(flat, model, convention, cutoff):
-    n0 = REFERENCE_SPATIAL_FREQUENCY
-    factor = 1.0 if convention == "iso" else 2.0
-    intensity = 2.0 * math.pi**2 * flat["roughness"] * n0**2 * flat["speed"] * factor
-    if model == "filtered":
-        a = 2.0 * math.pi * cutoff * flat["speed"]
-    else:
-        a = np.zeros_like(intensity)
-    return intensity, a
-
-
-def _run(flat, classes, spring, model, convention, cutoff, tol, max_iter, nodes):
-    """Linearize the designs of ``flat`` (a chunk) and compute every column."""
-    intensity, a = _road_arrays(flat, model, convention, cutoff)
-    problem = build_problem(flat, intensity, a, spring, nodes)
-    sol = solve(problem, tol=tol, max_iter=max_iter)
-    m1, m2, kt, g = (flat[k] for k in ("unsprung_mass", "sprung_mass", "tire_stiffness",
-                                       "gravity"))  # fmt: skip
-    lam, k = sol.damping, sol.stiffness
-    ok = sol.converged
-    cols = {}
-    if classes is not None:
-        cols["road_class"] = classes.astype(object)
-    for name in (*SUSPENSION_FIELDS, "roughness", "speed"):
-        cols[name] = flat[name].copy()
-    if "stroke" in flat:
-        cols["stroke"] = flat["stroke"].copy()
-    wt = np.sqrt(kt / m1)
-    w0 = np.sqrt(k / m2)
-    cols.update(
-        equivalent_damping=lam,
-        equivalent_stiffness=k,
-        mean_deflection=sol.mean_deflection,
-        damping_ratio=lam / (2.0 * m2 * w0),
-        frequency_ratio=w0 / wt,
-        mass_ratio=np.where(ok, m2 / m1, np.nan),
-        hydraulic_equivalent_damping=sol.damping_parts[0],
-        friction_equivalent_damping=sol.damping_parts[1],
-        deflection_std=sol.deflection_std,
-        velocity_std=sol.velocity_std,
-        residual=sol.residual,
-    )
-    rms = {name: np.full(lam.size, np.nan) for name in RMS_NAMES}
-    if ok.any():
-        sel = np.flatnonzero(ok)
-        got = response_rms(m1[sel], m2[sel], kt[sel], k[sel], lam[sel], intensity[sel], a[sel],
-                           g[sel], filtered=model == "filtered")  # fmt: skip
-        for name in RMS_NAMES:
-            rms[name][sel] = got[name]
-    cols.update(rms)
-    cols["lift_off_probability"] = lift_off_probability(rms["relative_dynamic_load"])
-    if "stroke" in flat:
-        s = flat["stroke"]
-        inside = ok & ~(s > np.abs(sol.mean_deflection))
-        rate, exceed = stroke_metrics(s, sol.mean_deflection, sol.deflection_std,
-                                      sol.velocity_std, flat["speed"])  # fmt: skip
-        cols["bump_stop_rate"] = np.where(inside, np.nan, rate)
-        cols["stroke_exceedance_probability"] = np.where(inside, np.nan, exceed)
-    flags = check(
-        friction_force=flat["friction_force"],
-        sprung_mass=m2,
-        gravity=g,
-        lift_off_probability=cols["lift_off_probability"],
-        mean_deflection=sol.mean_deflection,
-        deflection_std=sol.deflection_std,
-        gas_limit=flat["gas_volume"] / flat["piston_area"],
-        taylor_limit=flat["gas_volume"] / ((flat["polytropic_index"] + 1.0) * flat["piston_area"]),
-        damping_ratio=cols["damping_ratio"],
-        body_acceleration=rms["body_acceleration"],
-        taylor=spring == "taylor",
-    )
-    warn = np.full(lam.size, "", dtype=object)
-    for code, mask in flags.items():
-        for i in np.flatnonzero(mask & ok):
-            warn[i] = code if not warn[i] else f"{warn[i]};{code}"
-    cols["warnings"] = warn
-    cols["iterations"] = sol.iterations
-    cols["converged"] = ok
-    errors = np.full(lam.size, "", dtype=object)
-    for i in np.flatnonzero(~ok):
-        errors[i] = f"{sol.error[i].__name__}: {sol.message[i]}"
-    if "stroke" in flat:
-        for i in np.flatnonzero(inside):
-            errors[i] = (
-                f"ParameterError: stroke must exceed the magnitude of the mean deflection "
-                f"|m_z2| = {abs(sol.mean_deflection[i]):.4g} m (the strut would sit on a stop), "
-                f"got {flat['stroke'][i]!r} m"
-            )
-    cols["error"] = errors
-    return cols
-
-
 def _check_batch_options(spring, model, convention, cutoff, tol, max_iter, nodes):
     if model not in _MODELS:
         raise ParameterError(f"model must be one of {_MODELS}, got {model!r}")
@@ -490,7 +386,7 @@ def linearize_batch(
 
     def chunk(lo, hi):
         sub = {k: v[lo:hi] for k, v in flat.items()}
-        return _run(sub, None if classes is None else classes[lo:hi], *args)
+        return evaluate(sub, None if classes is None else classes[lo:hi], *args)[0]
 
     parts = _map_chunks(chunk, bounds, executor, progress, unit="design")
     cols = {k: np.concatenate([p[k] for p in parts]) for k in parts[0]}

@@ -36,12 +36,11 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .errors import ParameterError, SuspensionTFWarning, check_positive
-from .fixed_point import build_problem, solve
-from .metrics import lift_off_probability, response_rms, stroke_metrics
+from .metrics import RMS_NAMES
 from .parameters import HydropneumaticSuspension
 from .quarter_car import QuarterCar
 from .road import ISO8608Road
-from .validity import check, messages
+from .validity import messages
 
 __all__ = ["LinearizationResult", "linearize"]
 
@@ -262,23 +261,27 @@ def linearize(
         stroke = check_positive("stroke", stroke, "m")
 
     s = suspension
-    # The scalar call is the batch of one: one engine, and a batch row equals this result bit
-    # for bit. It costs about 0.65 ms, most of it numpy's per-call overhead on arrays of one
-    # (some 500 array operations); a float-only copy of the engine would be faster but would
-    # be a second implementation to keep equal. For many designs use linearize_batch.
-    params = {name: np.array([float(getattr(s, name))]) for name in _FIELDS}
-    problem = build_problem(
-        params,
-        np.array([road.velocity_intensity]),
-        np.array([road.cutoff_angular_frequency]),
-        spring,
-        quadrature_nodes,
-    )
-    sol = solve(problem, tol=tol, max_iter=max_iter, history=True)
-    sol.raise_for(0)
+    # The scalar call is the batch of one (suspension_tf.evaluation): one engine, and a batch
+    # row equals this result bit for bit. It costs about 0.6 ms, most of it numpy's per-call
+    # overhead on arrays of one (some 500 array operations); a float-only copy of the engine
+    # would be faster but would be a second implementation to keep equal. For many designs,
+    # linearize_batch does 10^5 per second.
+    from .evaluation import SUSPENSION_FIELDS, evaluate
 
-    lam, k = float(sol.damping[0]), float(sol.stiffness[0])
-    m, sz, sv = (float(v[0]) for v in (sol.mean_deflection, sol.deflection_std, sol.velocity_std))
+    flat = {name: np.array([float(getattr(s, name))]) for name in SUSPENSION_FIELDS}
+    flat["roughness"] = np.array([road.roughness_coefficient])
+    flat["speed"] = np.array([road.speed])
+    if stroke is not None:
+        flat["stroke"] = np.array([stroke])
+    cols, sol, error = evaluate(flat, None, spring, road.model, road.convention, road.cutoff,
+                                tol, max_iter, quadrature_nodes, history=True)  # fmt: skip
+    if error[0] is not None:
+        if sol.error[0] is not None:
+            sol.raise_for(0)
+        raise error[0](cols["error"][0].split(": ", 1)[1])
+    row = {name: _plain(col[0]) for name, col in cols.items()}
+    lam, k = row["equivalent_damping"], row["equivalent_stiffness"]
+    m, sz = row["mean_deflection"], row["deflection_std"]
     car = QuarterCar(
         sprung_mass=s.sprung_mass,
         unsprung_mass=s.unsprung_mass,
@@ -287,36 +290,11 @@ def linearize(
         damping=lam,
         gravity=s.gravity,
     )
-    rms = {
-        name: float(v[0])
-        for name, v in response_rms(
-            s.unsprung_mass, s.sprung_mass, s.tire_stiffness, k, lam, road.velocity_intensity,
-            road.cutoff_angular_frequency, s.gravity, filtered=road.model == "filtered",
-        ).items()
-    }  # fmt: skip
-    rate = exceed = None
-    if stroke is not None:
-        _check_stroke(stroke, m)
-        rate, exceed = (float(v) for v in stroke_metrics(stroke, m, sz, sv, road.speed))
-    tail = 0.5 * math.erfc((s.gas_limit_deflection - m) / (sz * math.sqrt(2.0)))
-    lift = float(lift_off_probability(rms["relative_dynamic_load"]))
-    k1, k2, _ = s.taylor_coefficients
-    w0 = math.sqrt(k / s.sprung_mass)
-    values = dict(
-        friction_force=s.friction_force,
-        sprung_mass=s.sprung_mass,
-        gravity=s.gravity,
-        lift_off_probability=lift,
-        relative_dynamic_load=rms["relative_dynamic_load"],
-        mean_deflection=m,
-        deflection_std=sz,
-        gas_limit=s.gas_limit_deflection,
-        taylor_limit=k1 / (2.0 * k2),
-        damping_ratio=lam / (2.0 * s.sprung_mass * w0),
-        body_acceleration=rms["body_acceleration"],
-    )
-    flags = check(**{key: values[key] for key in _CHECKED}, taylor=spring == "taylor")
-    found = tuple(messages([c for c, f in flags.items() if f], values))
+    rms = {name: row[name] for name in RMS_NAMES}
+    tail = 0.5 * math.erfc(min((s.gas_limit_deflection - m) / (sz * math.sqrt(2.0)), 1e300))
+    taylor_limit = s.gas_volume / ((s.polytropic_index + 1.0) * s.piston_area)
+    values = dict(row, gas_limit=s.gas_limit_deflection, taylor_limit=taylor_limit)
+    found = tuple(messages([c for c in row["warnings"].split(";") if c], values))
     for w in found:
         warnings.warn(SuspensionTFWarning(str(w)), stacklevel=2)
     return LinearizationResult(
@@ -324,57 +302,26 @@ def linearize(
         road=road,
         spring=spring,
         equivalent_damping=lam,
-        hydraulic_equivalent_damping=float(sol.damping_parts[0][0]),
-        friction_equivalent_damping=float(sol.damping_parts[1][0]),
+        hydraulic_equivalent_damping=row["hydraulic_equivalent_damping"],
+        friction_equivalent_damping=row["friction_equivalent_damping"],
         equivalent_stiffness=k,
         mean_deflection=m,
         deflection_std=sz,
-        velocity_std=sv,
+        velocity_std=row["velocity_std"],
         rms=rms,
         car=car,
-        iterations=int(sol.iterations[0]),
-        residual=float(sol.residual[0]),
+        iterations=row["iterations"],
+        residual=row["residual"],
         converged=True,
         history=tuple(sol.history[0]),
         gas_limit_probability=tail,
-        lift_off_probability=lift,
+        lift_off_probability=row["lift_off_probability"],
         stroke=stroke,
-        bump_stop_rate=rate,
-        stroke_exceedance_probability=exceed,
+        bump_stop_rate=row.get("bump_stop_rate"),
+        stroke_exceedance_probability=row.get("stroke_exceedance_probability"),
         warnings=found,
     )
 
 
-_CHECKED = (
-    "friction_force",
-    "sprung_mass",
-    "gravity",
-    "lift_off_probability",
-    "mean_deflection",
-    "deflection_std",
-    "gas_limit",
-    "taylor_limit",
-    "damping_ratio",
-    "body_acceleration",
-)
-
-
-_FIELDS = (
-    "sprung_mass",
-    "unsprung_mass",
-    "tire_stiffness",
-    "piston_area",
-    "gas_volume",
-    "polytropic_index",
-    "hydraulic_damping",
-    "friction_force",
-    "gravity",
-)
-
-
-def _check_stroke(stroke, mean):
-    if not stroke > abs(mean):
-        raise ParameterError(
-            f"stroke must exceed the magnitude of the mean deflection |m_z2| = {abs(mean):.4g} m "
-            f"(the strut would sit on a stop), got {stroke!r} m"
-        )
+def _plain(v):
+    return v.item() if isinstance(v, np.generic) else v

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import itertools
 import math
+import warnings
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -72,10 +73,37 @@ def _state_covariance(a, b, intensity):
             f"system is not asymptotically stable (eigenvalue with real part "
             f"{eig.real.max():.3g} >= 0): no stationary covariance"
         )
+    # λi + λj near 0 (a mode almost undamped against the fastest one) makes the Lyapunov
+    # equation singular in double precision; scipy would perturb it and warn. Say so instead.
+    scale = np.max(np.abs(eig))
+    closest = np.min(np.abs(eig[:, None] + eig[None, :]))
+    if not closest > 1e-12 * scale:
+        slow = eig[np.argmin(np.abs(eig.real))]
+        raise UnstableSystemError(
+            f"the Lyapunov equation is singular in double precision: a mode at "
+            f"{abs(slow) / (2 * np.pi):.4g} Hz has damping ratio {-slow.real / abs(slow):.3g} "
+            f"against poles up to {scale:.3g} rad/s; use the closed forms (method='james', "
+            f"batch_rms or car_variances)"
+        )
     q = b @ intensity @ b.T
     q = 0.5 * (q + q.T)  # symmetrize: the solver is picky about round-off asymmetry
-    p = scipy.linalg.solve_continuous_lyapunov(a, -q)
-    return 0.5 * (p + p.T)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", RuntimeWarning)
+        try:
+            p = scipy.linalg.solve_continuous_lyapunov(a, -q)
+        except (RuntimeWarning, scipy.linalg.LinAlgError, ValueError) as exc:
+            raise UnstableSystemError(
+                f"the Lyapunov equation cannot be solved accurately ({exc}); use the closed "
+                f"forms (method='james', batch_rms or car_variances)"
+            ) from None
+    p = 0.5 * (p + p.T)
+    if not (np.all(np.isfinite(p)) and np.all(np.diag(p) >= 0.0)):
+        raise UnstableSystemError(
+            "the Lyapunov solution lost its precision (a negative or non-finite variance): the "
+            "system's time scales are too far apart; use the closed forms (method='james', "
+            "batch_rms or car_variances)"
+        )
+    return p
 
 
 def covar(sys, intensity) -> Covariance:
@@ -305,17 +333,18 @@ def rms(car, road, method: str = "lyapunov", weighted: bool = False) -> dict[str
     Wk), by the same route (``"james"`` uses the causal-spectrum solve of
     :func:`~suspension_tf.weighting.weighted_variance`).
     """
-    if method == "lyapunov":
-        out = rms_lyapunov(car, road)
-    elif method == "james":
-        out = rms_james(car, road)
-    elif method == "quadrature":
-        out = rms_quadrature(car, road)
-    else:
+    if method not in METHODS:
         raise ParameterError(f"method must be one of {METHODS}, got {method!r}")
-    if weighted:
-        wmethod = "closed_form" if method == "james" else method
-        out["weighted_body_acceleration"] = weighted_rms(car, road, method=wmethod)
+    with np.errstate(all="ignore"):
+        if method == "lyapunov":
+            out = rms_lyapunov(car, road)
+        elif method == "james":
+            out = rms_james(car, road)
+        else:
+            out = rms_quadrature(car, road)
+        if weighted:
+            wmethod = "closed_form" if method == "james" else method
+            out["weighted_body_acceleration"] = weighted_rms(car, road, method=wmethod)
     return out
 
 
@@ -470,10 +499,31 @@ def batch_rms(
     except ValueError:
         raise ParameterError("the car parameter arrays do not broadcast together") from None
     w, a = road.velocity_intensity, road.cutoff_angular_frequency
-    out = {n: np.sqrt(v) for n, v in car_variances(m1, m2, kt, k, lam, w, a, g).items()}
+    with np.errstate(all="ignore"):
+        out = {n: np.sqrt(v) for n, v in car_variances(m1, m2, kt, k, lam, w, a, g).items()}
+    for name, v in out.items():
+        bad = np.flatnonzero(~np.isfinite(v))
+        if bad.size:
+            i = np.unravel_index(bad[0], m1.shape)
+            raise UnstableSystemError(
+                f"the {name} RMS is not finite in double precision for {bad.size} car(s), "
+                f"first at index {tuple(int(j) for j in i)} (m2 = {m2[i]:.4g} kg, m1 = "
+                f"{m1[i]:.4g} kg, kt = {kt[i]:.4g} N/m, k = {k[i]:.4g} N/m, lambda = "
+                f"{lam[i]:.4g} N*s/m): parameters too far outside physical ranges"
+            )
     if weighted:
         flat = [x.ravel() for x in (m1, m2, kt, k, lam)]
-        var = weighted_acceleration_variance(*flat, w, a, filtered=road.model == "filtered")
+        with np.errstate(all="ignore"):
+            var = weighted_acceleration_variance(*flat, w, a, filtered=road.model == "filtered")
+        bad = np.flatnonzero(~np.isfinite(var))
+        if bad.size:
+            i = np.unravel_index(bad[0], m1.shape)
+            raise UnstableSystemError(
+                f"the Wk-weighted acceleration is not computable in double precision for "
+                f"{bad.size} car(s), first at index {tuple(int(j) for j in i)} (m2 = "
+                f"{m2[i]:.4g} kg, m1 = {m1[i]:.4g} kg, kt = {kt[i]:.4g} N/m): its frequencies lie "
+                f"decades away from the weighting's 0.4-100 Hz"
+            )
         out["weighted_body_acceleration"] = np.sqrt(var).reshape(m1.shape)
     return out
 

@@ -260,7 +260,9 @@ def weighted_variance(numerator, denominator, scale, weighting: str = "k"):
     Returns
     -------
     ndarray, shape (N,)
-        The weighted variance of the output (its unit squared).
+        The weighted variance of the output (its unit squared); NaN where the sum over the
+        weighting's poles cancels to rounding (car and weighting frequencies decades apart),
+        or the linear system is singular.
 
     Examples
     --------
@@ -283,7 +285,15 @@ def weighted_variance(numerator, denominator, scale, weighting: str = "k"):
     padded = np.concatenate([da, np.zeros((n_designs, 1))], axis=1)
     mat = padded[:, take] * sign
     rhs = (na[:, :, None] * na[:, None, :]).reshape(n_designs, p * p) @ quad
-    cplus = np.linalg.solve(mat, rhs[:, :, None])[:, :, 0]
+    try:
+        cplus = np.linalg.solve(mat, rhs[:, :, None])[:, :, 0]
+    except np.linalg.LinAlgError:  # some design's system is singular (absurd parameters)
+        cplus = np.full((n_designs, p), np.nan)
+        for i in range(n_designs):
+            try:
+                cplus[i] = np.linalg.solve(mat[i], rhs[i])
+            except np.linalg.LinAlgError:
+                pass
     poles, rho = _residues(_key(weighting))
     # upper-half-plane poles only: the conjugates add the complex conjugate
     upper = poles.imag > 0
@@ -291,7 +301,12 @@ def weighted_variance(numerator, denominator, scale, weighting: str = "k"):
     powers = x[:, :, None] ** np.arange(p + 1)[None, None, :]
     lap = (powers[:, :, :p] @ cplus[:, :, None])[:, :, 0] / (powers @ da[:, :, None])[:, :, 0]
     # L(μ) of the physical system is L̃(μ/scale) of the scaled one: no other factor
-    return 4.0 * (rho[upper][None, :] * lap).real.sum(axis=1)
+    terms = 4.0 * (rho[upper][None, :] * lap).real
+    total = terms.sum(axis=1)
+    # a sum that cancelled down to rounding (the car's frequencies decades away from the
+    # weighting's) has no digits left: NaN, which the callers report as a failure
+    lost = ~(total > 1e-11 * np.abs(terms).sum(axis=1))
+    return np.where(lost, np.nan, total)
 
 
 def comfort_reaction(weighted_rms) -> str:

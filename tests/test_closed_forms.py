@@ -146,8 +146,11 @@ def test_eq32_equivalent_damping_in_paper_terms():
     sigma_v = math.sqrt(white_road_variances(p, road.velocity_intensity, 9.80665)[
         "suspension_velocity"])  # fmt: skip
     xi, gam, mu, wt = p.damping_ratio, p.frequency_ratio, p.mass_ratio, p.tire_frequency
-    lam2 = math.sqrt(8 / math.pi) * r * sigma_v  # Eq. 8
-    lam3 = math.sqrt(2 / math.pi) * ff / sigma_v  # Eq. 15
+    from suspension_tf.elements import CoulombFriction, OrificeDamper
+
+    one, sv = np.array([0]), np.array([sigma_v])
+    lam2 = float(OrificeDamper([r]).damping(one, sv)[0][0])  # Eq. 8, the package's
+    lam3 = float(CoulombFriction([ff]).damping(one, sv)[0][0])  # Eq. 15
     assert lam2 == pytest.approx(2 * r * math.sqrt(s0 * wt / (mu * xi * gam)), rel=1e-13)
     assert lam3 == pytest.approx(
         math.sqrt(2 / math.pi) * ff * math.sqrt(2 * mu * xi * gam / (math.pi * s0 * wt)), rel=1e-13

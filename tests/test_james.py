@@ -42,13 +42,17 @@ stable_pole = st.tuples(st.floats(0.05, 20.0), st.floats(0.0, 30.0))  # (-σ, ω
 
 @st.composite
 def rational(draw, max_order=5):
+    """A strictly proper c/d with Hurwitz d of an order drawn in [1, max_order], exactly."""
+    order = draw(st.integers(1, max_order))
     poles = []
-    while len(poles) < draw(st.integers(1, max_order)):
+    while len(poles) < order:
         sig, om = draw(stable_pole)
-        poles += [complex(-sig, om), complex(-sig, -om)] if om > 0.5 else [complex(-sig, 0.0)]
+        if om > 0.5 and len(poles) + 2 <= order:
+            poles += [complex(-sig, om), complex(-sig, -om)]
+        else:
+            poles.append(complex(-sig, 0.0))
     d = np.real(np.poly(poles))
-    n = len(d) - 1
-    c = draw(st.lists(st.floats(-5.0, 5.0), min_size=n, max_size=n))
+    c = draw(st.lists(st.floats(-5.0, 5.0), min_size=order, max_size=order))
     return np.array(c), d
 
 
@@ -56,8 +60,7 @@ def rational(draw, max_order=5):
 @given(rational(max_order=4))
 def test_recursion_equals_table_up_to_order_4(cd):
     c, d = cd
-    if len(d) - 1 > 4:
-        return
+    assert 1 <= len(d) - 1 <= 4  # every drawn case is checked against the table
     ref = table(c[::-1], d[::-1])
     assert james_integral(c, d) == pytest.approx(ref, rel=1e-9, abs=1e-300)
 

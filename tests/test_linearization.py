@@ -231,6 +231,26 @@ def suspensions(draw):
     )
 
 
+def _check_failure(exc, susp, spring):
+    """The error this spring can raise, with numbers that show why."""
+    import re
+
+    text = str(exc)
+    pattern = r"(std sigma|V0/A|k1/\(2 k2\) = V0/\(\(n\+1\) A\)) = (-?[0-9.e+-]+) m\b"
+    numbers = {k.removeprefix("std "): float(v) for k, v in re.findall(pattern, text)}
+    if spring == "taylor":
+        assert isinstance(exc, NoRealSolutionError), text
+        limit = numbers["k1/(2 k2) = V0/((n+1) A)"]
+        k1, k2, _ = susp.taylor_coefficients
+        assert limit == pytest.approx(k1 / (2 * k2), rel=1e-3)
+        assert numbers["sigma"] > limit  # the std it quotes is beyond the limit it quotes
+    else:
+        assert isinstance(exc, GasVolumeExhaustedError), text
+        assert numbers["V0/A"] == pytest.approx(susp.gas_limit_deflection, rel=1e-3)
+        # the 20-node rule reaches 7.62 sigma: that, and the mean, left the gas volume
+        assert 7.62 * numbers["sigma"] > 0.9 * numbers["V0/A"]
+
+
 @settings(max_examples=60)
 @given(
     suspensions(),
@@ -244,7 +264,7 @@ def test_linearize_solves_or_says_why(susp, road_class, speed, model, spring):
     try:
         res = linearize(susp, road, spring=spring)
     except LinearizationError as exc:
-        assert str(exc)
+        _check_failure(exc, susp, spring)
         return
     assert res.converged and res.residual <= 1e-10
     assert all(np.isfinite(v) and v > 0 for v in res.rms.values())
@@ -261,16 +281,18 @@ def _gauss_expect(fun, sigma):
 
 def test_equivalent_damping_coefficients_by_quadrature():
     """Eq. 8 (least squares) for R v|v| and Ff sign(v), and Eq. 13–15 (energy balance)."""
+    from suspension_tf.elements import SQRT_2_OVER_PI, SQRT_8_OVER_PI
+
     r, ff, sigma = 1.7e5, 500.0, 0.11
     quad_r = _gauss_expect(lambda v: v * r * v * abs(v), sigma) / sigma**2
-    assert quad_r == pytest.approx(SQ8PI * r * sigma, rel=1e-11)
-    assert SQ8PI == pytest.approx(4 / math.sqrt(2 * math.pi), rel=1e-15)  # the paper's form
+    assert quad_r == pytest.approx(SQRT_8_OVER_PI * r * sigma, rel=1e-11)
+    # the paper's form of Eq. 8: 4 R σ / sqrt(2π), by quadrature too
+    assert quad_r == pytest.approx(4 * r * sigma / math.sqrt(2 * math.pi), rel=1e-11)
     quad_f = _gauss_expect(lambda v: v * ff * math.copysign(1.0, v), sigma) / sigma**2
-    assert quad_f == pytest.approx(SQ2PI * ff / sigma, rel=1e-11)
-    # Eq. 13: E|v| = 0.798 σ; energy balance λ3 σ² = Ff E|v| gives the same λ3
+    assert quad_f == pytest.approx(SQRT_2_OVER_PI * ff / sigma, rel=1e-11)
+    # Eq. 13: E|v| = 0.798 σ (the paper rounds); energy balance λ3 σ² = Ff E|v|: the same λ3
     e_abs = _gauss_expect(abs, sigma)
-    assert e_abs / sigma == pytest.approx(SQ2PI, rel=1e-11)
-    assert round(SQ2PI, 3) == 0.798
+    assert e_abs / sigma == pytest.approx(0.798, abs=5e-4)
     assert ff * e_abs / sigma**2 == pytest.approx(quad_f, rel=1e-11)
     # λ1 = E[F] = 0 for both odd forces
     assert _gauss_expect(lambda v: r * v * abs(v), sigma) == pytest.approx(0.0, abs=1e-9)
@@ -322,3 +344,15 @@ def test_truncation_flips_the_sign_of_the_stiffness_change():
           for g in rough]  # fmt: skip
     assert all(np.diff(kt) < 0) and kt[0] < susp.linear_stiffness
     assert all(np.diff(kg) > 0) and kg[0] > susp.linear_stiffness
+
+
+@pytest.mark.parametrize(
+    "road, spring",
+    [(ISO8608Road("H", model="white"), "taylor"), (ISO8608Road("F"), "gaussian"),
+     (ISO8608Road("E", speed=35.0), "gaussian")],
+)  # fmt: skip
+def test_failures_quote_numbers_that_show_why(road, spring):
+    susp = HydropneumaticSuspension.paper()
+    with pytest.raises(LinearizationError) as info:
+        linearize(susp, road, spring=spring)
+    _check_failure(info.value, susp, spring)

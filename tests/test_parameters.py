@@ -18,7 +18,9 @@ def test_static_pressure_follows_eq6_not_table2(paper):
     # Eq. 6: p0 A = m2 g
     assert paper.static_gas_pressure == pytest.approx(3250 * 9.80665 / 0.0123, rel=1e-15)
     assert paper.static_gas_pressure == pytest.approx(2.5912e6, rel=1e-4)
-    assert paper.paper_pressure_discrepancy == pytest.approx(PAPER_GAS_PRESSURE / 2.59119e6, 1e-5)
+    # Table 2 prints 5 MPa: 5e6 / 2.59119e6 = 1.92962 (by hand)
+    assert PAPER_GAS_PRESSURE == 5e6
+    assert paper.paper_pressure_discrepancy == pytest.approx(1.92962, rel=1e-5)
 
 
 def test_taylor_coefficients_match_sympy_series(paper):
@@ -51,6 +53,10 @@ def test_spring_force_and_stiffness(paper):
 
 
 def test_from_orifice_derives_r():
+    """R from Eq. 2 solved by sympy (not the formula restated), evaluated at two orifices."""
+    a, cd, ac, rho, v, dp = sp.symbols("A C_d A_c rho v Delta_p", positive=True)
+    drop = sp.solve(sp.Eq(a * v, cd * ac * sp.sqrt(2 * dp / rho)), dp)[0]
+    r_expr = sp.simplify(drop * a / v**2)  # the force Δp A is R v²
     kw = dict(
         sprung_mass=3250.0,
         unsprung_mass=650.0,
@@ -58,8 +64,12 @@ def test_from_orifice_derives_r():
         piston_area=0.0123,
         gas_volume=0.002,
     )
-    s = HydropneumaticSuspension.from_orifice(orifice_area=2e-4, oil_density=880.0, **kw)
-    assert s.hydraulic_damping == pytest.approx((0.0123 / (0.65 * 2e-4)) ** 2 * 880 * 0.0123 / 2)
+    for area_c, density, coeff in ((2e-4, 880.0, 0.65), (7e-5, 850.0, 0.8)):
+        s = HydropneumaticSuspension.from_orifice(orifice_area=area_c, oil_density=density,
+                                                  flow_coefficient=coeff, **kw)  # fmt: skip
+        ref = float(r_expr.subs({a: 0.0123, cd: coeff, ac: area_c, rho: density}))
+        assert s.hydraulic_damping == pytest.approx(ref, rel=1e-14)
+        assert s.orifice_area(density, coeff) == pytest.approx(area_c, rel=1e-14)
     with pytest.raises(ParameterError, match="flow_coefficient"):
         HydropneumaticSuspension.from_orifice(orifice_area=2e-4, flow_coefficient=1.5, **kw)
     with pytest.raises(ParameterError, match="orifice_area"):

@@ -43,6 +43,22 @@ def test_eq25_derived_from_eq24_with_sympy():
     grav = sp.Symbol("g", positive=True)
     load = (kt * (1 - sol[zu] / zr) / ((m1 + m2) * grav)).subs(phys)
     assert sp.simplify(load - wt**2 * paper["Hz1"] / ((1 + mu) * grav)) == 0
+    # the package's polynomials and transfer functions are these, at numeric points
+    derived = {
+        "tire_deflection": 1 - hzu, "unsprung_displacement": hzu, "sprung_displacement": hzs,
+        "suspension_deflection": hzu - hzs, "suspension_velocity": s * (hzu - hzs),
+        "body_acceleration": s**2 * hzs, "relative_dynamic_load": load,
+    }  # fmt: skip
+    for xi_, g_, mu_, wt_ in ((0.3, 0.2, 5.0, 60.0), (0.77, 0.41, 12.0, 33.0)):
+        vals = {xi: xi_, g: g_, mu: mu_, wt: wt_, grav: 9.80665}
+        polys = transfer_polynomials(DimensionlessParameters(xi_, g_, mu_, wt_), 9.80665)
+        tfs = QuarterCar.from_dimensionless(xi_, g_, mu_, wt_).transfer_functions()
+        for s_num in (0.7j, 3.1 + 20j, 140j):
+            for name, expr in derived.items():
+                ref = complex(expr.subs(vals).subs(s, s_num))
+                mine = np.polyval(polys[name], s_num) / np.polyval(polys["denominator"], s_num)
+                assert mine == pytest.approx(ref, rel=1e-12), name
+                assert complex(tfs[name](s_num)) == pytest.approx(ref, rel=1e-12), name
 
 
 def _freq_response(sys, f):

@@ -40,11 +40,12 @@ def test_filtered_realisation_welch_matches_model(road_class, speed):
     phi, s = road_step_parameters(road, dt)
     band = (f > 0.2) & (f < 40.0)
     ratio = p[band] / ar1_psd(phi, s, f[band], dt)
-    # ~390 Welch segments: each bin ±5 %, the band average ±0.3 %
-    assert ratio.mean() == pytest.approx(1.0, abs=0.015)
+    # ~390 Welch segments. Standard deviations measured over 40 seeds (both roads): band
+    # average 0.28 %, low band 0.69 %, sample variance 1.8-3.0 %; each bound is 4 of them
+    assert ratio.mean() == pytest.approx(1.0, abs=4 * 0.0028)
     low = (f > 0.2) & (f < 5.0)
-    assert (p[low] / road.temporal_psd(f[low])).mean() == pytest.approx(1.0, abs=0.02)
-    assert prof.displacement.var() == pytest.approx(road.displacement_variance, rel=0.1)
+    assert (p[low] / road.temporal_psd(f[low])).mean() == pytest.approx(1.0, abs=4 * 0.0069)
+    assert prof.displacement.var() == pytest.approx(road.displacement_variance, rel=4 * 0.030)
 
 
 def test_white_realisation_velocity_is_white_at_the_iso_level():

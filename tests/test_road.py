@@ -7,15 +7,34 @@ import scipy.integrate
 
 from suspension_tf import ROAD_CLASSES, ISO8608Road, ParameterError
 
+# ISO 8608's class table, Gd(n0) in 1e-6 m³ at n0 = 0.1 cycles/m (docs/reference.md):
+# (lower bound, geometric mean, upper bound)
+ISO_TABLE = {
+    "A": (None, 16, 32), "B": (32, 64, 128), "C": (128, 256, 512), "D": (512, 1024, 2048),
+    "E": (2048, 4096, 8192), "F": (8192, 16384, 32768), "G": (32768, 65536, 131072),
+    "H": (131072, 262144, None),
+}  # fmt: skip
+
 
 def test_classes_geometric_means_and_bounds():
-    # geometric mean of each class's bounds (ISO 8608, n0 = 0.1 cycles/m)
-    assert ROAD_CLASSES["A"] == 16e-6
-    for lo, hi in zip("ABCDEFG", "BCDEFGH"):
-        assert ROAD_CLASSES[hi] == pytest.approx(4 * ROAD_CLASSES[lo], rel=1e-15)
-    for c in "BCDEFG":
-        lower, upper = ROAD_CLASSES[c] / 2, ROAD_CLASSES[c] * 2
-        assert math.sqrt(lower * upper) == pytest.approx(ROAD_CLASSES[c])
+    assert list(ROAD_CLASSES) == list(ISO_TABLE)
+    for c, (lo, mean, hi) in ISO_TABLE.items():
+        assert ROAD_CLASSES[c] == pytest.approx(mean * 1e-6, rel=1e-15)
+        if lo and hi:  # the value used is the geometric mean of the class's bounds
+            assert ROAD_CLASSES[c] == pytest.approx(math.sqrt(lo * hi) * 1e-6, rel=1e-15)
+
+
+def test_reference_spatial_frequency_is_isos_0_1_not_the_papers_0_01():
+    """Errata E1: with n0 = 0.1 cycles/m, class C at 20 m/s has G(1 Hz) = Gd n0² v / f²
+    = 256e-6 · 0.01 · 20 = 5.12e-5 m²/Hz (by hand); n0 = 0.01 would give 100 times less."""
+    from suspension_tf import REFERENCE_SPATIAL_FREQUENCY
+
+    assert REFERENCE_SPATIAL_FREQUENCY == 0.1
+    road = ISO8608Road("C", speed=20.0, model="white")
+    assert float(road.temporal_psd(1.0)) == pytest.approx(5.12e-5, rel=1e-14)
+    # and the spatial PSD has its class value at n = n0, falling as n^-2
+    assert float(road.spatial_psd(0.1)) == pytest.approx(256e-6, rel=1e-15)
+    assert float(road.spatial_psd(0.2)) == pytest.approx(64e-6, rel=1e-15)
 
 
 def test_angular_spatial_class_values():

@@ -13,6 +13,7 @@ from suspension_tf import (
     ISO8608Road,
     ParameterError,
     QuarterCar,
+    linearize,
 )
 from suspension_tf.quarter_car import RESPONSES
 from suspension_tf.realisation import road_step_parameters
@@ -83,15 +84,17 @@ def test_process_pool_gives_identical_numbers():
 
 
 def test_forked_pool_failure_says_how_to_fix_it():
+    import numba
+
     simulate(PAPER, duration=1.0, transient=0.0, runs=2)  # numba's threads are now running
     fork = multiprocessing.get_context("fork")
+    layer = numba.threading_layer()
     with concurrent.futures.ProcessPoolExecutor(2, mp_context=fork) as ex:
-        # GNU OpenMP kills a forked child; another threading layer may survive the fork
-        try:
+        if layer == "omp":  # GNU OpenMP kills a child forked after its threads started
+            with pytest.raises(SimulationError, match=r"get_context\('spawn'\)"):
+                simulate(PAPER, duration=1.0, transient=0.0, runs=2, executor=ex)
+        else:  # tbb and workqueue survive the fork: then the numbers must be the same
             res = simulate(PAPER, duration=1.0, transient=0.0, runs=2, executor=ex)
-        except SimulationError as exc:
-            assert "get_context('spawn')" in str(exc)
-        else:
             ref = simulate(PAPER, duration=1.0, transient=0.0, runs=2)
             assert np.array_equal(res.per_run_mean_square, ref.per_run_mean_square)
 
@@ -125,12 +128,19 @@ def test_kernel_road_has_the_model_psd():
     assert np.mean(z**4) == pytest.approx(3.0, abs=0.05)
 
 
-def test_taylor_and_exact_springs_differ_and_prediction_beside():
+def test_exact_gas_law_is_stiffer_than_taylor_by_what_the_gaussian_spring_predicts():
+    """Same road paths (seed): the full gas law (k3 > 0) raises the body acceleration over the
+    Taylor spring; the Gaussian-spring linearization predicts +0.28 % here, and the Monte
+    Carlo gives +0.26 to +0.36 % over seeds 0-4."""
     kw = dict(duration=20.0, transient=2.0, runs=4, seed=1)
     exact = simulate(PAPER, spring="exact", **kw)
     taylor = simulate(PAPER, spring="taylor", prediction="gaussian", **kw)
     assert exact.spring == "exact" and taylor.spring == "taylor"
-    assert exact.rms != taylor.rms
+    measured = exact.rms["body_acceleration"] / taylor.rms["body_acceleration"] - 1
+    g, t = linearize(PAPER, spring="gaussian"), linearize(PAPER, spring="taylor")
+    predicted = g.rms["body_acceleration"] / t.rms["body_acceleration"] - 1
+    assert 0.0 < measured < 0.006
+    assert measured == pytest.approx(predicted, abs=0.0015)
     assert "gaussian" in taylor.prediction_note
     assert set(exact.relative_error) == set(RESPONSES)
     d = exact.as_dict()

@@ -1,0 +1,174 @@
+"""Designs through the engine and every result column: the one path of linearize and the batch.
+
+:func:`evaluate` runs the fixed point (:mod:`suspension_tf.fixed_point`) on arrays of designs,
+then computes the responses, metrics and validity flags, and marks each design that fails,
+with the exception class and message that :func:`~suspension_tf.linearize` raises for it:
+the engine's own errors, a stroke inside the mean deflection, and responses that are not
+finite in double precision (inputs many decades outside physical ranges).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .errors import ParameterError, UnstableSystemError
+from .fixed_point import build_problem, solve
+from .metrics import RMS_NAMES, lift_off_probability, response_rms, stroke_metrics
+from .road import REFERENCE_SPATIAL_FREQUENCY
+from .validity import check
+
+__all__ = ["SUSPENSION_FIELDS", "evaluate", "road_arrays"]
+
+SUSPENSION_FIELDS = (
+    "sprung_mass",
+    "unsprung_mass",
+    "tire_stiffness",
+    "piston_area",
+    "gas_volume",
+    "polytropic_index",
+    "hydraulic_damping",
+    "friction_force",
+    "gravity",
+)
+
+
+def road_arrays(flat, model, convention, cutoff):
+    """Road-velocity intensity W (m²/s) and filter pole a (rad/s) of each design."""
+    n0 = REFERENCE_SPATIAL_FREQUENCY
+    factor = 1.0 if convention == "iso" else 2.0
+    intensity = 2.0 * math.pi**2 * flat["roughness"] * n0**2 * flat["speed"] * factor
+    if model == "filtered":
+        a = 2.0 * math.pi * cutoff * flat["speed"]
+    else:
+        a = np.zeros_like(intensity)
+    return intensity, a
+
+
+def evaluate(flat, classes, spring, model, convention, cutoff, tol, max_iter, nodes,
+             history=False):  # fmt: skip
+    """Linearize the designs of ``flat`` and compute every column.
+
+    Returns
+    -------
+    (columns, solution, error_classes)
+        The result columns (see :data:`~suspension_tf.batch.BATCH_COLUMNS`), the engine's
+        :class:`~suspension_tf.fixed_point.Solution`, and per design the exception class of
+        its failure (None where solved).
+    """
+    with np.errstate(all="ignore"):  # overflow shows as a failed design, not as a warning
+        return _evaluate(flat, classes, spring, model, convention, cutoff, tol, max_iter, nodes,
+                         history)  # fmt: skip
+
+
+def _evaluate(flat, classes, spring, model, convention, cutoff, tol, max_iter, nodes, history):
+    intensity, a = road_arrays(flat, model, convention, cutoff)
+    problem = build_problem(flat, intensity, a, spring, nodes)
+    sol = solve(problem, tol=tol, max_iter=max_iter, history=history)
+    m1, m2, kt, g = (flat[k] for k in ("unsprung_mass", "sprung_mass", "tire_stiffness",
+                                       "gravity"))  # fmt: skip
+    lam, k = sol.damping, sol.stiffness
+    ok = sol.converged.copy()
+    cols = {}
+    if classes is not None:
+        cols["road_class"] = classes.astype(object)
+    for name in (*SUSPENSION_FIELDS, "roughness", "speed"):
+        cols[name] = flat[name].copy()
+    if "stroke" in flat:
+        cols["stroke"] = flat["stroke"].copy()
+    wt = np.sqrt(kt / m1)
+    w0 = np.sqrt(k / m2)
+    cols.update(
+        equivalent_damping=lam,
+        equivalent_stiffness=k,
+        mean_deflection=sol.mean_deflection,
+        damping_ratio=lam / (2.0 * m2 * w0),
+        frequency_ratio=w0 / wt,
+        mass_ratio=np.where(ok, m2 / m1, np.nan),
+        hydraulic_equivalent_damping=sol.damping_parts[0],
+        friction_equivalent_damping=sol.damping_parts[1],
+        deflection_std=sol.deflection_std,
+        velocity_std=sol.velocity_std,
+        residual=sol.residual,
+    )
+    rms = {name: np.full(lam.size, np.nan) for name in RMS_NAMES}
+    if ok.any():
+        sel = np.flatnonzero(ok)
+        got = response_rms(m1[sel], m2[sel], kt[sel], k[sel], lam[sel], intensity[sel], a[sel],
+                           g[sel], filtered=model == "filtered")  # fmt: skip
+        for name in RMS_NAMES:
+            rms[name][sel] = got[name]
+    cols.update(rms)
+    cols["lift_off_probability"] = lift_off_probability(rms["relative_dynamic_load"])
+    if "stroke" in flat:
+        s = flat["stroke"]
+        inside = ok & ~(s > np.abs(sol.mean_deflection))
+        rate, exceed = stroke_metrics(s, sol.mean_deflection, sol.deflection_std,
+                                      sol.velocity_std, flat["speed"])  # fmt: skip
+        cols["bump_stop_rate"] = rate
+        cols["stroke_exceedance_probability"] = exceed
+    flags = check(
+        friction_force=flat["friction_force"],
+        sprung_mass=m2,
+        gravity=g,
+        lift_off_probability=cols["lift_off_probability"],
+        mean_deflection=sol.mean_deflection,
+        deflection_std=sol.deflection_std,
+        gas_limit=flat["gas_volume"] / flat["piston_area"],
+        taylor_limit=flat["gas_volume"] / ((flat["polytropic_index"] + 1.0) * flat["piston_area"]),
+        damping_ratio=cols["damping_ratio"],
+        body_acceleration=rms["body_acceleration"],
+        taylor=spring == "taylor",
+    )
+    warn = np.full(lam.size, "", dtype=object)
+    for code, mask in flags.items():
+        for i in np.flatnonzero(mask & ok):
+            warn[i] = code if not warn[i] else f"{warn[i]};{code}"
+    cols["warnings"] = warn
+    cls = np.array(sol.error, dtype=object)
+    messages = np.array(sol.message, dtype=object)
+    # responses that overflow or underflow double precision: the design fails, with the why
+    reported = ("equivalent_damping", "equivalent_stiffness", "mean_deflection", "damping_ratio",
+                "frequency_ratio", "deflection_std", "velocity_std", *RMS_NAMES)  # fmt: skip
+    finite = np.ones(lam.size, dtype=bool)
+    for name in reported:
+        finite &= np.isfinite(cols[name])
+    for i in np.flatnonzero(ok & ~finite):
+        bad = [n for n in reported if not math.isfinite(cols[n][i])]
+        cls[i], messages[i] = (
+            UnstableSystemError,
+            (
+                f"the equivalent linear system (lambda = {lam[i]:.6g} N*s/m, k = {k[i]:.6g} N/m) "
+                f"has no finite {', '.join(bad)} in double precision: with m2 = {m2[i]:.6g} kg, "
+                f"m1 = {m1[i]:.6g} kg, kt = {kt[i]:.6g} N/m, g = {g[i]:.6g} m/s^2 and road "
+                f"intensity W = {intensity[i]:.6g} m^2/s the inputs are too far outside "
+                f"physical ranges"
+            ),
+        )
+    ok &= finite
+    if "stroke" in flat:
+        for i in np.flatnonzero(inside & ok):
+            cls[i], messages[i] = (
+                ParameterError,
+                (
+                    f"stroke must exceed the magnitude of the mean deflection "
+                    f"|m_z2| = {abs(sol.mean_deflection[i]):.4g} m (the strut would sit on a "
+                    f"stop), got {float(flat['stroke'][i])!r} m"
+                ),
+            )
+        ok &= ~inside
+    for name in (*reported, "lift_off_probability", "hydraulic_equivalent_damping",
+                 "friction_equivalent_damping", "residual", "mass_ratio",
+                 "bump_stop_rate", "stroke_exceedance_probability"):  # fmt: skip
+        if name in cols:
+            cols[name] = np.where(ok, cols[name], np.nan)
+    cols["warnings"] = np.where(ok, cols["warnings"], "")
+    cols["iterations"] = sol.iterations
+    cols["converged"] = ok
+    errors = np.full(lam.size, "", dtype=object)
+    for i in np.flatnonzero(~ok):
+        errors[i] = f"{cls[i].__name__}: {messages[i]}"
+        messages[i] = str(messages[i])
+    cols["error"] = errors
+    return cols, sol, np.where(ok, None, cls)
