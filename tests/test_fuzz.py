@@ -36,7 +36,7 @@ def perturbed_paper(draw):
                 piston_area=0.0123, gas_volume=0.002, polytropic_index=1.4,
                 hydraulic_damping=1.7e5, friction_force=0.0, gravity=9.80665)  # fmt: skip
     road = dict(roughness=256e-6, speed=20.0, cutoff=0.011)
-    names = draw(st.lists(st.sampled_from(FIELDS + tuple(road)), min_size=1, max_size=3,
+    names = draw(st.lists(st.sampled_from((*FIELDS, *road)), min_size=1, max_size=3,
                           unique=True))  # fmt: skip
     for name in names:
         (susp if name in susp else road)[name] = draw(WILD)
@@ -65,7 +65,7 @@ def test_suspension_road_and_linearize_give_finite_results_or_our_errors(case):
 @settings(max_examples=200, deadline=None)
 @given(st.lists(perturbed_paper(), min_size=1, max_size=8))
 def test_batch_marks_every_row_or_rejects_the_input(cases):
-    cols = {name: [] for name in FIELDS + ("roughness", "speed")}
+    cols = {name: [] for name in (*FIELDS, "roughness", "speed")}
     for susp, road, _, _ in cases:
         for name in FIELDS:
             cols[name].append(susp[name])
