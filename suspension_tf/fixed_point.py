@@ -189,6 +189,28 @@ def _unstable_messages(p, idx, lam, k, mask):
     return out
 
 
+def _convergence_hint(p, i, history):
+    """The likely cause of a stalled iteration, in words, with the design's numbers."""
+    weight = p.m2[i] * p.gravity[i]
+    friction = sum(
+        float(e.force[i]) for e in p.velocity_elements if hasattr(e, "force")
+    )  # Coulomb elements carry .force
+    if friction >= weight:
+        return (
+            f"the Coulomb friction Ff = {friction:.4g} N is at or above the static load m2 g = "
+            f"{weight:.4g} N: the strut sticks, which the sliding-friction equivalent "
+            f"sqrt(2/pi) Ff/sigma does not describe, and its fixed point may be ill-posed"
+        )
+    if history and len(history) >= 3:
+        last = [h[2] for h in history[-3:]]
+        if last[-1] > 0.5 * last[0]:
+            return (
+                "the residual stalled (not shrinking between iterations): the design is far "
+                "from where the equivalent linear system is well defined; check its inputs"
+            )
+    return "raise max_iter, or loosen tol"
+
+
 def _worst(f):
     """Largest relative mismatch max |λ'/λ - 1|, |k'/k - 1| of each row of residuals."""
     return np.max(np.abs(np.expm1(f)), axis=1)
@@ -311,7 +333,8 @@ def solve(problem: Problem, *, tol: float, max_iter: int, history: bool = False)
         error[i] = ConvergenceError
         message[i] = (
             f"statistical linearization did not converge in {max_iter} iterations "
-            f"(relative residual {last_err[i]:.3g} > tol {tol:.3g})"
+            f"(relative residual {last_err[i]:.3g} > tol {tol:.3g}); "
+            + _convergence_hint(problem, i, hist[i] if hist is not None else None)
         )
     solved = converged
     nan = np.where(solved, 0.0, np.nan)

@@ -193,10 +193,14 @@ def test_too_rough_for_gas_volume():
         linearize(HydropneumaticSuspension.paper(), ISO8608Road("F"), spring="gaussian")
 
 
-def test_no_convergence_raises_with_history():
+def test_no_convergence_raises_with_history_and_a_hint():
     with pytest.raises(ConvergenceError, match="did not converge in 1 iterations") as info:
         linearize(HydropneumaticSuspension.paper(), ISO8608Road("C"), max_iter=1, tol=1e-300)
     assert len(info.value.history) == 1
+    assert "raise max_iter, or loosen tol" in str(info.value)
+    sticky = HydropneumaticSuspension.paper(friction_force=1e6)
+    with pytest.raises(ConvergenceError, match=r"Ff = 1e\+06 N is at or above the static load"):
+        linearize(sticky, ISO8608Road("C"), max_iter=1, tol=1e-300)
 
 
 @pytest.mark.parametrize(

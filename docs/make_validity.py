@@ -1,0 +1,90 @@
+"""Regenerate docs/validity.md: the validity checks, their thresholds and reasons.
+
+Run:  python docs/make_validity.py > docs/validity.md
+The thresholds are read from suspension_tf.validity, so the page cannot drift from the code.
+"""
+
+from __future__ import annotations
+
+import warnings
+
+import suspension_tf as st
+from suspension_tf.validity import DOCUMENTED_ACCURACY, THRESHOLDS
+
+REASONS = {
+    "friction-holds-load": (
+        "Ff ≥ {t:g} × m2 g",
+        "seal friction that can carry the static load makes the strut stick for long spells; "
+        "the Gaussian equivalent √(2/π)·Ff/σ assumes it slides almost always",
+    ),
+    "tire-lift-off": (
+        "P(relative dynamic load < −1) > {t:g}",
+        "the linear tire pulls the wheel down when the real one leaves the road; beyond 0.1 % "
+        "of the time the load statistics, and road holding, are outside the model",
+    ),
+    "gas-volume-limit": (
+        "abs(m_z2) + 3 σ_z2 > {t:g} × V0/A",
+        "three-sigma strokes compress more than half the gas volume, where the gas law's "
+        "stiffness has grown 2^(n+1)-fold (5.3 for n = 1.4): a Gaussian linearization of it is "
+        "questionable",
+    ),
+    "taylor-limit": (
+        "σ_z2 > {t:g} × k1/(2 k2) (Taylor spring)",
+        "half-way to the deflection beyond which the Taylor spring has no real equivalent "
+        "stiffness; the truncation error is no longer small (errata E21)",
+    ),
+    "damping-ratio": (
+        "ξe < {lo:g} or ξe > {hi:g}",
+        "far outside the 0.1–1 of vehicle suspensions: a unit or input error more likely "
+        "than a design",
+    ),
+    "body-acceleration": (
+        "body acceleration RMS > {t:g} m/s²",
+        "about 1 g RMS: a body on a road cannot sustain it with the tire on the road",
+    ),
+}
+
+
+def main():
+    warnings.simplefilter("ignore", st.SuspensionTFWarning)
+    print("# Validity checks\n")
+    print(
+        "Made by `python docs/make_validity.py` from `suspension_tf.validity`. A linearization "
+        "that fails a check is still returned, with a warning: a `SuspensionTFWarning` in Python "
+        "(also in `LinearizationResult.warnings`), a line on stderr and an entry in `warnings` "
+        "from the command line (exit code 0), and the codes in the `warnings` column of "
+        "`linearize_batch`.\n"
+    )
+    print("| code | warns when | why |")
+    print("|---|---|---|")
+    for code, (when, why) in REASONS.items():
+        t = THRESHOLDS[code]
+        cond = when.format(lo=t[0], hi=t[1]) if isinstance(t, tuple) else when.format(t=t)
+        print(f"| `{code}` | {cond} | {why} |")
+    print(
+        "| `prediction-disagrees` | `simulate`: a linearized RMS differs from the Monte Carlo "
+        "by more than the documented accuracy plus 3 standard errors | the accuracy "
+        "docs/validation.md claims, per response: "
+        + ", ".join(f"{k.replace('_', ' ')} ±{100 * v:g} %" for k, v in DOCUMENTED_ACCURACY.items())
+        + " |"
+    )
+    res = st.linearize(st.HydropneumaticSuspension.paper())
+    cases = {
+        "--friction 40000": (st.HydropneumaticSuspension.paper(friction_force=4e4), {}),
+        "--road-roughness 1e-2": (st.HydropneumaticSuspension.paper(), {"roughness": 1e-2}),
+        "--tire-stiffness 1e12": (st.HydropneumaticSuspension.paper(tire_stiffness=1e12), {}),
+        "--sprung-mass 1e-3": (st.HydropneumaticSuspension.paper(sprung_mass=1e-3), {}),
+    }
+    listed = []
+    for flag, (susp, road) in cases.items():
+        codes = [w.code for w in st.linearize(susp, st.ISO8608Road(**road)).warnings]
+        listed.append(f"`analyze {flag}`: {', '.join(codes)}")
+    print(
+        f"\nThe paper's vehicle on class C at 20 m/s raises {len(res.warnings)} warnings. "
+        "Out-of-range cases and the checks they fail: " + "; ".join(listed) + " "
+        "(`tests/test_cli.py::test_out_of_range_cases_warn_on_stderr_with_exit_0`)."
+    )
+
+
+if __name__ == "__main__":
+    main()
