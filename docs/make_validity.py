@@ -64,8 +64,13 @@ def main():
     print(
         "| `prediction-disagrees` | `simulate`: a linearized RMS differs from the Monte Carlo "
         "by more than the documented accuracy plus 3 standard errors | the accuracy "
-        "docs/validation.md claims, per response: "
-        + ", ".join(f"{k.replace('_', ' ')} ±{100 * v:g} %" for k, v in DOCUMENTED_ACCURACY.items())
+        "docs/validation.md measures, per closure and response: "
+        + "; ".join(
+            f"{closure}: "
+            + ", ".join(f"{k.replace('_', ' ')} ±{100 * v:g} %" for k, v in acc.items())
+            for closure, acc in DOCUMENTED_ACCURACY.items()
+            if closure != "linear"
+        )
         + " |"
     )
     res = st.linearize(st.HydropneumaticSuspension.paper())

@@ -37,8 +37,13 @@ N_OUT = 5  # body_acceleration, suspension_deflection, suspension_velocity, tire
 # Layout of acc: sums (5), sums of squares (5), count, then event counts of the recorded
 # samples: up-crossings of +S, down-crossings of -S, samples beyond ±S, samples with the
 # relative dynamic load below -1 (the tire force would be negative)
-N_ACC = 2 * N_OUT + 5
+# ... then sums of |ż2|, |ż2|³, ż2⁴, z2³ and z2⁴ (the shape of the distributions), of
+# ż2|ż2| and of the friction's sat(ż2/ε) (their asymmetry), and of the damper force
+# F_d = c ż2 + R ż2|ż2| + Ff sat(ż2/ε) squared and times ż2
+N_ACC = 2 * N_OUT + 14
 A_COUNT, A_UP, A_DOWN, A_BEYOND, A_LIFT = 10, 11, 12, 13, 14
+A_ABS_V, A_ABS_V3, A_V4, A_Z3, A_Z4 = 15, 16, 17, 18, 19
+A_V_ABS_V, A_SAT, A_FD2, A_FDV = 20, 21, 22, 23
 # Layout of x: zr, zu, zs, żu, żs and the deflection z2 of the previous step (for crossings)
 N_STATE = 6
 STATUS_OK, STATUS_GAS_LIMIT, STATUS_NONFINITE = 0, 1, 2
@@ -159,6 +164,24 @@ if HAVE_NUMBA:
                         acc[i, 13] += 1.0
                     if load * y3 < -1.0:
                         acc[i, 14] += 1.0
+                    av = abs(v2)
+                    v2sq = v2 * v2
+                    z2sq = z2 * z2
+                    acc[i, 15] += av
+                    acc[i, 16] += av * v2sq
+                    acc[i, 17] += v2sq * v2sq
+                    acc[i, 18] += z2sq * z2
+                    acc[i, 19] += z2sq * z2sq
+                    sat = v2 / p[P_EPS]
+                    if sat > 1.0:
+                        sat = 1.0
+                    elif sat < -1.0:
+                        sat = -1.0
+                    fd = p[P_VISCOUS] * v2 + p[P_QUADRATIC] * v2 * av + p[P_FRICTION] * sat
+                    acc[i, 20] += v2 * av
+                    acc[i, 21] += sat
+                    acc[i, 22] += fd * fd
+                    acc[i, 23] += fd * v2
                     h = gk - record_from
                     if i == 0 and h < n_hist:
                         hist[h, 0] = gk * dt

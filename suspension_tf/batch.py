@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from .closure import check_closure, default_spring
 from .errors import MissingDependencyError, ParameterError
 from .evaluation import SUSPENSION_FIELDS, evaluate
 from .linearization import _check_options
@@ -324,7 +325,7 @@ def _check_batch_options(spring, model, convention, cutoff, tol, max_iter, nodes
 def linearize_batch(
     params=None,
     *,
-    spring: str = "taylor",
+    spring: str | None = None,
     model: str = "filtered",
     convention: str = "iso",
     cutoff: float = 0.011,
@@ -335,6 +336,7 @@ def linearize_batch(
     tol: float = 1e-10,
     max_iter: int = 50,
     quadrature_nodes: int = 20,
+    closure: str = "gaussian",
 ) -> BatchResult:
     """Statistical linearization of many designs, one row each.
 
@@ -349,6 +351,7 @@ def linearize_batch(
         or ``roughness`` Gd(n0) m³, ``speed`` m/s). What is not given takes the paper's
         defaults (Table 2; class C at 20 m/s).
     spring : {"taylor", "gaussian"}, optional
+        As for :func:`~suspension_tf.linearize` (default by ``closure``).
     model : {"filtered", "white"}, optional
     convention : {"iso", "paper"}, optional
     cutoff : float, optional
@@ -362,7 +365,7 @@ def linearize_batch(
         and ``stroke_exceedance_probability``.
     chunk_size : int, optional
         Designs per chunk (bounds the memory).
-    tol, max_iter, quadrature_nodes
+    tol, max_iter, quadrature_nodes, closure
         As for :func:`~suspension_tf.linearize`.
 
     Returns
@@ -376,17 +379,21 @@ def linearize_batch(
     >>> res.shape, [round(float(x), 3) for x in res["damping_ratio"]]
     ((3,), [0.362, 0.515, 0.751])
     """
+    check_closure(closure)
+    spring = default_spring(spring, closure)
     _check_batch_options(spring, model, convention, cutoff, tol, max_iter, quadrature_nodes)
     chunk_size = _check_chunk(chunk_size)
     flat, shape, classes = prepare(params, stroke=stroke)
     n = int(np.prod(shape, dtype=np.int64))
-    opts = dict(spring=spring, model=model, convention=convention, cutoff=float(cutoff))
+    opts = dict(spring=spring, model=model, convention=convention, cutoff=float(cutoff),
+                closure=closure)  # fmt: skip
     bounds = [(i, min(i + chunk_size, n)) for i in range(0, n, chunk_size)] or [(0, 0)]
     args = (spring, model, convention, float(cutoff), tol, max_iter, quadrature_nodes)
 
     def chunk(lo, hi):
         sub = {k: v[lo:hi] for k, v in flat.items()}
-        return evaluate(sub, None if classes is None else classes[lo:hi], *args)[0]
+        return evaluate(sub, None if classes is None else classes[lo:hi], *args,
+                        closure=closure)[0]  # fmt: skip
 
     parts = _map_chunks(chunk, bounds, executor, progress, unit="design")
     cols = {k: np.concatenate([p[k] for p in parts]) for k in parts[0]}
@@ -449,7 +456,8 @@ def sweep(grid: dict, *, chunk_size: int = 50_000, executor=None, progress=None,
         As for :func:`linearize_batch`; the progress bar covers the whole sweep.
     **options
         ``spring``, ``model``, ``convention``, ``cutoff``, ``stroke``, ``tol``, ``max_iter``,
-        ``quadrature_nodes`` (a value here applies to every row; in ``grid`` it varies).
+        ``quadrature_nodes``, ``closure`` (a value here applies to every row; in ``grid`` it
+        varies).
 
     Returns
     -------
@@ -485,14 +493,16 @@ def sweep(grid: dict, *, chunk_size: int = 50_000, executor=None, progress=None,
     chunk_size = _check_chunk(chunk_size)
     stroke = options.pop("stroke", None)
     extra = set(options) - {"spring", "model", "convention", "cutoff", "tol", "max_iter",
-                            "quadrature_nodes"}  # fmt: skip
+                            "quadrature_nodes", "closure"}  # fmt: skip
     if extra:
         raise ParameterError(f"unknown sweep option(s): {', '.join(sorted(extra))}")
     for name in ("stroke", "cutoff"):
         if name in grid and (stroke if name == "stroke" else options.get(name)) is not None:
             raise ParameterError(f"{name} is in the grid and given as an option: give it once")
+    check_closure(options.get("closure", "gaussian"))
+    options["spring"] = default_spring(options.get("spring"), options.get("closure", "gaussian"))
     _check_batch_options(
-        options.get("spring", "taylor"), options.get("model", "filtered"),
+        options["spring"], options.get("model", "filtered"),
         options.get("convention", "iso"), options.get("cutoff", 0.011),
         options.get("tol", 1e-10), options.get("max_iter", 50),
         options.get("quadrature_nodes", 20),
@@ -509,10 +519,11 @@ def sweep(grid: dict, *, chunk_size: int = 50_000, executor=None, progress=None,
     parts = _map_chunks(chunk, bounds, executor, progress, unit="design")
     cols = {k: np.concatenate([p[k] for p in parts]) for k in parts[0]}
     opts = {
-        "spring": options.get("spring", "taylor"),
+        "spring": options["spring"],
         "model": options.get("model", "filtered"),
         "convention": options.get("convention", "iso"),
         "cutoff": float(options.get("cutoff", 0.011)),
+        "closure": options.get("closure", "gaussian"),
     }
     return BatchResult(cols, shape, opts)
 

@@ -187,6 +187,17 @@ def _add_road_arguments(p, sweep=False):
     )
 
 
+def _add_closure(p, what="the linearization"):
+    p.add_argument(
+        "--closure",
+        choices=["gaussian", "non-gaussian"],
+        default="gaussian",
+        help=f"closure of {what}: gaussian = the paper's (Gaussian deflection velocity); "
+        "non-gaussian = for the velocity's actual distribution, semi-empirical "
+        "(docs/validation.md) (default gaussian)",
+    )
+
+
 def _add_stroke(p, sweep=False):
     p.add_argument(
         "--stroke",
@@ -250,7 +261,7 @@ def _analyze(args) -> int:
 
     _check_plot_folder(args.plots)
     susp, road = _suspension(args), _road(args)
-    res = linearize(susp, road, spring=args.spring, stroke=args.stroke)
+    res = linearize(susp, road, spring=args.spring, stroke=args.stroke, closure=args.closure)
     if args.plots:
         _write_plots(res, args.plots)
     extra = {"stroke": args.stroke} if args.stroke is not None else {}
@@ -291,10 +302,14 @@ def _simulate(args) -> int:
         progress=None if args.progress is None else args.progress == "on",
         stroke=args.stroke,
         max_steps=args.max_steps,
+        closure=args.closure,
     )
     if args.plots:
         _write_simulation_plots(res, args)
-    extra = dict(spring=args.spring, prediction=args.prediction)
+    from .closure import default_spring
+
+    prediction = default_spring(args.prediction, args.closure)
+    extra = dict(spring=args.spring, prediction=prediction, closure=args.closure)
     if args.stroke is not None:
         extra["stroke"] = args.stroke
     if args.json:
@@ -374,6 +389,7 @@ def _sweep(args) -> int:
         convention=args.convention,
         progress=sys.stderr.isatty() if args.progress is None else args.progress == "on",
         chunk_size=args.chunk_size,
+        closure=args.closure,
     )
     if args.json:
         text = json.dumps(_json_rows(res), indent=1, allow_nan=False)
@@ -502,11 +518,12 @@ def build_parser() -> argparse.ArgumentParser:
     a.add_argument(
         "--spring",
         choices=["taylor", "gaussian"],
-        default="taylor",
+        default=None,
         help="taylor: the paper's two-term Taylor gas spring; gaussian: the full "
-        "gas law (default taylor)",
+        "gas law (default taylor with --closure gaussian, gaussian with non-gaussian)",
     )
     _add_stroke(a)
+    _add_closure(a)
     a.add_argument(
         "--json",
         action="store_true",
@@ -534,10 +551,12 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument(
         "--prediction",
         choices=["taylor", "gaussian"],
-        default="taylor",
-        help="spring of the linearization shown beside the Monte Carlo values (default taylor)",
+        default=None,
+        help="spring of the linearization shown beside the Monte Carlo values (default "
+        "taylor with --closure gaussian, gaussian with non-gaussian)",
     )
     _add_stroke(s)
+    _add_closure(s, "the linearization shown beside the Monte Carlo")
     s.add_argument("--runs", type=int, default=16, help="independent runs (>= 2; default 16)")
     s.add_argument(
         "--duration", type=_number, default=60.0, help="recorded length of each run, s (default 60)"
@@ -586,10 +605,12 @@ def build_parser() -> argparse.ArgumentParser:
     w.add_argument(
         "--spring",
         choices=["taylor", "gaussian"],
-        default="taylor",
-        help="spring of the linearization (default taylor)",
+        default=None,
+        help="spring of the linearization (default taylor with --closure gaussian, "
+        "gaussian with non-gaussian)",
     )
     _add_stroke(w, sweep=True)
+    _add_closure(w)
     w.add_argument(
         "--json", action="store_true", help="print a JSON array of row objects instead of CSV"
     )

@@ -23,6 +23,7 @@ from .quarter_car import DimensionlessParameters
 __all__ = [
     "car_variances",
     "deflection_variances",
+    "velocity_rate_variance",
     "white_road_damping",
     "white_road_variances",
 ]
@@ -139,6 +140,20 @@ def deflection_variances(m1, m2, kt, k, lam, intensity, cutoff):
     var_z = scale * (a * a * m1 * m2 + a * lam * big_m + k * big_m)
     var_v = scale * kt * (a * a * m2 + a * lam + k)
     return var_z, var_v
+
+
+def velocity_rate_variance(m1, m2, kt, k, lam, intensity, cutoff):
+    """Variance of the deflection acceleration d(ż2)/dt, (m/s²)², in closed form.
+
+    ``W kt² (a³ λ m2 + a² (k + kt) m2 + a kt λ + k kt) / (2 m1 λ Q)`` (the c4² term of the
+    order-5 James integral; checked against the Lyapunov equation in the tests). On the white
+    road (a = 0) it is ``W kt² / (2 m1 λ)``, so the velocity's mean frequency
+    sqrt(Var d(ż2)/dt / Var ż2) is exactly the tire frequency sqrt(kt/m1) there.
+    """
+    a = cutoff
+    q = _q(m1, m2, kt, k, lam, a)
+    return intensity * kt * kt * (a**3 * lam * m2 + a * a * (k + kt) * m2 + a * kt * lam
+                                  + k * kt) / (2.0 * m1 * lam * q)  # fmt: skip
 
 
 def _q(m1, m2, kt, k, lam, a):

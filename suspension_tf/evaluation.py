@@ -47,7 +47,7 @@ def road_arrays(flat, model, convention, cutoff):
 
 
 def evaluate(flat, classes, spring, model, convention, cutoff, tol, max_iter, nodes,
-             history=False):  # fmt: skip
+             history=False, closure="gaussian"):  # fmt: skip
     """Linearize the designs of ``flat`` and compute every column.
 
     Returns
@@ -59,13 +59,96 @@ def evaluate(flat, classes, spring, model, convention, cutoff, tol, max_iter, no
     """
     with np.errstate(all="ignore"):  # overflow shows as a failed design, not as a warning
         return _evaluate(flat, classes, spring, model, convention, cutoff, tol, max_iter, nodes,
-                         history)  # fmt: skip
+                         history, closure)  # fmt: skip
 
 
-def _evaluate(flat, classes, spring, model, convention, cutoff, tol, max_iter, nodes, history):
+def _closure_solve(flat, problem, sol, tol, max_iter, history):
+    """The non-Gaussian closure: shape factors at the Gaussian solution, then its fixed point.
+
+    Returns the closure's Solution (the Gaussian one's errors kept where it failed), the shape
+    factors and the mask of designs whose features lie outside the training box.
+    """
+    from .closure import (
+        ShapedCoulombFriction,
+        ShapedGasSpring,
+        ShapedOrificeDamper,
+        ShapedTaylorSpring,  # fmt: skip
+        features,
+        shape_factors,
+    )
+
+    n, m2, g = flat["polytropic_index"], flat["sprung_mass"], flat["gravity"]
+    ratio = flat["piston_area"] / flat["gas_volume"]
+    k1 = m2 * g * n * ratio
+    k2 = m2 * g * n * (n + 1.0) / 2.0 * ratio * ratio
+    feats = features(flat["unsprung_mass"], m2, flat["tire_stiffness"], sol.stiffness,
+                     sol.damping, sol.damping_parts[1], k1, k2, problem.intensity,
+                     problem.cutoff)  # fmt: skip
+    shape, outside = shape_factors(feats)
+    good = sol.converged
+    idx = np.flatnonzero(good)
+    sub = {key: v[idx] for key, v in flat.items() if key not in ("road_class",)}
+    shaped = build_problem(sub, problem.intensity[idx], problem.cutoff[idx], problem.spring_kind,
+                           problem.nodes)  # fmt: skip
+    shaped.velocity_elements = [
+        ShapedOrificeDamper(sub["hydraulic_damping"], shape["abs_cube"][idx],
+                            shape["asym_velocity"][idx]),
+        ShapedCoulombFriction(sub["friction_force"], shape["abs_mean"][idx],
+                              shape["asym_friction"][idx]),
+    ]  # fmt: skip
+    skew = shape["asym_deflection"][idx]
+    if problem.spring_kind == "taylor":
+        shaped.spring = ShapedTaylorSpring(shaped.spring, skew)
+    else:
+        shaped.spring = ShapedGasSpring(shaped.spring, skew,
+                                        shape["deflection_kurtosis"][idx] - 3.0)  # fmt: skip
+    shaped.start_damping = sol.damping[idx]  # from the Gaussian solution: a few steps away
+    shaped.k1 = sol.stiffness[idx]
+    part = solve(shaped, tol=tol, max_iter=max_iter, history=history)
+    out = sol.copy_empty()
+    out.merge(idx, part, prefix="non-Gaussian closure: ")
+    for i in np.flatnonzero(~good):  # the Gaussian step's failure is the design's
+        out.error[i], out.message[i] = sol.error[i], sol.message[i]
+        if history:
+            out.history[i] = sol.history[i]
+    return out, shape, outside
+
+
+def _add_residual(rms, ok, shape, flat, lam, k, sigma_v, intensity, a, filtered):
+    """The non-Gaussian closure's residual damper force in the responses it reaches.
+
+    Its variance is (λ σ)² (1/ρ² − 1), ρ the damper force's correlation with ż2. The body
+    acceleration takes it whole (m2 z̈s = F, exactly); the tire, for which there is no such
+    identity, and the Wk-weighted acceleration take its response as an independent force
+    with the spectrum of a Gaussian velocity's residual (:mod:`suspension_tf.residual`).
+    """
+    from .residual import residual_responses
+
+    sel = np.flatnonzero(ok)
+    m1, m2, kt = (flat[key][sel] for key in ("unsprung_mass", "sprung_mass", "tire_stiffness"))
+    rho = shape["force_correlation"][sel]
+    e_var = (lam[sel] * sigma_v[sel]) ** 2 * (1.0 / rho**2 - 1.0)
+    tire, weighted = residual_responses(
+        m1, m2, kt, k[sel], lam[sel], intensity[sel], a[sel], flat["hydraulic_damping"][sel],
+        flat["friction_force"][sel], filtered=filtered,
+    )  # fmt: skip
+    acc = rms["body_acceleration"]
+    acc[sel] = np.sqrt(acc[sel] ** 2 + e_var / m2**2)
+    wacc = rms["weighted_body_acceleration"]
+    wacc[sel] = np.sqrt(wacc[sel] ** 2 + e_var * weighted)
+    ratio = np.sqrt(1.0 + e_var * tire / rms["tire_deflection"][sel] ** 2)
+    rms["tire_deflection"][sel] *= ratio
+    rms["relative_dynamic_load"][sel] *= ratio
+
+
+def _evaluate(flat, classes, spring, model, convention, cutoff, tol, max_iter, nodes, history,
+              closure="gaussian"):  # fmt: skip
     intensity, a = road_arrays(flat, model, convention, cutoff)
     problem = build_problem(flat, intensity, a, spring, nodes)
     sol = solve(problem, tol=tol, max_iter=max_iter, history=history)
+    shape = outside = None
+    if closure == "non-gaussian":
+        sol, shape, outside = _closure_solve(flat, problem, sol, tol, max_iter, history)
     m1, m2, kt, g = (flat[k] for k in ("unsprung_mass", "sprung_mass", "tire_stiffness",
                                        "gravity"))  # fmt: skip
     lam, k = sol.damping, sol.stiffness
@@ -99,6 +182,9 @@ def _evaluate(flat, classes, spring, model, convention, cutoff, tol, max_iter, n
                            g[sel], filtered=model == "filtered")  # fmt: skip
         for name in RMS_NAMES:
             rms[name][sel] = got[name]
+    if shape is not None and ok.any():
+        _add_residual(rms, ok, shape, flat, lam, k, sol.velocity_std, intensity, a,
+                      model == "filtered")  # fmt: skip
     cols.update(rms)
     cols["lift_off_probability"] = lift_off_probability(rms["relative_dynamic_load"])
     if "stroke" in flat:
@@ -121,6 +207,8 @@ def _evaluate(flat, classes, spring, model, convention, cutoff, tol, max_iter, n
         body_acceleration=rms["body_acceleration"],
         taylor=spring == "taylor",
     )
+    if outside is not None:
+        flags["closure-extrapolated"] = outside
     warn = np.full(lam.size, "", dtype=object)
     for code, mask in flags.items():
         for i in np.flatnonzero(mask & ok):

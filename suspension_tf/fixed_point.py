@@ -72,6 +72,8 @@ class Problem:
     spring: object
     k1: np.ndarray
     start_damping: np.ndarray
+    spring_kind: str = "taylor"
+    nodes: int = 20
 
     @property
     def n(self) -> int:
@@ -100,6 +102,33 @@ class Solution:
     error: np.ndarray
     message: np.ndarray
     history: list | None = field(default=None)
+
+    def copy_empty(self) -> Solution:
+        """A Solution of the same size with every design unsolved (NaN, no error yet)."""
+        n = self.damping.size
+        nan = np.full(n, np.nan)
+        return Solution(
+            damping=nan.copy(), stiffness=nan.copy(), mean_deflection=nan.copy(),
+            deflection_std=nan.copy(), velocity_std=nan.copy(),
+            damping_parts=[nan.copy() for _ in self.damping_parts],
+            iterations=np.zeros(n, dtype=np.int64), converged=np.zeros(n, dtype=bool),
+            residual=nan.copy(), error=np.full(n, None, dtype=object),
+            message=np.full(n, None, dtype=object),
+            history=None if self.history is None else [[] for _ in range(n)],
+        )  # fmt: skip
+
+    def merge(self, idx, part: Solution, prefix: str = ""):
+        """Put the designs of ``part`` (a solve of the subset ``idx``) into this one."""
+        for name in ("damping", "stiffness", "mean_deflection", "deflection_std",
+                     "velocity_std", "iterations", "converged", "residual"):  # fmt: skip
+            getattr(self, name)[idx] = getattr(part, name)
+        for mine, theirs in zip(self.damping_parts, part.damping_parts):
+            mine[idx] = theirs
+        for j, i in enumerate(idx):
+            if part.error[j] is not None:
+                self.error[i], self.message[i] = part.error[j], prefix + part.message[j]
+            if self.history is not None and part.history is not None:
+                self.history[i] = part.history[j]
 
     def raise_for(self, i: int):
         """Raise design i's error, if it has one."""
@@ -400,4 +429,6 @@ def build_problem(params: dict, intensity, cutoff, spring: str, nodes: int = 20)
         spring=element,
         k1=k1,
         start_damping=start_damping(r, ff, kt, intensity),
+        spring_kind=spring,
+        nodes=nodes,
     )

@@ -35,6 +35,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from .closure import check_closure, default_spring
 from .errors import ParameterError, SuspensionTFWarning, check_positive
 from .metrics import RMS_NAMES
 from .parameters import HydropneumaticSuspension
@@ -94,6 +95,9 @@ class LinearizationResult:
         Expected stop contacts per km (Rice's formula); None without a stroke.
     stroke_exceedance_probability : float or None
         Fraction of time beyond either stop; None without a stroke.
+    closure : str
+        ``"gaussian"`` (the paper) or ``"non-gaussian"``; for the latter, ``iterations`` and
+        ``history`` are those of its own fixed point, which starts from the Gaussian one.
     warnings : tuple of ValidityWarning
         The validity checks this result fails (:mod:`suspension_tf.validity`); each was also
         issued as a :class:`~suspension_tf.SuspensionTFWarning`. Empty in the paper's case.
@@ -121,6 +125,7 @@ class LinearizationResult:
     bump_stop_rate: float | None = None
     stroke_exceedance_probability: float | None = None
     warnings: tuple = ()
+    closure: str = "gaussian"
 
     @property
     def system(self):
@@ -161,6 +166,7 @@ class LinearizationResult:
             "residual": self.residual,
             "rms": dict(self.rms),
             "lift_off_probability": self.lift_off_probability,
+            "closure": self.closure,
             "warnings": [{"code": w.code, "message": w.message} for w in self.warnings],
         }
         if self.stroke is not None:
@@ -196,12 +202,13 @@ def _check_options(spring, tol, max_iter, quadrature_nodes):
 def linearize(
     suspension: HydropneumaticSuspension,
     road: ISO8608Road | None = None,
-    spring: str = "taylor",
+    spring: str | None = None,
     *,
     tol: float = 1e-10,
     max_iter: int = 50,
     quadrature_nodes: int = 20,
     stroke: float | None = None,
+    closure: str = "gaussian",
 ) -> LinearizationResult:
     """Equivalent linear suspension of ``suspension`` on ``road`` (the paper's method).
 
@@ -212,7 +219,8 @@ def linearize(
         Defaults to ``ISO8608Road("C", speed=20.0)`` (filtered model, ISO convention).
     spring : {"taylor", "gaussian"}, optional
         Two-term Taylor gas spring (the paper) or the full gas law linearized in the Gaussian
-        sense.
+        sense. Default: ``"taylor"`` for ``closure="gaussian"`` (the paper's method),
+        ``"gaussian"`` (the gas law) for ``closure="non-gaussian"``.
     tol : float, optional
         Relative tolerance on λ and k (the returned point satisfies its equations to it).
     max_iter : int, optional
@@ -223,6 +231,11 @@ def linearize(
         Available stroke from the static position in both directions, m: adds the bump-stop
         contact rate (per km) and the stroke-exceedance probability. Must exceed the
         magnitude of the mean deflection.
+    closure : {"gaussian", "non-gaussian"}, optional
+        ``"gaussian"``: the paper's method (the deflection velocity taken Gaussian).
+        ``"non-gaussian"``: coefficients for the velocity's actual, flatter distribution, a
+        mean damper force, and the damper force's residual in the body acceleration
+        (:mod:`suspension_tf.closure`; semi-empirical, see docs/validation.md).
 
     Returns
     -------
@@ -256,6 +269,8 @@ def linearize(
         )
     if not isinstance(road, ISO8608Road):
         raise ParameterError(f"road must be an ISO8608Road, got {type(road).__name__}")
+    check_closure(closure)
+    spring = default_spring(spring, closure)
     _check_options(spring, tol, max_iter, quadrature_nodes)
     if stroke is not None:
         stroke = check_positive("stroke", stroke, "m")
@@ -274,7 +289,8 @@ def linearize(
     if stroke is not None:
         flat["stroke"] = np.array([stroke])
     cols, sol, error = evaluate(flat, None, spring, road.model, road.convention, road.cutoff,
-                                tol, max_iter, quadrature_nodes, history=True)  # fmt: skip
+                                tol, max_iter, quadrature_nodes, history=True,
+                                closure=closure)  # fmt: skip
     if error[0] is not None:
         if sol.error[0] is not None:
             sol.raise_for(0)
@@ -320,6 +336,7 @@ def linearize(
         bump_stop_rate=row.get("bump_stop_rate"),
         stroke_exceedance_probability=row.get("stroke_exceedance_probability"),
         warnings=found,
+        closure=closure,
     )
 
 

@@ -145,6 +145,11 @@ def analyze_text(res, version: str = "") -> str:
         if res.spring == "taylor"
         else "full gas law, Gaussian expectations"
     )
+    spring += (
+        "; Gaussian closure (the paper's)"
+        if res.closure == "gaussian"
+        else "; non-Gaussian closure (semi-empirical, docs/validation.md)"
+    )
     modes = res.car.modes()
     lines = [
         f"suspension_tf {version} - statistical linearization of a hydropneumatic quarter car",
@@ -259,7 +264,7 @@ def analyze_json(res, **extra_inputs) -> dict:
         "gas_limit_deflection": s.gas_limit_deflection,
         "taylor_limit_deflection": k1 / (2 * k2),
     }
-    out["inputs"] = inputs_of(s, res.road, spring=res.spring, **extra_inputs)
+    out["inputs"] = inputs_of(s, res.road, spring=res.spring, closure=res.closure, **extra_inputs)
     units = _units_of(out, _EXTRA_UNITS)
     units["modes"] = {"frequency": "Hz", "damping_ratio": "1", "name": ""}
     units["warnings"] = {"code": "", "message": ""}

@@ -32,6 +32,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import _kernels
+from .closure import check_closure, default_spring
 from .errors import (
     GasVolumeExhaustedError,
     LinearizationError,
@@ -269,6 +270,9 @@ class MonteCarloResult:
         The same metrics from the linearization's Gaussian response.
     stroke : float or None
         Available stroke S from static, m.
+    moments : dict
+        Shape of the distributions (see :func:`_moments`): the velocity's E|ż2|/σ, E|ż2|³/σ³
+        and kurtosis, the deflection's skewness and kurtosis.
     warnings : tuple of ValidityWarning
         The linearization's validity warnings and ``prediction-disagrees`` where the
         prediction is off the Monte Carlo by more than the documented accuracy (each also
@@ -296,6 +300,7 @@ class MonteCarloResult:
     prediction_events: dict | None = None
     stroke: float | None = None
     warnings: tuple = ()
+    moments: dict = field(default_factory=dict)
 
     @property
     def mean_deflection(self) -> float:
@@ -342,6 +347,7 @@ class MonteCarloResult:
             else dict(self.prediction_events),
             "stroke": self.stroke,
             "warnings": [{"code": w.code, "message": w.message} for w in self.warnings],
+            "moments": dict(self.moments),
         }
 
 
@@ -378,7 +384,41 @@ def _events(acc, dt, speed, stroke):
     return mean, se
 
 
-def _prediction(system, road, prediction, stroke=None):
+def _moments(acc):
+    """Shape of the deflection and velocity distributions, pooled over the runs.
+
+    ``velocity_abs_mean`` E|ż2|/σ (Gaussian: sqrt(2/π) = 0.798), ``velocity_abs_cube``
+    E|ż2|³/σ³ (Gaussian: sqrt(8/π) = 1.596), ``velocity_kurtosis`` E[ż2⁴]/σ⁴ (3), the
+    asymmetry ``velocity_signed_square`` E[ż2|ż2|]/σ² and ``friction_sign_mean`` E[sat(ż2/ε)]
+    (both 0 if symmetric), the damper force's mean square ``damper_force_ms`` (N²),
+    ``damper_force_velocity`` E[F_d ż2] (W) and their correlation, and the skewness and
+    kurtosis of the deflection about its mean (0, 3). The velocity's mean is zero in a
+    stationary run, so its moments are taken about 0.
+    """
+    k = _kernels
+    n = acc[:, k.A_COUNT].sum()
+    s1, s2 = acc[:, 1].sum() / n, acc[:, 6].sum() / n
+    z3, z4 = acc[:, k.A_Z3].sum() / n, acc[:, k.A_Z4].sum() / n
+    var_z = s2 - s1 * s1
+    c3 = z3 - 3 * s1 * s2 + 2 * s1**3
+    c4 = z4 - 4 * s1 * z3 + 6 * s1 * s1 * s2 - 3 * s1**4
+    v2 = acc[:, 7].sum() / n
+    fd2, fdv = acc[:, k.A_FD2].sum() / n, acc[:, k.A_FDV].sum() / n
+    return {
+        "velocity_signed_square": acc[:, k.A_V_ABS_V].sum() / n / v2,
+        "friction_sign_mean": acc[:, k.A_SAT].sum() / n,
+        "damper_force_ms": fd2,
+        "damper_force_velocity": fdv,
+        "damper_correlation": fdv / math.sqrt(fd2 * v2) if fd2 > 0 else math.nan,
+        "velocity_abs_mean": acc[:, k.A_ABS_V].sum() / n / math.sqrt(v2),
+        "velocity_abs_cube": acc[:, k.A_ABS_V3].sum() / n / v2**1.5,
+        "velocity_kurtosis": acc[:, k.A_V4].sum() / n / v2**2,
+        "deflection_skewness": c3 / var_z**1.5,
+        "deflection_kurtosis": c4 / var_z**2,
+    }
+
+
+def _prediction(system, road, prediction, stroke=None, closure="gaussian"):
     """(RMS dict, mean deflection, note, event metrics) of the linear prediction."""
     if isinstance(system, QuarterCar):
         from .metrics import lift_off_probability, stroke_metrics
@@ -392,11 +432,11 @@ def _prediction(system, road, prediction, stroke=None):
             events.update(bump_stop_rate=float(rate), stroke_exceedance_probability=float(exceed))
         return pred, 0.0, "linear system, Lyapunov equation", events
     try:
-        res = linearize(system, road, spring=prediction, stroke=stroke)
+        res = linearize(system, road, spring=prediction, stroke=stroke, closure=closure)
     except LinearizationError as exc:
         return None, None, f"no linearization: {exc}", None
     except ParameterError as exc:  # a stroke inside the mean deflection
-        res = linearize(system, road, spring=prediction)
+        res = linearize(system, road, spring=prediction, closure=closure)
         stroke_note = f" ({exc})"
     else:
         stroke_note = ""
@@ -406,7 +446,7 @@ def _prediction(system, road, prediction, stroke=None):
     if res.stroke is not None:
         events.update(bump_stop_rate=res.bump_stop_rate,
                       stroke_exceedance_probability=res.stroke_exceedance_probability)  # fmt: skip
-    note = f"statistical linearization, {prediction} spring{stroke_note}"
+    note = f"statistical linearization, {prediction} spring, {closure} closure{stroke_note}"
     return pred, res.mean_deflection, note, events
 
 
@@ -448,12 +488,13 @@ def simulate(
     seed: int = 0,
     transient: float = 5.0,
     spring: str = "exact",
-    prediction: str = "taylor",
+    prediction: str | None = None,
     executor: concurrent.futures.Executor | None = None,
     chunk_size: int | None = None,
     progress: bool | None = None,
     stroke: float | None = None,
     max_steps: float = DEFAULT_MAX_STEPS,
+    closure: str = "gaussian",
 ) -> MonteCarloResult:
     """Monte Carlo ensemble of the nonlinear quarter car on ``road``.
 
@@ -477,7 +518,8 @@ def simulate(
     spring : {"exact", "taylor"}, optional
         Gas law, or its two-term Taylor series (ignored for a QuarterCar).
     prediction : {"taylor", "gaussian"}, optional
-        Spring of the statistical linearization reported beside the Monte Carlo values.
+        Spring of the statistical linearization reported beside the Monte Carlo values
+        (default by ``closure``, as for :func:`~suspension_tf.linearize`).
     executor : concurrent.futures.Executor, optional
         Run chunks of runs on it (a Dask ``Client.get_executor()``, or a process pool made with
         ``mp_context=multiprocessing.get_context("spawn")``: numba's OpenMP threads do not
@@ -491,6 +533,8 @@ def simulate(
     stroke : float, optional
         Available stroke S from the static position, m: count stop contacts and the time
         beyond ±S (``events``), beside the linearization's Rice prediction.
+    closure : {"gaussian", "non-gaussian"}, optional
+        Closure of the linearization reported beside the Monte Carlo values.
     max_steps : float, optional
         Largest number of trajectory-steps (runs × steps per run, transient included) that
         the call may take; the default, 2e11, is about an hour and a half on two cores.
@@ -512,6 +556,8 @@ def simulate(
     if not isinstance(road, ISO8608Road):
         raise ParameterError(f"road must be an ISO8608Road, got {type(road).__name__}")
     duration, dt, transient, runs = _validate(duration, dt, transient, runs)
+    check_closure(closure)
+    prediction = default_spring(prediction, closure)
     if prediction not in ("taylor", "gaussian"):
         raise ParameterError(f"prediction must be 'taylor' or 'gaussian', got {prediction!r}")
     if stroke is not None:
@@ -551,14 +597,17 @@ def simulate(
     m, ms, mean, rms, rms_se, mean_se = _statistics(acc)
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", SuspensionTFWarning)
-        pred, pred_mean, note, pred_events = _prediction(system, road, prediction, stroke)
+        pred, pred_mean, note, pred_events = _prediction(system, road, prediction, stroke,
+                                                         closure)  # fmt: skip
     found = [w.message for w in caught if isinstance(w.message, SuspensionTFWarning)]
     events, events_se = _events(acc, dt, road.speed, stroke)
     names = list(RESPONSES)
     rms_d, se_d = dict(zip(names, rms.tolist())), dict(zip(names, rms_se.tolist()))
     checks = []
     if pred is not None:
-        checks = monte_carlo_warnings({k: pred[k] / rms_d[k] - 1.0 for k in names}, rms_d, se_d)
+        checks = monte_carlo_warnings({k: pred[k] / rms_d[k] - 1.0 for k in names}, rms_d, se_d,
+                                      closure=closure if not isinstance(system, QuarterCar)
+                                      else "linear")  # fmt: skip
     valid = tuple(_as_validity(w) for w in found) + tuple(checks)
     for w in valid:
         warnings.warn(SuspensionTFWarning(str(w)), stacklevel=2)
@@ -584,6 +633,7 @@ def simulate(
         prediction_events=pred_events,
         stroke=stroke,
         warnings=valid,
+        moments=_moments(acc),
     )
 
 

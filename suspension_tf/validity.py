@@ -21,6 +21,9 @@ Each check has a code, a threshold and a reason (``docs/validity.md`` gives them
 ``body-acceleration``
     RMS body acceleration > 10 m/s² (about 1 g): beyond what a body on a road can sustain
     while the tire stays on the road.
+``closure-extrapolated``
+    (``closure="non-gaussian"``) a feature of the design lies more than 5 % of its range
+    outside the box of the designs the closure was fitted to.
 
 :func:`check` works on arrays of designs; :func:`messages` turns the codes of one into
 sentences with its numbers. The default case (the paper's vehicle, class C, 20 m/s) raises
@@ -133,6 +136,12 @@ def messages(codes, v: dict) -> list[ValidityWarning]:
                 f"what a vehicle suspension has ({lo:g} to {hi:g}); check the damping, masses "
                 f"and stiffnesses"
             )
+        elif code == "closure-extrapolated":
+            text = (
+                "the design's features (damper relaxation against velocity frequency, friction "
+                "share, spring asymmetry) lie outside the box the non-Gaussian closure was "
+                "fitted to (docs/make_closure_fit.py): its shape factors are extrapolated"
+            )
         elif code == "body-acceleration":
             text = (
                 f"the RMS body acceleration {v['body_acceleration']:.4g} m/s^2 is beyond "
@@ -146,20 +155,33 @@ def messages(codes, v: dict) -> list[ValidityWarning]:
 
 
 DOCUMENTED_ACCURACY = {
-    "body_acceleration": 0.02,
-    "suspension_deflection": 0.07,
-    "suspension_velocity": 0.07,
-    "tire_deflection": 0.02,
-    "relative_dynamic_load": 0.02,
-}
-"""Relative accuracy of the Gaussian (paper's) linearization against Monte Carlo that the
-docs claim (``docs/validation.md`` checks it on its grid). ``simulate`` warns with code
-``prediction-disagrees`` when a measured error exceeds it by more than 3 standard errors."""
+    "gaussian": {
+        "body_acceleration": 0.025,
+        "suspension_deflection": 0.07,
+        "suspension_velocity": 0.07,
+        "tire_deflection": 0.02,
+        "relative_dynamic_load": 0.02,
+    },
+    "non-gaussian": {
+        "body_acceleration": 0.02,
+        "suspension_deflection": 0.02,
+        "suspension_velocity": 0.02,
+        "tire_deflection": 0.03,
+        "relative_dynamic_load": 0.03,
+    },
+    "linear": dict.fromkeys(
+        ("body_acceleration", "suspension_deflection", "suspension_velocity",
+         "tire_deflection", "relative_dynamic_load"), 0.0),
+}  # fmt: skip
+"""Relative accuracy against Monte Carlo that the docs claim, per closure and response
+(``docs/validation.md`` measures it on its grid; a linear car must agree within its standard
+errors). ``simulate`` warns with code ``prediction-disagrees`` when a measured error exceeds it
+by more than 3 standard errors."""
 
 
-def monte_carlo_warnings(relative_error, rms, rms_stderr, accuracy=None):
+def monte_carlo_warnings(relative_error, rms, rms_stderr, closure="gaussian"):
     """``prediction-disagrees`` warnings of a Monte Carlo result (empty if all agree)."""
-    accuracy = DOCUMENTED_ACCURACY if accuracy is None else accuracy
+    accuracy = DOCUMENTED_ACCURACY[closure]
     out = []
     for name, err in relative_error.items():
         se = rms_stderr[name] / rms[name]

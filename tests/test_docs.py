@@ -67,7 +67,13 @@ def test_nothing_points_outside_the_repository():
 
 @pytest.mark.parametrize(
     "script, target",
-    [("make_convergence.py", "convergence.md"), ("make_design_rules.py", "design-rules.md")],
+    [
+        ("make_convergence.py", "convergence.md"),
+        ("make_design_rules.py", "design-rules.md"),
+        ("make_validity.py", "validity.md"),
+        ("make_validation.py", "validation.md"),
+        ("make_closure_candidates.py", "closure-candidates.md"),
+    ],
 )
 def test_generated_docs_are_current(script, target):
     """Each number these docs quote comes from their script: regenerate and compare."""
@@ -76,3 +82,17 @@ def test_generated_docs_are_current(script, target):
     assert out == (ROOT / "docs" / target).read_text(encoding="utf-8"), (
         f"docs/{target} is stale: run python docs/{script} > docs/{target}"
     )
+
+
+def test_closure_coefficients_are_the_fit_of_the_training_data():
+    """suspension_tf/closure_coefficients.py is what docs/make_closure_fit.py makes."""
+    run = subprocess.run([sys.executable, str(ROOT / "docs" / "make_closure_fit.py"), "--check"],
+                         capture_output=True, text=True, cwd=ROOT)  # fmt: skip
+    assert run.returncode == 0, run.stdout + run.stderr
+
+
+def test_documented_accuracy_holds_on_the_validation_grid():
+    """The accuracy the code claims (validity.DOCUMENTED_ACCURACY) covers the measured errors."""
+    text = (ROOT / "docs" / "validation.md").read_text(encoding="utf-8")
+    table = text[text.index("The accuracy the code claims") :]
+    assert "(holds)" in table and "VIOLATED" not in table
