@@ -3,10 +3,11 @@
 Run:  python docs/make_closure_fit.py        (writes suspension_tf/closure_coefficients.py)
       python docs/make_closure_fit.py --check  (exit 1 if the committed module is stale)
 
-Each shape factor of the deflection velocity (E|ż2|³/σ³, E|ż2|/σ, the damper force's
-correlation with ż2, the asymmetries E[ż2|ż2|]/σ² and E[sat(ż2/ε)]) is fitted by least squares
-as a quadratic in the closure's features (for the asymmetries, odd in η: whichever of the
-forms of suspension_tf.closure.candidate_forms predicts best left-one-out), evaluated at the paper's (Gaussian) fixed point:
+Each shape factor (of the deflection velocity: E|ż2|³/σ³, E|ż2|/σ, the damper force's
+correlation with ż2, the asymmetries E[ż2|ż2|]/σ² and E[sat(ż2/ε)]; of the deflection: its
+skewness and kurtosis) is fitted by least squares as a low-order polynomial in the closure's
+features: of the forms suspension_tf.closure.candidate_forms allows it (odd in η for the
+asymmetries, even for the others), the one with the smallest leave-one-out error, evaluated at the paper's (Gaussian) fixed point:
 u = ln κ with κ = (1/m1 + 1/m2) λ / ω_v (the damper's relaxation rate against the velocity's
 mean frequency), the friction share φ = λ3/λ, and, for the asymmetries, the spring's
 asymmetry η = k2 σ_z2 / k1. The designs with the tire off the road more than 0.1 % of the

@@ -165,6 +165,15 @@ def main():
               "not met everywhere**: the non-Gaussian closure exceeds it for "
               + ", ".join(failing + ([] if met_mean else ["the mean deflection"]))
               + ".")  # fmt: skip
+        misses = [(i, n, e) for n in RESPONSES for i, e in summary[SHIPPED["non-gaussian"]][n]
+                  if abs(e) > 2.0]  # fmt: skip
+        misses += [(i, "mean", e) for i, e in summary[SHIPPED["non-gaussian"]]["mean"]
+                   if abs(e) > 5.0]  # fmt: skip
+        designs = sorted({i for i, _, _ in misses})
+        print(f"It is met on {sum(valid) - len(designs)} of the {sum(valid)} designs; the misses: "
+              + "; ".join(f"design {i} {SHORT.get(n, 'mean defl.')} {e:+.2f} % (standard error "
+                          f"{se[i][n] if n in se[i] else float('nan'):.2f} %)"
+                          for i, n, e in misses) + ".")  # fmt: skip
     better, worse, total = comparison(summary, se)
     print(f"\nAgainst the paper's closure, on the {sum(valid)} designs with the tire on the road "
           f"and the five RMS responses: the non-Gaussian closure is closer to the Monte Carlo "

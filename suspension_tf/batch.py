@@ -16,15 +16,23 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .closure import check_closure, default_spring
+from .damper_table import DamperTable
 from .errors import MissingDependencyError, ParameterError
-from .evaluation import SUSPENSION_FIELDS, evaluate
+from .evaluation import STOP_COLUMNS, STRUT_COLUMNS, STRUT_FIELDS, SUSPENSION_FIELDS, evaluate
 from .linearization import _check_options
 from .metrics import METRIC_UNITS, RMS_NAMES
 from .parameters import HydropneumaticSuspension
 from .progress import progress_bar
 from .road import _CONVENTIONS, _MODELS, ROAD_CLASSES
 
-__all__ = ["BATCH_COLUMNS", "BatchResult", "linearize_batch", "sweep"]
+__all__ = [
+    "BATCH_COLUMNS",
+    "STOP_RESULT_COLUMNS",
+    "STRUT_RESULT_COLUMNS",
+    "BatchResult",
+    "linearize_batch",
+    "sweep",
+]
 
 ROAD_FIELDS = ("road_class", "roughness", "speed")
 INPUT_UNITS = {
@@ -41,6 +49,11 @@ INPUT_UNITS = {
     "roughness": "m^3",
     "speed": "m/s",
     "stroke": "m",
+    "compression_damping": "N*s^2/m^2",
+    "rebound_damping": "N*s^2/m^2",
+    "bump_stop_compression": "m",
+    "bump_stop_extension": "m",
+    "bump_stop_stiffness": "N/m",
 }
 RESULT_COLUMNS = (
     "equivalent_damping",
@@ -59,6 +72,10 @@ RESULT_COLUMNS = (
 )
 STROKE_COLUMNS = ("bump_stop_rate", "stroke_exceedance_probability")
 BATCH_COLUMNS = (*RESULT_COLUMNS, "warnings", "iterations", "converged", "error")
+STRUT_RESULT_COLUMNS = STRUT_COLUMNS
+"""Extra columns of a real strut: ``damper_mean_force`` (N) and ``asymmetry_mean_shift`` (m)."""
+STOP_RESULT_COLUMNS = STOP_COLUMNS
+"""Extra columns with bump stops: the time fractions on the stops and their mean force (N)."""
 """Result columns of :func:`linearize_batch` (beside the inputs; the stroke columns only with a
 stroke)."""
 
@@ -84,6 +101,12 @@ UNITS = {
     "oil_density": "kg/m^3",
     "flow_coefficient": "1",
     "cutoff": "cycles/m",
+    "damper_mean_force": "N",
+    "asymmetry_mean_shift": "m",
+    "bump_stop_contact_fraction": "1",
+    "compression_stop_fraction": "1",
+    "extension_stop_fraction": "1",
+    "bump_stop_mean_force": "N",
 }
 """SI unit of every column ("1": dimensionless; "": not a quantity)."""
 
@@ -98,7 +121,9 @@ _POSITIVE = {
     "speed",
     "stroke",
 }
-_NONNEGATIVE = {"hydraulic_damping", "friction_force"}
+_NONNEGATIVE = {"hydraulic_damping", "friction_force", "compression_damping", "rebound_damping",
+                "bump_stop_stiffness"}  # fmt: skip
+_CLEARANCES = {"bump_stop_compression", "bump_stop_extension"}
 
 
 @dataclass
@@ -231,18 +256,20 @@ def _validate_array(name, arr):
         _first_bad(name, arr, finite & (arr > 0), f"finite and > 0 {INPUT_UNITS[name]}")
     elif name in _NONNEGATIVE:
         _first_bad(name, arr, finite & (arr >= 0), f"finite and >= 0 {INPUT_UNITS[name]}")
+    elif name in _CLEARANCES:  # inf: no stop on that side
+        _first_bad(name, arr, ~np.isnan(arr) & (arr >= 0), "finite and >= 0 m, or inf (no stop)")
     elif name == "polytropic_index":
         _first_bad(name, arr, finite & (arr > 1), "finite and > 1 (1 is isothermal)")
 
 
-def prepare(params, *, defaults=None, stroke=None):
+def prepare(params, *, defaults=None, stroke=None, table=None, whole=True):
     """Validate and broadcast batch inputs: (dict of flat arrays, shape, road classes or None).
 
     Raises :class:`ParameterError` (unknown names, non-numeric values, values out of range
     with their indices, shapes that do not broadcast) before any work is done.
     """
     given = _columns_of(params)
-    valid = (*SUSPENSION_FIELDS, *ROAD_FIELDS)
+    valid = (*SUSPENSION_FIELDS, *STRUT_FIELDS, *ROAD_FIELDS)
     unknown = [k for k in given if k not in valid]
     if unknown:
         raise ParameterError(
@@ -290,6 +317,11 @@ def prepare(params, *, defaults=None, stroke=None):
     if stroke is not None:
         arrays["stroke"] = _numeric("stroke", stroke)
         shapes["stroke"] = arrays["stroke"].shape
+    strut = any(name in given for name in STRUT_FIELDS) or (
+        defaults is not None and not defaults.is_paper_strut
+    )
+    if strut:
+        _strut_arrays(arrays, given, shapes, base)
     for name, arr in arrays.items():
         _validate_array(name, arr)
     try:
@@ -297,14 +329,20 @@ def prepare(params, *, defaults=None, stroke=None):
     except ValueError:
         listed = ", ".join(f"{k} {v}" for k, v in shapes.items())
         raise ParameterError(f"the parameter arrays do not broadcast together: {listed}") from None
-    both_zero = (arrays["hydraulic_damping"] == 0) & (arrays["friction_force"] == 0)
-    if np.any(both_zero):
+    if strut:
+        both_zero = ((arrays["compression_damping"] == 0) & (arrays["rebound_damping"] == 0)
+                     & (arrays["friction_force"] == 0))  # fmt: skip
+    else:
+        both_zero = (arrays["hydraulic_damping"] == 0) & (arrays["friction_force"] == 0)
+    if table is None and np.any(both_zero):
         where = np.argwhere(np.broadcast_to(both_zero, shape))
         raise ParameterError(
             "hydraulic_damping and friction_force are both 0 (an undamped suspension has no "
             f"stationary response) at index {tuple(int(i) for i in where[0])}"
         )
     flat = {k: np.broadcast_to(v, shape).ravel() for k, v in arrays.items()}
+    if strut and whole:  # (a sweep checks its columns one at a time: not the pairs)
+        _check_stops(flat, shape)
     if classes is not None:
         classes = np.broadcast_to(classes, shape).ravel()
     return flat, shape, classes
@@ -337,6 +375,7 @@ def linearize_batch(
     max_iter: int = 50,
     quadrature_nodes: int = 20,
     closure: str = "gaussian",
+    damper_table: DamperTable | None = None,
 ) -> BatchResult:
     """Statistical linearization of many designs, one row each.
 
@@ -349,7 +388,11 @@ def linearize_batch(
         ``polytropic_index``, ``hydraulic_damping`` N·s²/m², ``friction_force`` N,
         ``gravity`` m/s²) and of :class:`~suspension_tf.ISO8608Road` (``road_class`` 'A'…'H'
         or ``roughness`` Gd(n0) m³, ``speed`` m/s). What is not given takes the paper's
-        defaults (Table 2; class C at 20 m/s).
+        defaults (Table 2; class C at 20 m/s). A real strut adds ``compression_damping`` and
+        ``rebound_damping`` (N·s²/m², default ``hydraulic_damping``), ``bump_stop_compression``
+        and ``bump_stop_extension`` (m, inf: no stop) and ``bump_stop_stiffness`` (N/m); with
+        them the result has :data:`STRUT_RESULT_COLUMNS` (and, with stops,
+        :data:`STOP_RESULT_COLUMNS`).
     spring : {"taylor", "gaussian"}, optional
         As for :func:`~suspension_tf.linearize` (default by ``closure``).
     model : {"filtered", "white"}, optional
@@ -367,6 +410,8 @@ def linearize_batch(
         Designs per chunk (bounds the memory).
     tol, max_iter, quadrature_nodes, closure
         As for :func:`~suspension_tf.linearize`.
+    damper_table : DamperTable, optional
+        A tabulated damper added to every design's orifice.
 
     Returns
     -------
@@ -383,17 +428,21 @@ def linearize_batch(
     spring = default_spring(spring, closure)
     _check_batch_options(spring, model, convention, cutoff, tol, max_iter, quadrature_nodes)
     chunk_size = _check_chunk(chunk_size)
-    flat, shape, classes = prepare(params, stroke=stroke)
+    if damper_table is not None and not isinstance(damper_table, DamperTable):
+        raise ParameterError(
+            f"damper_table must be a DamperTable, got {type(damper_table).__name__}"
+        )
+    flat, shape, classes = prepare(params, stroke=stroke, table=damper_table)
     n = int(np.prod(shape, dtype=np.int64))
     opts = dict(spring=spring, model=model, convention=convention, cutoff=float(cutoff),
-                closure=closure)  # fmt: skip
+                closure=closure, damper_table=damper_table)  # fmt: skip
     bounds = [(i, min(i + chunk_size, n)) for i in range(0, n, chunk_size)] or [(0, 0)]
     args = (spring, model, convention, float(cutoff), tol, max_iter, quadrature_nodes)
 
     def chunk(lo, hi):
         sub = {k: v[lo:hi] for k, v in flat.items()}
         return evaluate(sub, None if classes is None else classes[lo:hi], *args,
-                        closure=closure)[0]  # fmt: skip
+                        closure=closure, table=damper_table)[0]  # fmt: skip
 
     parts = _map_chunks(chunk, bounds, executor, progress, unit="design")
     cols = {k: np.concatenate([p[k] for p in parts]) for k in parts[0]}
@@ -481,7 +530,7 @@ def sweep(grid: dict, *, chunk_size: int = 50_000, executor=None, progress=None,
         if name in GRID_EXTRAS:
             _check_extra(name, col)
         else:
-            prepare({name: col})
+            prepare({name: col}, whole=False)
         columns.append(col)
     if "hydraulic_damping" in grid and "orifice_area" in grid:
         raise ParameterError("give hydraulic_damping or orifice_area, not both")
@@ -493,7 +542,7 @@ def sweep(grid: dict, *, chunk_size: int = 50_000, executor=None, progress=None,
     chunk_size = _check_chunk(chunk_size)
     stroke = options.pop("stroke", None)
     extra = set(options) - {"spring", "model", "convention", "cutoff", "tol", "max_iter",
-                            "quadrature_nodes", "closure"}  # fmt: skip
+                            "quadrature_nodes", "closure", "damper_table"}  # fmt: skip
     if extra:
         raise ParameterError(f"unknown sweep option(s): {', '.join(sorted(extra))}")
     for name in ("stroke", "cutoff"):
@@ -524,8 +573,36 @@ def sweep(grid: dict, *, chunk_size: int = 50_000, executor=None, progress=None,
         "convention": options.get("convention", "iso"),
         "cutoff": float(options.get("cutoff", 0.011)),
         "closure": options.get("closure", "gaussian"),
+        "damper_table": options.get("damper_table"),
     }
     return BatchResult(cols, shape, opts)
+
+
+def _strut_arrays(arrays, given, shapes, base):
+    """The :data:`STRUT_FIELDS` arrays: given, or the defaults (R both ways, no stops)."""
+    from .evaluation import strut_flat
+
+    defaults = strut_flat(base)
+    for name in STRUT_FIELDS:
+        if name in given:
+            arrays[name] = _numeric(name, given[name])
+            shapes[name] = arrays[name].shape
+        elif name in ("compression_damping", "rebound_damping") and base.is_paper_strut:
+            arrays[name] = arrays["hydraulic_damping"]  # the symmetric orifice, per design
+        else:
+            arrays[name] = np.asarray(float(defaults[name]))
+
+
+def _check_stops(flat, shape):
+    kb = flat["bump_stop_stiffness"]
+    has = np.isfinite(flat["bump_stop_compression"]) | np.isfinite(flat["bump_stop_extension"])
+    for mask, text in ((has & (kb == 0), "bump_stop_stiffness must be > 0 N/m where a "
+                        "bump-stop clearance is given"),
+                       (~has & (kb > 0), "bump_stop_stiffness > 0 needs a finite "
+                        "bump_stop_compression or bump_stop_extension")):  # fmt: skip
+        if mask.any():
+            where = np.unravel_index(int(np.flatnonzero(mask)[0]), shape)
+            raise ParameterError(f"{text}; first at index {tuple(int(i) for i in where)}")
 
 
 def _check_extra(name, col):

@@ -19,17 +19,24 @@ coefficients for the *actual* distribution of ż2,
 
 On a white road the power balance ``E[F_d ż2] = kt W / 2`` is exact, so with the right c3 the
 linear system has the right σ: the closure's whole job is the shape of the distribution. Here
-the shape factors (c3, c1, ρ, a_v, a_f) are quadratic functions of three features of the
-paper's (Gaussian) solution, fitted by least squares to Monte Carlo on a training grid
-(``docs/make_closure_fit.py``; coefficients in :mod:`suspension_tf.closure_coefficients`):
+the shape factors (c3, c1, ρ, a_v, a_f, and the deflection's skewness and kurtosis) are
+low-order polynomials in three features of the paper's (Gaussian) solution, fitted by least
+squares to Monte Carlo on a training grid, each factor's form (:data:`FORMS`) chosen by
+leave-one-out error (``docs/make_closure_fit.py``; coefficients in
+:mod:`suspension_tf.closure_coefficients`):
 
 * u = ln κ, κ = (1/m1 + 1/m2) λ / ω_v: the damper's relaxation rate against the velocity's
   mean frequency ω_v = σ(d ż2/dt)/σ(ż2). Small κ: inertia dominates and ż2 is nearly
   Gaussian; large κ: the damper force follows the tire force quasi-statically and ż2 ~ sign
   × sqrt of a Gaussian, flatter (c3 → 1.21);
 * φ = λ3/λ, the friction share: stick-slip piles ż2 up near zero (c3 up to 1.7);
-* η = k2 σ_z2 / k1, the spring's asymmetry: the two asymmetries are η times a quadratic in
-  (u, φ), zero for a symmetric spring.
+* η = k2 σ_z2 / k1, the spring's asymmetry: the asymmetries (the velocity's, the friction's
+  and the deflection's skewness) are odd in η, zero for a symmetric spring; the other factors
+  are even in it.
+
+The deflection's shape enters through the spring: its mean force and least-squares stiffness
+``Cov(F, z)/σ²`` are taken under a Gram–Charlier density with the fitted skewness and
+kurtosis (:class:`ShapedGasSpring`), which is why the closure takes the full gas law.
 
 It is therefore semi-empirical: the structure is derived, the shape is fitted. The features
 are checked against the box of the training data; outside it the result carries the validity
@@ -122,6 +129,9 @@ def features_of(cols, model="filtered", convention="iso", cutoff=0.011):
 
 FORMS = {
     "quadratic": "1, u, φ, u², φ², uφ",
+    "quadratic+eta2": "1, u, φ, u², φ², uφ and η²",
+    "cubic": "1, u, φ, u², φ², uφ, u³, φ³, u²φ, uφ²",
+    "cubic+eta2*linear": "1, u, φ, u², φ², uφ, u³, φ³, u²φ, uφ² and η² × (1, u, φ)",
     "eta*quadratic": "η × (1, u, φ, u², φ², uφ)",
     "eta*quadratic+eta3": "η × (1, u, φ, u², φ², uφ) and η³",
     "eta*linear+eta3*quadratic": "η × (1, u, φ) and η³ × (1, u, φ, u², φ², uφ)",
@@ -138,8 +148,16 @@ def design_matrix(feats, form):
     u, phi = feats["log_kappa"], feats["friction_share"]
     one = np.ones_like(u)
     quad = [one, u, phi, u * u, phi * phi, u * phi]
+    cubic = [*quad, u**3, phi**3, u * u * phi, u * phi * phi]
     if form == "quadratic":
         cols = quad
+    elif form == "quadratic+eta2":
+        cols = [*quad, feats["spring_asymmetry"] ** 2]
+    elif form == "cubic":
+        cols = cubic
+    elif form == "cubic+eta2*linear":
+        eta2 = feats["spring_asymmetry"] ** 2
+        cols = [*cubic, eta2, eta2 * u, eta2 * phi]
     elif form == "eta*quadratic":
         eta = feats["spring_asymmetry"]
         cols = [eta * c for c in quad]
@@ -155,10 +173,10 @@ def design_matrix(feats, form):
 
 
 def candidate_forms(target):
-    """The forms a shape factor may take: the asymmetries' are odd in η."""
+    """The forms a shape factor may take: the asymmetries' are odd in η, the others even."""
     if target.startswith("asym"):
         return ("eta*quadratic", "eta*quadratic+eta3", "eta*linear+eta3*quadratic")
-    return ("quadratic",)
+    return ("quadratic", "quadratic+eta2", "cubic", "cubic+eta2*linear")
 
 
 def shape_factors(feats):

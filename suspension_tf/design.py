@@ -24,6 +24,7 @@ import scipy.optimize
 from .closed_forms import deflection_variances
 from .elements import SQRT_2_OVER_PI, SQRT_8_OVER_PI, GaussianGasSpring
 from .errors import InfeasibleDesignError, ParameterError, UnreachableTargetError, check_positive
+from .evaluation import STRUT_FIELDS, SUSPENSION_FIELDS, strut_flat
 from .linearization import SPRINGS, linearize
 from .metrics import RMS_NAMES
 from .parameters import HydropneumaticSuspension
@@ -34,7 +35,7 @@ __all__ = ["OBJECTIVES", "OptimizationResult", "match", "optimize"]
 OBJECTIVES = (*RMS_NAMES, "lift_off_probability", "bump_stop_rate", "stroke_exceedance_probability")
 """What :func:`optimize` can minimise."""
 
-_FIELDS = tuple(f.name for f in dataclasses.fields(HydropneumaticSuspension))
+_FIELDS = SUSPENSION_FIELDS
 
 
 def _number(name, value, unit=""):
@@ -98,6 +99,11 @@ def match(
         )
     if not isinstance(road, ISO8608Road):
         raise ParameterError(f"road must be an ISO8608Road, got {type(road).__name__}")
+    if not suspension.is_paper_strut:
+        raise ParameterError(
+            "match inverts the paper's strut (one orifice coefficient R, no table, no bump "
+            "stops); for this strut use optimize over its parameters"
+        )
     if spring not in SPRINGS:
         raise ParameterError(f"spring must be one of {SPRINGS}, got {spring!r}")
     xi = _number("damping_ratio", damping_ratio)
@@ -248,6 +254,8 @@ class _Evaluator:
 
         m = values.shape[0]
         params = {f: np.full(m, float(getattr(self.base, f))) for f in _FIELDS}
+        if not self.base.is_paper_strut or any(n in STRUT_FIELDS for n in self.over):
+            params.update({f: np.full(m, v) for f, v in strut_flat(self.base).items()})
         for j, name in enumerate(self.over):
             params[name] = values[:, j]
         per_road = {name: [] for name in (self.objective, *self.limits)}
@@ -256,7 +264,8 @@ class _Evaluator:
             p = dict(params, roughness=road.roughness_coefficient, speed=road.speed)
             res = linearize_batch(p, spring=self.spring, model=road.model,
                                   convention=road.convention, cutoff=road.cutoff,
-                                  stroke=self.stroke)  # fmt: skip
+                                  stroke=self.stroke,
+                                  damper_table=self.base.damper_table)  # fmt: skip
             self.count += m
             failed |= ~res["converged"]
             for name in per_road:
@@ -351,7 +360,7 @@ def optimize(
     if spring not in SPRINGS:
         raise ParameterError(f"spring must be one of {SPRINGS}, got {spring!r}")
     over = (over,) if isinstance(over, str) else tuple(over)
-    numeric = [f for f in _FIELDS if f != "gravity"]
+    numeric = [f for f in (*_FIELDS, *STRUT_FIELDS) if f != "gravity"]
     bad = [name for name in over if name not in numeric]
     if not over or bad or len(set(over)) != len(over):
         raise ParameterError(

@@ -33,10 +33,14 @@ from .errors import GasVolumeExhaustedError, NoRealSolutionError
 __all__ = [
     "SQRT_2_OVER_PI",
     "SQRT_8_OVER_PI",
+    "AsymmetricOrificeDamper",
+    "BumpStops",
     "CoulombFriction",
     "Failure",
     "GaussianGasSpring",
     "OrificeDamper",
+    "SpringWithStops",
+    "TabulatedDamper",
     "TaylorGasSpring",
 ]
 
@@ -104,7 +108,188 @@ class CoulombFriction:
         return SQRT_2_OVER_PI * self.force[idx] / sigma_v, None
 
 
+class AsymmetricOrificeDamper:
+    """Orifice damping with a compression and a rebound coefficient (check valves).
+
+    ``F = Rc ż2²`` for ż2 > 0 (compression) and ``-Rr ż2²`` for ż2 < 0 (rebound). For
+    ż2 ~ N(0, σv²): ``E[F'] = sqrt(2/π) (Rc + Rr) σv`` (= sqrt(8/π) R σv for Rc = Rr = R) and
+    ``E[F] = (Rc - Rr) σv² / 2``: with the rebound heavier the mean damper force pulls the
+    strut into rebound on average, and the mean deflection moves to carry it.
+
+    Parameters
+    ----------
+    compression, rebound : array_like
+        Rc and Rr, N·s²/m², one per design.
+    """
+
+    def __init__(self, compression, rebound):
+        self.compression = np.atleast_1d(np.asarray(compression, dtype=float))
+        self.rebound = np.atleast_1d(np.asarray(rebound, dtype=float))
+
+    def damping(self, idx, sigma_v):
+        """(E[∂F/∂ż2] in N·s/m, E[F] in N) for ż2 ~ N(0, σv²)."""
+        rc, rr = self.compression[idx], self.rebound[idx]
+        # written as the symmetric orifice's sqrt(8/π) R σ with R the mean coefficient, so that
+        # Rc = Rr = R gives the paper's value to the last bit
+        lam = SQRT_8_OVER_PI * (0.5 * (rc + rr)) * sigma_v
+        return lam, 0.5 * (rc - rr) * sigma_v * sigma_v
+
+
+def interval_probability(a, b):
+    """P(a < x < b) for a standard normal x, without cancellation in either tail."""
+    from scipy.special import ndtr
+
+    return np.where(a > 0.0, ndtr(-a) - ndtr(-b), ndtr(b) - ndtr(a))
+
+
+def _pdf(x):
+    return np.exp(-0.5 * x * x) / math.sqrt(2.0 * math.pi)
+
+
+class TabulatedDamper:
+    """A damper given by its force–velocity table (:class:`~suspension_tf.DamperTable`).
+
+    Piecewise linear, ``F = c_i + s_i ż2`` on segment i (the end segments continued to ±inf),
+    so for ż2 ~ N(0, σ²), with a_i, b_i the segment's ends over σ and P_i = Φ(b_i) - Φ(a_i):
+    ``E[F'] = Σ s_i P_i`` and ``E[F] = Σ [c_i P_i + s_i σ (φ(a_i) - φ(b_i))]``.
+
+    Parameters
+    ----------
+    table : DamperTable
+        The same table for every design.
+    """
+
+    def __init__(self, table):
+        from .damper_table import table_segments
+
+        self.table = table
+        knots, self.intercepts, self.slopes = table_segments(table)
+        self.knots = knots
+
+    def expectations(self, sigma_v):
+        """(E[F'] in N·s/m, E[F] in N) for ż2 ~ N(0, σv²), arrays over σv."""
+        sig = np.asarray(sigma_v, dtype=float)[:, None]
+        inner = self.knots[None, :] / sig
+        lo = np.concatenate([np.full_like(sig, -np.inf), inner], axis=1)
+        hi = np.concatenate([inner, np.full_like(sig, np.inf)], axis=1)
+        prob = interval_probability(lo, hi)
+        dens = np.where(np.isfinite(lo), _pdf(lo), 0.0) - np.where(np.isfinite(hi), _pdf(hi), 0.0)
+        # row sums, not BLAS: a design's value does not depend on its batch
+        slope = (prob * self.slopes[None, :]).sum(axis=1)
+        mean = (prob * self.intercepts[None, :] + sig * dens * self.slopes[None, :]).sum(axis=1)
+        return slope, mean
+
+    def damping(self, idx, sigma_v):
+        """(E[∂F/∂ż2] in N·s/m, E[F] in N) for ż2 ~ N(0, σv²)."""
+        return self.expectations(sigma_v)
+
+
 # --- displacement elements ----------------------------------------------------------------------
+class BumpStops:
+    """Linear bump stops: ``kb (z2 - sc)`` above sc, ``kb (z2 + se)`` below -se, 0 between.
+
+    Clearances sc (compression) and se (extension) are measured from the static position, m;
+    an infinite clearance is no stop. For z2 ~ N(m, σ²), with αc = (sc - m)/σ and
+    αe = (-se - m)/σ: ``E[F] = kb [σ φ(αc) + (m - sc) Q(αc)] + kb [(m + se) Φ(αe) - σ φ(αe)]``,
+    ``E[F'] = dE[F]/dm = kb [Q(αc) + Φ(αe)]``, and the fractions of time on the stops are
+    Q(αc) and Φ(αe) (Q = 1 - Φ).
+
+    Parameters
+    ----------
+    stiffness : array_like
+        kb, N/m (0: no stops).
+    compression, extension : array_like
+        sc and se, m (inf: no stop on that side).
+    """
+
+    def __init__(self, stiffness, compression, extension):
+        self.stiffness = np.atleast_1d(np.asarray(stiffness, dtype=float))
+        self.compression = np.atleast_1d(np.asarray(compression, dtype=float))
+        self.extension = np.atleast_1d(np.asarray(extension, dtype=float))
+        self.active = (self.stiffness > 0.0) & (
+            np.isfinite(self.compression) | np.isfinite(self.extension)
+        )
+
+    def statistics(self, idx, m, sigma):
+        """(E[F] N, E[F'] N/m, fraction on the compression stop, on the extension stop)."""
+        from scipy.special import ndtr
+
+        kb, sc, se = self.stiffness[idx], self.compression[idx], self.extension[idx]
+        has_c, has_e = np.isfinite(sc), np.isfinite(se)
+        # a side without a stop is evaluated at a harmless clearance and then zeroed
+        sc, se = np.where(has_c, sc, 0.0), np.where(has_e, se, 0.0)
+        ac, ae = (sc - m) / sigma, (-se - m) / sigma
+        qc = np.where(has_c, ndtr(-ac), 0.0)
+        pe = np.where(has_e, ndtr(ae), 0.0)
+        fc = np.where(has_c, sigma * _pdf(ac) + (m - sc) * qc, 0.0)
+        fe = np.where(has_e, (m + se) * pe - sigma * _pdf(ae), 0.0)
+        return kb * (fc + fe), kb * (qc + pe), qc, pe
+
+
+class SpringWithStops:
+    """A gas spring and bump stops in parallel: the mean deflection balances both.
+
+    Designs without stops keep the spring's own solution (bit for bit); the others start from it
+    and solve ``E[F_spring] + E[F_stops] = load`` for m by Newton's method (its derivative is
+    the total equivalent stiffness, positive), each design stopping on its own.
+    """
+
+    def __init__(self, spring, stops):
+        self.spring, self.stops = spring, stops
+
+    def solve_mean(self, idx, sigma, load):
+        m, k, failures = self.spring.solve_mean(idx, sigma, load)
+        bad = np.zeros(m.shape, dtype=bool)
+        for f in failures:
+            bad |= f.mask
+        todo = np.flatnonzero(self.stops.active[idx] & ~bad)
+        if todo.size == 0:
+            return m, k, failures
+        m, k = m.copy(), k.copy()
+        target = np.broadcast_to(np.asarray(load, dtype=float), m.shape)
+        last = np.full(m.size, np.inf)
+        limit = getattr(self.spring, "limit", None)
+        reach = None if limit is None else self.spring.nodes[-1] * sigma
+        out = np.zeros(m.shape, dtype=bool)
+        for _ in range(80):
+            if todo.size == 0:
+                break
+            ii = idx[todo]
+            ms, ss = m[todo], sigma[todo]
+            fb, kb, _, _ = self.stops.statistics(ii, ms, ss)
+            g = self.spring.mean_force(ii, ms, ss) + fb - target[todo]
+            slope = self.spring.stiffness(ii, ms, ss) + kb
+            step = g / slope
+            m[todo] = ms - step
+            if reach is not None:
+                gone = m[todo] + reach[todo] >= limit[ii]
+                out[todo[gone]] = True
+            size = np.abs(step)
+            going = (size > 1e-14 * np.maximum(np.abs(m[todo]), sigma[todo])) & (
+                size < 0.5 * last[todo]
+            )
+            last[todo] = size
+            going &= ~out[todo]
+            todo = todo[going]
+        act = np.flatnonzero(self.stops.active[idx] & ~bad & ~out)
+        if act.size:
+            ii = idx[act]
+            _, kb, _, _ = self.stops.statistics(ii, m[act], sigma[act])
+            k[act] = self.spring.stiffness(ii, m[act], sigma[act]) + kb
+        if out.any():
+            lim = limit[idx]
+
+            def message(j):
+                return (
+                    f"the gas volume is too small for this load, road and bump stops: the "
+                    f"deflection std sigma = {sigma[j]:.4g} m puts the Gauss-Hermite rule of "
+                    f"the full gas law beyond the gas-volume limit V0/A = {lim[j]:.4g} m"
+                )
+
+            failures = [*failures, Failure(out, GasVolumeExhaustedError, message)]
+        return m, k, failures
+
+
 class TaylorGasSpring:
     """The paper's two-term Taylor gas spring ``k1 z2 + k2 z2²`` (Eq. 17–18).
 

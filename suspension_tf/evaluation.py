@@ -19,7 +19,7 @@ from .metrics import RMS_NAMES, lift_off_probability, response_rms, stroke_metri
 from .road import REFERENCE_SPATIAL_FREQUENCY
 from .validity import check
 
-__all__ = ["SUSPENSION_FIELDS", "evaluate", "road_arrays"]
+__all__ = ["STRUT_FIELDS", "SUSPENSION_FIELDS", "evaluate", "road_arrays", "strut_flat"]
 
 SUSPENSION_FIELDS = (
     "sprung_mass",
@@ -32,6 +32,40 @@ SUSPENSION_FIELDS = (
     "friction_force",
     "gravity",
 )
+
+
+STRUT_FIELDS = (
+    "compression_damping",
+    "rebound_damping",
+    "bump_stop_compression",
+    "bump_stop_extension",
+    "bump_stop_stiffness",
+)
+"""Inputs of a real strut (issue 9): present in a batch only when one of them is given. In the
+flat arrays a missing clearance is inf and no stops is a stiffness of 0."""
+
+STRUT_COLUMNS = ("damper_mean_force", "asymmetry_mean_shift")
+STOP_COLUMNS = (
+    "bump_stop_contact_fraction",
+    "compression_stop_fraction",
+    "extension_stop_fraction",
+    "bump_stop_mean_force",
+)
+
+
+def strut_flat(suspension):
+    """The :data:`STRUT_FIELDS` of a suspension as scalars (inf: no stop on that side)."""
+    s = suspension
+    inf = math.inf
+    return {
+        "compression_damping": s.compression_coefficient,
+        "rebound_damping": s.rebound_coefficient,
+        "bump_stop_compression": inf
+        if s.bump_stop_compression is None
+        else s.bump_stop_compression,
+        "bump_stop_extension": inf if s.bump_stop_extension is None else s.bump_stop_extension,
+        "bump_stop_stiffness": s.bump_stop_stiffness,
+    }
 
 
 def road_arrays(flat, model, convention, cutoff):
@@ -47,7 +81,7 @@ def road_arrays(flat, model, convention, cutoff):
 
 
 def evaluate(flat, classes, spring, model, convention, cutoff, tol, max_iter, nodes,
-             history=False, closure="gaussian"):  # fmt: skip
+             history=False, closure="gaussian", table=None):  # fmt: skip
     """Linearize the designs of ``flat`` and compute every column.
 
     Returns
@@ -59,7 +93,7 @@ def evaluate(flat, classes, spring, model, convention, cutoff, tol, max_iter, no
     """
     with np.errstate(all="ignore"):  # overflow shows as a failed design, not as a warning
         return _evaluate(flat, classes, spring, model, convention, cutoff, tol, max_iter, nodes,
-                         history, closure)  # fmt: skip
+                         history, closure, table)  # fmt: skip
 
 
 def _closure_solve(flat, problem, sol, tol, max_iter, history):
@@ -114,6 +148,38 @@ def _closure_solve(flat, problem, sol, tol, max_iter, history):
     return out, shape, outside
 
 
+def _strut_columns(problem, sol, ok):
+    """Mean damper force, the mean-deflection shift it causes, and the bump-stop statistics."""
+    from .elements import SpringWithStops
+
+    n = ok.size
+    out = {name: np.full(n, np.nan) for name in STRUT_COLUMNS}
+    spring = problem.spring
+    stops = spring.stops if isinstance(spring, SpringWithStops) else None
+    if stops is not None:
+        out.update({name: np.full(n, np.nan) for name in STOP_COLUMNS})
+    sel = np.flatnonzero(ok)
+    if sel.size == 0:
+        return out
+    sv, sz, m = sol.velocity_std[sel], sol.deflection_std[sel], sol.mean_deflection[sel]
+    mean = np.zeros(sel.size)
+    for element in problem.velocity_elements:
+        _, f = element.damping(sel, sv)
+        if f is not None:
+            mean = mean + f
+    out["damper_mean_force"][sel] = mean
+    # the same spring (and stops) carrying no damper force, at the same deflection std
+    m0, _, _ = spring.solve_mean(sel, sz, np.zeros(sel.size))
+    out["asymmetry_mean_shift"][sel] = m - m0
+    if stops is not None:
+        fb, _, qc, pe = stops.statistics(sel, m, sz)
+        out["compression_stop_fraction"][sel] = qc
+        out["extension_stop_fraction"][sel] = pe
+        out["bump_stop_contact_fraction"][sel] = qc + pe
+        out["bump_stop_mean_force"][sel] = fb
+    return out
+
+
 def _add_residual(rms, ok, shape, flat, lam, k, sigma_v, intensity, a, filtered):
     """The non-Gaussian closure's residual damper force in the responses it reaches.
 
@@ -141,10 +207,25 @@ def _add_residual(rms, ok, shape, flat, lam, k, sigma_v, intensity, a, filtered)
     rms["relative_dynamic_load"][sel] *= ratio
 
 
+def _check_closure_strut(flat, table):
+    strut = "compression_damping" in flat and (
+        np.any(flat["compression_damping"] != flat["rebound_damping"])
+        or np.any(flat["bump_stop_stiffness"] > 0)
+        or np.any(flat["compression_damping"] != flat["hydraulic_damping"])
+    )
+    if table is not None or strut:
+        raise ParameterError(
+            "closure='non-gaussian' is fitted to the paper's strut (one orifice coefficient, "
+            "Coulomb friction, no table, no bump stops); use closure='gaussian' for this strut"
+        )
+
+
 def _evaluate(flat, classes, spring, model, convention, cutoff, tol, max_iter, nodes, history,
-              closure="gaussian"):  # fmt: skip
+              closure="gaussian", table=None):  # fmt: skip
     intensity, a = road_arrays(flat, model, convention, cutoff)
-    problem = build_problem(flat, intensity, a, spring, nodes)
+    if closure == "non-gaussian":
+        _check_closure_strut(flat, table)
+    problem = build_problem(flat, intensity, a, spring, nodes, table=table)
     sol = solve(problem, tol=tol, max_iter=max_iter, history=history)
     shape = outside = None
     if closure == "non-gaussian":
@@ -160,6 +241,10 @@ def _evaluate(flat, classes, spring, model, convention, cutoff, tol, max_iter, n
         cols[name] = flat[name].copy()
     if "stroke" in flat:
         cols["stroke"] = flat["stroke"].copy()
+    strut = "compression_damping" in flat
+    if strut:
+        for name in STRUT_FIELDS:
+            cols[name] = flat[name].copy()
     wt = np.sqrt(kt / m1)
     w0 = np.sqrt(k / m2)
     cols.update(
@@ -169,7 +254,9 @@ def _evaluate(flat, classes, spring, model, convention, cutoff, tol, max_iter, n
         damping_ratio=lam / (2.0 * m2 * w0),
         frequency_ratio=w0 / wt,
         mass_ratio=np.where(ok, m2 / m1, np.nan),
-        hydraulic_equivalent_damping=sol.damping_parts[0],
+        hydraulic_equivalent_damping=(
+            sol.damping_parts[0] if table is None else sol.damping_parts[0] + sol.damping_parts[2]
+        ),
         friction_equivalent_damping=sol.damping_parts[1],
         deflection_std=sol.deflection_std,
         velocity_std=sol.velocity_std,
@@ -186,6 +273,8 @@ def _evaluate(flat, classes, spring, model, convention, cutoff, tol, max_iter, n
         _add_residual(rms, ok, shape, flat, lam, k, sol.velocity_std, intensity, a,
                       model == "filtered")  # fmt: skip
     cols.update(rms)
+    if strut or table is not None:
+        cols.update(_strut_columns(problem, sol, ok))
     cols["lift_off_probability"] = lift_off_probability(rms["relative_dynamic_load"])
     if "stroke" in flat:
         s = flat["stroke"]
@@ -248,7 +337,8 @@ def _evaluate(flat, classes, spring, model, convention, cutoff, tol, max_iter, n
         ok &= ~inside
     for name in (*reported, "lift_off_probability", "hydraulic_equivalent_damping",
                  "friction_equivalent_damping", "residual", "mass_ratio",
-                 "bump_stop_rate", "stroke_exceedance_probability"):  # fmt: skip
+                 "bump_stop_rate", "stroke_exceedance_probability", *STRUT_COLUMNS,
+                 *STOP_COLUMNS):  # fmt: skip
         if name in cols:
             cols[name] = np.where(ok, cols[name], np.nan)
     cols["warnings"] = np.where(ok, cols["warnings"], "")

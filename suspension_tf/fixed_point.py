@@ -391,20 +391,38 @@ def start_damping(hydraulic_damping, friction_force, tire_stiffness, intensity):
     )
 
 
-def build_problem(params: dict, intensity, cutoff, spring: str, nodes: int = 20) -> Problem:
-    """The paper's strut (gas spring, orifice, Coulomb friction) for arrays of designs.
+def build_problem(params: dict, intensity, cutoff, spring: str, nodes: int = 20,
+                  table=None) -> Problem:  # fmt: skip
+    """The strut's force elements for arrays of designs (the paper's, or a real strut's).
 
     Parameters
     ----------
     params : dict of ndarray
-        The fields of :class:`~suspension_tf.HydropneumaticSuspension`, equal-length arrays.
+        The fields of :class:`~suspension_tf.HydropneumaticSuspension`, equal-length arrays;
+        optionally ``compression_damping`` and ``rebound_damping`` (N·s²/m²) and
+        ``bump_stop_compression``, ``bump_stop_extension`` (m, inf: none) and
+        ``bump_stop_stiffness`` (N/m).
     intensity, cutoff : ndarray
         Road-velocity intensity W (m²/s) and filter pole a (rad/s, 0 for a white road).
     spring : {"taylor", "gaussian"}
     nodes : int
         Gauss–Hermite nodes of the Gaussian spring.
+    table : DamperTable, optional
+        A tabulated damper added to the orifice (the same for every design).
+
+    The velocity elements are, in this order, the orifice, the Coulomb friction and (with a
+    table) the tabulated damper.
     """
-    from .elements import CoulombFriction, GaussianGasSpring, OrificeDamper, TaylorGasSpring
+    from .elements import (
+        AsymmetricOrificeDamper,
+        BumpStops,
+        CoulombFriction,
+        GaussianGasSpring,
+        OrificeDamper,
+        SpringWithStops,
+        TabulatedDamper,
+        TaylorGasSpring,
+    )
 
     m1, m2, kt = params["unsprung_mass"], params["sprung_mass"], params["tire_stiffness"]
     g, n = params["gravity"], params["polytropic_index"]
@@ -417,7 +435,24 @@ def build_problem(params: dict, intensity, cutoff, spring: str, nodes: int = 20)
         element = TaylorGasSpring(k1, k2, volume, area, n)
     else:
         element = GaussianGasSpring(n, volume / area, weight, k1, k2, volume, area, nodes)
+    if "bump_stop_stiffness" in params:
+        stops = BumpStops(params["bump_stop_stiffness"], params["bump_stop_compression"],
+                          params["bump_stop_extension"])  # fmt: skip
+        if stops.active.any():
+            element = SpringWithStops(element, stops)
     r, ff = params["hydraulic_damping"], params["friction_force"]
+    if "compression_damping" in params:
+        rc, rr = params["compression_damping"], params["rebound_damping"]
+        orifice = OrificeDamper(rc) if np.array_equal(rc, rr) else AsymmetricOrificeDamper(rc, rr)
+        r = 0.5 * (rc + rr)
+    else:
+        orifice = OrificeDamper(r)
+    elements = [orifice, CoulombFriction(ff)]
+    lam0 = None
+    if table is not None:
+        damper = TabulatedDamper(table)
+        elements.append(damper)
+        lam0 = _table_start(r, ff, kt, intensity, damper)
     return Problem(
         m1=m1,
         m2=m2,
@@ -425,10 +460,23 @@ def build_problem(params: dict, intensity, cutoff, spring: str, nodes: int = 20)
         gravity=g,
         intensity=intensity,
         cutoff=cutoff,
-        velocity_elements=[OrificeDamper(r), CoulombFriction(ff)],
+        velocity_elements=elements,
         spring=element,
         k1=k1,
-        start_damping=start_damping(r, ff, kt, intensity),
+        start_damping=start_damping(r, ff, kt, intensity) if lam0 is None else lam0,
         spring_kind=spring,
         nodes=nodes,
     )
+
+
+def _table_start(r, ff, kt, intensity, damper):
+    """Starting λ with a tabulated damper: the white-road balance λ σ² = kt W / 2, iterated."""
+    from .elements import SQRT_2_OVER_PI, SQRT_8_OVER_PI
+
+    lam = np.full(np.shape(kt), float(np.max(damper.slopes)))
+    for _ in range(30):
+        sv = np.sqrt(kt * intensity / (2.0 * lam))
+        lam_t, _ = damper.expectations(sv)
+        new = SQRT_8_OVER_PI * r * sv + SQRT_2_OVER_PI * ff / sv + lam_t
+        lam = np.sqrt(lam * new)  # geometric damping of the iteration: it cannot overshoot
+    return lam

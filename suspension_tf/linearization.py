@@ -101,6 +101,17 @@ class LinearizationResult:
     warnings : tuple of ValidityWarning
         The validity checks this result fails (:mod:`suspension_tf.validity`); each was also
         issued as a :class:`~suspension_tf.SuspensionTFWarning`. Empty in the paper's case.
+    damper_mean_force : float or None
+        Expected damper force E[F_d], N (non-zero for an asymmetric orifice or a table; None
+        for the paper's strut, where it is 0).
+    asymmetry_mean_shift : float or None
+        The part of ``mean_deflection`` due to that force, m: the mean deflection minus the
+        one the spring (and stops) would take without it at the same deflection std.
+    bump_stop_contact_fraction, compression_stop_fraction, extension_stop_fraction : float or None
+        Fraction of time on either stop, on the compression stop, on the extension stop
+        (Gaussian deflection); None without stops.
+    bump_stop_mean_force : float or None
+        Expected bump-stop force, N; None without stops.
     """
 
     suspension: HydropneumaticSuspension
@@ -126,6 +137,12 @@ class LinearizationResult:
     stroke_exceedance_probability: float | None = None
     warnings: tuple = ()
     closure: str = "gaussian"
+    damper_mean_force: float | None = None
+    asymmetry_mean_shift: float | None = None
+    bump_stop_contact_fraction: float | None = None
+    compression_stop_fraction: float | None = None
+    extension_stop_fraction: float | None = None
+    bump_stop_mean_force: float | None = None
 
     @property
     def system(self):
@@ -169,6 +186,11 @@ class LinearizationResult:
             "closure": self.closure,
             "warnings": [{"code": w.code, "message": w.message} for w in self.warnings],
         }
+        for name in ("damper_mean_force", "asymmetry_mean_shift", "bump_stop_contact_fraction",
+                     "compression_stop_fraction", "extension_stop_fraction",
+                     "bump_stop_mean_force"):  # fmt: skip
+            if getattr(self, name) is not None:
+                out[name] = getattr(self, name)
         if self.stroke is not None:
             out["stroke"] = self.stroke
             out["bump_stop_rate"] = self.bump_stop_rate
@@ -281,16 +303,18 @@ def linearize(
     # overhead on arrays of one (some 500 array operations); a float-only copy of the engine
     # would be faster but would be a second implementation to keep equal. For many designs,
     # linearize_batch does 10^5 per second.
-    from .evaluation import SUSPENSION_FIELDS, evaluate
+    from .evaluation import SUSPENSION_FIELDS, evaluate, strut_flat
 
     flat = {name: np.array([float(getattr(s, name))]) for name in SUSPENSION_FIELDS}
+    if not s.is_paper_strut:
+        flat.update({name: np.array([v]) for name, v in strut_flat(s).items()})
     flat["roughness"] = np.array([road.roughness_coefficient])
     flat["speed"] = np.array([road.speed])
     if stroke is not None:
         flat["stroke"] = np.array([stroke])
     cols, sol, error = evaluate(flat, None, spring, road.model, road.convention, road.cutoff,
                                 tol, max_iter, quadrature_nodes, history=True,
-                                closure=closure)  # fmt: skip
+                                closure=closure, table=s.damper_table)  # fmt: skip
     if error[0] is not None:
         if sol.error[0] is not None:
             sol.raise_for(0)
@@ -337,6 +361,12 @@ def linearize(
         stroke_exceedance_probability=row.get("stroke_exceedance_probability"),
         warnings=found,
         closure=closure,
+        damper_mean_force=row.get("damper_mean_force"),
+        asymmetry_mean_shift=row.get("asymmetry_mean_shift"),
+        bump_stop_contact_fraction=row.get("bump_stop_contact_fraction"),
+        compression_stop_fraction=row.get("compression_stop_fraction"),
+        extension_stop_fraction=row.get("extension_stop_fraction"),
+        bump_stop_mean_force=row.get("bump_stop_mean_force"),
     )
 
 

@@ -6,6 +6,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from .damper_table import DamperTable
 from .errors import ParameterError, check_nonnegative, check_positive
 
 __all__ = ["PAPER_GAS_PRESSURE", "STANDARD_GRAVITY", "HydropneumaticSuspension"]
@@ -46,6 +47,19 @@ class HydropneumaticSuspension:
         Coulomb friction force Ff, N (>= 0).
     gravity : float, optional
         Acceleration of gravity g, m/s².
+    compression_damping, rebound_damping : float, optional
+        Orifice coefficients Rc for ż2 > 0 (compression) and Rr for ż2 < 0 (rebound),
+        N·s²/m²: the orifice force is ``Rc ż2²`` in compression and ``-Rr ż2²`` in rebound.
+        Each defaults to ``hydraulic_damping`` (the paper's symmetric orifice).
+    damper_table : DamperTable, optional
+        A measured force–velocity curve, added to the orifice (set ``hydraulic_damping=0``
+        for a strut whose whole damper is the table).
+    bump_stop_compression, bump_stop_extension : float, optional
+        Clearances sc and se from the static position to the compression and the extension
+        stop, m (None: no stop on that side). The stop force is ``kb (z2 - sc)`` above sc and
+        ``kb (z2 + se)`` below -se.
+    bump_stop_stiffness : float, optional
+        Stop stiffness kb, N/m (> 0 when a clearance is given).
 
     Examples
     --------
@@ -63,6 +77,12 @@ class HydropneumaticSuspension:
     hydraulic_damping: float = 1.7e5
     friction_force: float = 0.0
     gravity: float = field(default=STANDARD_GRAVITY)
+    compression_damping: float | None = None
+    rebound_damping: float | None = None
+    damper_table: DamperTable | None = None
+    bump_stop_compression: float | None = None
+    bump_stop_extension: float | None = None
+    bump_stop_stiffness: float = 0.0
 
     def __post_init__(self):
         for name, unit in (
@@ -80,11 +100,75 @@ class HydropneumaticSuspension:
         object.__setattr__(self, "polytropic_index", n)
         for name, unit in (("hydraulic_damping", "N·s²/m²"), ("friction_force", "N")):
             object.__setattr__(self, name, check_nonnegative(name, getattr(self, name), unit))
-        if self.hydraulic_damping == 0.0 and self.friction_force == 0.0:
+        optional = (("compression_damping", "N·s²/m²"), ("rebound_damping", "N·s²/m²"),
+                    ("bump_stop_compression", "m"), ("bump_stop_extension", "m"))  # fmt: skip
+        for name, unit in optional:
+            if getattr(self, name) is not None:
+                object.__setattr__(self, name, check_nonnegative(name, getattr(self, name), unit))
+        kb = check_nonnegative("bump_stop_stiffness", self.bump_stop_stiffness, "N/m")
+        object.__setattr__(self, "bump_stop_stiffness", kb)
+        has_clearance = (
+            self.bump_stop_compression is not None or self.bump_stop_extension is not None
+        )
+        if has_clearance and kb == 0.0:
+            raise ParameterError(
+                "bump_stop_stiffness must be > 0 N/m when a bump-stop clearance is given, got 0"
+            )
+        if kb > 0.0 and not has_clearance:
+            raise ParameterError(
+                f"bump_stop_stiffness = {kb!r} N/m needs a clearance: give bump_stop_compression "
+                "and/or bump_stop_extension (m from the static position)"
+            )
+        if self.damper_table is not None and not isinstance(self.damper_table, DamperTable):
+            raise ParameterError(
+                f"damper_table must be a DamperTable, got {type(self.damper_table).__name__}"
+            )
+        if (self.compression_coefficient == 0.0 and self.rebound_coefficient == 0.0
+                and self.friction_force == 0.0 and self.damper_table is None):  # fmt: skip
             raise ParameterError(
                 "hydraulic_damping and friction_force are both 0: an undamped suspension has "
                 "no stationary response to a random road; give one of them a value > 0"
             )
+
+    @property
+    def compression_coefficient(self) -> float:
+        """Orifice coefficient in compression Rc, N·s²/m² (``hydraulic_damping`` unless set)."""
+        c = self.compression_damping
+        return self.hydraulic_damping if c is None else c
+
+    @property
+    def rebound_coefficient(self) -> float:
+        """Orifice coefficient in rebound Rr, N·s²/m² (``hydraulic_damping`` unless set)."""
+        r = self.rebound_damping
+        return self.hydraulic_damping if r is None else r
+
+    @property
+    def is_paper_strut(self) -> bool:
+        """True for the paper's strut: symmetric orifice, no table, no bump stops."""
+        return (self.compression_coefficient == self.hydraulic_damping
+                and self.rebound_coefficient == self.hydraulic_damping
+                and self.damper_table is None and self.bump_stop_stiffness == 0.0)  # fmt: skip
+
+    def bump_stop_force(self, deflection):
+        """Force of the bump stops at ``deflection`` z2 (m), N (0 without stops)."""
+        z = np.asarray(deflection, dtype=float)
+        kb = self.bump_stop_stiffness
+        out = np.zeros_like(z)
+        if self.bump_stop_compression is not None:
+            out = out + np.where(z > self.bump_stop_compression,
+                                 kb * (z - self.bump_stop_compression), 0.0)  # fmt: skip
+        if self.bump_stop_extension is not None:
+            out = out + np.where(z < -self.bump_stop_extension,
+                                 kb * (z + self.bump_stop_extension), 0.0)  # fmt: skip
+        return out
+
+    def damper_force(self, velocity):
+        """Damper force at ``velocity`` ż2 (m/s): orifice, table and friction sign(ż2), N."""
+        v = np.asarray(velocity, dtype=float)
+        f = np.where(v > 0, self.compression_coefficient, self.rebound_coefficient) * v * np.abs(v)
+        if self.damper_table is not None:
+            f = f + self.damper_table.force_at(v)
+        return f + self.friction_force * np.sign(v)
 
     @classmethod
     def paper(cls, **changes) -> HydropneumaticSuspension:

@@ -165,9 +165,9 @@ DOCUMENTED_ACCURACY = {
     "non-gaussian": {
         "body_acceleration": 0.02,
         "suspension_deflection": 0.02,
-        "suspension_velocity": 0.02,
-        "tire_deflection": 0.03,
-        "relative_dynamic_load": 0.03,
+        "suspension_velocity": 0.01,
+        "tire_deflection": 0.025,
+        "relative_dynamic_load": 0.025,
     },
     "linear": dict.fromkeys(
         ("body_acceleration", "suspension_deflection", "suspension_velocity",

@@ -147,7 +147,7 @@ def test_asymmetries_are_odd_in_the_spring_asymmetry():
             else:
                 np.testing.assert_array_equal(a, b)
     with pytest.raises(ValueError, match="unknown form"):
-        design_matrix(feats, "cubic")
+        design_matrix(feats, "quartic")
 
 
 def test_shape_factors_reproduce_the_training_data():
