@@ -10,11 +10,14 @@ from __future__ import annotations
 
 import json
 import pathlib
+import sys
 import warnings
 
 import suspension_tf as st
 from suspension_tf.quarter_car import RESPONSES
 from suspension_tf.validity import DOCUMENTED_ACCURACY
+
+sys.path.insert(0, str(pathlib.Path(__file__).parent))  # make_strut_validation, beside this
 
 GRID = pathlib.Path(__file__).with_name("validation_grid.json")
 SHORT = {
@@ -210,6 +213,120 @@ def main():
         print(f"| {closure} | " + " | ".join(cells) + " |")
     print("\nThe closures tried on the way to the shipped one, and what each achieved: "
           "[closure-candidates.md](closure-candidates.md).")  # fmt: skip
+    struts()
+
+
+STRUTS = pathlib.Path(__file__).with_name("strut_validation.json")
+
+
+def struts():
+    """The real struts of issue 9 against docs/strut_validation.json."""
+    from make_strut_validation import suspension_of
+
+    data = json.loads(STRUTS.read_text(encoding="utf-8"))
+    rows = data["designs"]
+    print("\n## Real struts: asymmetric orifice and bump stops\n")
+    print(f"Made from `docs/strut_validation.json` (`python docs/make_strut_validation.py`, "
+          f"suspension_tf {data['suspension_tf']}): the paper's vehicle at 20 m/s on classes C "
+          f"and D; {data['runs']} runs × {data['duration']:g} s of the nonlinear model with the "
+          "exact gas law. *Asymmetric*: Rr/Rc from 1 to 4 at the mean coefficient "
+          "(Rc + Rr)/2 = R of the paper. *Stops*: linear bump stops of stiffness 10 k1 at "
+          "clearances of 1.5 to 4 σz (σz of the stop-free linearization) in both directions. "
+          "The linearization is the Gaussian one (the non-Gaussian closure is fitted to the "
+          "paper's strut and refuses these), with the Taylor spring and with the full gas law. "
+          "Entries: linearized / Monte Carlo − 1 in %; the stop columns give the fraction of "
+          "time on either stop, Monte Carlo then linearized.\n")  # fmt: skip
+    print("| # | strut | road | | " + " | ".join(SHORT.values())
+          + " | mean defl. | on the stops (MC / lin.) |")  # fmt: skip
+    print("|---|---|---|---|" + "---|" * (len(RESPONSES) + 2))
+    base_mean = {}
+    found = []
+    for i, d in enumerate(rows):
+        s, road = suspension_of(d), st.ISO8608Road(d["road_class"], speed=20.0)
+        what = (f"Rr/Rc = {d['ratio']:g}" if d["kind"] == "asymmetric"
+                else f"stops at ±{d['clearance_sigmas']:g} σz "
+                     f"({1e3 * d['bump_stop_compression']:.1f} mm)")  # fmt: skip
+        ses = " | ".join(f"±{100 * d['rms_stderr'][n] / d['rms'][n]:.2f}" for n in RESPONSES)
+        mse = 100 * d["mean_deflection_stderr"] / abs(d["mean_deflection"])
+        ev = d["events"]
+        stops = ""
+        if d["kind"] == "stops":
+            stops = (f"{100 * ev['bump_stop_contact_fraction']:.3g} % "
+                     f"(±{100 * d['events_stderr']['bump_stop_contact_fraction']:.2g})")  # fmt: skip
+        print(f"| {i} | {what} | {d['road_class']} | Monte Carlo SE | {ses} | ±{mse:.2f} | "
+              f"{stops} |")  # fmt: skip
+        for spring in ("taylor", "gaussian"):
+            res = st.linearize(s, road, spring=spring)
+            errs = {n: 100 * (res.rms[n] / d["rms"][n] - 1) for n in RESPONSES}
+            merr = 100 * (res.mean_deflection / d["mean_deflection"] - 1)
+            lin = ("" if res.bump_stop_contact_fraction is None
+                   else f"{100 * res.bump_stop_contact_fraction:.3g} %")  # fmt: skip
+            name = "Gaussian, Taylor spring" if spring == "taylor" else "Gaussian, gas law"
+            print(f"| | | | {name} | " + " | ".join(f"{e:+.2f}" for e in errs.values())
+                  + f" | {merr:+.1f} | {lin} |")  # fmt: skip
+            found.append((d, spring, errs, merr, res))
+            if d["kind"] == "asymmetric" and d["ratio"] == 1.0:
+                base_mean[(d["road_class"], spring)] = (d["mean_deflection"], res.mean_deflection)
+    # the jacking: the mean-deflection shift from Rr/Rc = 1, simulated and predicted
+    print("\nThe mean-deflection shift that the asymmetry causes (from the same road with "
+          "Rr/Rc = 1), Monte Carlo against the gas-law linearization:\n")  # fmt: skip
+    print("| road | Rr/Rc | shift, Monte Carlo (mm) | shift, linearized (mm) | error |")
+    print("|---|---|---|---|---|")
+    over = []
+    for d, spring, _, _, res in found:
+        if d["kind"] != "asymmetric" or d["ratio"] == 1.0 or spring != "gaussian":
+            continue
+        mc0, lin0 = base_mean[(d["road_class"], spring)]
+        mc_shift, lin_shift = d["mean_deflection"] - mc0, res.mean_deflection - lin0
+        over.append(100 * (lin_shift / mc_shift - 1))
+        print(f"| {d['road_class']} | {d['ratio']:g} | {1e3 * mc_shift:.3f} | "
+              f"{1e3 * lin_shift:.3f} | {over[-1]:+.1f} % |")  # fmt: skip
+    asym = [(d, e) for d, sp, e, _, _ in found if d["kind"] == "asymmetric" and sp == "gaussian"]
+    worst4 = max(abs(e["suspension_deflection"]) for d, e in asym if d["ratio"] == 4.0)
+    worst1 = max(abs(e["suspension_deflection"]) for d, e in asym if d["ratio"] == 1.0)
+    stops = [(d, e) for d, sp, e, _, _ in found if d["kind"] == "stops" and sp == "gaussian"]
+
+    def worst_ratio(r, n):
+        return max(abs(e[n]) for d, e in asym if d["ratio"] == r)
+
+    acc1, acc4 = worst_ratio(1.0, "body_acceleration"), worst_ratio(4.0, "body_acceleration")
+    tire1, tire4 = (worst_ratio(1.0, "relative_dynamic_load"),
+                    worst_ratio(4.0, "relative_dynamic_load"))  # fmt: skip
+    warned = sorted({d["clearance_sigmas"] for d, sp, _, _, res in found
+                     if d["kind"] == "stops" and sp == "gaussian"
+                     and "bump-stop-contact" in [w.code for w in res.warnings]})  # fmt: skip
+    flagged = " and ".join(f"{c:g}" for c in warned) or "no clearance"
+
+    free = {d["road_class"]: e for d, e in asym if d["ratio"] == 1.0}
+    far = max(abs(e[n] - free[d["road_class"]][n]) for d, e in stops
+              if d["clearance_sigmas"] >= 3.0 for n in RESPONSES)  # fmt: skip
+
+    def worst_at(c, n):
+        return max(abs(e[n]) for d, e in stops if d["clearance_sigmas"] == c)
+
+    print(f"\n**Where the Gaussian linearization stops being useful.** *Asymmetric orifice*: "
+          f"the deflection error grows from {worst1:.1f} % at Rr/Rc = 1 (the paper's strut) to "
+          f"{worst4:.1f} % at 4, and the jacking (the shift of the mean deflection) is "
+          f"overstated by {min(over):.0f} to {max(over):.0f} %: the Gaussian velocity's mean "
+          "force (Rc − Rr) σ²/2 is too large for the real, flatter velocity. The body "
+          f"acceleration's error is {acc1:.1f} % at Rr/Rc = 1 and at most {acc4:.1f} % at 4; "
+          "the tire load's, "
+          f"{tire1:.1f} % and {tire4:.1f} %. The tool warns (`damping-asymmetry`) from Rr/Rc = "
+          f"{st.validity.THRESHOLDS['damping-asymmetry']:g}. *Bump stops*: at 3 and 4 σz the "
+          f"errors are within {far:.2f} % of the stop-free strut's; at 2 σz the body "
+          "acceleration is "
+          f"{worst_at(2.0, 'body_acceleration'):.1f} % off and at 1.5 σz "
+          f"{worst_at(1.5, 'body_acceleration'):.1f} % (tire load "
+          f"{worst_at(1.5, 'relative_dynamic_load'):.1f} %), with the time on the stops "
+          "underestimated: there the response is far from Gaussian. The tool warns "
+          f"(`bump-stop-contact`) when the stops take more than "
+          f"{100 * st.validity.THRESHOLDS['bump-stop-contact']:g} % of the time, which here "
+          f"flags the designs with stops at {flagged} σz.")  # fmt: skip
+    chk = data["dt_check"]
+    worst_dt = max(abs(v) for v in chk["relative_difference"].values())
+    print(f"\nIntegrator: on the stiffest design (stops at ±{chk['design']['clearance_sigmas']:g} "
+          f"σz, class {chk['design']['road_class']}) halving dt changes no RMS by more than "
+          f"{100 * worst_dt:.2f} %.")  # fmt: skip
 
 
 if __name__ == "__main__":

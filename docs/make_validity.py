@@ -42,6 +42,16 @@ REASONS = {
         "body acceleration RMS > {t:g} m/s²",
         "about 1 g RMS: a body on a road cannot sustain it with the tire on the road",
     ),
+    "bump-stop-contact": (
+        "time on either bump stop > {t:g} (Gaussian deflection)",
+        "a stop is a kink the Gaussian equivalent smooths over; with more contact the RMS "
+        "errors grow past those of the stop-free strut (docs/validation.md, bump stops)",
+    ),
+    "damping-asymmetry": (
+        "max(Rr/Rc, Rc/Rr) ≥ {t:g}",
+        "the Gaussian velocity's mean orifice force (Rc − Rr) σ²/2 overstates the jacking, and "
+        "the deflection error grows with the ratio (docs/validation.md, asymmetric orifice)",
+    ),
 }
 
 
@@ -79,7 +89,13 @@ def main():
         "--road-roughness 1e-2": (st.HydropneumaticSuspension.paper(), {"roughness": 1e-2}),
         "--tire-stiffness 1e12": (st.HydropneumaticSuspension.paper(tire_stiffness=1e12), {}),
         "--sprung-mass 1e-3": (st.HydropneumaticSuspension.paper(sprung_mass=1e-3), {}),
-    }
+        "--bump-stop-clearance 0.01 --bump-stop-stiffness 2e6": (
+            st.HydropneumaticSuspension.paper(bump_stop_compression=0.01,
+                                              bump_stop_extension=0.01,
+                                              bump_stop_stiffness=2e6), {}),
+        "--compression-damping 1e5 --rebound-damping 3e5": (
+            st.HydropneumaticSuspension.paper(compression_damping=1e5, rebound_damping=3e5), {}),
+    }  # fmt: skip
     listed = []
     for flag, (susp, road) in cases.items():
         codes = [w.code for w in st.linearize(susp, st.ISO8608Road(**road)).warnings]

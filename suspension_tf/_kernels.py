@@ -8,7 +8,10 @@ history buffer is passed.
 
 Model (Eq. 1–6, state x = [zr, zu, zs, żu, żs]):
 ``m1 z̈u = kt (zr - zu) - F``, ``m2 z̈s = F`` with the strut force
-``F = spring(z2) + c ż2 + R ż2|ż2| + Ff sat(ż2/ε)``, z2 = zu - zs.
+``F = spring(z2) + stops(z2) + c ż2 + R± ż2|ż2| + table(ż2) + Ff sat(ż2/ε)``, z2 = zu - zs,
+with R+ = Rc in compression (ż2 > 0) and R- = Rr in rebound, linear bump stops of stiffness kb
+beyond the clearances sc and se, and a piecewise-linear damper table (its end segments
+continued).
 Integrator: Heun (explicit trapezoidal, 2nd order) with the road displacement linear in time
 over a step between its exact samples.
 """
@@ -27,10 +30,10 @@ __all__ = ["HAVE_NUMBA", "advance"]
 
 HAVE_NUMBA = numba is not None
 
-# Layout of the parameter vector p (see simulation._force_parameters)
-P_KIND, P_K1, P_K2, P_LIMIT, P_WEIGHT, P_INDEX, P_VISCOUS, P_QUADRATIC, P_EPS, P_FRICTION = range(
-    10
-)
+# Layout of the parameter vector p (see simulation._spec): P_QUADRATIC is Rc, P_REBOUND Rr
+(P_KIND, P_K1, P_K2, P_LIMIT, P_WEIGHT, P_INDEX, P_VISCOUS, P_QUADRATIC, P_EPS, P_FRICTION,
+ P_REBOUND, P_STOP_C, P_STOP_E, P_STOP_K, P_TABLE, P_FORCE_BIN) = range(16)  # fmt: skip
+N_P = 16
 SPRING_LINEAR, SPRING_TAYLOR, SPRING_GAS = 0.0, 1.0, 2.0
 # Layout of q: m1, m2, kt, phi, road step std, dt, load normaliser kt/((m1+m2) g), stroke S
 N_OUT = 5  # body_acceleration, suspension_deflection, suspension_velocity, tire_deflection, load
@@ -40,10 +43,14 @@ N_OUT = 5  # body_acceleration, suspension_deflection, suspension_velocity, tire
 # ... then sums of |ż2|, |ż2|³, ż2⁴, z2³ and z2⁴ (the shape of the distributions), of
 # ż2|ż2| and of the friction's sat(ż2/ε) (their asymmetry), and of the damper force
 # F_d = c ż2 + R ż2|ż2| + Ff sat(ż2/ε) squared and times ż2
-N_ACC = 2 * N_OUT + 14
+# ... then the samples on the compression stop and on the extension stop, and the largest |F|
+# of the dynamic strut force F (beyond the static load)
+N_ACC = 2 * N_OUT + 17
 A_COUNT, A_UP, A_DOWN, A_BEYOND, A_LIFT = 10, 11, 12, 13, 14
 A_ABS_V, A_ABS_V3, A_V4, A_Z3, A_Z4 = 15, 16, 17, 18, 19
 A_V_ABS_V, A_SAT, A_FD2, A_FDV = 20, 21, 22, 23
+A_STOP_C, A_STOP_E, A_FMAX = 24, 25, 26
+N_FORCE_BINS = 2048  # histogram of |F| per run, width p[P_FORCE_BIN] N, the last bin open
 # Layout of x: zr, zu, zs, żu, żs and the deflection z2 of the previous step (for crossings)
 N_STATE = 6
 STATUS_OK, STATUS_GAS_LIMIT, STATUS_NONFINITE = 0, 1, 2
@@ -87,7 +94,38 @@ if HAVE_NUMBA:
         return rad * np.cos(ang)
 
     @njit(inline="always")
-    def _force(z2, v2, p):
+    def _table(v2, tv, tf):
+        # piecewise linear, the end segments continued (binary search for the segment)
+        n = tv.shape[0]
+        lo, hi = 0, n - 1
+        if v2 <= tv[1]:
+            lo = 0
+        elif v2 >= tv[n - 2]:
+            lo = n - 2
+        else:
+            while hi - lo > 1:
+                mid = (lo + hi) // 2
+                if tv[mid] <= v2:
+                    lo = mid
+                else:
+                    hi = mid
+        return tf[lo] + (tf[lo + 1] - tf[lo]) / (tv[lo + 1] - tv[lo]) * (v2 - tv[lo])
+
+    @njit(inline="always")
+    def _damper(v2, p, tv, tf):
+        sat = v2 / p[P_EPS]
+        if sat > 1.0:
+            sat = 1.0
+        elif sat < -1.0:
+            sat = -1.0
+        quad = p[P_QUADRATIC] if v2 >= 0.0 else p[P_REBOUND]
+        fd = p[P_VISCOUS] * v2 + quad * v2 * abs(v2) + p[P_FRICTION] * sat
+        if p[P_TABLE] > 0.0:
+            fd += _table(v2, tv, tf)
+        return fd
+
+    @njit(inline="always")
+    def _force(z2, v2, p, tv, tf):
         kind = p[P_KIND]
         if kind == SPRING_LINEAR:
             fs = p[P_K1] * z2
@@ -98,15 +136,26 @@ if HAVE_NUMBA:
             if r <= 0.0:
                 return np.inf
             fs = p[P_WEIGHT] * (r ** (-p[P_INDEX]) - 1.0)
+        if p[P_STOP_K] > 0.0:
+            if z2 > p[P_STOP_C]:
+                fs += p[P_STOP_K] * (z2 - p[P_STOP_C])
+            elif z2 < -p[P_STOP_E]:
+                fs += p[P_STOP_K] * (z2 + p[P_STOP_E])
         sat = v2 / p[P_EPS]
         if sat > 1.0:
             sat = 1.0
         elif sat < -1.0:
             sat = -1.0
-        return fs + p[P_VISCOUS] * v2 + p[P_QUADRATIC] * v2 * abs(v2) + p[P_FRICTION] * sat
+        quad = p[P_QUADRATIC] if v2 >= 0.0 else p[P_REBOUND]
+        # summed in the order of the paper's strut, so that its runs keep their last bits
+        f = fs + p[P_VISCOUS] * v2 + quad * v2 * abs(v2) + p[P_FRICTION] * sat
+        if p[P_TABLE] > 0.0:
+            f += _table(v2, tv, tf)
+        return f
 
     @njit(parallel=True, cache=True)
-    def advance(x, rng, spare, n_steps, start, record_from, p, q, weights, acc, hist, status):
+    def advance(x, rng, spare, n_steps, start, record_from, p, q, weights, acc, hist, status,
+                tv, tf, fhist):  # fmt: skip
         """Advance every run by ``n_steps`` steps of ``q[5]`` seconds.
 
         x (R, 5) state; rng (R, 4) uint64 streams; spare (R, 2) Box–Muller cache; ``start`` the
@@ -115,13 +164,17 @@ if HAVE_NUMBA:
         the layout above; a crossing counts when both of its samples are recorded). hist
         (H, 10) gets time, the five outputs, zr, zu, zs and the road velocity of run 0 (H may
         be 0).
-        status (R, 2): code and global step of a failure.
+        status (R, 2): code and global step of a failure. tv, tf: the damper table's rows
+        (used when p[P_TABLE] > 0). fhist (R, N_FORCE_BINS): counts of |F| per bin (untouched
+        when p[P_FORCE_BIN] is 0).
         """
         n_runs = x.shape[0]
         m1, m2, kt, phi, road_std, dt, load = q[0], q[1], q[2], q[3], q[4], q[5], q[6]
         stroke = q[7]
         n_sub = weights.shape[0]
         n_hist = hist.shape[0]
+        bin_width = p[P_FORCE_BIN]
+        stop_c, stop_e = p[P_STOP_C], p[P_STOP_E]
         for i in prange(n_runs):
             if status[i, 0] != STATUS_OK:
                 continue
@@ -135,7 +188,7 @@ if HAVE_NUMBA:
                 zr1 = phi * zr + road_std * g
                 z2 = zu - zs
                 v2 = vu - vs
-                f1 = _force(z2, v2, p)
+                f1 = _force(z2, v2, p, tv, tf)
                 if not np.isfinite(f1):
                     status[i, 0] = STATUS_GAS_LIMIT if f1 == np.inf else STATUS_NONFINITE
                     status[i, 1] = start + k
@@ -177,11 +230,24 @@ if HAVE_NUMBA:
                         sat = 1.0
                     elif sat < -1.0:
                         sat = -1.0
-                    fd = p[P_VISCOUS] * v2 + p[P_QUADRATIC] * v2 * av + p[P_FRICTION] * sat
+                    fd = _damper(v2, p, tv, tf)
                     acc[i, 20] += v2 * av
                     acc[i, 21] += sat
                     acc[i, 22] += fd * fd
                     acc[i, 23] += fd * v2
+                    if z2 > stop_c:
+                        acc[i, 24] += 1.0
+                    elif z2 < -stop_e:
+                        acc[i, 25] += 1.0
+                    af = abs(f1)
+                    if af > acc[i, 26]:
+                        acc[i, 26] = af
+                    if bin_width > 0.0:
+                        b = af / bin_width
+                        if b >= N_FORCE_BINS - 1:
+                            fhist[i, N_FORCE_BINS - 1] += 1.0
+                        else:
+                            fhist[i, int(b)] += 1.0
                     h = gk - record_from
                     if i == 0 and h < n_hist:
                         hist[h, 0] = gk * dt
@@ -201,7 +267,7 @@ if HAVE_NUMBA:
                 zs2 = zs + dt * vs
                 vu2 = vu + dt * a1u
                 vs2 = vs + dt * a1s
-                f2 = _force(zu2 - zs2, vu2 - vs2, p)
+                f2 = _force(zu2 - zs2, vu2 - vs2, p, tv, tf)
                 if f2 == np.inf:
                     status[i, 0] = STATUS_GAS_LIMIT
                     status[i, 1] = start + k

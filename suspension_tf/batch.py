@@ -101,6 +101,7 @@ UNITS = {
     "oil_density": "kg/m^3",
     "flow_coefficient": "1",
     "cutoff": "cycles/m",
+    "bump_stop_clearance": "m",
     "damper_mean_force": "N",
     "asymmetry_mean_shift": "m",
     "bump_stop_contact_fraction": "1",
@@ -481,10 +482,11 @@ def _map_chunks(fn, bounds, executor, progress, unit):
         bar.close()
 
 
-GRID_EXTRAS = ("orifice_area", "oil_density", "flow_coefficient", "cutoff", "stroke")
+GRID_EXTRAS = ("orifice_area", "oil_density", "flow_coefficient", "cutoff", "stroke",
+               "bump_stop_clearance")  # fmt: skip
 """Names a :func:`sweep` grid may vary beside the parameters of :func:`linearize_batch`: the
 orifice geometry of Eq. 5 (m², kg/m³, 1; they set ``hydraulic_damping``), the road filter's
-n00 (cycles/m) and the stroke (m)."""
+n00 (cycles/m), the stroke (m) and ``bump_stop_clearance`` (m, both stops at once)."""
 
 
 def sweep(grid: dict, *, chunk_size: int = 50_000, executor=None, progress=None, **options):
@@ -534,6 +536,13 @@ def sweep(grid: dict, *, chunk_size: int = 50_000, executor=None, progress=None,
         columns.append(col)
     if "hydraulic_damping" in grid and "orifice_area" in grid:
         raise ParameterError("give hydraulic_damping or orifice_area, not both")
+    if "bump_stop_clearance" in grid and (
+        "bump_stop_compression" in grid or "bump_stop_extension" in grid
+    ):
+        raise ParameterError(
+            "give bump_stop_clearance (both stops) or bump_stop_compression / "
+            "bump_stop_extension, not both"
+        )
     for name in ("oil_density", "flow_coefficient"):
         if name in grid and "orifice_area" not in grid:
             raise ParameterError(f"{name} needs orifice_area (it sets hydraulic_damping by Eq. 5)")
@@ -607,7 +616,9 @@ def _check_stops(flat, shape):
 
 def _check_extra(name, col):
     arr = _numeric(name, col)
-    if name == "flow_coefficient":
+    if name == "bump_stop_clearance":
+        _first_bad(name, arr, np.isfinite(arr) & (arr >= 0), "finite and >= 0 m")
+    elif name == "flow_coefficient":
         _first_bad(name, arr, np.isfinite(arr) & (arr > 0) & (arr <= 1), "in (0, 1]")
     else:
         unit = {"orifice_area": "m^2", "oil_density": "kg/m^3", "cutoff": "cycles/m",
@@ -618,6 +629,10 @@ def _check_extra(name, col):
 def _sweep_chunk(params, stroke, options):
     """One chunk of a sweep: derive R from an orifice, split by cutoff, linearize."""
     extras = {}
+    if "bump_stop_clearance" in params:
+        c = params.pop("bump_stop_clearance").astype(float)
+        params["bump_stop_compression"] = params["bump_stop_extension"] = c
+        extras["bump_stop_clearance"] = c
     if "orifice_area" in params:
         ac = params.pop("orifice_area").astype(float)
         rho = params.pop("oil_density", np.full(ac.shape, 880.0)).astype(float)

@@ -129,6 +129,35 @@ def _add_suspension_arguments(p, sweep=False):
         metavar=metavar,
         help=f"gravity g, m/s^2 (default {STANDARD_GRAVITY:g})",
     )
+    _add_strut_arguments(p, conv, metavar)
+
+
+def _add_strut_arguments(p, conv, metavar):
+    g = p.add_argument_group(
+        "real strut (default: the paper's symmetric orifice, no table, no bump stops)"
+    )
+    for flag, text in (
+        ("--compression-damping", "orifice coefficient in compression Rc (dz2/dt > 0), "
+                                  "N*s^2/m^2; with --rebound-damping, instead of "
+                                  "--hydraulic-damping (default: R both ways)"),
+        ("--rebound-damping", "orifice coefficient in rebound Rr (dz2/dt < 0), N*s^2/m^2; "
+                              "with --compression-damping (default: R)"),
+        ("--bump-stop-clearance", "clearance from static to both bump stops, m "
+                                  "(needs --bump-stop-stiffness; default: no stops)"),
+        ("--bump-stop-compression", "clearance to the compression stop sc, m (instead of "
+                                    "--bump-stop-clearance, to differ; default: none)"),
+        ("--bump-stop-extension", "clearance to the extension stop se, m (instead of "
+                                  "--bump-stop-clearance, to differ; default: none)"),
+        ("--bump-stop-stiffness", "bump-stop stiffness kb, N/m (default: no stops)"),
+    ):  # fmt: skip
+        g.add_argument(flag, type=conv, default=None, metavar=metavar, help=text)
+    g.add_argument(
+        "--damper-table",
+        metavar="FILE.csv",
+        default=None,
+        help="measured damper: CSV of velocity (m/s) and force (N) rows, linear between rows; "
+        "added to the orifice, whose R then defaults to 0 (default: no table)",
+    )
 
 
 def _add_road_arguments(p, sweep=False):
@@ -223,8 +252,45 @@ def _suspension(args) -> HydropneumaticSuspension:
         )
     if args.oil_density is not None:
         raise ParameterError("--oil-density needs --orifice-area (it sets R by Eq. 5)")
-    r = _PAPER.hydraulic_damping if args.hydraulic_damping is None else args.hydraulic_damping
-    return HydropneumaticSuspension(hydraulic_damping=r, **common)
+    strut = _strut_options(args)
+    default_r = 0.0 if "damper_table" in strut else _PAPER.hydraulic_damping
+    if "compression_damping" in strut:
+        default_r = 0.5 * (strut["compression_damping"] + strut["rebound_damping"])
+    r = default_r if args.hydraulic_damping is None else args.hydraulic_damping
+    return HydropneumaticSuspension(hydraulic_damping=r, **common, **strut)
+
+
+def _strut_options(args):
+    """The real-strut fields of the flags, checked for the combinations that contradict."""
+    out = {}
+    rc, rr = args.compression_damping, args.rebound_damping
+    if (rc is None) != (rr is None):
+        raise ParameterError("give --compression-damping and --rebound-damping together")
+    if rc is not None:
+        if args.hydraulic_damping is not None or args.orifice_area is not None:
+            raise ParameterError(
+                "give --hydraulic-damping (or --orifice-area) or the pair --compression-damping "
+                "--rebound-damping, not both"
+            )
+        out.update(compression_damping=rc, rebound_damping=rr)
+    s, sc, se = args.bump_stop_clearance, args.bump_stop_compression, args.bump_stop_extension
+    if s is not None and (sc is not None or se is not None):
+        raise ParameterError(
+            "give --bump-stop-clearance (both stops) or --bump-stop-compression / "
+            "--bump-stop-extension, not both"
+        )
+    if s is not None:
+        sc = se = s
+    if sc is not None:
+        out["bump_stop_compression"] = sc
+    if se is not None:
+        out["bump_stop_extension"] = se
+    if args.bump_stop_stiffness is not None:
+        out["bump_stop_stiffness"] = args.bump_stop_stiffness
+    table = _table_of(args)
+    if table is not None:
+        out["damper_table"] = table
+    return out
 
 
 def _road(args) -> ISO8608Road:
@@ -354,7 +420,27 @@ _SWEEP_FIELDS = {
     "speed": "speed",
     "cutoff": "cutoff",
     "stroke": "stroke",
+    "compression_damping": "compression_damping",
+    "rebound_damping": "rebound_damping",
+    "bump_stop_clearance": "bump_stop_clearance",
+    "bump_stop_compression": "bump_stop_compression",
+    "bump_stop_extension": "bump_stop_extension",
+    "bump_stop_stiffness": "bump_stop_stiffness",
 }
+
+
+def _table_of(args):
+    """The --damper-table, its warnings (a force at zero velocity) printed one line each."""
+    if args.damper_table is None:
+        return None
+    from .damper_table import DamperTable
+
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", SuspensionTFWarning)
+        table = DamperTable.from_csv(args.damper_table)
+    for w in caught:
+        print(f"suspension-tf: warning: {w.message}", file=sys.stderr)
+    return table
 
 
 def _sweep(args) -> int:
@@ -390,6 +476,7 @@ def _sweep(args) -> int:
         progress=sys.stderr.isatty() if args.progress is None else args.progress == "on",
         chunk_size=args.chunk_size,
         closure=args.closure,
+        damper_table=_table_of(args),
     )
     if args.json:
         text = json.dumps(_json_rows(res), indent=1, allow_nan=False)

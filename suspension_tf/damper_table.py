@@ -16,7 +16,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .errors import ParameterError
+from .errors import ParameterError, SuspensionTFWarning
 
 __all__ = ["DamperTable"]
 
@@ -59,14 +59,15 @@ class DamperTable:
         for i in range(1, v.size):
             if not v[i] > v[i - 1]:
                 raise ParameterError(
-                    f"damper table row {i + 1}: velocity {v[i]!r} m/s does not increase (row "
-                    f"{i}: {v[i - 1]!r} m/s); the velocities must be strictly increasing"
+                    f"damper table row {i + 1}: velocity {float(v[i])!r} m/s does not increase "
+                    f"(row {i}: {float(v[i - 1])!r} m/s); the velocities must be strictly "
+                    "increasing"
                 )
             if f[i] < f[i - 1]:
                 raise ParameterError(
-                    f"damper table row {i + 1}: force {f[i]!r} N at {v[i]!r} m/s is less than "
-                    f"{f[i - 1]!r} N at {v[i - 1]!r} m/s: a passive damper's force does not "
-                    "decrease as the velocity increases"
+                    f"damper table row {i + 1}: force {float(f[i])!r} N at {float(v[i])!r} m/s "
+                    f"is less than {float(f[i - 1])!r} N at {float(v[i - 1])!r} m/s: a passive "
+                    "damper's force does not decrease as the velocity increases"
                 )
         if not np.any(np.diff(f) > 0):
             raise ParameterError("damper table: the force is constant; it damps nothing")
@@ -75,8 +76,6 @@ class DamperTable:
         f0 = float(self.force_at(0.0))
         scale = float(np.max(np.abs(f)))
         if abs(f0) > 1e-6 * scale:
-            from .validity import SuspensionTFWarning
-
             warnings.warn(
                 f"damper table: the force at zero velocity is {f0:.6g} N, not 0; a static "
                 "force belongs to the spring (it shifts the mean deflection like a preload)",
@@ -168,7 +167,9 @@ def _column(name, values, unit):
     bad = np.flatnonzero(~np.isfinite(arr))
     if bad.size:
         i = int(bad[0])
-        raise ParameterError(f"damper table row {i + 1}: {name} {arr[i]!r} {unit} is not finite")
+        raise ParameterError(
+            f"damper table row {i + 1}: {name} {float(arr[i])!r} {unit} is not finite"
+        )
     return arr
 
 

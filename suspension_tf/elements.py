@@ -153,6 +153,12 @@ class TabulatedDamper:
     so for ż2 ~ N(0, σ²), with a_i, b_i the segment's ends over σ and P_i = Φ(b_i) - Φ(a_i):
     ``E[F'] = Σ s_i P_i`` and ``E[F] = Σ [c_i P_i + s_i σ (φ(a_i) - φ(b_i))]``.
 
+    Interpolation error, for a table sampled from ``R v|v|`` at spacing h with a row at 0:
+    the chord slope of a segment is F' at its midpoint, so ``E[F']`` is the midpoint rule of
+    ``∫ 2R|v| p(v) dv``. On each segment the rule's error is ``-p'(mid) h³/12`` to leading
+    order; summed over v > 0 (and doubled for v < 0) it is ``(h²/12) · 4R p(0)``, so
+    ``λ_table / λ_orifice - 1 = h² / (12 σ²) + O(h⁴/σ⁴)`` (tests/test_struts.py).
+
     Parameters
     ----------
     table : DamperTable

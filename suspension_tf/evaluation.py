@@ -295,6 +295,13 @@ def _evaluate(flat, classes, spring, model, convention, cutoff, tol, max_iter, n
         damping_ratio=cols["damping_ratio"],
         body_acceleration=rms["body_acceleration"],
         taylor=spring == "taylor",
+        bump_stop_contact_fraction=cols.get("bump_stop_contact_fraction"),
+        damping_asymmetry=(
+            np.maximum(flat["compression_damping"], flat["rebound_damping"])
+            / np.minimum(flat["compression_damping"], flat["rebound_damping"])
+            if strut
+            else None
+        ),
     )
     if outside is not None:
         flags["closure-extrapolated"] = outside

@@ -333,7 +333,13 @@ def linearize(
     rms = {name: row[name] for name in RMS_NAMES}
     tail = 0.5 * math.erfc(min((s.gas_limit_deflection - m) / (sz * math.sqrt(2.0)), 1e300))
     taylor_limit = s.gas_volume / ((s.polytropic_index + 1.0) * s.piston_area)
-    values = dict(row, gas_limit=s.gas_limit_deflection, taylor_limit=taylor_limit)
+    values = dict(row, gas_limit=s.gas_limit_deflection, taylor_limit=taylor_limit,
+                  compression_damping=s.compression_coefficient,
+                  rebound_damping=s.rebound_coefficient)  # fmt: skip
+    lo = min(s.compression_coefficient, s.rebound_coefficient)
+    values["damping_asymmetry"] = (
+        max(s.compression_coefficient, s.rebound_coefficient) / lo if lo > 0 else math.inf
+    )
     found = tuple(messages([c for c in row["warnings"].split(";") if c], values))
     for w in found:
         warnings.warn(SuspensionTFWarning(str(w)), stacklevel=2)

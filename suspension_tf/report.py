@@ -55,9 +55,32 @@ _LABELS = {
 }
 
 
+STRUT_UNITS = {
+    "compression_damping": "N*s^2/m^2",
+    "rebound_damping": "N*s^2/m^2",
+    "bump_stop_compression": "m",
+    "bump_stop_extension": "m",
+    "bump_stop_stiffness": "N/m",
+    "damper_table": "m/s, N",
+}
+
+
 def inputs_of(suspension, road, **extra) -> dict:
-    """The inputs of a run as plain SI numbers (the ``inputs`` object of ``--json``)."""
+    """The inputs of a run as plain SI numbers (the ``inputs`` object of ``--json``).
+
+    A real strut adds its orifice coefficients, stops and table (rows of [m/s, N]).
+    """
     out = {name: float(getattr(suspension, name)) for name in SUSPENSION_UNITS}
+    s = suspension
+    if not s.is_paper_strut:
+        out.update(compression_damping=s.compression_coefficient,
+                   rebound_damping=s.rebound_coefficient,
+                   bump_stop_compression=s.bump_stop_compression,
+                   bump_stop_extension=s.bump_stop_extension,
+                   bump_stop_stiffness=s.bump_stop_stiffness)  # fmt: skip
+        if s.damper_table is not None:
+            out["damper_table"] = [list(r) for r in zip(s.damper_table.velocity,
+                                                          s.damper_table.force)]  # fmt: skip
     out.update(
         road_class=road.road_class,
         roughness=road.roughness_coefficient,
@@ -71,7 +94,8 @@ def inputs_of(suspension, road, **extra) -> dict:
 
 
 def _input_units(inputs):
-    units = {**SUSPENSION_UNITS, **ROAD_UNITS, "spring": "", "stroke": "m", "closure": "",
+    units = {**SUSPENSION_UNITS, **STRUT_UNITS, **ROAD_UNITS, "spring": "", "stroke": "m",
+             "closure": "",
              "prediction": "", "runs": "1", "duration": "s", "dt": "s", "transient": "s",
              "seed": "", "damping_ratio": "1", "frequency_ratio": "1"}  # fmt: skip
     return {k: units.get(k, "") for k in inputs}
@@ -92,6 +116,7 @@ def _inputs_lines(s, road, spring_text):
                   f"{s.hydraulic_damping:g} N*s^2/m^2 (orifice area "
                   f"{_fmt(s.orifice_area(), 4)} m^2 at 880 kg/m^3, Cd 0.65), Coulomb "
                   f"friction Ff {s.friction_force:g} N"),
+        *_real_strut_items(s),
         ("road", f"{where}: Gd(n0) = {road.roughness_coefficient:.4g} m^3 at n0 = 0.1 "
                  f"cycles/m, v = {road.speed:g} m/s, {road.model} model"
                  + (f" (n00 = {road.cutoff:g} cycles/m)" if road.model == "filtered" else "")
@@ -103,6 +128,33 @@ def _inputs_lines(s, road, spring_text):
     for head, text in items:
         lines += _wrap(text, f"  {head:9s}")
     return lines
+
+
+def _real_strut_items(s):
+    """The report's lines for an asymmetric orifice, a damper table and bump stops."""
+    items = []
+    if (
+        s.compression_coefficient != s.hydraulic_damping
+        or s.rebound_coefficient != s.hydraulic_damping
+    ):
+        items.append(("orifice", f"compression Rc {s.compression_coefficient:g} N*s^2/m^2, "
+                                 f"rebound Rr {s.rebound_coefficient:g} N*s^2/m^2 (these replace "
+                                 "R)"))  # fmt: skip
+    t = s.damper_table
+    if t is not None:
+        text = (f"damper table of {len(t.velocity)} rows, {t.velocity[0]:g} to "
+                f"{t.velocity[-1]:g} m/s, {t.force[0]:g} to {t.force[-1]:g} N (linear between "
+                "rows, end slopes beyond), added to the orifice")  # fmt: skip
+        items.append(("table", text))
+    if s.bump_stop_stiffness > 0:
+        sides = []
+        if s.bump_stop_compression is not None:
+            sides.append(f"compression at +{s.bump_stop_compression * 1e3:g} mm")
+        if s.bump_stop_extension is not None:
+            sides.append(f"extension at -{s.bump_stop_extension * 1e3:g} mm")
+        items.append(("stops", f"bump stops kb {s.bump_stop_stiffness:g} N/m, "
+                               + ", ".join(sides) + " from static"))  # fmt: skip
+    return items
 
 
 def _wrap(text, first, width=96):
@@ -167,9 +219,18 @@ def analyze_text(res, version: str = "") -> str:
         f"  damping lambda            {res.equivalent_damping:12.6g} N*s/m (orifice "
         f"{res.hydraulic_equivalent_damping:.6g}, friction {res.friction_equivalent_damping:.6g})",
         f"  stiffness k               {res.equivalent_stiffness:12.6g} N/m",
-        f"  mean deflection m_z2      {res.mean_deflection * 1e3:12.5g} mm   (negative: the "
-        f"strut rides extended;",
-        "                                            the gas spring is stiffer in compression)",
+        f"  mean deflection m_z2      {res.mean_deflection * 1e3:12.5g} mm   "
+        + (
+            "(negative: the strut rides extended;"
+            if res.mean_deflection < 0
+            else "(positive: the strut sits compressed;"
+        ),
+        "                                            "
+        + (
+            "the gas spring is stiffer in compression)"
+            if res.mean_deflection < 0
+            else "the mean damper force pulls it down)"
+        ),
         f"  damping ratio xi_e        {d.damping_ratio:12.5g}",
         f"  frequency ratio gamma     {d.frequency_ratio:12.5g}   (omega_0/2pi = "
         f"{res.body_frequency / (2 * math.pi):.4g} Hz, omega_t/2pi = "
@@ -190,6 +251,14 @@ def analyze_text(res, version: str = "") -> str:
             extra = f"  ISO 2631-1 Annex C: {comfort_reaction(res.rms[name])}"
         lines.append(f"  {label:34s}{res.rms[name] * scale:12.5g} {unit}{extra}")
     lines.append(f"  tire lift-off probability P(load < -1)  {res.lift_off_probability:.3g}")
+    if res.damper_mean_force is not None:
+        lines.append(f"  mean damper force E[F_d] {res.damper_mean_force:.5g} N: shifts the mean "
+                     f"deflection by {res.asymmetry_mean_shift * 1e3:+.4g} mm")  # fmt: skip
+    if res.bump_stop_contact_fraction is not None:
+        lines.append(f"  time on the bump stops {100 * res.bump_stop_contact_fraction:.3g} % "
+                     f"(compression {100 * res.compression_stop_fraction:.3g} %, extension "
+                     f"{100 * res.extension_stop_fraction:.3g} %), mean stop force "
+                     f"{res.bump_stop_mean_force:.4g} N")  # fmt: skip
     if res.stroke is not None:
         lines += [
             f"  stroke S = {res.stroke * 1e3:g} mm from static: bump-stop contacts "
@@ -245,6 +314,11 @@ _EXTRA_UNITS = {
     "lift_off_probability_stderr": "1",
     "stroke_exceedance_probability_stderr": "1",
     "prediction_events": "",
+    "strut_force_peak": "N",
+    "strut_force_p999": "N",
+    "damper_mean_force": "N",
+    "asymmetry_mean_shift": "m",
+    "bump_stop_mean_force": "N",
 }
 
 
@@ -312,11 +386,18 @@ def simulate_text(mc, suspension, road, version: str = "") -> str:
         ("lift_off_probability", "tire lift-off P(load < -1)", "-"),
         ("bump_stop_rate", "bump-stop contacts", "1/km"),
         ("stroke_exceedance_probability", "time beyond +/- stroke", "-"),
+        ("bump_stop_contact_fraction", "time on the bump stops", "-"),
+        ("compression_stop_fraction", "  on the compression stop", "-"),
+        ("extension_stop_fraction", "  on the extension stop", "-"),
     ):
         if name in mc.events:
             pred = f"{pe[name]:12.4g}" if name in pe else ""
             lines.append(f"  {label + ' (' + unit + ')':34s}{mc.events[name]:13.4g}"
                          f"{mc.events_stderr[name]:11.2g}{pred}")  # fmt: skip
+    peak, p999 = mc.events.get("strut_force_peak"), mc.events.get("strut_force_p999")
+    if peak is not None:
+        lines.append(f"  dynamic strut force |F|: peak {peak:.5g} N, 99.9th percentile "
+                     f"{_fmt(p999)} N")  # fmt: skip
     lines += ["", *_warning_lines(getattr(mc, "warnings", ())), "", *_wrap(DEFINITIONS, "")]
     return "\n".join(lines)
 

@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import concurrent.futures
 import concurrent.futures.process
+import dataclasses
 import math
 import sys
 import time
@@ -83,6 +84,8 @@ class _Spec:
     n_transient: int
     n_record: int
     initial_road_std: float
+    table_velocity: tuple = (0.0, 1.0)
+    table_force: tuple = (0.0, 0.0)
 
 
 def _check_int(name, value, low):
@@ -107,11 +110,16 @@ def _time_step_limits(system, road):
     else:
         from .closed_forms import white_road_damping
 
-        lam = white_road_damping(
-            system.hydraulic_damping, system.friction_force, kt, road.velocity_intensity
-        )
+        r_mean = 0.5 * (system.compression_coefficient + system.rebound_coefficient)
+        r_max = max(system.compression_coefficient, system.rebound_coefficient)
+        table = system.damper_table
+        slope = 0.0 if table is None else float(np.max(table.slopes))
+        lam = white_road_damping(r_mean, system.friction_force, kt, road.velocity_intensity)
+        if table is not None:  # the table's damping at a typical velocity, roughly
+            lam = lam + slope
         vscale = 4.0 * math.sqrt(road.velocity_intensity * kt / (2.0 * lam))
-        k, c = system.linear_stiffness, 2.0 * system.hydraulic_damping * vscale
+        k = system.linear_stiffness + system.bump_stop_stiffness
+        c = 2.0 * r_max * vscale + slope
     omega = math.sqrt((kt + k) / m1)
     rate = c * (1.0 / m1 + 1.0 / m2)
     return 0.2 / omega, (1.0 / rate if rate > 0 else math.inf), omega, vscale
@@ -136,7 +144,7 @@ def max_time_step(system, road: ISO8608Road | None = None) -> float:
     return min(tire, damping)
 
 
-def _spec(system, road, spring, dt, duration, transient, substeps=1, stroke=None):
+def _spec(system, road, spring, dt, duration, transient, substeps=1, stroke=None, force_bin=0.0):
     if not _kernels.HAVE_NUMBA:
         raise MissingDependencyError(
             "the time-domain simulation needs numba: pip install 'suspension-tf[simulation]'"
@@ -153,7 +161,15 @@ def _spec(system, road, spring, dt, duration, transient, substeps=1, stroke=None
         eps = max(_MIN_EPS, 2.0 * ff * dt * (1.0 / m1 + 1.0 / m2))
         kind = _kernels.SPRING_GAS if spring == "exact" else _kernels.SPRING_TAYLOR
         p = [kind, k1, k2, system.gas_limit_deflection, m2 * g, system.polytropic_index, 0.0,
-             system.hydraulic_damping, eps, ff]  # fmt: skip
+             system.compression_coefficient, eps, ff]  # fmt: skip
+        sc, se = system.bump_stop_compression, system.bump_stop_extension
+        table = system.damper_table
+        p += [system.rebound_coefficient, math.inf if sc is None else sc,
+              math.inf if se is None else se, system.bump_stop_stiffness,
+              0.0 if table is None else 1.0]  # fmt: skip
+    if len(p) == 10:  # a linear car: Rr = 0 as Rc, no stops, no table
+        p += [0.0, math.inf, math.inf, 0.0, 0.0]
+    p.append(force_bin)  # P_FORCE_BIN
     tire, damping, omega, vscale = _time_step_limits(system, road)
     if dt > tire:
         raise ParameterError(
@@ -173,8 +189,11 @@ def _spec(system, road, spring, dt, duration, transient, substeps=1, stroke=None
     weights = tuple(phi_f ** (substeps - 1 - j) * s_f / s for j in range(substeps))
     q = (m1, m2, kt, phi, s, dt, kt / ((m1 + m2) * g), math.inf if stroke is None else stroke)
     initial = 0.0 if road.model == "white" else math.sqrt(road.displacement_variance)
+    tv, tf = (0.0, 1.0), (0.0, 0.0)
+    if isinstance(system, HydropneumaticSuspension) and system.damper_table is not None:
+        tv, tf = system.damper_table.velocity, system.damper_table.force
     return _Spec(tuple(p), q, weights, round(transient / dt), round(duration / dt),
-                 initial)  # fmt: skip
+                 initial, tv, tf)  # fmt: skip
 
 
 def _seed_states(seed, runs):
@@ -189,7 +208,10 @@ def _seed_states(seed, runs):
 
 # --- one chunk of runs (runs anywhere: threads, processes, a cluster) ---------------------------
 def _run_chunk(spec: _Spec, states, history_steps: int = 0, progress=None):
-    """Run the ensemble ``states`` (R, 4); returns (acc (R, N_ACC), status (R, 2), history)."""
+    """Run the ensemble ``states`` (R, 4): (acc (R, N_ACC + N_FORCE_BINS), status (R, 2), history).
+
+    The last N_FORCE_BINS columns of acc are each run's histogram of |F|.
+    """
     states = np.array(states, dtype=np.uint64, copy=True)
     n_runs = states.shape[0]
     spare = np.zeros((n_runs, 2))
@@ -198,15 +220,18 @@ def _run_chunk(spec: _Spec, states, history_steps: int = 0, progress=None):
     x[:, 0] = x[:, 1] = x[:, 2] = spec.initial_road_std * g0  # body and wheel at rest on the road
     p, q, w = (np.array(v, dtype=float) for v in (spec.p, spec.q, spec.weights))
     acc = np.zeros((n_runs, _kernels.N_ACC))
+    fhist = np.zeros((n_runs, _kernels.N_FORCE_BINS))
     status = np.zeros((n_runs, 2), dtype=np.int64)
     hist = np.zeros((history_steps, 10))
+    tv, tf = np.array(spec.table_velocity), np.array(spec.table_force)
     total = spec.n_transient + spec.n_record
     for start in range(0, total, _BLOCK):
         n = min(_BLOCK, total - start)
-        _kernels.advance(x, states, spare, n, start, spec.n_transient, p, q, w, acc, hist, status)
+        _kernels.advance(x, states, spare, n, start, spec.n_transient, p, q, w, acc, hist, status,
+                         tv, tf, fhist)  # fmt: skip
         if progress is not None:
             progress(n * n_runs)
-    return acc, status, hist
+    return np.hstack([acc, fhist]), status, hist
 
 
 def _raise_failures(status, dt, offset=0):
@@ -265,7 +290,12 @@ class MonteCarloResult:
         Counted in time, with standard errors over runs: ``lift_off_probability`` (fraction
         of samples with the relative dynamic load below -1) and, with a stroke,
         ``bump_stop_rate`` (up-crossings of +S and down-crossings of -S by the deflection, per
-        km) and ``stroke_exceedance_probability`` (fraction of samples beyond ±S).
+        km) and ``stroke_exceedance_probability`` (fraction of samples beyond ±S); with
+        bump stops, ``compression_stop_fraction``, ``extension_stop_fraction`` and
+        ``bump_stop_contact_fraction`` (fractions of samples on the stops). Always, the
+        dynamic strut force F (beyond the static load): ``strut_force_peak``, the largest |F|
+        of any sample (N), and ``strut_force_p999``, the 99.9th percentile of |F| (N, from a
+        2048-bin histogram over 25 predicted standard deviations of F; NaN if beyond it).
     prediction_events : dict or None
         The same metrics from the linearization's Gaussian response.
     stroke : float or None
@@ -368,11 +398,50 @@ def _statistics(acc):
     return m, ms, mean, rms, rms_se, mean_se
 
 
-def _events(acc, dt, speed, stroke):
+def _force_bin(system, road):
+    """Width of the |F| histogram's bins, N: 25 standard deviations of F over the bins."""
+    if isinstance(system, QuarterCar):
+        sigma = system.sprung_mass * rms_lyapunov(system, road)["body_acceleration"]
+    else:
+        try:
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", SuspensionTFWarning)
+                res = linearize(system, road)
+            sigma = system.sprung_mass * res.rms["body_acceleration"]
+        except (LinearizationError, ParameterError):
+            sigma = system.sprung_mass * system.gravity  # a scale; the run will tell
+    return 25.0 * sigma / _kernels.N_FORCE_BINS
+
+
+def _force_tail(acc, bin_width):
+    """Peak |F| (N) and the 99.9th percentile of |F| (N) of the dynamic strut force."""
+    k = _kernels
+    counts = acc[:, k.N_ACC :].sum(axis=0)
+    total = counts.sum()
+    out = {"strut_force_peak": float(acc[:, k.A_FMAX].max())}
+    if total == 0 or bin_width <= 0:
+        out["strut_force_p999"] = math.nan
+        return out
+    cum = np.cumsum(counts)
+    j = int(np.searchsorted(cum, 0.999 * total))
+    if j >= counts.size - 1:  # in the open last bin: beyond the histogram's range
+        out["strut_force_p999"] = math.nan
+        return out
+    below = cum[j - 1] if j > 0 else 0.0
+    frac = (0.999 * total - below) / counts[j]
+    out["strut_force_p999"] = float((j + frac) * bin_width)
+    return out
+
+
+def _events(acc, dt, speed, stroke, stops=False):
     """Per-run event fractions and rates: (means, standard errors over runs)."""
     k = _kernels
     n = acc[:, k.A_COUNT]
     per_run = {"lift_off_probability": acc[:, k.A_LIFT] / n}
+    if stops:
+        per_run["compression_stop_fraction"] = acc[:, k.A_STOP_C] / n
+        per_run["extension_stop_fraction"] = acc[:, k.A_STOP_E] / n
+        per_run["bump_stop_contact_fraction"] = (acc[:, k.A_STOP_C] + acc[:, k.A_STOP_E]) / n
     if stroke is not None:
         seconds = (n - 1.0) * dt  # a crossing needs two recorded samples
         crossings = acc[:, k.A_UP] + acc[:, k.A_DOWN]
@@ -443,6 +512,10 @@ def _prediction(system, road, prediction, stroke=None, closure="gaussian"):
     # the five responses the simulator measures (the Wk-weighted one is not filtered in time)
     pred = {name: res.rms[name] for name in RESPONSES}
     events = {"lift_off_probability": res.lift_off_probability}
+    if res.bump_stop_contact_fraction is not None:
+        events.update(compression_stop_fraction=res.compression_stop_fraction,
+                      extension_stop_fraction=res.extension_stop_fraction,
+                      bump_stop_contact_fraction=res.bump_stop_contact_fraction)  # fmt: skip
     if res.stroke is not None:
         events.update(bump_stop_rate=res.bump_stop_rate,
                       stroke_exceedance_probability=res.stroke_exceedance_probability)  # fmt: skip
@@ -564,6 +637,8 @@ def simulate(
         stroke = check_positive("stroke", stroke, "m")
     _check_step_count(runs, duration, transient, dt, max_steps)
     spec = _spec(system, road, spring, dt, duration, transient, stroke=stroke)
+    # the |F| histogram's bins, now that the inputs are known to be valid
+    spec = dataclasses.replace(spec, p=(*spec.p[:-1], _force_bin(system, road)))
     states = _seed_states(seed, runs)
     if chunk_size is None:
         chunk_size = runs if executor is None else max(1, math.ceil(runs / 8))
@@ -574,7 +649,7 @@ def simulate(
     bar = _Progress(total, bool(progress))
     t0 = time.perf_counter()
     chunks = [slice(i, min(i + chunk_size, runs)) for i in range(0, runs, chunk_size)]
-    acc = np.zeros((runs, _kernels.N_ACC))
+    acc = np.zeros((runs, _kernels.N_ACC + _kernels.N_FORCE_BINS))
     status = np.zeros((runs, 2), dtype=np.int64)
     if executor is None:
         for sl in chunks:
@@ -600,7 +675,9 @@ def simulate(
         pred, pred_mean, note, pred_events = _prediction(system, road, prediction, stroke,
                                                          closure)  # fmt: skip
     found = [w.message for w in caught if isinstance(w.message, SuspensionTFWarning)]
-    events, events_se = _events(acc, dt, road.speed, stroke)
+    stops = isinstance(system, HydropneumaticSuspension) and system.bump_stop_stiffness > 0
+    events, events_se = _events(acc, dt, road.speed, stroke, stops)
+    events.update(_force_tail(acc, spec.p[_kernels.P_FORCE_BIN]))
     names = list(RESPONSES)
     rms_d, se_d = dict(zip(names, rms.tolist())), dict(zip(names, rms_se.tolist()))
     checks = []

@@ -24,6 +24,14 @@ Each check has a code, a threshold and a reason (``docs/validity.md`` gives them
 ``closure-extrapolated``
     (``closure="non-gaussian"``) a feature of the design lies more than 5 % of its range
     outside the box of the designs the closure was fitted to.
+``bump-stop-contact``
+    The strut is on a bump stop more than 1 % of the time (Gaussian deflection). A stop is a
+    kink the Gaussian equivalent smooths over; with more contact the response is far from
+    Gaussian and the RMS errors grow past those of the stop-free strut (docs/validation.md).
+``damping-asymmetry``
+    Rr/Rc or Rc/Rr of 2 or more: the Gaussian velocity's mean orifice force (Rc − Rr) σ²/2
+    overstates the jacking, and the deflection's error grows with the ratio
+    (docs/validation.md).
 
 :func:`check` works on arrays of designs; :func:`messages` turns the codes of one into
 sentences with its numbers. The default case (the paper's vehicle, class C, 20 m/s) raises
@@ -52,6 +60,8 @@ THRESHOLDS = {
     "taylor-limit": 0.5,  # σ / (k1 / (2 k2))
     "damping-ratio": (0.05, 2.0),  # ξe
     "body-acceleration": 10.0,  # m/s² RMS
+    "bump-stop-contact": 0.01,  # fraction of time on either stop
+    "damping-asymmetry": 2.0,  # max(Rr/Rc, Rc/Rr)
 }
 """The thresholds of the checks (see the module docstring for the reasons)."""
 
@@ -80,6 +90,8 @@ def check(
     damping_ratio,
     body_acceleration,
     taylor=True,
+    bump_stop_contact_fraction=None,
+    damping_asymmetry=None,
 ):
     """Codes of the checks each design fails: a dict code → boolean array (NaN rows False)."""
     t = THRESHOLDS
@@ -96,6 +108,10 @@ def check(
             | (damping_ratio > t["damping-ratio"][1]),
             "body-acceleration": body_acceleration > t["body-acceleration"],
         }  # fmt: skip
+        if bump_stop_contact_fraction is not None:
+            out["bump-stop-contact"] = bump_stop_contact_fraction > t["bump-stop-contact"]
+        if damping_asymmetry is not None:
+            out["damping-asymmetry"] = damping_asymmetry >= t["damping-asymmetry"]
     return {k: np.asarray(v, dtype=bool) for k, v in out.items()}
 
 
@@ -141,6 +157,20 @@ def messages(codes, v: dict) -> list[ValidityWarning]:
                 "the design's features (damper relaxation against velocity frequency, friction "
                 "share, spring asymmetry) lie outside the box the non-Gaussian closure was "
                 "fitted to (docs/make_closure_fit.py): its shape factors are extrapolated"
+            )
+        elif code == "bump-stop-contact":
+            text = (
+                f"the strut is on a bump stop {100 * v['bump_stop_contact_fraction']:.3g} % of "
+                f"the time (more than {100 * THRESHOLDS['bump-stop-contact']:g} %): the Gaussian "
+                "equivalent of the stops smooths a kink the response keeps hitting; check the "
+                "accuracy against Monte Carlo (simulate; docs/validation.md)"
+            )
+        elif code == "damping-asymmetry":
+            text = (
+                f"the orifice is asymmetric by {v['damping_asymmetry']:.3g}x (compression "
+                f"{v['compression_damping']:.4g}, rebound {v['rebound_damping']:.4g} "
+                "N*s^2/m^2): the Gaussian mean damper force overstates the mean-deflection "
+                "shift, and the deflection error grows with the ratio (docs/validation.md)"
             )
         elif code == "body-acceleration":
             text = (

@@ -283,6 +283,8 @@ def test_python_dash_m_runs_the_cli():
         (["--road-roughness", "1e-2"], "tire-lift-off"),
         (["--tire-stiffness", "1e12"], "body-acceleration"),
         (["--sprung-mass", "1e-3"], "damping-ratio"),
+        (["--bump-stop-clearance", "0.01", "--bump-stop-stiffness", "2e6"], "bump-stop-contact"),
+        (["--compression-damping", "1e5", "--rebound-damping", "3e5"], "damping-asymmetry"),
     ],
 )
 def test_out_of_range_cases_warn_on_stderr_with_exit_0(capsys, args, code):
