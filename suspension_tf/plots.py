@@ -1,6 +1,9 @@
-"""Matplotlib figures of the linear quarter car: Bode plots and response PSDs.
+"""Matplotlib figures: the strut's forces, the equivalent car's frequency responses and PSDs,
+the fixed point, time histories, Monte Carlo and the paper's studies.
 
-Every function returns the :class:`matplotlib.figure.Figure` and labels its axes in SI units.
+Every function returns a :class:`matplotlib.figure.Figure` (no pyplot state), names the
+quantity and its unit on every axis, says in the title what is shown (the paper's figure
+number in brackets) and keeps its legends off the data.
 """
 
 from __future__ import annotations
@@ -13,9 +16,13 @@ from .quarter_car import RESPONSE_UNITS, RESPONSES
 from .spectra import response_psd
 
 __all__ = [
+    "band_limited_road_velocity",
     "bode_plot",
     "design_chart_plot",
+    "force_characteristics_plot",
     "friction_share_plot",
+    "hysteresis_plot",
+    "iteration_plot",
     "monte_carlo_plot",
     "psd_plot",
     "stiffness_plot",
@@ -56,6 +63,9 @@ def default_frequencies(car, points: int = 600):
 def bode_plot(car, outputs=None, frequencies=None):
     """Bode magnitude and phase of Eq. 25–26 (road displacement input).
 
+    The phase is wrapped to (-180°, 180°]: an unwrapped phase of the velocity and acceleration
+    outputs runs to -440° and reads as a fault.
+
     Parameters
     ----------
     car : QuarterCar
@@ -72,8 +82,8 @@ def bode_plot(car, outputs=None, frequencies=None):
     --------
     >>> from suspension_tf import QuarterCar
     >>> fig = bode_plot(QuarterCar.from_dimensionless(0.3, 0.2, 5.0, 60.0))
-    >>> len(fig.axes)
-    10
+    >>> len(fig.axes), fig.axes[5].get_ylabel()
+    (10, 'Phase (deg)')
     """
     outputs = list(RESPONSES if outputs is None else outputs)
     f = default_frequencies(car) if frequencies is None else np.asarray(frequencies, float)
@@ -84,14 +94,18 @@ def bode_plot(car, outputs=None, frequencies=None):
         h = np.array([complex(tfs[name](2j * math.pi * fi)) for fi in f])
         mag, ax_m, ax_p = np.abs(h), axes[0, j], axes[1, j]
         ax_m.loglog(f, mag)
-        ax_m.set_title(_TITLES[name], fontsize=9)
-        ax_m.set_ylabel(f"|H| ({RESPONSE_UNITS[name].replace('^2', '²')} per m)")
-        ax_p.semilogx(f, np.degrees(np.unwrap(np.angle(h))))
+        ax_m.set_title(f"{_TITLES[name]} / road", fontsize=9)
+        unit = RESPONSE_UNITS[name].replace("^2", "²")
+        ax_m.set_ylabel(f"Gain |H| ({unit} per m)")
+        ax_p.semilogx(f, np.degrees(np.angle(h)))
+        ax_p.set_ylim(-185.0, 185.0)
+        ax_p.set_yticks([-180, -90, 0, 90, 180])
         ax_p.set_ylabel("Phase (deg)")
         ax_p.set_xlabel("Frequency f (Hz)")
         for ax in (ax_m, ax_p):
             ax.grid(True, which="both", alpha=0.3)
-    fig.suptitle("Road displacement to response, Eq. 25–26")
+    fig.suptitle("Frequency response of the equivalent linear car: road displacement to each "
+                 "response [Eq. 25–26]", fontsize=10)  # fmt: skip
     return fig
 
 
@@ -119,28 +133,50 @@ def psd_plot(car, road, frequencies=None, outputs=None):
     fig = _figure(figsize=(4.0 * ncols, 3.2 * nrows), layout="constrained")
     axes = fig.subplots(nrows, ncols, squeeze=False).ravel()
     axes[0].loglog(f, spec.road, color="0.3")
-    axes[0].set_title("Road displacement", fontsize=9)
-    axes[0].set_ylabel("PSD (m²/Hz)")
+    axes[0].set_title("Road displacement (input)", fontsize=9)
+    axes[0].set_ylabel("Road displacement PSD (m²/Hz)")
     for ax, name in zip(axes[1:], outputs):
         ax.loglog(f, spec[name])
         ax.set_title(_TITLES[name], fontsize=9)
-        ax.set_ylabel(f"PSD ({_squared(RESPONSE_UNITS[name])}/Hz)")
+        ax.set_ylabel(f"{_TITLES[name]} PSD ({_squared(RESPONSE_UNITS[name])}/Hz)")
     for ax in axes[len(outputs) + 1 :]:
         ax.set_visible(False)
     for ax in axes[: len(outputs) + 1]:
         ax.set_xlabel("Frequency f (Hz)")
         ax.grid(True, which="both", alpha=0.3)
-    fig.suptitle(f"One-sided PSDs per Hz — {road.describe()}", fontsize=9)
+    fig.suptitle(f"Response PSDs of the equivalent linear car, one-sided per Hz [Eq. 30]\n"
+                 f"{road.describe()}", fontsize=9)  # fmt: skip
     return fig
 
 
-def time_history_plot(history):
+ROAD_VELOCITY_WINDOW = 0.01
+"""Averaging window of the plotted road velocity, s: the sampled road velocity is white noise
+at the time step (its variance grows as dt shrinks) and plots as a solid block; its mean over
+10 ms (a band limit of about 50 Hz, far above the wheel-hop mode) shows what the car feels."""
+
+
+def band_limited_road_velocity(history, window: float = ROAD_VELOCITY_WINDOW):
+    """(time, velocity): the road velocity averaged over ``window`` seconds, m/s.
+
+    The mean of the road velocity over a window is the road displacement's change across it
+    divided by the window, so this is exact for the sampled road, not a filter's estimate.
+    """
+    t, zr = history.time, history.road_displacement
+    dt = float(t[1] - t[0]) if t.size > 1 else window
+    step = max(1, round(window / dt))
+    idx = np.arange(0, t.size - step, step)
+    return t[idx] + 0.5 * step * dt, (zr[idx + step] - zr[idx]) / (step * dt)
+
+
+def time_history_plot(history, window: float = ROAD_VELOCITY_WINDOW):
     """Time histories of one run in the layout of the paper's Figs. 16–20.
 
     Parameters
     ----------
     history : TimeHistory
         From :func:`suspension_tf.simulation.time_history`.
+    window : float, optional
+        Averaging window of the road velocity panel, s (:func:`band_limited_road_velocity`).
 
     Returns
     -------
@@ -152,40 +188,31 @@ def time_history_plot(history):
     t = history.time
     fig = _figure(figsize=(11.0, 8.0), layout="constrained")
     axes = fig.subplots(3, 2, sharex=True).ravel()
+    tv, vr = band_limited_road_velocity(history, window)
     panels = [
-        ("Road (Fig. 16a)", [("road displacement", history.road_displacement * 1e3)], "mm"),
-        ("Road velocity (Fig. 16b)", [("road velocity", history.road_velocity)], "m/s"),
-        (
-            "Masses (Fig. 17)",
-            [
-                ("sprung zs", history.sprung_displacement * 1e3),
-                ("unsprung zu", history.unsprung_displacement * 1e3),
-            ],
-            "mm",
-        ),
-        (
-            "Deflections (Fig. 18)",
-            [
-                ("tire z1", history.tire_deflection * 1e3),
-                ("suspension z2", history.suspension_deflection * 1e3),
-            ],
-            "mm",
-        ),
-        ("Body acceleration (Fig. 19)", [("body", history.body_acceleration)], "m/s²"),
-        (
-            "Relative dynamic tire load (Fig. 20)",
-            [("kt z1 / ((m1+m2) g)", history.relative_dynamic_load)],
-            "1",
-        ),
-    ]
-    for ax, (title, lines, unit) in zip(axes, panels):
-        for label, y in lines:
-            ax.plot(t, y, lw=0.7, label=label)
+        ("Road displacement [Fig. 16a]", [("road zr", t, history.road_displacement * 1e3)],
+         "Road displacement (mm)"),
+        (f"Road velocity, mean over {1e3 * window:g} ms [Fig. 16b]",
+         [("road velocity", tv, vr)], "Road velocity (m/s)"),
+        ("Body and wheel displacement [Fig. 17]",
+         [("sprung zs", t, history.sprung_displacement * 1e3),
+          ("unsprung zu", t, history.unsprung_displacement * 1e3)], "Displacement (mm)"),
+        ("Tire and suspension deflection [Fig. 18]",
+         [("tire z1", t, history.tire_deflection * 1e3),
+          ("suspension z2", t, history.suspension_deflection * 1e3)], "Deflection (mm)"),
+        ("Body acceleration [Fig. 19]", [("body", t, history.body_acceleration)],
+         "Body acceleration (m/s²)"),
+        ("Relative dynamic tire load kt z1 / ((m1+m2) g) [Fig. 20]",
+         [("load", t, history.relative_dynamic_load)], "Relative dynamic load (-)"),
+    ]  # fmt: skip
+    for ax, (title, lines, ylabel) in zip(axes, panels):
+        for label, x, y in lines:
+            ax.plot(x, y, lw=0.7, label=label)
         ax.set_title(title, fontsize=9)
-        ax.set_ylabel(f"({unit})")
+        ax.set_ylabel(ylabel)
         ax.grid(True, alpha=0.3)
         if len(lines) > 1:
-            ax.legend(fontsize=8, loc="upper right")
+            ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.0, 1.0))
     for ax in axes[-2:]:
         ax.set_xlabel("Time t (s)")
     return fig
@@ -210,7 +237,7 @@ def monte_carlo_plot(result, z: float = 1.96):
     x = np.arange(len(names))
     mc = np.array([result.rms[n] for n in names])
     se = np.array([result.rms_stderr[n] for n in names])
-    fig = _figure(figsize=(8.0, 4.0), layout="constrained")
+    fig = _figure(figsize=(9.0, 4.2), layout="constrained")
     ax = fig.subplots()
     ratios = [1.0]
     ax.bar(x - 0.2, np.ones_like(mc), 0.4, yerr=z * se / mc, capsize=4, label="Monte Carlo")
@@ -227,12 +254,136 @@ def monte_carlo_plot(result, z: float = 1.96):
     # a ratio chart: zoom on the differences (the axis does not start at 0)
     spread = max(0.05, max(abs(r - 1.0) for r in ratios) + 3 * float(np.max(z * se / mc)))
     ax.set_ylim(1.0 - 1.6 * spread, 1.0 + 1.4 * spread)
-    ax.legend(loc="lower right", fontsize=8)
+    ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)
     ax.set_title(
-        f"{result.runs} runs x {result.duration:g} s, dt = {result.dt:g} s; "
-        f"error bars +/-{z:g} SE; {result.prediction_note}",
+        f"Linearized RMS against Monte Carlo ({result.runs} runs × {result.duration:g} s, "
+        f"dt = {result.dt:g} s; error bars ±{z:g} SE)\n{result.prediction_note}",
         fontsize=8,
     )
+    return fig
+
+
+def force_characteristics_plot(suspension, stroke=None, velocity=None):
+    """The strut's forces: gas spring against deflection, damper against velocity (Figs. 3–5).
+
+    Parameters
+    ----------
+    suspension : HydropneumaticSuspension
+    stroke : float, optional
+        Largest |deflection| shown, m (default: 60 % of the gas-volume limit V0/A).
+    velocity : float, optional
+        Largest |velocity| shown, m/s (default 0.5).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Left: the exact gas law (Eq. 6), its two-term Taylor series (Eq. 18) and the linear
+        term k1 z2, with bump stops if any. Right: the orifice force, the Coulomb friction and
+        their sum (with a damper table if any).
+    """
+    s = suspension
+    zmax = 0.6 * s.gas_limit_deflection if stroke is None else float(stroke)
+    vmax = 0.5 if velocity is None else float(velocity)
+    z = np.linspace(-zmax, zmax, 401)
+    v = np.linspace(-vmax, vmax, 401)
+    k1, k2, _ = s.taylor_coefficients
+    fig = _figure(figsize=(10.0, 4.0), layout="constrained")
+    a, b = fig.subplots(1, 2)
+    a.plot(z * 1e3, s.spring_force(z) / 1e3, label="gas law (Eq. 6)")
+    a.plot(z * 1e3, (k1 * z + k2 * z * z) / 1e3, "--", label="Taylor k1 z + k2 z² (Eq. 18)")
+    a.plot(z * 1e3, k1 * z / 1e3, ":", color="0.4", label="linear k1 z")
+    if s.bump_stop_stiffness > 0:
+        a.plot(z * 1e3, (s.spring_force(z) + s.bump_stop_force(z)) / 1e3, label="gas + stops")
+    a.set_xlabel("Suspension deflection z2 (mm, + compression)")
+    a.set_ylabel("Spring force F_k (kN)")
+    a.set_title("Gas spring force against deflection [Figs. 3–4]", fontsize=9)
+    orifice = np.where(v > 0, s.compression_coefficient, s.rebound_coefficient) * v * np.abs(v)
+    b.plot(v, orifice / 1e3, label="orifice R ż2|ż2| (Eq. 3–5)")
+    if s.friction_force > 0:
+        b.plot(v, s.friction_force * np.sign(v) / 1e3, label="Coulomb Ff sign ż2")
+    if s.damper_table is not None:
+        b.plot(v, s.damper_table.force_at(v) / 1e3, label="damper table")
+    b.plot(v, s.damper_force(v) / 1e3, color="k", lw=1.2, label="total damper force")
+    b.set_xlabel("Suspension velocity ż2 (m/s, + compression)")
+    b.set_ylabel("Damper force F_d (kN)")
+    b.set_title("Damper forces against velocity [Fig. 5]", fontsize=9)
+    for ax in (a, b):
+        ax.grid(True, alpha=0.3)
+        ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)
+    return fig
+
+
+def hysteresis_plot(suspension, amplitudes, frequency, equivalent=None, cycles=1):
+    """Strut force against deflection under a sinusoidal deflection: the loops of Figs. 6–7.
+
+    ``z2 = a sin(2π f t)`` for each amplitude a; the total strut force (gas law, orifice,
+    friction, table and stops as the suspension has them) against z2, and, if ``equivalent``
+    is given, the equivalent linear force ``k (z2 - m) + λ ż2`` over it (dashed).
+
+    Parameters
+    ----------
+    suspension : HydropneumaticSuspension
+    amplitudes : sequence of float
+        Deflection amplitudes, m.
+    frequency : float
+        Frequency f of the deflection, Hz.
+    equivalent : LinearizationResult, optional
+        Its λ (N·s/m) and k (N/m) give the dashed loops.
+    cycles : int, optional
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    s = suspension
+    t = np.linspace(0.0, cycles / frequency, 400 * cycles + 1)
+    w = 2 * math.pi * frequency
+    fig = _figure(figsize=(7.0, 4.2), layout="constrained")
+    ax = fig.subplots()
+    for a in amplitudes:
+        z, v = a * np.sin(w * t), a * w * np.cos(w * t)
+        force = s.spring_force(z) + s.bump_stop_force(z) + s.damper_force(v)
+        (line,) = ax.plot(z * 1e3, force / 1e3, label=f"a = {1e3 * a:g} mm")
+        if equivalent is not None:
+            lin = equivalent.equivalent_stiffness * z + equivalent.equivalent_damping * v
+            ax.plot(z * 1e3, lin / 1e3, "--", color=line.get_color(), lw=0.8)
+    ax.set_xlabel("Suspension deflection z2 (mm, + compression)")
+    ax.set_ylabel("Strut force F (kN)")
+    extra = "; dashed: the equivalent linear force k z2 + λ ż2" if equivalent is not None else ""
+    ax.set_title(f"Strut force loops at f = {frequency:g} Hz [Figs. 6–7]{extra}", fontsize=9)
+    ax.grid(True, alpha=0.3)
+    ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)
+    return fig
+
+
+def iteration_plot(result):
+    """The fixed point's iterates: λ, k and the relative residual per Newton iteration.
+
+    Parameters
+    ----------
+    result : LinearizationResult
+        Its ``history`` of ``(λ, k, residual)``.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    hist = np.array(result.history, dtype=float)
+    it = np.arange(hist.shape[0])
+    fig = _figure(figsize=(10.0, 3.4), layout="constrained")
+    a, b, c = fig.subplots(1, 3)
+    a.plot(it, hist[:, 0] / 1e3, "o-")
+    a.set_ylabel("Equivalent damping λ (kN·s/m)")
+    b.plot(it, hist[:, 1] / 1e3, "o-")
+    b.set_ylabel("Equivalent stiffness k (kN/m)")
+    c.semilogy(it, np.maximum(hist[:, 2], 1e-17), "o-")
+    c.axhline(1e-10, color="0.4", ls=":", lw=0.8)
+    c.set_ylabel("Relative residual (-)")
+    for ax in (a, b, c):
+        ax.set_xlabel("Newton iteration")
+        ax.grid(True, which="both", alpha=0.3)
+    fig.suptitle(f"Statistical linearization, iterate by iterate ({result.spring} spring, "
+                 f"{result.closure} closure); dotted: tol 1e-10", fontsize=9)  # fmt: skip
     return fig
 
 

@@ -96,3 +96,42 @@ def test_documented_accuracy_holds_on_the_validation_grid():
     text = (ROOT / "docs" / "validation.md").read_text(encoding="utf-8")
     table = text[text.index("The accuracy the code claims") :]
     assert "(holds)" in table and "VIOLATED" not in table
+
+
+def test_theory_names_tests_that_exist():
+    """Each formula of docs/theory.md sits beside a test that exists."""
+    text = (ROOT / "docs" / "theory.md").read_text(encoding="utf-8")
+    cited = re.findall(r"`tests/(test_\w+\.py)::(\w+)`", text)
+    assert len(cited) >= 40
+    for file, name in cited:
+        source = (ROOT / "tests" / file).read_text(encoding="utf-8")
+        names = {n.name for n in ast.walk(ast.parse(source)) if isinstance(n, ast.FunctionDef)}
+        assert name in names, f"docs/theory.md cites tests/{file}::{name}, which does not exist"
+
+
+def test_notebooks_are_stored_without_outputs_and_as_generated():
+    """The six notebooks exist, carry no outputs, and are what docs/make_notebooks.py writes."""
+    import json
+
+    sys.path.insert(0, str(ROOT / "docs"))
+    import make_notebooks
+
+    names = sorted(p.stem for p in (ROOT / "notebooks").glob("*.ipynb"))
+    assert names == sorted(make_notebooks.NOTEBOOKS) and len(names) == 6
+    for name, cells in make_notebooks.NOTEBOOKS.items():
+        nb = json.loads((ROOT / "notebooks" / f"{name}.ipynb").read_text(encoding="utf-8"))
+        stored = ["".join(c["source"]) for c in nb["cells"]]
+        assert stored == [c.source for c in cells], f"{name} differs from docs/make_notebooks.py"
+        assert all(not c.get("outputs") for c in nb["cells"] if c["cell_type"] == "code")
+        assert "assert " in stored[-1], f"{name} does not end with its asserts"
+
+
+def test_readme_images_come_from_the_figure_script():
+    """The README's images exist and are the ones docs/make_figures.py writes."""
+    readme = (ROOT / "README.md").read_text(encoding="utf-8")
+    images = re.findall(r"\]\((docs/images/[\w.]+)\)", readme)
+    script = (ROOT / "docs" / "make_figures.py").read_text(encoding="utf-8")
+    assert len(images) >= 2 and "python docs/make_figures.py" in readme
+    for image in images:
+        assert (ROOT / image).is_file(), image
+        assert f'"{pathlib.Path(image).name}"' in script, image

@@ -17,7 +17,16 @@ def test_bode_axes_are_labelled_in_si():
     for ax in axes:
         assert UNIT.search(ax.get_ylabel())
     assert axes[-1].get_xlabel() == "Frequency f (Hz)"
-    assert "m/s² per m" in axes[0].get_ylabel()
+    assert axes[0].get_ylabel() == "Gain |H| (m/s² per m)"
+    assert axes[0].get_title() == "Body acceleration / road"
+    # the phase is wrapped, and is the transfer function's
+    f = axes[5].lines[0].get_xdata()
+    phase = axes[5].lines[0].get_ydata()
+    assert phase.min() >= -180.0 and phase.max() <= 180.0
+    h = CAR.transfer_functions()["body_acceleration"]
+    assert phase[300] == pytest.approx(np.degrees(np.angle(complex(h(2j * np.pi * f[300])))))
+    velocity = axes[7].lines[0].get_ydata()  # the suspension velocity: unwrapped it reached -440
+    assert velocity.min() >= -180.0
     # the plotted magnitude is the transfer function's
     line = axes[0].lines[0]
     f, mag = line.get_xdata(), line.get_ydata()
@@ -30,9 +39,14 @@ def test_psd_plot_has_road_and_responses():
     fig = psd_plot(CAR, road, outputs=["body_acceleration", "tire_deflection"])
     visible = [ax for ax in fig.axes if ax.get_visible()]
     assert len(visible) == 3
-    assert visible[0].get_ylabel() == "PSD (m²/Hz)"
-    assert visible[1].get_ylabel() == "PSD ((m/s²)²/Hz)"
-    assert "One-sided PSDs per Hz" in fig._suptitle.get_text()
+    assert visible[0].get_ylabel() == "Road displacement PSD (m²/Hz)"
+    assert visible[1].get_ylabel() == "Body acceleration PSD ((m/s²)²/Hz)"
+    assert "one-sided per Hz" in fig._suptitle.get_text()
+    from suspension_tf.spectra import response_psd
+
+    f = visible[2].lines[0].get_xdata()
+    assert np.allclose(visible[2].lines[0].get_ydata(),
+                       response_psd(CAR, road, f)["tire_deflection"], rtol=1e-12)  # fmt: skip
     for ax in visible:
         assert ax.get_xlabel() == "Frequency f (Hz)"
 
@@ -46,8 +60,16 @@ def test_time_history_and_monte_carlo_plots():
     hist = time_history(susp, duration=1.0, transient=0.2)
     fig = time_history_plot(hist)
     assert len(fig.axes) == 6
-    assert [ax.get_ylabel() for ax in fig.axes] == ["(mm)", "(m/s)", "(mm)", "(mm)", "(m/s²)",
-                                                    "(1)"]  # fmt: skip
+    assert [ax.get_ylabel() for ax in fig.axes] == [
+        "Road displacement (mm)", "Road velocity (m/s)", "Displacement (mm)", "Deflection (mm)",
+        "Body acceleration (m/s²)", "Relative dynamic load (-)"]  # fmt: skip
+    # the road velocity is the 10 ms mean (the displacement's change over the window), not the
+    # raw sampled white noise
+    tv, vr = fig.axes[1].lines[0].get_xdata(), fig.axes[1].lines[0].get_ydata()
+    zr, dt = hist.road_displacement, hist.time[1] - hist.time[0]
+    assert vr[3] == pytest.approx((zr[40] - zr[30]) / (10 * dt), rel=1e-12)
+    assert tv.size == (hist.time.size - 1) // 10
+    assert np.std(vr) < 0.5 * np.std(hist.road_velocity)
     assert fig.axes[-1].get_xlabel() == "Time t (s)"
     # the plotted road is the history's, in mm
     assert abs(fig.axes[0].lines[0].get_ydata()[5] - hist.road_displacement[5] * 1e3) < 1e-12
@@ -94,3 +116,61 @@ def test_study_plots_label_and_plot_the_data():
     # legends sit outside the axes (right of them), not over the data
     for ax in (a, b):
         assert ax.get_legend()._bbox_to_anchor.x0 > ax.get_window_extent().x1 - 1
+
+
+def test_force_characteristics_plot_draws_the_element_forces():
+    from suspension_tf import HydropneumaticSuspension
+    from suspension_tf.plots import force_characteristics_plot
+
+    s = HydropneumaticSuspension.paper(friction_force=400.0)
+    fig = force_characteristics_plot(s)
+    a, b = fig.axes[:2]
+    assert a.get_xlabel() == "Suspension deflection z2 (mm, + compression)"
+    assert a.get_ylabel() == "Spring force F_k (kN)"
+    assert b.get_ylabel() == "Damper force F_d (kN)"
+    z = a.lines[0].get_xdata() / 1e3
+    assert np.allclose(a.lines[0].get_ydata(), s.spring_force(z) / 1e3, rtol=1e-12)
+    k1, k2, _ = s.taylor_coefficients
+    assert np.allclose(a.lines[1].get_ydata(), (k1 * z + k2 * z * z) / 1e3, rtol=1e-12)
+    v = b.lines[-1].get_xdata()
+    total = s.hydraulic_damping * v * np.abs(v) + 400.0 * np.sign(v)
+    assert np.allclose(b.lines[-1].get_ydata(), total / 1e3, rtol=1e-12)
+    assert [t.get_text() for t in b.get_legend().get_texts()][-1] == "total damper force"
+    for ax in (a, b):
+        assert ax.get_legend()._bbox_to_anchor.x0 > ax.get_window_extent().x1 - 1
+
+
+def test_hysteresis_plot_loops_and_equivalent():
+    from suspension_tf import HydropneumaticSuspension, linearize
+    from suspension_tf.plots import hysteresis_plot
+
+    s = HydropneumaticSuspension.paper()
+    res = linearize(s)
+    fig = hysteresis_plot(s, [0.01, 0.02], 1.5, equivalent=res)
+    ax = fig.axes[0]
+    assert ax.get_ylabel() == "Strut force F (kN)" and "Figs. 6–7" in ax.get_title()
+    assert len(ax.lines) == 4
+    z, f = ax.lines[2].get_xdata() / 1e3, ax.lines[2].get_ydata() * 1e3  # a = 20 mm, nonlinear
+    t = np.linspace(0, 1 / 1.5, z.size)
+    v = 0.02 * 2 * np.pi * 1.5 * np.cos(2 * np.pi * 1.5 * t)
+    assert np.allclose(f, s.spring_force(z) + s.damper_force(v), rtol=1e-10)
+    # the dissipated energy per cycle (the loop's area) of the orifice: (8/3) R a³ ω²
+    area = np.trapezoid(f, z)  # ∮ F dz = ∫ F ż dt
+    w = 2 * np.pi * 1.5
+    assert area == pytest.approx(8 / 3 * s.hydraulic_damping * 0.02**3 * w**2, rel=2e-3)
+    lin = ax.lines[3].get_ydata() * 1e3
+    assert np.allclose(lin, res.equivalent_stiffness * z + res.equivalent_damping * v)
+
+
+def test_iteration_plot_shows_the_history():
+    from suspension_tf import HydropneumaticSuspension, linearize
+    from suspension_tf.plots import iteration_plot
+
+    res = linearize(HydropneumaticSuspension.paper())
+    fig = iteration_plot(res)
+    a, b, c = fig.axes[:3]
+    hist = np.array(res.history)
+    assert np.allclose(a.lines[0].get_ydata(), hist[:, 0] / 1e3)
+    assert np.allclose(b.lines[0].get_ydata(), hist[:, 1] / 1e3)
+    assert c.get_yscale() == "log" and c.get_ylabel() == "Relative residual (-)"
+    assert a.get_xlabel() == "Newton iteration"

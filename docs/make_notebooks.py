@@ -1,0 +1,544 @@
+"""Write the six notebooks of notebooks/ (without outputs) from the cells below.
+
+Run:  python docs/make_notebooks.py
+
+The notebooks are the product's narrative: each says what the paper does, computes it, and ends
+with asserts on the claims its text makes, so that CI (which runs them through the README's test
+command, nbmake) fails when a claim stops being true. The Monte Carlo parts run short unless
+SUSPENSION_TF_FULL=1 is set (see the README). Editing a notebook in Jupyter is fine too; this
+script is how they were made, and regenerating overwrites such edits.
+"""
+
+from __future__ import annotations
+
+import pathlib
+
+import nbformat
+
+OUT = pathlib.Path(__file__).resolve().parents[1] / "notebooks"
+SETUP = """%matplotlib inline
+import warnings
+import numpy as np
+import suspension_tf as st
+warnings.simplefilter("ignore", st.SuspensionTFWarning)  # the cases below are in range
+"""
+
+
+def md(text):
+    return nbformat.v4.new_markdown_cell(text.strip())
+
+
+def code(text):
+    return nbformat.v4.new_code_cell(text.strip())
+
+
+NOTEBOOKS = {}
+
+NOTEBOOKS["01_quickstart"] = [
+    md("""
+# Quickstart: the paper's heavy vehicle on an ISO 8608 class C road
+
+Zhang, Cao & Ruan (2018) replace each nonlinearity of a hydropneumatic strut (gas spring,
+quadratic orifice, Coulomb friction) by its Gaussian equivalent and iterate to a fixed point. Here
+that takes one call. The vehicle is the paper's Table 2 (sprung mass 3250 kg, unsprung 650 kg:
+the table swaps the labels, docs/errata.md E2); the road is ISO 8608 class C at 20 m/s, with the
+ISO one-sided spatial PSD (the paper's Eq. 31 doubles it, errata E11).
+"""),
+    code(
+        SETUP
+        + """
+susp = st.HydropneumaticSuspension.paper()
+road = st.ISO8608Road("C", speed=20.0)
+res = st.linearize(susp, road)
+print(f"equivalent damping   lambda = {res.equivalent_damping:9.0f} N*s/m")
+print(f"equivalent stiffness k      = {res.equivalent_stiffness:9.0f} N/m")
+print(f"mean deflection      m_z2   = {res.mean_deflection * 1e3:9.3f} mm (the strut rides extended)")
+print(f"damping ratio xi_e = {res.damping_ratio:.3f}, frequency ratio gamma = {res.frequency_ratio:.3f}")
+for name, value in res.rms.items():
+    print(f"  RMS {name:28s} {value:.4g}")
+"""
+    ),
+    md("""
+### What the numbers mean
+
+**Comfort.** ISO 2631-1 weights the vertical acceleration with Wk before its RMS is compared
+with the reactions of its Annex C. **Road holding.** The relative dynamic tire load is the
+dynamic tire force over the static load; below −1 the tire would leave the road, which a
+Gaussian response does a fraction of the time. **Rattle space.** The deflection's RMS, and the
+rate at which a given stroke is hit (Rice's formula), size the bump stops.
+"""),
+    code("""
+from suspension_tf.weighting import comfort_reaction
+aw = res.rms["weighted_body_acceleration"]
+print(f"Wk-weighted acceleration {aw:.3f} m/s^2: {comfort_reaction(aw)}")
+print(f"tire lift-off probability {res.lift_off_probability:.2e}")
+stroke = st.linearize(susp, road, stroke=0.03)
+print(f"a 30 mm stroke is hit {stroke.bump_stop_rate:.3g} times per km")
+"""),
+    md("""
+The RMS values come from closed forms of the equivalent linear system; the Lyapunov equation and
+numerical quadrature of the PSD give the same numbers:
+"""),
+    code("""
+methods = {m: res.car.rms(road, method=m) for m in ("lyapunov", "james", "quadrature")}
+for name in st.RESPONSES:
+    print(f"{name:24s}" + "".join(f"{methods[m][name]:14.8g}" for m in methods))
+"""),
+    md("""
+### Claims of this notebook
+The fixed point converges to 1e-10; the damping ratio is about 0.51 (the paper's Section VI
+works at 0.3–0.5); the three RMS methods agree to 1e-8; the ride is "fairly uncomfortable to
+uncomfortable" by ISO 2631-1 Annex C; the tire stays on the road (lift-off below 1e-3).
+"""),
+    code("""
+assert res.converged and res.residual < 1e-10
+assert 0.50 < res.damping_ratio < 0.53
+for name in st.RESPONSES:
+    ref = methods["lyapunov"][name]
+    assert all(abs(methods[m][name] / ref - 1) < 1e-8 for m in methods), name
+assert comfort_reaction(aw) == "fairly uncomfortable to uncomfortable"
+assert res.lift_off_probability < 1e-3
+"""),
+]
+
+NOTEBOOKS["02_nonlinear_characteristics"] = [
+    md("""
+# The strut's nonlinear forces (Figs. 3–7)
+
+The paper's strut force is the sum of three elements of the deflection z2 = zu − zs (positive in
+compression) and its velocity: the gas spring `F_k = [(V0/(V0 − A z2))^n − 1] m2 g` (Eq. 6), the
+orifice `R ż2|ż2|` (Eq. 3–5) and the seals' Coulomb friction `Ff sign(ż2)`. Figures 3–5 draw
+them; Figs. 6–7 the force over a sinusoidal deflection (its loops). The paper's vehicle, with
+Ff = 500 N here to show the friction.
+"""),
+    code(
+        SETUP
+        + """
+from suspension_tf.plots import force_characteristics_plot, hysteresis_plot
+susp = st.HydropneumaticSuspension.paper(friction_force=500.0)
+force_characteristics_plot(susp)
+"""
+    ),
+    md("""
+The gas spring stiffens in compression: the two-term Taylor series the paper linearizes
+(Eq. 18) follows it closely only over small strokes.
+"""),
+    code("""
+z = np.linspace(-0.06, 0.06, 1201)
+k1, k2, _ = susp.taylor_coefficients
+rel = np.abs((k1 * z + k2 * z**2) / susp.spring_force(z) - 1)
+within = np.min(np.abs(z[rel > 0.01]))
+print(f"Taylor within 1 % of the gas law for |z2| < {within * 1e3:.1f} mm")
+print(f"F_k(+40 mm) = {susp.spring_force(0.04):.0f} N, -F_k(-40 mm) = {-susp.spring_force(-0.04):.0f} N")
+"""),
+    md("""
+### Force loops under a sinusoidal deflection (Figs. 6–7)
+
+`z2 = a sin(2π f t)`. The orifice dissipates `(8/3) R a³ ω²` per cycle and an equivalent
+linear damper `π λ a² ω`: they agree at one amplitude only, `a = 3π λ / (8 R ω)`, which is why
+statistical linearization weights the amplitudes by their probability. Dashed: the equivalent
+linear force of the class C road's linearization.
+"""),
+    code("""
+road = st.ISO8608Road("C", speed=20.0)
+res = st.linearize(susp, road)
+hysteresis_plot(susp, [0.005, 0.01, 0.02], 1.5, equivalent=res)
+"""),
+    md("""
+At a higher frequency the orifice force (quadratic in the velocity) fattens the loops:
+"""),
+    code("""
+hysteresis_plot(susp, [0.005, 0.01, 0.02], 3.0, equivalent=res)
+"""),
+    code("""
+w = 2 * np.pi * 1.5
+lam2 = res.hydraulic_equivalent_damping
+a_eq = 3 * np.pi * lam2 / (8 * susp.hydraulic_damping * w)
+t = np.linspace(0, 1 / 1.5, 4001)
+def orifice_work(a):
+    v = a * w * np.cos(w * t)
+    return np.trapezoid(susp.hydraulic_damping * v * np.abs(v) * v, t)
+print(f"equal dissipation at a = {a_eq * 1e3:.2f} mm")
+"""),
+    md("""
+### Claims of this notebook
+The Taylor series is within 1 % of the gas law only for strokes below about 14 mm; the gas
+spring pushes harder in compression than it pulls in extension; the orifice's dissipation per
+cycle is `(8/3) R a³ ω²` and equals the equivalent damper's `π λ2 a² ω` at `a = 3π λ2/(8 R ω)`.
+"""),
+    code("""
+assert 0.012 < within < 0.016
+assert susp.spring_force(0.04) > -susp.spring_force(-0.04)
+for a in (0.005, 0.02):
+    assert abs(orifice_work(a) / (8 / 3 * susp.hydraulic_damping * a**3 * w**2) - 1) < 1e-6
+assert abs(orifice_work(a_eq) / (np.pi * lam2 * a_eq**2 * w) - 1) < 1e-6
+"""),
+]
+
+NOTEBOOKS["03_transfer_functions_and_psd"] = [
+    md("""
+# Transfer functions and PSDs of the equivalent linear car (Eq. 24–31)
+
+Once linearized, the quarter car is linear (Eq. 24): its transfer functions from the road
+displacement (Eq. 25–26) and the road's PSD give every response's PSD (Eq. 30) and RMS
+(Eq. 31). The PSDs here are ISO 8608 one-sided, per Hz, temporal (the spatial PSD Gd(n) times
+1/v at f = v n).
+"""),
+    code(
+        SETUP
+        + """
+from suspension_tf.plots import bode_plot, psd_plot
+road = st.ISO8608Road("C", speed=20.0)
+res = st.linearize(st.HydropneumaticSuspension.paper(), road)
+car = res.car
+bode_plot(car)
+"""
+    ),
+    code("""
+psd_plot(car, road)
+"""),
+    md("""
+The coupled modes of the equivalent car, and what the gains do at their ends: the suspension
+deflection vanishes at low frequency (the car follows the road), the tire deflection tends to
+the road itself above the wheel hop (the wheel no longer follows), and the body acceleration's
+gain peaks between the two modes (the wheel hop is damped at 0.7, so its own peak is broad).
+"""),
+    code("""
+(fb, zb), (fw, zw) = car.modes()
+print(f"body {fb:.3f} Hz (damping ratio {zb:.3f}), wheel hop {fw:.3f} Hz (damping ratio {zw:.3f})")
+f = np.logspace(-1, 2, 3001)
+h = car.transfer_functions()
+gain = {n: np.abs([complex(h[n](2j * np.pi * x)) for x in f]) for n in st.RESPONSES}
+acc_peak = f[np.argmax(gain["body_acceleration"])]
+print(f"at 0.1 Hz: suspension deflection gain {gain['suspension_deflection'][0]:.4f}; "
+      f"at 100 Hz: tire deflection gain {gain['tire_deflection'][-1]:.4f}; "
+      f"body acceleration gain peaks at {acc_peak:.2f} Hz")
+"""),
+    md("""
+### The RMS three ways, and the convention of Eq. 31
+
+The RMS follows from the Lyapunov equation, from the James integral table (closed form per
+order) and from quadrature of the PSD. Eq. 31 as printed integrates a one-sided PSD over
+(−∞, ∞): every variance doubles (errata E11); `convention="paper"` reproduces it.
+"""),
+    code("""
+rms = {m: car.rms(road, method=m) for m in ("lyapunov", "james", "quadrature")}
+paper = car.rms(st.ISO8608Road("C", speed=20.0, convention="paper"))
+for n in st.RESPONSES:
+    print(f"{n:24s} " + " ".join(f"{rms[m][n]:.8g}" for m in rms) + f"   paper's Eq. 31: x{paper[n] / rms['lyapunov'][n]:.4f}")
+"""),
+    md("""
+### Claims of this notebook
+The three RMS methods agree to 1e-8; Eq. 31 as printed multiplies every RMS by √2; the
+suspension deflection's gain is below 0.05 at 0.1 Hz, the tire deflection's within 1 % of 1 at
+100 Hz, and the body acceleration's peaks between the body and the wheel-hop modes.
+"""),
+    code("""
+for n in st.RESPONSES:
+    assert abs(rms["james"][n] / rms["lyapunov"][n] - 1) < 1e-8
+    assert abs(rms["quadrature"][n] / rms["lyapunov"][n] - 1) < 1e-8
+    assert abs(paper[n] / rms["lyapunov"][n] - np.sqrt(2)) < 1e-10
+assert gain["suspension_deflection"][0] < 0.05
+assert abs(gain["tire_deflection"][-1] - 1) < 0.01
+assert fb < acc_peak < fw
+"""),
+]
+
+NOTEBOOKS["04_statistical_linearization"] = [
+    md("""
+# The fixed point, step by step (Section IV, Figs. 8–9)
+
+Each nonlinearity is replaced by its Gaussian equivalent: `λ2 = sqrt(8/π) R σ_ż2`,
+`λ3 = sqrt(2/π) Ff/σ_ż2`, and for the Taylor spring `k = sqrt(k1² − 4 k2² σ_z2²)` with the mean
+deflection that makes the expected spring force zero (Eq. 20–22). The variances come from the
+linear car, which depends on λ and k: a fixed point. suspension_tf solves it by Newton's method
+on (log λ, log k).
+"""),
+    code(
+        SETUP
+        + """
+from suspension_tf.plots import iteration_plot
+susp = st.HydropneumaticSuspension.paper(friction_force=500.0)
+road = st.ISO8608Road("C", speed=20.0)
+res = st.linearize(susp, road)
+for i, (lam, k, r) in enumerate(res.history):
+    print(f"iteration {i}: lambda = {lam:10.1f} N*s/m, k = {k:9.0f} N/m, residual {r:.2e}")
+iteration_plot(res)
+"""
+    ),
+    md("""
+### Taylor spring against the full gas law
+
+The full gas law (`spring="gaussian"`: `k = E[F_k']` by Gauss–Hermite quadrature) stiffens with
+the stroke, the two-term Taylor spring softens: errata E21.
+"""),
+    code("""
+for spring in ("taylor", "gaussian"):
+    ks = [st.linearize(susp, st.ISO8608Road(c, speed=20.0), spring=spring).equivalent_stiffness
+          for c in "ABCDE"]
+    print(spring, [f"{k / 1e3:.1f}" for k in ks], "kN/m for classes A-E")
+taylor = [st.linearize(susp, st.ISO8608Road(c), spring="taylor").equivalent_stiffness for c in "ABCDE"]
+gas = [st.linearize(susp, st.ISO8608Road(c), spring="gaussian").equivalent_stiffness for c in "ABCDE"]
+"""),
+    md("""
+### Where the method has no answer
+
+The Taylor spring has no real equivalent stiffness once σ_z2 exceeds k1/(2 k2); the full gas
+law runs out of gas volume. Each is its own exception, with the numbers:
+"""),
+    code("""
+small = st.HydropneumaticSuspension.paper(gas_volume=4e-4)
+for spring in ("taylor", "gaussian"):
+    try:
+        st.linearize(small, st.ISO8608Road("E"), spring=spring)
+    except st.LinearizationError as exc:
+        print(f"{spring}: {type(exc).__name__}: {str(exc)[:160]}...")
+        last_error = exc
+"""),
+    md("""
+### Fig. 8: the friction's share of the damping; Fig. 9: the stiffness against roughness
+
+The paper's Fig. 8 uses a shortcut (σ from a linear car at ξe = 0.3, γ = 0.2, and S0 in the
+wrong units: errata E20); here the closed loop, with the white road the paper's Fig. 8 assumes.
+"""),
+    code("""
+from suspension_tf.plots import friction_share_plot, stiffness_plot
+from suspension_tf.studies import friction_share, stiffness_study
+share = friction_share(roughness=np.geomspace(1e-6, 1e-2, 25))
+friction_share_plot(share)
+"""),
+    code("""
+sty = stiffness_study(roughness=np.geomspace(1e-6, 1e-3, 13))
+stiffness_plot(sty)
+"""),
+    md("""
+### Beyond the paper: the non-Gaussian closure
+
+The paper's Gaussian velocity makes the damper too strong: on its own vehicle the deflection
+comes out 5 % low against Monte Carlo (docs/validation.md). `closure="non-gaussian"` uses the
+velocity's and the deflection's actual shape (fitted, semi-empirical):
+"""),
+    code("""
+import json, pathlib
+grid = json.loads(pathlib.Path("../docs/validation_grid.json").read_text())
+ref = grid["designs"][0]   # the paper's car, class C, 20 m/s, Monte Carlo
+paper = st.HydropneumaticSuspension.paper()
+g = st.linearize(paper, road)
+ng = st.linearize(paper, road, closure="non-gaussian")
+for n in ("suspension_deflection", "suspension_velocity"):
+    print(f"{n}: Gaussian {100 * (g.rms[n] / ref['rms'][n] - 1):+.2f} %, "
+          f"non-Gaussian {100 * (ng.rms[n] / ref['rms'][n] - 1):+.2f} % of Monte Carlo")
+"""),
+    md("""
+### Claims of this notebook
+Newton converges in at most 4 iterations to 1e-10; the Taylor stiffness falls and the gas-law
+stiffness rises with roughness; a 0.4 L gas volume on a class E road has no Gaussian-spring
+solution; the friction's share falls with roughness; the stiffness grows with the load; the
+non-Gaussian closure puts the deflection within 1 % of Monte Carlo where the paper's is 5 % low.
+"""),
+    code("""
+assert res.converged and res.iterations <= 4 and res.residual < 1e-10
+assert all(np.diff(taylor) < 0) and all(np.diff(gas) > 0)
+assert isinstance(last_error, st.GasVolumeExhaustedError)
+assert np.all(np.diff(share.share, axis=1) < 0)
+assert np.all(np.diff(sty.stiffness, axis=0) > 0)
+n = "suspension_deflection"
+assert abs(ng.rms[n] / ref["rms"][n] - 1) < 0.01 and g.rms[n] / ref["rms"][n] - 1 < -0.04
+"""),
+]
+
+NOTEBOOKS["05_design_study"] = [
+    md("""
+# Design studies (Figs. 10–15, Section VI)
+
+**A change of vehicle.** Figs. 10–15 of the paper are drawn for the dimensionless car of its
+Table 1: ωt = 60 rad/s, μ from 6 to 18, class C at 40 km/h, the damping ratio ξe and the
+frequency ratio γ varied directly (no strut). The first part of this notebook uses that car; the
+sweep and the match at the end go back to the paper's strut (Table 2).
+"""),
+    code(
+        SETUP
+        + """
+from suspension_tf.plots import design_chart_plot
+from suspension_tf.studies import design_chart
+by_xi = design_chart(damping_ratio=np.linspace(0.05, 1.0, 96))
+by_gamma = design_chart(frequency_ratio=np.linspace(0.05, 0.6, 111))
+print(by_xi.road.describe())
+design_chart_plot(by_xi, "relative_dynamic_load", "damping_ratio")
+"""
+    ),
+    code("""
+design_chart_plot(by_gamma, "relative_dynamic_load", "frequency_ratio")
+"""),
+    code("""
+design_chart_plot(by_xi, "body_acceleration", "damping_ratio")
+"""),
+    code("""
+design_chart_plot(by_gamma, "body_acceleration", "frequency_ratio")
+"""),
+    code("""
+design_chart_plot(by_xi, "suspension_deflection", "damping_ratio")
+"""),
+    code("""
+design_chart_plot(by_gamma, "suspension_deflection", "frequency_ratio")
+"""),
+    md("""
+The paper's design rule: the dynamic tire load is smallest near ξe ≈ 0.3–0.5 and γ ≈ 0.1–0.2.
+"""),
+    code("""
+x, y = by_xi.curve("relative_dynamic_load", "damping_ratio", frequency_ratio=0.2, mass_ratio=10.0)
+best_xi = x[np.argmin(y)]
+x, y = by_gamma.curve("relative_dynamic_load", "frequency_ratio", damping_ratio=0.3, mass_ratio=10.0)
+best_gamma = x[np.argmin(y)]
+print(f"smallest dynamic load at xi_e = {best_xi:.2f} (gamma 0.2) and gamma = {best_gamma:.3f} (xi_e 0.3)")
+"""),
+    md("""
+### Back to the paper's strut: a sweep and a design match
+
+A sweep over the orifice coefficient R and the gas volume V0 (the paper's Table 2 vehicle, class C
+at 20 m/s), with comfort (Wk-weighted acceleration) and road holding beside each other; then the
+R and V0 that give a target ξe and γ.
+"""),
+    code("""
+sweep = st.sweep({"hydraulic_damping": np.linspace(0.6e5, 4e5, 30), "gas_volume": [1.5e-3, 2e-3, 3e-3]})
+from matplotlib.figure import Figure
+fig = Figure(figsize=(7, 3.8), layout="constrained"); ax = fig.subplots()
+for j, v0 in enumerate([1.5e-3, 2e-3, 3e-3]):
+    ax.plot(sweep.grid("weighted_body_acceleration")[:, j], sweep.grid("relative_dynamic_load")[:, j],
+            "o-", ms=3, label=f"V0 = {v0 * 1e3:g} L")
+ax.set_xlabel("Wk-weighted body acceleration RMS (m/s²)")
+ax.set_ylabel("Relative dynamic tire load RMS (-)")
+ax.set_title("Comfort against road holding as R varies (arrows of R increase to the right)", fontsize=9)
+ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0)); ax.grid(alpha=0.3)
+fig
+"""),
+    code("""
+from suspension_tf.design import match
+design = match(st.HydropneumaticSuspension.paper(), st.ISO8608Road("C"), damping_ratio=0.35,
+               frequency_ratio=0.25)
+check = st.linearize(design, st.ISO8608Road("C"))
+print(f"R = {design.hydraulic_damping:.4g} N*s^2/m^2, V0 = {design.gas_volume * 1e3:.3f} L:"
+      f" xi_e = {check.damping_ratio:.6f}, gamma = {check.frequency_ratio:.6f}")
+"""),
+    md("""
+### Claims of this notebook
+The dynamic tire load is smallest at ξe in 0.3–0.5 and γ in 0.1–0.2 (the paper's rule); on the
+paper's strut a larger V0 (a softer spring) lowers the weighted acceleration at every R of the
+sweep; the match hits its targets to 1e-6.
+"""),
+    code("""
+assert 0.3 <= best_xi <= 0.5 and 0.1 <= best_gamma <= 0.2
+aw = sweep.grid("weighted_body_acceleration")
+assert np.all(aw[:, 2] < aw[:, 0])
+assert abs(check.damping_ratio - 0.35) < 1e-6 and abs(check.frequency_ratio - 0.25) < 1e-6
+"""),
+]
+
+NOTEBOOKS["06_monte_carlo_validation"] = [
+    md("""
+# Monte Carlo validation (Figs. 16–20, and what the paper does not do)
+
+The paper shows time histories of its linear model (Figs. 16–20) but never checks the
+linearization against the nonlinear one. Here the nonlinear quarter car (exact gas law,
+orifice, friction) runs in time on ISO 8608 road realisations, and its ensemble RMS values,
+with standard errors, stand beside the linearization. The runs are short unless
+`SUSPENSION_TF_FULL=1` is set; docs/validation.md has the full-length grid.
+"""),
+    code(
+        SETUP
+        + """
+import os
+from suspension_tf.simulation import simulate, time_history, check_time_step
+from suspension_tf.plots import time_history_plot, monte_carlo_plot
+FULL = os.environ.get("SUSPENSION_TF_FULL") == "1"
+RUNS, DURATION = (256, 300.0) if FULL else (32, 60.0)
+susp = st.HydropneumaticSuspension.paper()
+road = st.ISO8608Road("C", speed=20.0)
+print(f"{road.describe()}; {RUNS} runs x {DURATION:g} s")
+"""
+    ),
+    md("""
+### Time histories of one run (Figs. 16–20)
+
+The nonlinear model's, where the paper plots its linear model's. The road velocity is shown as
+its mean over 10 ms: the sampled white-noise velocity itself is a solid block.
+"""),
+    code("""
+time_history_plot(time_history(susp, road, duration=10.0, seed=1))
+"""),
+    md("""
+### Monte Carlo against the linearization: the paper's closure and the non-Gaussian one
+"""),
+    code("""
+mc = simulate(susp, road, duration=DURATION, runs=RUNS, seed=2026)
+print(f"{mc.steps_per_second:.3g} trajectory-steps/s")
+monte_carlo_plot(mc)
+"""),
+    code("""
+ng = st.linearize(susp, road, closure="non-gaussian")
+g = st.linearize(susp, road)
+print(f"{'response':24s} {'Monte Carlo':>12s} {'SE %':>6s} {'Gaussian %':>11s} {'non-Gaussian %':>15s}")
+for n in st.RESPONSES:
+    se = 100 * mc.rms_stderr[n] / mc.rms[n]
+    print(f"{n:24s} {mc.rms[n]:12.5g} {se:6.2f} {100 * (g.rms[n] / mc.rms[n] - 1):+11.2f} "
+          f"{100 * (ng.rms[n] / mc.rms[n] - 1):+15.2f}")
+"""),
+    md("""
+### The simulator itself: a linear car against its Lyapunov RMS
+
+Road, integrator and statistics together: a linear car's Monte Carlo must match the Lyapunov
+RMS within its standard errors.
+"""),
+    code("""
+car = st.QuarterCar(sprung_mass=3250.0, unsprung_mass=650.0, tire_stiffness=7.8e5,
+                    stiffness=2.7e5, damping=3.0e4)
+zscores = {}
+for model in ("filtered", "white"):
+    m = simulate(car, st.ISO8608Road("C", model=model), duration=DURATION, runs=RUNS, seed=7)
+    zscores[model] = {n: (m.rms[n] - m.prediction[n]) / m.rms_stderr[n] for n in st.RESPONSES}
+    print(model, {n: round(v, 2) for n, v in zscores[model].items()})
+"""),
+    md("""
+### Integrator error: dt against dt/2 on the same road paths
+"""),
+    code("""
+c = check_time_step(susp, road, dt=1e-3, duration=30.0, runs=4)
+for n in st.RESPONSES:
+    print(f"{n:24s} {100 * c.relative_difference[n]:+.4f} % +/- {100 * c.stderr[n]:.4f} %")
+"""),
+    md("""
+### Claims of this notebook
+The paper's closure is 4–7 % low on the deflection and its velocity; the non-Gaussian closure is
+within 2 % (plus three standard errors) on every response; the linear car's Monte Carlo matches
+Lyapunov within 4 standard errors (ten numbers: 3 would fail by chance too often); halving dt
+moves no RMS by more than 0.2 %.
+"""),
+    code("""
+for n in ("suspension_deflection", "suspension_velocity"):
+    assert -0.07 < g.rms[n] / mc.rms[n] - 1 < -0.04, n
+for n in st.RESPONSES:
+    assert abs(ng.rms[n] / mc.rms[n] - 1) < 0.02 + 3 * mc.rms_stderr[n] / mc.rms[n], n
+assert all(abs(z) < 4 for zs in zscores.values() for z in zs.values())
+assert all(abs(v) < 0.002 for v in c.relative_difference.values())
+"""),
+]
+
+
+def main():
+    OUT.mkdir(exist_ok=True)
+    for name, cells in NOTEBOOKS.items():
+        nb = nbformat.v4.new_notebook()
+        nb.cells = cells
+        nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3",
+                                     "language": "python"}  # fmt: skip
+        nbformat.write(nb, OUT / f"{name}.ipynb")
+        print(f"wrote notebooks/{name}.ipynb")
+    for old in ("monte_carlo_validation.ipynb",):
+        path = OUT / old
+        if path.exists():
+            path.unlink()
+            print(f"removed notebooks/{old} (now 06_monte_carlo_validation)")
+
+
+if __name__ == "__main__":
+    main()
