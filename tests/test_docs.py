@@ -135,3 +135,20 @@ def test_readme_images_come_from_the_figure_script():
     for image in images:
         assert (ROOT / image).is_file(), image
         assert f'"{pathlib.Path(image).name}"' in script, image
+
+
+def test_readme_python_example_runs(capsys):
+    """The README's Python block runs as printed."""
+    import warnings
+
+    readme = (ROOT / "README.md").read_text(encoding="utf-8")
+    block = re.search(r"## In Python\n\n```python\n(.*?)```", readme, re.S).group(1)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        namespace = {}
+        exec(compile(block, "README.md", "exec"), namespace)
+    assert namespace["res"].converged and namespace["table"].shape == (3, 2)
+    import suspension_tf as st
+
+    check = st.linearize(namespace["design"], namespace["road"])
+    assert abs(check.damping_ratio - 0.35) < 1e-8 and abs(check.frequency_ratio - 0.25) < 1e-8
