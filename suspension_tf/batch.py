@@ -445,8 +445,7 @@ def linearize_batch(
         return evaluate(sub, None if classes is None else classes[lo:hi], *args,
                         closure=closure, table=damper_table)[0]  # fmt: skip
 
-    parts = _map_chunks(chunk, bounds, executor, progress, unit="design")
-    cols = {k: np.concatenate([p[k] for p in parts]) for k in parts[0]}
+    cols = _map_chunks(chunk, bounds, executor, progress, unit="design")
     return BatchResult(cols, tuple(shape), opts)
 
 
@@ -461,23 +460,38 @@ def _check_chunk(chunk_size):
 
 
 def _map_chunks(fn, bounds, executor, progress, unit):
+    """Run ``fn(lo, hi)`` over the chunks and assemble their columns into one dict of arrays.
+
+    Each chunk's columns are copied into preallocated arrays as the chunk arrives and then
+    dropped, so the peak memory is the result plus one chunk (not the result twice, as a
+    concatenation of all the parts would need).
+    """
     total = bounds[-1][1] - bounds[0][0]
     bar = progress_bar(total=total, enabled=progress, unit=unit, auto_min=10 * (bounds[0][1] -
                        bounds[0][0]) if len(bounds) > 10 else None)  # fmt: skip
+    start = bounds[0][0]
+    cols = {}
+
+    def put(lo, hi, part):
+        if not cols:
+            for k, v in part.items():
+                dtype = np.asarray(v).dtype
+                # fixed-width strings would truncate a later chunk's longer ones
+                cols[k] = np.empty(total, dtype=object if dtype.kind in "US" else dtype)
+        for k, v in part.items():
+            cols[k][lo - start : hi - start] = v
+        bar.update(hi - lo)
+
     try:
         if executor is None:
-            out = []
             for lo, hi in bounds:
-                out.append(fn(lo, hi))
-                bar.update(hi - lo)
-            return out
-        futures = {executor.submit(fn, lo, hi): i for i, (lo, hi) in enumerate(bounds)}
-        out = [None] * len(bounds)
-        for fut in concurrent.futures.as_completed(futures):
-            i = futures[fut]
-            out[i] = fut.result()
-            bar.update(bounds[i][1] - bounds[i][0])
-        return out
+                put(lo, hi, fn(lo, hi))
+        else:
+            futures = {executor.submit(fn, lo, hi): (lo, hi) for lo, hi in bounds}
+            for fut in concurrent.futures.as_completed(futures):
+                lo, hi = futures.pop(fut)
+                put(lo, hi, fut.result())
+        return cols
     finally:
         bar.close()
 
@@ -574,8 +588,7 @@ def sweep(grid: dict, *, chunk_size: int = 50_000, executor=None, progress=None,
         params = {name: col[i] for name, col, i in zip(names, columns, idx)}
         return _sweep_chunk(params, stroke, options)
 
-    parts = _map_chunks(chunk, bounds, executor, progress, unit="design")
-    cols = {k: np.concatenate([p[k] for p in parts]) for k in parts[0]}
+    cols = _map_chunks(chunk, bounds, executor, progress, unit="design")
     opts = {
         "spring": options["spring"],
         "model": options.get("model", "filtered"),
