@@ -12,24 +12,15 @@ from __future__ import annotations
 import math
 import textwrap
 
-from .batch import UNITS
+from .batch import INPUT_UNITS, UNITS
+from .evaluation import STRUT_FIELDS, SUSPENSION_FIELDS
 from .metrics import RMS_NAMES
 from .quarter_car import RESPONSES
 from .weighting import comfort_reaction
 
 __all__ = ["analyze_json", "analyze_text", "inputs_of", "simulate_json", "simulate_text"]
 
-SUSPENSION_UNITS = {
-    "sprung_mass": "kg",
-    "unsprung_mass": "kg",
-    "tire_stiffness": "N/m",
-    "piston_area": "m^2",
-    "gas_volume": "m^3",
-    "polytropic_index": "1",
-    "hydraulic_damping": "N*s^2/m^2",
-    "friction_force": "N",
-    "gravity": "m/s^2",
-}
+SUSPENSION_UNITS = {name: INPUT_UNITS[name] for name in SUSPENSION_FIELDS}
 ROAD_UNITS = {
     "road_class": "",
     "roughness": "m^3",
@@ -55,14 +46,7 @@ _LABELS = {
 }
 
 
-STRUT_UNITS = {
-    "compression_damping": "N*s^2/m^2",
-    "rebound_damping": "N*s^2/m^2",
-    "bump_stop_compression": "m",
-    "bump_stop_extension": "m",
-    "bump_stop_stiffness": "N/m",
-    "damper_table": "m/s, N",
-}
+STRUT_UNITS = {**{name: INPUT_UNITS[name] for name in STRUT_FIELDS}, "damper_table": "m/s, N"}
 
 
 def inputs_of(suspension, road, **extra) -> dict:

@@ -24,6 +24,7 @@ import numpy as np
 from .batch import BatchResult, linearize_batch
 from .elements import SQRT_2_OVER_PI, SQRT_8_OVER_PI
 from .errors import ParameterError
+from .evaluation import SUSPENSION_FIELDS
 from .parameters import HydropneumaticSuspension
 from .road import REFERENCE_SPATIAL_FREQUENCY, ROAD_CLASSES, ISO8608Road
 
@@ -155,17 +156,7 @@ def friction_share(
     return FrictionShare(rough, s0, parameter, values, share, res)
 
 
-_FIELDS = (
-    "sprung_mass",
-    "unsprung_mass",
-    "tire_stiffness",
-    "piston_area",
-    "gas_volume",
-    "polytropic_index",
-    "hydraulic_damping",
-    "friction_force",
-    "gravity",
-)
+_FIELDS = SUSPENSION_FIELDS
 
 
 @dataclass(frozen=True)
