@@ -87,10 +87,17 @@ def _state_covariance(a, b, intensity):
         )
     q = b @ intensity @ b.T
     q = 0.5 * (q + q.T)  # symmetrize: the solver is picky about round-off asymmetry
+    # balance first: the states of a car and its weighting filter differ by decades, and a
+    # lightly damped car then loses digits (1e-8 relative, found by hypothesis); the scaling
+    # is by powers of two, so the transformation itself is exact
+    _, (t, _) = scipy.linalg.matrix_balance(a, permute=False, separate=True)
+    a_bal = a * (t[None, :] / t[:, None])  # T⁻¹ A T
+    q_bal = q / (t[:, None] * t[None, :])  # T⁻¹ Q T⁻ᵀ
     with warnings.catch_warnings():
         warnings.simplefilter("error", RuntimeWarning)
         try:
-            p = scipy.linalg.solve_continuous_lyapunov(a, -q)
+            p = scipy.linalg.solve_continuous_lyapunov(a_bal, -q_bal)
+            p = p * (t[:, None] * t[None, :])  # P = T P' Tᵀ
         except (RuntimeWarning, scipy.linalg.LinAlgError, ValueError) as exc:
             raise UnstableSystemError(
                 f"the Lyapunov equation cannot be solved accurately ({exc}); use the closed "

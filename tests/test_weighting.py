@@ -4,7 +4,7 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from suspension_tf import ISO8608Road, ParameterError, QuarterCar, weighted_rms
@@ -72,6 +72,11 @@ roads = st.builds(
 
 @settings(max_examples=40)
 @given(quarter_cars(), roads)
+# a light, lightly damped car (body mode damping ratio 0.012) that hypothesis found: without
+# balancing, the cascade's Lyapunov solve lost digits to 1.3e-8
+@example(QuarterCar(sprung_mass=77.5, unsprung_mass=20.0, tire_stiffness=253125.0,
+                    stiffness=353109.3749999999, damping=572.1679687499999),
+         ISO8608Road("A", speed=3.0, model="filtered"))  # fmt: skip
 def test_weighted_rms_three_routes_agree(car, road):
     """Lyapunov of the cascade vs quadrature to 1e-8; the causal solve vs quadrature to 1e-10."""
     quad = weighted_rms(car, road, method="quadrature")
