@@ -19,6 +19,7 @@ import tracemalloc
 import numpy as np
 
 import suspension_tf as st
+from suspension_tf.linearization.evaluation import SUSPENSION_FIELDS
 
 
 def random_designs(n, seed=0):
@@ -48,7 +49,7 @@ def best_of(fn, repeat=3):
 
 
 def scalar_loop(params, idx, spring):
-    fields = [f for f in st.batch.SUSPENSION_FIELDS if f in params]
+    fields = [f for f in SUSPENSION_FIELDS if f in params]
     t0 = time.perf_counter()
     for i in idx:
         susp = st.HydropneumaticSuspension(**{f: float(params[f][i]) for f in fields})

@@ -2,7 +2,7 @@
 
 Run by hand:  python benchmarks/bench_core.py
 The baseline does the same computation through python-control: the same Newton iteration
-(suspension_tf.fixed_point) with its two variances from ``control.ss`` + ``control.norm(sys, 2)``
+(``linearization.fixed_point``) with its two variances from ``control.ss`` + ``control.norm(sys, 2)``
 per output (the per-output H2 norm), measured in the same run. The printed figure is the
 ratio baseline time / our time (> 1: we are faster).
 """
@@ -17,9 +17,9 @@ import control
 import numpy as np
 
 import suspension_tf as st
-from suspension_tf import fixed_point
-from suspension_tf.quarter_car import RESPONSES
-from suspension_tf.spectra import augmented_matrices
+from suspension_tf.linear.quarter_car import RESPONSES
+from suspension_tf.linear.spectra import augmented_matrices
+from suspension_tf.linearization import fixed_point
 
 
 def _control_variances(m1, m2, kt, k, lam, intensity, cutoff):

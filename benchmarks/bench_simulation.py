@@ -15,7 +15,7 @@ import numpy as np
 import scipy.integrate
 
 import suspension_tf as st
-from suspension_tf.realisation import road_profile
+from suspension_tf.road.realisation import road_profile
 from suspension_tf.simulation import simulate
 
 

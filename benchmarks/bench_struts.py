@@ -46,7 +46,7 @@ def ours():
     import suspension_tf as st
 
     warnings.simplefilter("ignore", st.SuspensionTFWarning)
-    from suspension_tf.damper_table import DamperTable
+    from suspension_tf.model.damper_table import DamperTable
     from suspension_tf.simulation import simulate
 
     road = st.ISO8608Road("C", speed=20.0)

@@ -20,10 +20,10 @@ import scipy.integrate
 import scipy.linalg
 
 import suspension_tf as st
-import suspension_tf.closure as closure_module
-from suspension_tf.quarter_car import RESPONSES
-from suspension_tf.residual import hermite_coefficients
-from suspension_tf.spectra import _state_covariance, augmented_matrices
+import suspension_tf.linearization.closure as closure_module
+from suspension_tf.linear.quarter_car import RESPONSES
+from suspension_tf.linear.spectra import _state_covariance, augmented_matrices
+from suspension_tf.linearization.residual import hermite_coefficients
 
 GRID = pathlib.Path(__file__).with_name("validation_grid.json")
 GAUSS_C3 = 2 * math.sqrt(2 / math.pi)

@@ -8,7 +8,7 @@ from __future__ import annotations
 import numpy as np
 
 import suspension_tf as st
-from suspension_tf.studies import TABLE_1, design_chart, friction_share, stiffness_study
+from suspension_tf.design.studies import TABLE_1, design_chart, friction_share, stiffness_study
 
 XI = np.round(np.linspace(0.05, 1.2, 231), 4)  # steps of 0.005
 GAMMA = np.round(np.linspace(0.05, 0.5, 181), 4)  # steps of 0.0025

@@ -68,7 +68,7 @@ Gaussian response does a fraction of the time. **Rattle space.** The deflection'
 rate at which a given stroke is hit (Rice's formula), size the bump stops.
 """),
     code("""
-from suspension_tf.weighting import comfort_reaction
+from suspension_tf.linear import comfort_reaction
 aw = res.rms["weighted_body_acceleration"]
 print(f"Wk-weighted acceleration {aw:.3f} m/s^2: {comfort_reaction(aw)}")
 print(f"tire lift-off probability {res.lift_off_probability:.2e}")
@@ -303,7 +303,7 @@ wrong units: errata E20); here the closed loop, with the white road the paper's 
 """),
     code("""
 from suspension_tf.plots import friction_share_plot, stiffness_plot
-from suspension_tf.studies import friction_share, stiffness_study
+from suspension_tf.design import friction_share, stiffness_study
 share = friction_share(roughness=np.geomspace(1e-6, 1e-2, 25))
 friction_share_plot(share)
 """),
@@ -360,7 +360,7 @@ sweep and the match at the end go back to the paper's strut (Table 2).
         SETUP
         + """
 from suspension_tf.plots import design_chart_plot
-from suspension_tf.studies import design_chart
+from suspension_tf.design import design_chart
 by_xi = design_chart(damping_ratio=np.linspace(0.05, 1.0, 96))
 by_gamma = design_chart(frequency_ratio=np.linspace(0.05, 0.6, 111))
 print(by_xi.road.describe())
@@ -529,6 +529,9 @@ def main():
     for name, cells in NOTEBOOKS.items():
         nb = nbformat.v4.new_notebook()
         nb.cells = cells
+        for i, cell in enumerate(nb.cells):
+            # ids from the notebook's name and the cell's place: no diff when nothing changed
+            cell["id"] = f"{name[:2]}-{i:03d}"
         nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3",
                                      "language": "python"}  # fmt: skip
         nbformat.write(nb, OUT / f"{name}.ipynb")

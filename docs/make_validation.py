@@ -14,8 +14,8 @@ import sys
 import warnings
 
 import suspension_tf as st
-from suspension_tf.quarter_car import RESPONSES
-from suspension_tf.validity import DOCUMENTED_ACCURACY
+from suspension_tf.linear.quarter_car import RESPONSES
+from suspension_tf.linearization.validity import DOCUMENTED_ACCURACY, THRESHOLDS
 
 sys.path.insert(0, str(pathlib.Path(__file__).parent))  # make_strut_validation, beside this
 
@@ -27,11 +27,11 @@ SHORT = {
     "tire_deflection": "tire defl.",
     "relative_dynamic_load": "dyn. load",
 }
-LIFT = 1e-3  # the tire-lift-off threshold of suspension_tf.validity
+LIFT = 1e-3  # the tire-lift-off threshold of suspension_tf.linearization.validity
 CLOSURES = (("gaussian", "taylor"), ("gaussian", "gaussian"), ("non-gaussian", "gaussian"),
             ("non-gaussian", "taylor"))  # fmt: skip
 SHIPPED = {"gaussian": ("gaussian", "taylor"), "non-gaussian": ("non-gaussian", "gaussian")}
-"""Each closure with its default spring (suspension_tf.closure.default_spring)."""
+"""Each closure with its default spring (suspension_tf.linearization.closure.default_spring)."""
 
 
 def label(key):
@@ -111,7 +111,7 @@ def main():
     print(
         "**The closures.** *gaussian*: the paper's method (Taylor spring; with the full gas law "
         'as a check). *non-gaussian*: `closure="non-gaussian"` with its default spring, the '
-        "full gas law (`suspension_tf.closure`: coefficients for the actual distributions of "
+        "full gas law (`suspension_tf.linearization.closure`: coefficients for the actual distributions of "
         "the deflection velocity and the deflection, fitted to a separate training grid, "
         "`docs/make_closure_fit.py`); with the Taylor spring as a check. Entries: linearized / "
         "Monte Carlo − 1 in %, and the Monte Carlo standard error of each response in the "
@@ -201,7 +201,7 @@ def main():
         "value that sets λ2, and the linear system is overdamped. The full gas law moves the "
         "Gaussian closure's predictions by little: the spring is not the cause of that error.\n"
     )
-    print("The accuracy the code claims (`suspension_tf.validity.DOCUMENTED_ACCURACY`, used by "
+    print("The accuracy the code claims (`suspension_tf.linearization.validity.DOCUMENTED_ACCURACY`, used by "
           "`simulate`'s `prediction-disagrees` warning) against these worst errors:\n")  # fmt: skip
     print("| closure | " + " | ".join(SHORT.values()) + " |")
     print("|---|" + "---|" * len(RESPONSES))
@@ -312,7 +312,7 @@ def struts():
           f"acceleration's error is {acc1:.1f} % at Rr/Rc = 1 and at most {acc4:.1f} % at 4; "
           "the tire load's, "
           f"{tire1:.1f} % and {tire4:.1f} %. The tool warns (`damping-asymmetry`) from Rr/Rc = "
-          f"{st.validity.THRESHOLDS['damping-asymmetry']:g}. *Bump stops*: at 3 and 4 σz the "
+          f"{THRESHOLDS['damping-asymmetry']:g}. *Bump stops*: at 3 and 4 σz the "
           f"errors are within {far:.2f} % of the stop-free strut's; at 2 σz the body "
           "acceleration is "
           f"{worst_at(2.0, 'body_acceleration'):.1f} % off and at 1.5 σz "
@@ -320,7 +320,7 @@ def struts():
           f"{worst_at(1.5, 'relative_dynamic_load'):.1f} %), with the time on the stops "
           "underestimated: there the response is far from Gaussian. The tool warns "
           f"(`bump-stop-contact`) when the stops take more than "
-          f"{100 * st.validity.THRESHOLDS['bump-stop-contact']:g} % of the time, which here "
+          f"{100 * THRESHOLDS['bump-stop-contact']:g} % of the time, which here "
           f"flags the designs with stops at {flagged} σz.")  # fmt: skip
     chk = data["dt_check"]
     worst_dt = max(abs(v) for v in chk["relative_difference"].values())

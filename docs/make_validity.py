@@ -1,7 +1,7 @@
 """Regenerate docs/validity.md: the validity checks, their thresholds and reasons.
 
 Run:  python docs/make_validity.py > docs/validity.md
-The thresholds are read from suspension_tf.validity, so the page cannot drift from the code.
+The thresholds are read from suspension_tf.linearization.validity, so the page cannot drift from the code.
 """
 
 from __future__ import annotations
@@ -9,7 +9,7 @@ from __future__ import annotations
 import warnings
 
 import suspension_tf as st
-from suspension_tf.validity import DOCUMENTED_ACCURACY, THRESHOLDS
+from suspension_tf.linearization.validity import DOCUMENTED_ACCURACY, THRESHOLDS
 
 REASONS = {
     "friction-holds-load": (
@@ -59,7 +59,7 @@ def main():
     warnings.simplefilter("ignore", st.SuspensionTFWarning)
     print("# Validity checks\n")
     print(
-        "Made by `python docs/make_validity.py` from `suspension_tf.validity`. A linearization "
+        "Made by `python docs/make_validity.py` from `suspension_tf.linearization.validity`. A linearization "
         "that fails a check is still returned, with a warning: a `SuspensionTFWarning` in Python "
         "(also in `LinearizationResult.warnings`), a line on stderr and an entry in `warnings` "
         "from the command line (exit code 0), and the codes in the `warnings` column of "

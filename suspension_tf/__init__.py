@@ -1,11 +1,9 @@
-"""suspension_tf: statistical linearization of a hydropneumatic quarter car on ISO 8608 roads.
+"""suspension_tf: statistical linearization of a hydropneumatic suspension on ISO 8608 roads.
 
-The public names, in the order of the method: parameters → road → linear quarter car →
-spectra (with the James integral) → linearization.
+The public names, in the order of the method and of the layers (``docs/architecture.md``):
+model → road → linear system → linearization → (``simulation``, ``design``) → front ends.
 """
 
-from .batch import BatchResult, linearize_batch, sweep
-from .closed_forms import car_variances, white_road_damping, white_road_variances
 from .errors import (
     ConvergenceError,
     GasVolumeExhaustedError,
@@ -17,12 +15,10 @@ from .errors import (
     SuspensionTFWarning,
     UnstableSystemError,
 )
-from .james import james_integral
-from .linearization import LinearizationResult, linearize
-from .parameters import STANDARD_GRAVITY, HydropneumaticSuspension
-from .quarter_car import RESPONSES, DimensionlessParameters, QuarterCar, transfer_polynomials
-from .road import REFERENCE_SPATIAL_FREQUENCY, ROAD_CLASSES, ISO8608Road
-from .spectra import (
+from .linear.closed_forms import car_variances, white_road_damping, white_road_variances
+from .linear.james import james_integral
+from .linear.quarter_car import QuarterCar
+from .linear.spectra import (
     Covariance,
     ResponseSpectra,
     batch_rms,
@@ -34,6 +30,12 @@ from .spectra import (
     rms_quadrature,
     weighted_rms,
 )
+from .linear.transfer import RESPONSES, DimensionlessParameters, transfer_polynomials
+from .linearization.batch import BatchResult, linearize_batch, sweep
+from .linearization.quarter_car import LinearizationResult, linearize
+from .model.damper_table import DamperTable
+from .model.suspension import STANDARD_GRAVITY, HydropneumaticSuspension
+from .road.iso8608 import REFERENCE_SPATIAL_FREQUENCY, ROAD_CLASSES, ISO8608Road
 
 __version__ = "0.2.0"
 
@@ -45,6 +47,7 @@ __all__ = [
     "BatchResult",
     "ConvergenceError",
     "Covariance",
+    "DamperTable",
     "DimensionlessParameters",
     "GasVolumeExhaustedError",
     "HydropneumaticSuspension",

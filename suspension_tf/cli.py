@@ -19,8 +19,8 @@ import warnings
 import numpy as np
 
 from .errors import ParameterError, SuspensionTFError, SuspensionTFWarning
-from .parameters import STANDARD_GRAVITY, HydropneumaticSuspension
-from .road import ROAD_CLASSES, ISO8608Road
+from .model.suspension import STANDARD_GRAVITY, HydropneumaticSuspension
+from .road.iso8608 import ROAD_CLASSES, ISO8608Road
 
 __all__ = ["build_parser", "main"]
 
@@ -322,7 +322,7 @@ def _check_plot_folder(folder):
 
 
 def _analyze(args) -> int:
-    from .linearization import linearize
+    from .linearization.quarter_car import linearize
     from .report import analyze_json, analyze_text
 
     _check_plot_folder(args.plots)
@@ -351,7 +351,7 @@ def _write_plots(res, folder):
 
 def _simulate(args) -> int:
     from .report import simulate_json, simulate_text
-    from .simulation import simulate
+    from .simulation.monte_carlo import simulate
 
     _check_plot_folder(args.plots)
     susp, road = _suspension(args), _road(args)
@@ -372,7 +372,7 @@ def _simulate(args) -> int:
     )
     if args.plots:
         _write_simulation_plots(res, args)
-    from .closure import default_spring
+    from .linearization.closure import default_spring
 
     prediction = default_spring(args.prediction, args.closure)
     extra = dict(spring=args.spring, prediction=prediction, closure=args.closure)
@@ -388,7 +388,7 @@ def _simulate(args) -> int:
 
 def _write_simulation_plots(res, args):
     from .plots import monte_carlo_plot, time_history_plot
-    from .simulation import time_history
+    from .simulation.monte_carlo import time_history
 
     os.makedirs(args.plots, exist_ok=True)
     monte_carlo_plot(res).savefig(os.path.join(args.plots, "monte_carlo.png"), dpi=110)
@@ -433,7 +433,7 @@ def _table_of(args):
     """The --damper-table, its warnings (a force at zero velocity) printed one line each."""
     if args.damper_table is None:
         return None
-    from .damper_table import DamperTable
+    from .model.damper_table import DamperTable
 
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", SuspensionTFWarning)
@@ -444,7 +444,7 @@ def _table_of(args):
 
 
 def _sweep(args) -> int:
-    from .batch import sweep
+    from .linearization.batch import sweep
 
     if args.oil_density is not None and args.orifice_area is None:
         raise ParameterError("--oil-density needs --orifice-area (it sets R by Eq. 5)")
@@ -538,8 +538,8 @@ def _json_rows(res):
 
 
 def _match(args) -> int:
-    from .design import match
-    from .linearization import linearize
+    from .design.matching import match
+    from .linearization.quarter_car import linearize
     from .report import analyze_json, analyze_text
 
     susp, road = _suspension(args), _road(args)

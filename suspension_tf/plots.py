@@ -12,8 +12,8 @@ import math
 
 import numpy as np
 
-from .quarter_car import RESPONSE_UNITS, RESPONSES
-from .spectra import response_psd
+from .linear.spectra import response_psd
+from .linear.transfer import RESPONSE_UNITS, RESPONSES
 
 __all__ = [
     "band_limited_road_velocity",
@@ -407,7 +407,7 @@ _AXIS_LABEL = {
 
 def _road_classes(ax, lo, hi):
     """Shade and name the ISO 8608 classes across a roughness axis (m³)."""
-    from .road import ROAD_CLASSES
+    from .road.iso8608 import ROAD_CLASSES
 
     for i, (name, gd) in enumerate(ROAD_CLASSES.items()):
         a, b = gd / 2, gd * 2
@@ -495,7 +495,7 @@ def design_chart_plot(chart, response="relative_dynamic_load", against="damping_
     -------
     matplotlib.figure.Figure
     """
-    from .studies import TABLE_1
+    from .design.studies import TABLE_1
 
     if against not in ("damping_ratio", "frequency_ratio"):
         raise ValueError(f"against must be 'damping_ratio' or 'frequency_ratio', got {against!r}")

@@ -12,11 +12,11 @@ from __future__ import annotations
 import math
 import textwrap
 
-from .batch import INPUT_UNITS, UNITS
-from .evaluation import STRUT_FIELDS, SUSPENSION_FIELDS
-from .metrics import RMS_NAMES
-from .quarter_car import RESPONSES
-from .weighting import comfort_reaction
+from .linear.metrics import RMS_NAMES
+from .linear.transfer import RESPONSES
+from .linear.weighting import comfort_reaction
+from .linearization.batch import INPUT_UNITS, UNITS
+from .linearization.evaluation import STRUT_FIELDS, SUSPENSION_FIELDS
 
 __all__ = ["analyze_json", "analyze_text", "inputs_of", "simulate_json", "simulate_text"]
 

@@ -17,8 +17,8 @@ from suspension_tf import (
     linearize_batch,
     sweep,
 )
-from suspension_tf.batch import BATCH_COLUMNS, SUSPENSION_FIELDS, UNITS
-from suspension_tf.metrics import RMS_NAMES
+from suspension_tf.linear.metrics import RMS_NAMES
+from suspension_tf.linearization.batch import BATCH_COLUMNS, SUSPENSION_FIELDS, UNITS
 
 DESIGN = st.fixed_dictionaries(
     {

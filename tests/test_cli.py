@@ -8,8 +8,8 @@ import pytest
 
 from suspension_tf import HydropneumaticSuspension, ISO8608Road, linearize
 from suspension_tf.cli import main
-from suspension_tf.metrics import RMS_NAMES
-from suspension_tf.quarter_car import RESPONSES
+from suspension_tf.linear.metrics import RMS_NAMES
+from suspension_tf.linear.quarter_car import RESPONSES
 
 
 def run(capsys, *args):

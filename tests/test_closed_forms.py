@@ -18,7 +18,7 @@ from suspension_tf import (
     white_road_damping,
     white_road_variances,
 )
-from suspension_tf.quarter_car import RESPONSES
+from suspension_tf.linear.quarter_car import RESPONSES
 
 from .strategies import quarter_cars
 
@@ -146,7 +146,7 @@ def test_eq32_equivalent_damping_in_paper_terms():
     sigma_v = math.sqrt(white_road_variances(p, road.velocity_intensity, 9.80665)[
         "suspension_velocity"])  # fmt: skip
     xi, gam, mu, wt = p.damping_ratio, p.frequency_ratio, p.mass_ratio, p.tire_frequency
-    from suspension_tf.elements import CoulombFriction, OrificeDamper
+    from suspension_tf.linearization.elements import CoulombFriction, OrificeDamper
 
     one, sv = np.array([0]), np.array([sigma_v])
     lam2 = float(OrificeDamper([r]).damping(one, sv)[0][0])  # Eq. 8, the package's

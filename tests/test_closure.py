@@ -12,7 +12,8 @@ import scipy.stats
 
 import suspension_tf as st
 from suspension_tf.cli import main
-from suspension_tf.closure import (
+from suspension_tf.linear.quarter_car import RESPONSES
+from suspension_tf.linearization.closure import (
     CLOSURES,
     FORMS,
     TARGETS,
@@ -24,8 +25,7 @@ from suspension_tf.closure import (
     design_matrix,
     shape_factors,
 )
-from suspension_tf.elements import GaussianGasSpring, TaylorGasSpring
-from suspension_tf.quarter_car import RESPONSES
+from suspension_tf.linearization.elements import GaussianGasSpring, TaylorGasSpring
 from suspension_tf.simulation import simulate
 
 PAPER = st.HydropneumaticSuspension.paper()
@@ -158,7 +158,7 @@ def test_shape_factors_reproduce_the_training_data():
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", st.SuspensionTFWarning)
         res = st.linearize_batch(params, spring="taylor")
-    from suspension_tf.closure import features_of
+    from suspension_tf.linearization.closure import features_of
 
     shape, outside = shape_factors(features_of(res.columns))
     assert not outside.any()  # the training set lies in its own box

@@ -8,7 +8,7 @@ import pytest
 import scipy.integrate
 
 from suspension_tf import GasVolumeExhaustedError, HydropneumaticSuspension, NoRealSolutionError
-from suspension_tf.elements import (
+from suspension_tf.linearization.elements import (
     CoulombFriction,
     GaussianGasSpring,
     OrificeDamper,

@@ -19,8 +19,8 @@ from suspension_tf import (
     rms_james,
     white_road_damping,
 )
-from suspension_tf.metrics import RMS_NAMES
-from suspension_tf.quarter_car import RESPONSES
+from suspension_tf.linear.metrics import RMS_NAMES
+from suspension_tf.linear.quarter_car import RESPONSES
 
 SQ8PI, SQ2PI = math.sqrt(8 / math.pi), math.sqrt(2 / math.pi)
 
@@ -285,7 +285,7 @@ def _gauss_expect(fun, sigma):
 
 def test_equivalent_damping_coefficients_by_quadrature():
     """Eq. 8 (least squares) for R v|v| and Ff sign(v), and Eq. 13–15 (energy balance)."""
-    from suspension_tf.elements import SQRT_2_OVER_PI, SQRT_8_OVER_PI
+    from suspension_tf.linear.closed_forms import SQRT_2_OVER_PI, SQRT_8_OVER_PI
 
     r, ff, sigma = 1.7e5, 500.0, 0.11
     quad_r = _gauss_expect(lambda v: v * r * v * abs(v), sigma) / sigma**2

@@ -5,7 +5,7 @@ import pytest
 import sympy as sp
 
 from suspension_tf import HydropneumaticSuspension, ParameterError
-from suspension_tf.parameters import PAPER_GAS_PRESSURE
+from suspension_tf.model.suspension import PAPER_GAS_PRESSURE
 
 
 def test_paper_values_with_masses_unswapped(paper):

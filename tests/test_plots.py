@@ -42,7 +42,7 @@ def test_psd_plot_has_road_and_responses():
     assert visible[0].get_ylabel() == "Road displacement PSD (m²/Hz)"
     assert visible[1].get_ylabel() == "Body acceleration PSD ((m/s²)²/Hz)"
     assert "one-sided per Hz" in fig._suptitle.get_text()
-    from suspension_tf.spectra import response_psd
+    from suspension_tf.linear.spectra import response_psd
 
     f = visible[2].lines[0].get_xdata()
     assert np.allclose(visible[2].lines[0].get_ydata(),
@@ -84,8 +84,8 @@ def test_time_history_and_monte_carlo_plots():
 
 
 def test_study_plots_label_and_plot_the_data():
+    from suspension_tf.design.studies import design_chart, friction_share, stiffness_study
     from suspension_tf.plots import design_chart_plot, friction_share_plot, stiffness_plot
-    from suspension_tf.studies import design_chart, friction_share, stiffness_study
 
     fs = friction_share(roughness=np.geomspace(1e-5, 1e-2, 9), friction_forces=[500.0, 1000.0])
     fig = friction_share_plot(fs)

@@ -6,7 +6,7 @@ import sympy as sp
 from hypothesis import given, settings
 
 from suspension_tf import DimensionlessParameters, ParameterError, QuarterCar, transfer_polynomials
-from suspension_tf.quarter_car import DISPLACEMENT_OUTPUTS, RESPONSES
+from suspension_tf.linear.quarter_car import DISPLACEMENT_OUTPUTS, RESPONSES
 
 from .strategies import quarter_cars
 

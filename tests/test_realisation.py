@@ -5,7 +5,7 @@ import pytest
 from scipy.signal import welch
 
 from suspension_tf import ISO8608Road, ParameterError
-from suspension_tf.realisation import road_profile, road_step_parameters, sinusoid_profile
+from suspension_tf.road.realisation import road_profile, road_step_parameters, sinusoid_profile
 
 
 def ar1_psd(phi, s, f, dt):

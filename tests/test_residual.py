@@ -12,9 +12,9 @@ import scipy.special
 import scipy.stats
 
 import suspension_tf as st
-from suspension_tf.quarter_car import RESPONSES
-from suspension_tf.residual import ORDERS, hermite_coefficients, residual_responses
-from suspension_tf.spectra import augmented_matrices
+from suspension_tf.linear.quarter_car import RESPONSES
+from suspension_tf.linear.spectra import augmented_matrices
+from suspension_tf.linearization.residual import ORDERS, hermite_coefficients, residual_responses
 
 
 def _normal_expectation(f):

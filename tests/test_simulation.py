@@ -15,8 +15,9 @@ from suspension_tf import (
     QuarterCar,
     linearize,
 )
-from suspension_tf.quarter_car import RESPONSES
-from suspension_tf.realisation import road_step_parameters
+from suspension_tf.linear.quarter_car import RESPONSES
+from suspension_tf.linear.spectra import rms_lyapunov
+from suspension_tf.road.realisation import road_step_parameters
 from suspension_tf.simulation import (
     SimulationError,
     check_time_step,
@@ -24,7 +25,6 @@ from suspension_tf.simulation import (
     simulate,
     time_history,
 )
-from suspension_tf.spectra import rms_lyapunov
 
 PAPER = HydropneumaticSuspension.paper()
 CAR = QuarterCar(sprung_mass=3250.0, unsprung_mass=650.0, tire_stiffness=7.8e5,
@@ -244,7 +244,8 @@ def test_bad_input(kwargs, match):
 
 
 def test_missing_numba_is_a_clear_error(monkeypatch):
-    from suspension_tf import MissingDependencyError, _kernels
+    from suspension_tf import MissingDependencyError
+    from suspension_tf.simulation import _kernels
 
     monkeypatch.setattr(_kernels, "HAVE_NUMBA", False)
     with pytest.raises(MissingDependencyError, match=r"pip install 'suspension-tf\[simulation\]'"):

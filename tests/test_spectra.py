@@ -17,7 +17,7 @@ from suspension_tf import (
     rms_lyapunov,
     rms_quadrature,
 )
-from suspension_tf.quarter_car import RESPONSES
+from suspension_tf.linear.quarter_car import RESPONSES
 
 from .strategies import quarter_cars
 

@@ -16,9 +16,9 @@ from hypothesis import strategies as hs
 
 import suspension_tf as st
 from suspension_tf.cli import main
-from suspension_tf.damper_table import DamperTable
 from suspension_tf.design import match, optimize
-from suspension_tf.elements import (
+from suspension_tf.linear.quarter_car import RESPONSES
+from suspension_tf.linearization.elements import (
     SQRT_8_OVER_PI,
     AsymmetricOrificeDamper,
     BumpStops,
@@ -26,8 +26,8 @@ from suspension_tf.elements import (
     TabulatedDamper,
     TaylorGasSpring,
 )
-from suspension_tf.quarter_car import RESPONSES
-from suspension_tf.simulation import (
+from suspension_tf.model.damper_table import DamperTable
+from suspension_tf.simulation.monte_carlo import (
     _events,
     _force_bin,
     _force_tail,
@@ -124,7 +124,7 @@ def test_spring_with_stops_balances_the_mean_force():
 def test_table_of_the_orifice_reproduces_it_to_the_interpolation_error():
     # a table sampled from R v|v| at spacing h (a knot at 0): each chord's slope is F' at its
     # midpoint, so E[F'] is a midpoint rule of 2R E|v|; its error is +h²/(12 σ²) relative,
-    # to leading order (derivation: suspension_tf.elements.TabulatedDamper)
+    # to leading order (derivation: suspension_tf.linearization.elements.TabulatedDamper)
     sigma = 0.12
     for h in (0.012, 0.024, 0.048):
         v = np.arange(-40, 41) * h

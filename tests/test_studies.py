@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from suspension_tf import HydropneumaticSuspension, ISO8608Road, QuarterCar, linearize
-from suspension_tf.studies import TABLE_1, design_chart, friction_share, stiffness_study
+from suspension_tf.design.studies import TABLE_1, design_chart, friction_share, stiffness_study
 
 PAPER = HydropneumaticSuspension.paper()
 

@@ -8,7 +8,7 @@ from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from suspension_tf import ISO8608Road, ParameterError, QuarterCar, weighted_rms
-from suspension_tf.weighting import (
+from suspension_tf.linear.weighting import (
     comfort_reaction,
     frequency_weighting,
     weighted_variance,

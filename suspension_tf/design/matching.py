@@ -21,14 +21,14 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.optimize
 
-from .closed_forms import deflection_variances
-from .elements import SQRT_2_OVER_PI, SQRT_8_OVER_PI, GaussianGasSpring
-from .errors import InfeasibleDesignError, ParameterError, UnreachableTargetError, check_positive
-from .evaluation import STRUT_FIELDS, SUSPENSION_FIELDS, strut_flat
-from .linearization import SPRINGS, linearize
-from .metrics import RMS_NAMES
-from .parameters import HydropneumaticSuspension
-from .road import ISO8608Road
+from ..errors import InfeasibleDesignError, ParameterError, UnreachableTargetError, check_positive
+from ..linear.closed_forms import SQRT_2_OVER_PI, SQRT_8_OVER_PI, deflection_variances
+from ..linear.metrics import RMS_NAMES
+from ..linearization.elements import GaussianGasSpring
+from ..linearization.evaluation import STRUT_FIELDS, SUSPENSION_FIELDS, strut_flat
+from ..linearization.quarter_car import SPRINGS, linearize
+from ..model.suspension import HydropneumaticSuspension
+from ..road.iso8608 import ISO8608Road
 
 __all__ = ["OBJECTIVES", "OptimizationResult", "match", "optimize"]
 
@@ -250,7 +250,7 @@ class _Evaluator:
 
     def __call__(self, values):
         """values (M, d) of the ``over`` parameters → (objective (M,), margins dict of (M,))."""
-        from .batch import linearize_batch
+        from ..linearization.batch import linearize_batch
 
         m = values.shape[0]
         params = {f: np.full(m, float(getattr(self.base, f))) for f in _FIELDS}

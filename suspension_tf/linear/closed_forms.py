@@ -15,18 +15,25 @@ batched statistical linearization evaluates in its inner loop.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
-from .elements import SQRT_2_OVER_PI, SQRT_8_OVER_PI
-from .quarter_car import DimensionlessParameters
+from .transfer import DimensionlessParameters
 
 __all__ = [
+    "SQRT_2_OVER_PI",
+    "SQRT_8_OVER_PI",
     "car_variances",
     "deflection_variances",
     "velocity_rate_variance",
     "white_road_damping",
     "white_road_variances",
 ]
+
+# Gaussian equivalents: E[v R v|v|]/σ² = sqrt(8/π) R σ; E[v Ff sign(v)]/σ² = sqrt(2/π) Ff/σ
+SQRT_8_OVER_PI = math.sqrt(8.0 / math.pi)
+SQRT_2_OVER_PI = math.sqrt(2.0 / math.pi)
 
 
 def white_road_variances(

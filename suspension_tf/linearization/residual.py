@@ -105,7 +105,7 @@ def residual_responses(m1, m2, kt, k, lam, intensity, cutoff, hydraulic_damping,
     (tire, weighted) : tuple of ndarray
         m²/N² and (m/s²)²/N²: multiply by the residual's variance (N²).
     """
-    from .weighting import _residues
+    from ..linear.weighting import _residues
 
     a, b, cv, bf, cz1 = _augmented(m1, m2, kt, k, lam, intensity, cutoff, filtered)
     w, v = np.linalg.eig(a)  # (N, nx), (N, nx, nx)

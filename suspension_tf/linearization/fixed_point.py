@@ -25,13 +25,13 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .closed_forms import deflection_variances, white_road_damping
-from .errors import (
+from ..errors import (
     ConvergenceError,
     GasVolumeExhaustedError,
     NoRealSolutionError,
     UnstableSystemError,
 )
+from ..linear.closed_forms import deflection_variances, white_road_damping
 
 __all__ = ["Problem", "Solution", "build_problem", "solve"]
 
@@ -471,7 +471,7 @@ def build_problem(params: dict, intensity, cutoff, spring: str, nodes: int = 20,
 
 def _table_start(r, ff, kt, intensity, damper):
     """Starting λ with a tabulated damper: the white-road balance λ σ² = kt W / 2, iterated."""
-    from .elements import SQRT_2_OVER_PI, SQRT_8_OVER_PI
+    from ..linear.closed_forms import SQRT_2_OVER_PI, SQRT_8_OVER_PI
 
     lam = np.full(np.shape(kt), float(np.max(damper.slopes)))
     for _ in range(30):

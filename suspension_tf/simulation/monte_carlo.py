@@ -32,9 +32,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import _kernels
-from .closure import check_closure, default_spring
-from .errors import (
+from ..errors import (
     GasVolumeExhaustedError,
     LinearizationError,
     MissingDependencyError,
@@ -44,14 +42,16 @@ from .errors import (
     check_nonnegative,
     check_positive,
 )
-from .linearization import linearize
-from .parameters import HydropneumaticSuspension
-from .progress import progress_bar
-from .quarter_car import RESPONSES, QuarterCar
-from .realisation import road_step_parameters
-from .road import ISO8608Road
-from .spectra import rms_lyapunov
-from .validity import ValidityWarning, monte_carlo_warnings
+from ..linear.quarter_car import RESPONSES, QuarterCar
+from ..linear.spectra import rms_lyapunov
+from ..linearization.closure import check_closure, default_spring
+from ..linearization.quarter_car import linearize
+from ..linearization.validity import ValidityWarning, monte_carlo_warnings
+from ..model.suspension import HydropneumaticSuspension
+from ..progress import progress_bar
+from ..road.iso8608 import ISO8608Road
+from ..road.realisation import road_step_parameters
+from . import _kernels
 
 __all__ = [
     "MonteCarloResult",
@@ -108,7 +108,7 @@ def _time_step_limits(system, road):
     if isinstance(system, QuarterCar):
         k, c, vscale = system.stiffness, system.damping, 0.0
     else:
-        from .closed_forms import white_road_damping
+        from ..linear.closed_forms import white_road_damping
 
         r_mean = 0.5 * (system.compression_coefficient + system.rebound_coefficient)
         r_max = max(system.compression_coefficient, system.rebound_coefficient)
@@ -490,7 +490,7 @@ def _moments(acc):
 def _prediction(system, road, prediction, stroke=None, closure="gaussian"):
     """(RMS dict, mean deflection, note, event metrics) of the linear prediction."""
     if isinstance(system, QuarterCar):
-        from .metrics import lift_off_probability, stroke_metrics
+        from ..linear.metrics import lift_off_probability, stroke_metrics
 
         pred = rms_lyapunov(system, road)
         events = {"lift_off_probability": float(lift_off_probability(

@@ -15,8 +15,8 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.signal import lfilter
 
-from .errors import ParameterError, check_positive
-from .road import ISO8608Road
+from ..errors import ParameterError, check_positive
+from .iso8608 import ISO8608Road
 
 __all__ = ["RoadProfile", "road_profile", "road_step_parameters", "sinusoid_profile"]
 

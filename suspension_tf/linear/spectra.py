@@ -25,9 +25,9 @@ import numpy as np
 import scipy.integrate
 import scipy.linalg
 
-from .errors import ParameterError, UnstableSystemError
+from ..errors import ParameterError, UnstableSystemError
 from .james import james_integral
-from .quarter_car import RESPONSES, transfer_polynomials
+from .transfer import RESPONSES, transfer_polynomials
 
 __all__ = [
     "Covariance",
@@ -476,9 +476,9 @@ def batch_rms(
     >>> r["body_acceleration"].shape
     (2,)
     """
+    from ..model.suspension import STANDARD_GRAVITY
     from .closed_forms import car_variances
     from .metrics import weighted_acceleration_variance
-    from .parameters import STANDARD_GRAVITY
 
     physical = (sprung_mass, unsprung_mass, tire_stiffness, stiffness, damping)
     dimless = (damping_ratio, frequency_ratio, mass_ratio, tire_frequency)

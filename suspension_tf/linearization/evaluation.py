@@ -13,13 +13,13 @@ import math
 
 import numpy as np
 
-from .errors import ParameterError, UnstableSystemError
+from ..errors import ParameterError, UnstableSystemError
+from ..linear.metrics import RMS_NAMES, lift_off_probability, response_rms, stroke_metrics
+from ..road.iso8608 import road_arrays
 from .fixed_point import build_problem, solve
-from .metrics import RMS_NAMES, lift_off_probability, response_rms, stroke_metrics
-from .road import REFERENCE_SPATIAL_FREQUENCY
 from .validity import check
 
-__all__ = ["STRUT_FIELDS", "SUSPENSION_FIELDS", "evaluate", "road_arrays", "strut_flat"]
+__all__ = ["STRUT_FIELDS", "SUSPENSION_FIELDS", "evaluate", "strut_flat"]
 
 SUSPENSION_FIELDS = (
     "sprung_mass",
@@ -66,18 +66,6 @@ def strut_flat(suspension):
         "bump_stop_extension": inf if s.bump_stop_extension is None else s.bump_stop_extension,
         "bump_stop_stiffness": s.bump_stop_stiffness,
     }
-
-
-def road_arrays(flat, model, convention, cutoff):
-    """Road-velocity intensity W (m²/s) and filter pole a (rad/s) of each design."""
-    n0 = REFERENCE_SPATIAL_FREQUENCY
-    factor = 1.0 if convention == "iso" else 2.0
-    intensity = 2.0 * math.pi**2 * flat["roughness"] * n0**2 * flat["speed"] * factor
-    if model == "filtered":
-        a = 2.0 * math.pi * cutoff * flat["speed"]
-    else:
-        a = np.zeros_like(intensity)
-    return intensity, a
 
 
 def evaluate(flat, classes, spring, model, convention, cutoff, tol, max_iter, nodes,

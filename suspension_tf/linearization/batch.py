@@ -15,15 +15,15 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ..errors import MissingDependencyError, ParameterError
+from ..linear.metrics import METRIC_UNITS, RMS_NAMES
+from ..model.damper_table import DamperTable
+from ..model.suspension import HydropneumaticSuspension
+from ..progress import progress_bar
+from ..road.iso8608 import _CONVENTIONS, _MODELS, ROAD_CLASSES
 from .closure import check_closure, default_spring
-from .damper_table import DamperTable
-from .errors import MissingDependencyError, ParameterError
 from .evaluation import STOP_COLUMNS, STRUT_COLUMNS, STRUT_FIELDS, SUSPENSION_FIELDS, evaluate
-from .linearization import _check_options
-from .metrics import METRIC_UNITS, RMS_NAMES
-from .parameters import HydropneumaticSuspension
-from .progress import progress_bar
-from .road import _CONVENTIONS, _MODELS, ROAD_CLASSES
+from .quarter_car import _check_options
 
 __all__ = [
     "BATCH_COLUMNS",

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .errors import UnstableSystemError
+from ..errors import UnstableSystemError
 
 __all__ = ["james_integral"]
 

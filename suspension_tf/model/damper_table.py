@@ -16,7 +16,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .errors import ParameterError, SuspensionTFWarning
+from ..errors import ParameterError, SuspensionTFWarning
 
 __all__ = ["DamperTable"]
 

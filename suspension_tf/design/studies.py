@@ -21,12 +21,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .batch import BatchResult, linearize_batch
-from .elements import SQRT_2_OVER_PI, SQRT_8_OVER_PI
-from .errors import ParameterError
-from .evaluation import SUSPENSION_FIELDS
-from .parameters import HydropneumaticSuspension
-from .road import REFERENCE_SPATIAL_FREQUENCY, ROAD_CLASSES, ISO8608Road
+from ..errors import ParameterError
+from ..linear.closed_forms import SQRT_2_OVER_PI, SQRT_8_OVER_PI
+from ..linearization.batch import BatchResult, linearize_batch
+from ..linearization.evaluation import SUSPENSION_FIELDS
+from ..model.suspension import HydropneumaticSuspension
+from ..road.iso8608 import REFERENCE_SPATIAL_FREQUENCY, ROAD_CLASSES, ISO8608Road
 
 __all__ = [
     "TABLE_1",
@@ -297,7 +297,7 @@ def design_chart(
     >>> 0.3 <= xi <= 0.5
     True
     """
-    from .spectra import batch_rms
+    from ..linear.spectra import batch_rms
 
     road = ISO8608Road("C", speed=TABLE_1["speed"][1]) if road is None else road
     xi = np.asarray(np.linspace(0.05, 1.0, 96) if damping_ratio is None else damping_ratio, float)

@@ -35,12 +35,12 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ..errors import ParameterError, SuspensionTFWarning, check_positive
+from ..linear.metrics import RMS_NAMES
+from ..linear.quarter_car import QuarterCar
+from ..model.suspension import HydropneumaticSuspension
+from ..road.iso8608 import ISO8608Road
 from .closure import check_closure, default_spring
-from .errors import ParameterError, SuspensionTFWarning, check_positive
-from .metrics import RMS_NAMES
-from .parameters import HydropneumaticSuspension
-from .quarter_car import QuarterCar
-from .road import ISO8608Road
 from .validity import messages
 
 __all__ = ["LinearizationResult", "linearize"]

@@ -29,7 +29,7 @@ from dataclasses import dataclass
 import control
 import numpy as np
 
-from .errors import ParameterError, check_positive
+from ..errors import ParameterError, check_positive
 
 __all__ = [
     "REFERENCE_SPATIAL_FREQUENCY",
@@ -267,3 +267,20 @@ class ISO8608Road:
             + (f" (n00={self.cutoff:g} cycles/m)" if self.model == "filtered" else "")
             + f", {conv}"
         )
+
+
+def road_arrays(flat, model, convention, cutoff):
+    """Road-velocity intensity W (m²/s) and filter pole a (rad/s) of arrays of roads.
+
+    ``flat`` holds equal-length arrays ``roughness`` (Gd(n0), m³) and ``speed`` (m/s); ``model``,
+    ``convention`` and ``cutoff`` (cycles/m) are as for :class:`ISO8608Road`. The arrays are what
+    the batched linearization evaluates; :attr:`ISO8608Road.intensity` is the scalar form.
+    """
+    n0 = REFERENCE_SPATIAL_FREQUENCY
+    factor = 1.0 if convention == "iso" else 2.0
+    intensity = 2.0 * math.pi**2 * flat["roughness"] * n0**2 * flat["speed"] * factor
+    if model == "filtered":
+        a = 2.0 * math.pi * cutoff * flat["speed"]
+    else:
+        a = np.zeros_like(intensity)
+    return intensity, a

@@ -6,8 +6,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ..errors import ParameterError, check_nonnegative, check_positive
 from .damper_table import DamperTable
-from .errors import ParameterError, check_nonnegative, check_positive
 
 __all__ = ["PAPER_GAS_PRESSURE", "STANDARD_GRAVITY", "HydropneumaticSuspension"]
 

@@ -28,7 +28,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .errors import GasVolumeExhaustedError, NoRealSolutionError
+from ..errors import GasVolumeExhaustedError, NoRealSolutionError
+from ..linear.closed_forms import SQRT_2_OVER_PI, SQRT_8_OVER_PI
 
 __all__ = [
     "SQRT_2_OVER_PI",
@@ -43,10 +44,6 @@ __all__ = [
     "TabulatedDamper",
     "TaylorGasSpring",
 ]
-
-# Gaussian equivalents: E[v R v|v|]/σ² = sqrt(8/π) R σ; E[v Ff sign(v)]/σ² = sqrt(2/π) Ff/σ
-SQRT_8_OVER_PI = math.sqrt(8.0 / math.pi)
-SQRT_2_OVER_PI = math.sqrt(2.0 / math.pi)
 
 
 @dataclass(frozen=True)
@@ -166,7 +163,7 @@ class TabulatedDamper:
     """
 
     def __init__(self, table):
-        from .damper_table import table_segments
+        from ..model.damper_table import table_segments
 
         self.table = table
         knots, self.intercepts, self.slopes = table_segments(table)

@@ -48,9 +48,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from .closed_forms import deflection_variances, velocity_rate_variance
+from ..errors import GasVolumeExhaustedError, ParameterError
+from ..linear.closed_forms import deflection_variances, velocity_rate_variance
 from .elements import Failure
-from .errors import GasVolumeExhaustedError, ParameterError
 
 __all__ = [
     "CLOSURES",
@@ -115,7 +115,7 @@ def features(m1, m2, kt, k, lam, lam3, k1, k2, intensity, cutoff):
 
 def features_of(cols, model="filtered", convention="iso", cutoff=0.011):
     """:func:`features` of the rows of a :class:`~suspension_tf.BatchResult`'s columns."""
-    from .evaluation import road_arrays
+    from ..road.iso8608 import road_arrays
 
     w, a = road_arrays(cols, model, convention, cutoff)
     n, m2, g = cols["polytropic_index"], cols["sprung_mass"], cols["gravity"]
