@@ -2,7 +2,8 @@
 
 Run by hand:  python benchmarks/bench_core.py
 The baseline does the same computation through python-control: the same Newton iteration
-(``linearization.fixed_point``) with its two variances from ``control.ss`` + ``control.norm(sys, 2)``
+(``linearization.fixed_point``) with its two variances from ``control.ss`` +
+``control.norm(sys, 2)``
 per output (the per-output H2 norm), measured in the same run. The printed figure is the
 ratio baseline time / our time (> 1: we are faster).
 """

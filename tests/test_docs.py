@@ -85,7 +85,7 @@ def test_generated_docs_are_current(script, target):
 
 
 def test_closure_coefficients_are_the_fit_of_the_training_data():
-    """suspension_tf/linearization/closure_coefficients.py is what docs/make_closure_fit.py makes."""
+    """linearization/closure_coefficients.py is what docs/make_closure_fit.py makes."""
     run = subprocess.run([sys.executable, str(ROOT / "docs" / "make_closure_fit.py"), "--check"],
                          capture_output=True, text=True, cwd=ROOT)  # fmt: skip
     assert run.returncode == 0, run.stdout + run.stderr
