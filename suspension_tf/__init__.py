@@ -34,6 +34,7 @@ from .linear.transfer import RESPONSES, DimensionlessParameters, transfer_polyno
 from .linearization.batch import BatchResult, linearize_batch, sweep
 from .linearization.quarter_car import LinearizationResult, linearize
 from .model.damper_table import DamperTable
+from .model.strut import Strut
 from .model.suspension import STANDARD_GRAVITY, HydropneumaticSuspension
 from .road.iso8608 import REFERENCE_SPATIAL_FREQUENCY, ROAD_CLASSES, ISO8608Road
 
@@ -59,6 +60,7 @@ __all__ = [
     "ParameterError",
     "QuarterCar",
     "ResponseSpectra",
+    "Strut",
     "SuspensionTFError",
     "SuspensionTFWarning",
     "UnstableSystemError",

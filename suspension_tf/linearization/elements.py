@@ -30,6 +30,8 @@ import numpy as np
 
 from ..errors import GasVolumeExhaustedError, NoRealSolutionError
 from ..linear.closed_forms import SQRT_2_OVER_PI, SQRT_8_OVER_PI
+from ..model.damper_table import table_segments
+from ..model.strut import Strut, StrutArrays
 
 __all__ = [
     "SQRT_2_OVER_PI",
@@ -38,11 +40,13 @@ __all__ = [
     "BumpStops",
     "CoulombFriction",
     "Failure",
+    "ForceElements",
     "GaussianGasSpring",
     "OrificeDamper",
     "SpringWithStops",
     "TabulatedDamper",
     "TaylorGasSpring",
+    "force_elements",
 ]
 
 
@@ -163,7 +167,6 @@ class TabulatedDamper:
     """
 
     def __init__(self, table):
-        from ..model.damper_table import table_segments
 
         self.table = table
         knots, self.intercepts, self.slopes = table_segments(table)
@@ -451,3 +454,76 @@ class GaussianGasSpring:
 
             failures.append(Failure(bad, GasVolumeExhaustedError, message))
         return m, k, failures
+
+
+@dataclass(frozen=True)
+class ForceElements:
+    """The force elements of arrays of struts: the seam between a strut and the engine.
+
+    Attributes
+    ----------
+    velocity_elements : list
+        The orifice (symmetric or asymmetric), the Coulomb friction and, with a table, the
+        tabulated damper, in that order: each with ``damping(idx, sigma_v)``.
+    spring : object
+        The displacement element (gas spring, with the stops if any), with
+        ``solve_mean(idx, sigma_z, load)``.
+    k1 : ndarray
+        The gas spring's small-deflection stiffness, N/m.
+    mean_orifice : ndarray
+        The orifice coefficient (Rc + Rr)/2, N·s²/m², for the starting damping.
+    """
+
+    velocity_elements: list
+    spring: object
+    k1: np.ndarray
+    mean_orifice: np.ndarray
+
+
+def force_elements(strut, static_load, spring: str = "taylor", nodes: int = 20) -> ForceElements:
+    """The Gaussian-equivalent force elements of a strut (or arrays of struts) under a load.
+
+    Parameters
+    ----------
+    strut : Strut or StrutArrays
+        One strut, or many (one entry per design).
+    static_load : array_like
+        The static load W each strut carries, N (``m2 g`` on the quarter car): the gas spring
+        is charged for it.
+    spring : {"taylor", "gaussian"}, optional
+        The paper's two-term Taylor spring or the full gas law by Gauss–Hermite.
+    nodes : int, optional
+        Gauss–Hermite nodes of the full gas law.
+
+    Examples
+    --------
+    >>> from suspension_tf.model.strut import Strut
+    >>> el = force_elements(Strut.paper(), 3250.0 * 9.80665)
+    >>> [type(e).__name__ for e in el.velocity_elements], type(el.spring).__name__
+    (['OrificeDamper', 'CoulombFriction'], 'TaylorGasSpring')
+    """
+    s = StrutArrays.of(strut) if isinstance(strut, Strut) else strut
+    n, area, volume = s.polytropic_index, s.piston_area, s.gas_volume
+    weight = static_load
+    ratio = area / volume
+    k1 = weight * n * ratio
+    k2 = weight * n * (n + 1.0) / 2.0 * ratio * ratio
+    if spring == "taylor":
+        element = TaylorGasSpring(k1, k2, volume, area, n)
+    else:
+        element = GaussianGasSpring(n, volume / area, weight, k1, k2, volume, area, nodes)
+    if s.bump_stop_stiffness is not None:
+        stops = BumpStops(s.bump_stop_stiffness, s.bump_stop_compression, s.bump_stop_extension)
+        if stops.active.any():
+            element = SpringWithStops(element, stops)
+    r = s.hydraulic_damping
+    if s.compression_damping is not None:
+        rc, rr = s.compression_damping, s.rebound_damping
+        orifice = OrificeDamper(rc) if np.array_equal(rc, rr) else AsymmetricOrificeDamper(rc, rr)
+        r = 0.5 * (rc + rr)
+    else:
+        orifice = OrificeDamper(r)
+    elements = [orifice, CoulombFriction(s.friction_force)]
+    if s.damper_table is not None:
+        elements.append(TabulatedDamper(s.damper_table))
+    return ForceElements(elements, element, k1, r)

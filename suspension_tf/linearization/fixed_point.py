@@ -32,6 +32,8 @@ from ..errors import (
     UnstableSystemError,
 )
 from ..linear.closed_forms import deflection_variances, white_road_damping
+from ..model.strut import StrutArrays
+from .elements import force_elements
 
 __all__ = ["Problem", "Solution", "build_problem", "solve"]
 
@@ -393,7 +395,7 @@ def start_damping(hydraulic_damping, friction_force, tire_stiffness, intensity):
 
 def build_problem(params: dict, intensity, cutoff, spring: str, nodes: int = 20,
                   table=None) -> Problem:  # fmt: skip
-    """The strut's force elements for arrays of designs (the paper's, or a real strut's).
+    """The problem of arrays of designs: the car, the road and the strut's force elements.
 
     Parameters
     ----------
@@ -413,46 +415,16 @@ def build_problem(params: dict, intensity, cutoff, spring: str, nodes: int = 20,
     The velocity elements are, in this order, the orifice, the Coulomb friction and (with a
     table) the tabulated damper.
     """
-    from .elements import (
-        AsymmetricOrificeDamper,
-        BumpStops,
-        CoulombFriction,
-        GaussianGasSpring,
-        OrificeDamper,
-        SpringWithStops,
-        TabulatedDamper,
-        TaylorGasSpring,
-    )
-
     m1, m2, kt = params["unsprung_mass"], params["sprung_mass"], params["tire_stiffness"]
-    g, n = params["gravity"], params["polytropic_index"]
-    area, volume = params["piston_area"], params["gas_volume"]
-    weight = m2 * g
-    ratio = area / volume
-    k1 = weight * n * ratio
-    k2 = weight * n * (n + 1.0) / 2.0 * ratio * ratio
-    if spring == "taylor":
-        element = TaylorGasSpring(k1, k2, volume, area, n)
-    else:
-        element = GaussianGasSpring(n, volume / area, weight, k1, k2, volume, area, nodes)
-    if "bump_stop_stiffness" in params:
-        stops = BumpStops(params["bump_stop_stiffness"], params["bump_stop_compression"],
-                          params["bump_stop_extension"])  # fmt: skip
-        if stops.active.any():
-            element = SpringWithStops(element, stops)
-    r, ff = params["hydraulic_damping"], params["friction_force"]
-    if "compression_damping" in params:
-        rc, rr = params["compression_damping"], params["rebound_damping"]
-        orifice = OrificeDamper(rc) if np.array_equal(rc, rr) else AsymmetricOrificeDamper(rc, rr)
-        r = 0.5 * (rc + rr)
-    else:
-        orifice = OrificeDamper(r)
-    elements = [orifice, CoulombFriction(ff)]
-    lam0 = None
+    g = params["gravity"]
+    struts = StrutArrays.from_columns(params, table)
+    elements = force_elements(struts, m2 * g, spring, nodes)
+    velocity_elements = elements.velocity_elements
+    r, ff = elements.mean_orifice, struts.friction_force
     if table is not None:
-        damper = TabulatedDamper(table)
-        elements.append(damper)
-        lam0 = _table_start(r, ff, kt, intensity, damper)
+        lam0 = _table_start(r, ff, kt, intensity, velocity_elements[-1])
+    else:
+        lam0 = start_damping(r, ff, kt, intensity)
     return Problem(
         m1=m1,
         m2=m2,
@@ -460,10 +432,10 @@ def build_problem(params: dict, intensity, cutoff, spring: str, nodes: int = 20,
         gravity=g,
         intensity=intensity,
         cutoff=cutoff,
-        velocity_elements=elements,
-        spring=element,
-        k1=k1,
-        start_damping=start_damping(r, ff, kt, intensity) if lam0 is None else lam0,
+        velocity_elements=velocity_elements,
+        spring=elements.spring,
+        k1=elements.k1,
+        start_damping=lam0,
         spring_kind=spring,
         nodes=nodes,
     )

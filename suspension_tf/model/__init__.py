@@ -6,6 +6,15 @@ layers above take as their input.
 """
 
 from .damper_table import DamperTable
+from .strut import STRUT_FIELD_UNITS, Strut, StrutArrays
 from .suspension import PAPER_GAS_PRESSURE, STANDARD_GRAVITY, HydropneumaticSuspension
 
-__all__ = ["PAPER_GAS_PRESSURE", "STANDARD_GRAVITY", "DamperTable", "HydropneumaticSuspension"]
+__all__ = [
+    "PAPER_GAS_PRESSURE",
+    "STANDARD_GRAVITY",
+    "STRUT_FIELD_UNITS",
+    "DamperTable",
+    "HydropneumaticSuspension",
+    "Strut",
+    "StrutArrays",
+]

@@ -1,15 +1,20 @@
-"""Physical parameters of the nonlinear hydropneumatic quarter car (Zhang, Cao & Ruan 2018)."""
+"""The nonlinear hydropneumatic quarter car: masses, tire and a :class:`~.strut.Strut`."""
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-import numpy as np
-
-from ..errors import ParameterError, check_nonnegative, check_positive
+from ..errors import ParameterError, check_positive
 from .damper_table import DamperTable
+from .strut import Strut
 
 __all__ = ["PAPER_GAS_PRESSURE", "STANDARD_GRAVITY", "HydropneumaticSuspension"]
+
+_STRUT_FIELDS = (
+    "piston_area", "gas_volume", "polytropic_index", "hydraulic_damping", "friction_force",
+    "compression_damping", "rebound_damping", "damper_table", "bump_stop_compression",
+    "bump_stop_extension", "bump_stop_stiffness",
+)  # fmt: skip
 
 STANDARD_GRAVITY = 9.80665
 """Standard acceleration of gravity, m/s²."""
@@ -84,91 +89,67 @@ class HydropneumaticSuspension:
     bump_stop_extension: float | None = None
     bump_stop_stiffness: float = 0.0
 
+    strut: Strut = field(init=False, repr=False, compare=False)
+    """The strut alone, built from this car's strut fields (its static load is ``m2 g``)."""
+
     def __post_init__(self):
         for name, unit in (
             ("sprung_mass", "kg"),
             ("unsprung_mass", "kg"),
             ("tire_stiffness", "N/m"),
-            ("piston_area", "m²"),
-            ("gas_volume", "m³"),
-            ("gravity", "m/s²"),
         ):
             object.__setattr__(self, name, check_positive(name, getattr(self, name), unit))
-        n = check_positive("polytropic_index", self.polytropic_index)
-        if n <= 1.0:
-            raise ParameterError(f"polytropic_index must be > 1 (1 is isothermal), got {n!r}")
-        object.__setattr__(self, "polytropic_index", n)
-        for name, unit in (("hydraulic_damping", "N·s²/m²"), ("friction_force", "N")):
-            object.__setattr__(self, name, check_nonnegative(name, getattr(self, name), unit))
-        optional = (("compression_damping", "N·s²/m²"), ("rebound_damping", "N·s²/m²"),
-                    ("bump_stop_compression", "m"), ("bump_stop_extension", "m"))  # fmt: skip
-        for name, unit in optional:
-            if getattr(self, name) is not None:
-                object.__setattr__(self, name, check_nonnegative(name, getattr(self, name), unit))
-        kb = check_nonnegative("bump_stop_stiffness", self.bump_stop_stiffness, "N/m")
-        object.__setattr__(self, "bump_stop_stiffness", kb)
-        has_clearance = (
-            self.bump_stop_compression is not None or self.bump_stop_extension is not None
-        )
-        if has_clearance and kb == 0.0:
-            raise ParameterError(
-                "bump_stop_stiffness must be > 0 N/m when a bump-stop clearance is given, got 0"
-            )
-        if kb > 0.0 and not has_clearance:
-            raise ParameterError(
-                f"bump_stop_stiffness = {kb!r} N/m needs a clearance: give bump_stop_compression "
-                "and/or bump_stop_extension (m from the static position)"
-            )
-        if self.damper_table is not None and not isinstance(self.damper_table, DamperTable):
-            raise ParameterError(
-                f"damper_table must be a DamperTable, got {type(self.damper_table).__name__}"
-            )
-        if (self.compression_coefficient == 0.0 and self.rebound_coefficient == 0.0
-                and self.friction_force == 0.0 and self.damper_table is None):  # fmt: skip
-            raise ParameterError(
-                "hydraulic_damping and friction_force are both 0: an undamped suspension has "
-                "no stationary response to a random road; give one of them a value > 0"
-            )
+        strut = Strut(**{f: getattr(self, f) for f in _STRUT_FIELDS})
+        object.__setattr__(self, "gravity", check_positive("gravity", self.gravity, "m/s²"))
+        for f in _STRUT_FIELDS:  # the strut's validated values (floats) stand for the inputs
+            object.__setattr__(self, f, getattr(strut, f))
+        object.__setattr__(self, "strut", strut)
+
+    @classmethod
+    def from_strut(cls, strut: Strut, *, sprung_mass: float, unsprung_mass: float,
+                   tire_stiffness: float, gravity: float = STANDARD_GRAVITY):  # fmt: skip
+        """The quarter car of ``strut`` under a sprung mass m2 (kg), on a wheel m1 (kg), kt (N/m).
+
+        Examples
+        --------
+        >>> car = HydropneumaticSuspension.from_strut(Strut.paper(), sprung_mass=3250.0,
+        ...     unsprung_mass=650.0, tire_stiffness=7.8e5)
+        >>> car == HydropneumaticSuspension.paper()
+        True
+        """
+        if not isinstance(strut, Strut):
+            raise ParameterError(f"strut must be a Strut, got {type(strut).__name__}")
+        return cls(sprung_mass=sprung_mass, unsprung_mass=unsprung_mass,
+                   tire_stiffness=tire_stiffness, gravity=gravity,
+                   **{f: getattr(strut, f) for f in _STRUT_FIELDS})  # fmt: skip
+
+    @property
+    def static_load(self) -> float:
+        """The strut's static load W = m2 g, N."""
+        return self.sprung_mass * self.gravity
 
     @property
     def compression_coefficient(self) -> float:
         """Orifice coefficient in compression Rc, N·s²/m² (``hydraulic_damping`` unless set)."""
-        c = self.compression_damping
-        return self.hydraulic_damping if c is None else c
+        return self.strut.compression_coefficient
 
     @property
     def rebound_coefficient(self) -> float:
         """Orifice coefficient in rebound Rr, N·s²/m² (``hydraulic_damping`` unless set)."""
-        r = self.rebound_damping
-        return self.hydraulic_damping if r is None else r
+        return self.strut.rebound_coefficient
 
     @property
     def is_paper_strut(self) -> bool:
         """True for the paper's strut: symmetric orifice, no table, no bump stops."""
-        return (self.compression_coefficient == self.hydraulic_damping
-                and self.rebound_coefficient == self.hydraulic_damping
-                and self.damper_table is None and self.bump_stop_stiffness == 0.0)  # fmt: skip
+        return self.strut.is_paper_strut
 
     def bump_stop_force(self, deflection):
         """Force of the bump stops at ``deflection`` z2 (m), N (0 without stops)."""
-        z = np.asarray(deflection, dtype=float)
-        kb = self.bump_stop_stiffness
-        out = np.zeros_like(z)
-        if self.bump_stop_compression is not None:
-            out = out + np.where(z > self.bump_stop_compression,
-                                 kb * (z - self.bump_stop_compression), 0.0)  # fmt: skip
-        if self.bump_stop_extension is not None:
-            out = out + np.where(z < -self.bump_stop_extension,
-                                 kb * (z + self.bump_stop_extension), 0.0)  # fmt: skip
-        return out
+        return self.strut.bump_stop_force(deflection)
 
     def damper_force(self, velocity):
         """Damper force at ``velocity`` ż2 (m/s): orifice, table and friction sign(ż2), N."""
-        v = np.asarray(velocity, dtype=float)
-        f = np.where(v > 0, self.compression_coefficient, self.rebound_coefficient) * v * np.abs(v)
-        if self.damper_table is not None:
-            f = f + self.damper_table.force_at(v)
-        return f + self.friction_force * np.sign(v)
+        return self.strut.damper_force(velocity)
 
     @classmethod
     def paper(cls, **changes) -> HydropneumaticSuspension:
@@ -252,14 +233,7 @@ class HydropneumaticSuspension:
         >>> round(s2.hydraulic_damping / s.hydraulic_damping, 12)
         1.0
         """
-        rho = check_positive("oil_density", oil_density, "kg/m³")
-        cd = check_positive("flow_coefficient", flow_coefficient)
-        if cd > 1.0:
-            raise ParameterError(f"flow_coefficient must be in (0, 1], got {cd!r}")
-        if self.hydraulic_damping == 0.0:
-            return float("inf")
-        area = self.piston_area
-        return area / cd * (rho * area / (2.0 * self.hydraulic_damping)) ** 0.5
+        return self.strut.orifice_area(oil_density, flow_coefficient)
 
     # --- derived quantities ------------------------------------------------------------------
     @property
@@ -270,7 +244,7 @@ class HydropneumaticSuspension:
     @property
     def gas_limit_deflection(self) -> float:
         """Deflection V0 / A at which the gas volume is exhausted, m."""
-        return self.gas_volume / self.piston_area
+        return self.strut.gas_limit_deflection
 
     @property
     def taylor_coefficients(self) -> tuple[float, float, float]:
@@ -279,10 +253,7 @@ class HydropneumaticSuspension:
         ``k_j = m2 g (A/V0)**j * n (n+1) ... (n+j-1) / j!``; for n = 1.4 the factors are
         1.4, 1.68 and 1.904 (the paper rounds the last to 1.9).
         """
-        n = self.polytropic_index
-        w = self.sprung_mass * self.gravity
-        a = self.piston_area / self.gas_volume
-        return (w * n * a, w * n * (n + 1) / 2 * a**2, w * n * (n + 1) * (n + 2) / 6 * a**3)
+        return self.strut.taylor_coefficients(self.sprung_mass * self.gravity)
 
     @property
     def linear_stiffness(self) -> float:
@@ -302,21 +273,11 @@ class HydropneumaticSuspension:
         >>> float(HydropneumaticSuspension.paper().spring_force(0.0))
         0.0
         """
-        z = np.asarray(deflection, dtype=float)
-        ratio = 1.0 - z / self.gas_limit_deflection
-        with np.errstate(divide="ignore", invalid="ignore"):
-            f = (np.power(ratio, -self.polytropic_index) - 1.0) * self.sprung_mass * self.gravity
-        return np.where(ratio > 0.0, f, np.inf)
+        return self.strut.spring_force(deflection, self.static_load)
 
     def spring_stiffness(self, deflection):
         """Tangent stiffness dF_k/dz2 of the gas spring, N/m; ``inf`` at the gas-volume limit."""
-        z = np.asarray(deflection, dtype=float)
-        ratio = 1.0 - z / self.gas_limit_deflection
-        n = self.polytropic_index
-        with np.errstate(divide="ignore", invalid="ignore"):
-            k = n * self.sprung_mass * self.gravity / self.gas_limit_deflection
-            k = k * np.power(ratio, -n - 1.0)
-        return np.where(ratio > 0.0, k, np.inf)
+        return self.strut.spring_stiffness(deflection, self.static_load)
 
     @property
     def paper_pressure_discrepancy(self) -> float:
