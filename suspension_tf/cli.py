@@ -593,6 +593,13 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--version", action="version", version=f"suspension-tf {_version()}")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
 
+    for add in (_add_analyze, _add_simulate, _add_sweep, _add_match):
+        add(sub)
+    return parser
+
+
+def _add_analyze(sub):
+    """The ``analyze`` command: one design's linearization."""
     a = sub.add_parser(
         "analyze",
         formatter_class=_Formatter,
@@ -619,6 +626,9 @@ def build_parser() -> argparse.ArgumentParser:
     a.add_argument("--plots", metavar="DIR", help="write bode.png and psd.png to DIR")
     a.set_defaults(func=_analyze)
 
+
+def _add_simulate(sub):
+    """The ``simulate`` command: Monte Carlo beside the linearization."""
     s = sub.add_parser(
         "simulate",
         formatter_class=_Formatter,
@@ -676,6 +686,9 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--plots", metavar="DIR", help="write monte_carlo.png and time_history.png")
     s.set_defaults(func=_simulate)
 
+
+def _add_sweep(sub):
+    """The ``sweep`` command: the Cartesian product of value lists."""
     w = sub.add_parser(
         "sweep",
         formatter_class=_Formatter,
@@ -716,6 +729,9 @@ def build_parser() -> argparse.ArgumentParser:
     )
     w.set_defaults(func=_sweep)
 
+
+def _add_match(sub):
+    """The ``match`` command: the R and V0 for a target damping and frequency ratio."""
     m = sub.add_parser(
         "match",
         formatter_class=_Formatter,
@@ -747,7 +763,6 @@ def build_parser() -> argparse.ArgumentParser:
     _add_stroke(m)
     m.add_argument("--json", action="store_true", help="print one JSON object (SI units)")
     m.set_defaults(func=_match)
-    return parser
 
 
 def main(argv=None) -> int:

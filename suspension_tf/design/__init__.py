@@ -1,6 +1,7 @@
 """Design: the paper's parameter studies, matching a target, optimising over a duty cycle."""
 
-from .matching import OBJECTIVES, OptimizationResult, match, optimize
+from .matching import match
+from .optimization import OBJECTIVES, OptimizationResult, optimize
 from .studies import (
     TABLE_1,
     DesignChart,

@@ -218,10 +218,33 @@ def _evaluate(flat, classes, spring, model, convention, cutoff, tol, max_iter, n
     shape = outside = None
     if closure == "non-gaussian":
         sol, shape, outside = _closure_solve(flat, problem, sol, tol, max_iter, history)
-    m1, m2, kt, g = (flat[k] for k in ("unsprung_mass", "sprung_mass", "tire_stiffness",
-                                       "gravity"))  # fmt: skip
-    lam, k = sol.damping, sol.stiffness
     ok = sol.converged.copy()
+    strut = "compression_damping" in flat
+    cols = _input_columns(flat, classes, strut)
+    cols.update(_equivalent_columns(flat, sol, ok, table))
+    rms = _rms_columns(flat, sol, ok, shape, intensity, a, model == "filtered")
+    cols.update(rms)
+    if strut or table is not None:
+        cols.update(_strut_columns(problem, sol, ok))
+    cols["lift_off_probability"] = lift_off_probability(rms["relative_dynamic_load"])
+    if "stroke" in flat:
+        rate, exceed = stroke_metrics(flat["stroke"], sol.mean_deflection, sol.deflection_std,
+                                      sol.velocity_std, flat["speed"])  # fmt: skip
+        cols["bump_stop_rate"] = rate
+        cols["stroke_exceedance_probability"] = exceed
+    flags = _validity_flags(flat, sol, cols, spring, strut)
+    if outside is not None:
+        flags["closure-extrapolated"] = outside
+    warn = np.full(ok.size, "", dtype=object)
+    for code, mask in flags.items():
+        for i in np.flatnonzero(mask & ok):
+            warn[i] = code if not warn[i] else f"{warn[i]};{code}"
+    cols["warnings"] = warn
+    return _close(flat, cols, sol, ok, intensity)
+
+
+def _input_columns(flat, classes, strut):
+    """The inputs, as the first columns of the result."""
     cols = {}
     if classes is not None:
         cols["road_class"] = classes.astype(object)
@@ -229,59 +252,64 @@ def _evaluate(flat, classes, spring, model, convention, cutoff, tol, max_iter, n
         cols[name] = flat[name].copy()
     if "stroke" in flat:
         cols["stroke"] = flat["stroke"].copy()
-    strut = "compression_damping" in flat
     if strut:
         for name in STRUT_FIELDS:
             cols[name] = flat[name].copy()
+    return cols
+
+
+def _equivalent_columns(flat, sol, ok, table):
+    """The equivalent linear car: λ, k, m and its characteristic parameters (ξe, γ, μ)."""
+    m1, m2, kt = flat["unsprung_mass"], flat["sprung_mass"], flat["tire_stiffness"]
+    lam, k = sol.damping, sol.stiffness
     wt = np.sqrt(kt / m1)
     w0 = np.sqrt(k / m2)
-    cols.update(
+    parts = sol.damping_parts
+    return dict(
         equivalent_damping=lam,
         equivalent_stiffness=k,
         mean_deflection=sol.mean_deflection,
         damping_ratio=lam / (2.0 * m2 * w0),
         frequency_ratio=w0 / wt,
         mass_ratio=np.where(ok, m2 / m1, np.nan),
-        hydraulic_equivalent_damping=(
-            sol.damping_parts[0] if table is None else sol.damping_parts[0] + sol.damping_parts[2]
-        ),
-        friction_equivalent_damping=sol.damping_parts[1],
+        hydraulic_equivalent_damping=parts[0] if table is None else parts[0] + parts[2],
+        friction_equivalent_damping=parts[1],
         deflection_std=sol.deflection_std,
         velocity_std=sol.velocity_std,
         residual=sol.residual,
     )
+
+
+def _rms_columns(flat, sol, ok, shape, intensity, a, filtered):
+    """The RMS responses of the solved designs (NaN elsewhere), with the closure's residual."""
+    m1, m2, kt, g = (flat[k] for k in ("unsprung_mass", "sprung_mass", "tire_stiffness",
+                                       "gravity"))  # fmt: skip
+    lam, k = sol.damping, sol.stiffness
     rms = {name: np.full(lam.size, np.nan) for name in RMS_NAMES}
     if ok.any():
         sel = np.flatnonzero(ok)
         got = response_rms(m1[sel], m2[sel], kt[sel], k[sel], lam[sel], intensity[sel], a[sel],
-                           g[sel], filtered=model == "filtered")  # fmt: skip
+                           g[sel], filtered=filtered)  # fmt: skip
         for name in RMS_NAMES:
             rms[name][sel] = got[name]
     if shape is not None and ok.any():
-        _add_residual(rms, ok, shape, flat, lam, k, sol.velocity_std, intensity, a,
-                      model == "filtered")  # fmt: skip
-    cols.update(rms)
-    if strut or table is not None:
-        cols.update(_strut_columns(problem, sol, ok))
-    cols["lift_off_probability"] = lift_off_probability(rms["relative_dynamic_load"])
-    if "stroke" in flat:
-        s = flat["stroke"]
-        inside = ok & ~(s > np.abs(sol.mean_deflection))
-        rate, exceed = stroke_metrics(s, sol.mean_deflection, sol.deflection_std,
-                                      sol.velocity_std, flat["speed"])  # fmt: skip
-        cols["bump_stop_rate"] = rate
-        cols["stroke_exceedance_probability"] = exceed
-    flags = check(
+        _add_residual(rms, ok, shape, flat, lam, k, sol.velocity_std, intensity, a, filtered)
+    return rms
+
+
+def _validity_flags(flat, sol, cols, spring, strut):
+    """Per validity code, the designs outside the method's validity (see :mod:`.validity`)."""
+    return check(
         friction_force=flat["friction_force"],
-        sprung_mass=m2,
-        gravity=g,
+        sprung_mass=flat["sprung_mass"],
+        gravity=flat["gravity"],
         lift_off_probability=cols["lift_off_probability"],
         mean_deflection=sol.mean_deflection,
         deflection_std=sol.deflection_std,
         gas_limit=flat["gas_volume"] / flat["piston_area"],
         taylor_limit=flat["gas_volume"] / ((flat["polytropic_index"] + 1.0) * flat["piston_area"]),
         damping_ratio=cols["damping_ratio"],
-        body_acceleration=rms["body_acceleration"],
+        body_acceleration=cols["body_acceleration"],
         taylor=spring == "taylor",
         bump_stop_contact_fraction=cols.get("bump_stop_contact_fraction"),
         damping_asymmetry=(
@@ -291,35 +319,26 @@ def _evaluate(flat, classes, spring, model, convention, cutoff, tol, max_iter, n
             else None
         ),
     )
-    if outside is not None:
-        flags["closure-extrapolated"] = outside
-    warn = np.full(lam.size, "", dtype=object)
-    for code, mask in flags.items():
-        for i in np.flatnonzero(mask & ok):
-            warn[i] = code if not warn[i] else f"{warn[i]};{code}"
-    cols["warnings"] = warn
+
+
+_REPORTED = ("equivalent_damping", "equivalent_stiffness", "mean_deflection", "damping_ratio",
+             "frequency_ratio", "deflection_std", "velocity_std", *RMS_NAMES)  # fmt: skip
+"""Columns that must be finite for a design to count as solved."""
+
+
+def _close(flat, cols, sol, ok, intensity):
+    """Mark the designs whose results are unusable as failed; NaN their result columns."""
     cls = np.array(sol.error, dtype=object)
     messages = np.array(sol.message, dtype=object)
     # responses that overflow or underflow double precision: the design fails, with the why
-    reported = ("equivalent_damping", "equivalent_stiffness", "mean_deflection", "damping_ratio",
-                "frequency_ratio", "deflection_std", "velocity_std", *RMS_NAMES)  # fmt: skip
-    finite = np.ones(lam.size, dtype=bool)
-    for name in reported:
+    finite = np.ones(ok.size, dtype=bool)
+    for name in _REPORTED:
         finite &= np.isfinite(cols[name])
     for i in np.flatnonzero(ok & ~finite):
-        bad = [n for n in reported if not math.isfinite(cols[n][i])]
-        cls[i], messages[i] = (
-            UnstableSystemError,
-            (
-                f"the equivalent linear system (lambda = {lam[i]:.6g} N*s/m, k = {k[i]:.6g} N/m) "
-                f"has no finite {', '.join(bad)} in double precision: with m2 = {m2[i]:.6g} kg, "
-                f"m1 = {m1[i]:.6g} kg, kt = {kt[i]:.6g} N/m, g = {g[i]:.6g} m/s^2 and road "
-                f"intensity W = {intensity[i]:.6g} m^2/s the inputs are too far outside "
-                f"physical ranges"
-            ),
-        )
+        cls[i], messages[i] = UnstableSystemError, _overflow_message(flat, cols, i, intensity)
     ok &= finite
     if "stroke" in flat:
+        inside = ~(flat["stroke"] > np.abs(sol.mean_deflection))
         for i in np.flatnonzero(inside & ok):
             cls[i], messages[i] = (
                 ParameterError,
@@ -330,7 +349,7 @@ def _evaluate(flat, classes, spring, model, convention, cutoff, tol, max_iter, n
                 ),
             )
         ok &= ~inside
-    for name in (*reported, "lift_off_probability", "hydraulic_equivalent_damping",
+    for name in (*_REPORTED, "lift_off_probability", "hydraulic_equivalent_damping",
                  "friction_equivalent_damping", "residual", "mass_ratio",
                  "bump_stop_rate", "stroke_exceedance_probability", *STRUT_COLUMNS,
                  *STOP_COLUMNS):  # fmt: skip
@@ -339,9 +358,21 @@ def _evaluate(flat, classes, spring, model, convention, cutoff, tol, max_iter, n
     cols["warnings"] = np.where(ok, cols["warnings"], "")
     cols["iterations"] = sol.iterations
     cols["converged"] = ok
-    errors = np.full(lam.size, "", dtype=object)
+    errors = np.full(ok.size, "", dtype=object)
     for i in np.flatnonzero(~ok):
         errors[i] = f"{cls[i].__name__}: {messages[i]}"
         messages[i] = str(messages[i])
     cols["error"] = errors
     return cols, sol, np.where(ok, None, cls)
+
+
+def _overflow_message(flat, cols, i, intensity):
+    bad = [n for n in _REPORTED if not math.isfinite(cols[n][i])]
+    return (
+        f"the equivalent linear system (lambda = {cols['equivalent_damping'][i]:.6g} N*s/m, "
+        f"k = {cols['equivalent_stiffness'][i]:.6g} N/m) has no finite {', '.join(bad)} in "
+        f"double precision: with m2 = {flat['sprung_mass'][i]:.6g} kg, "
+        f"m1 = {flat['unsprung_mass'][i]:.6g} kg, kt = {flat['tire_stiffness'][i]:.6g} N/m, "
+        f"g = {flat['gravity'][i]:.6g} m/s^2 and road intensity W = {intensity[i]:.6g} m^2/s "
+        f"the inputs are too far outside physical ranges"
+    )

@@ -255,49 +255,73 @@ def solve(problem: Problem, *, tol: float, max_iter: int, history: bool = False)
     backtracking, once the step has been halved below 1e-3), or with
     :class:`ConvergenceError` after ``max_iter`` iterations.
     """
-    n = problem.n
-    x = np.column_stack([np.log(problem.start_damping), np.log(problem.k1)])
-    everyone = np.arange(n)
-    ev = _Evaluation(problem, everyone, x)
-    f = ev.f
-    parts = [q.copy() for q in ev.parts]
-    m, sz, sv = ev.m.copy(), ev.sz.copy(), ev.sv.copy()
-    error = np.full(n, None, dtype=object)
-    message = np.full(n, None, dtype=object)
-    for j in np.flatnonzero(ev.fail):
-        error[j], message[j] = ev.error[j], ev.text(j)
-    active = ~ev.fail
-    converged = np.zeros(n, dtype=bool)
-    iterations = np.zeros(n, dtype=np.int64)
-    hist = [[] for _ in range(n)] if history else None
-    last_err = np.full(n, np.nan)
+    nw = _Newton(problem, history)
+    for it in range(1, max_iter + 1):
+        act = nw.check_convergence(tol, it)
+        if act.size == 0:
+            break
+        act, jac = nw.jacobian(act)
+        if act.size == 0:
+            continue
+        nw.backtrack(act, _newton_step(nw.f[act], jac))
+    return nw.solution(tol, max_iter)
 
-    def fail(i_designs, ev_points, evaluation):
+
+class _Newton:
+    """The iterates of every design: x = (log λ, log k), the map's residual and its results.
+
+    Each design moves on its own (its rows of every array), and stops on its own: converged,
+    failed (the first failure is the one it reports) or out of iterations.
+    """
+
+    def __init__(self, problem, history):
+        n = problem.n
+        self.problem = problem
+        self.x = np.column_stack([np.log(problem.start_damping), np.log(problem.k1)])
+        ev = _Evaluation(problem, np.arange(n), self.x)
+        self.f = ev.f
+        self.parts = [q.copy() for q in ev.parts]
+        self.m, self.sz, self.sv = ev.m.copy(), ev.sz.copy(), ev.sv.copy()
+        self.error = np.full(n, None, dtype=object)
+        self.message = np.full(n, None, dtype=object)
+        for j in np.flatnonzero(ev.fail):
+            self.error[j], self.message[j] = ev.error[j], ev.text(j)
+        self.active = ~ev.fail
+        self.converged = np.zeros(n, dtype=bool)
+        self.iterations = np.zeros(n, dtype=np.int64)
+        self.hist = [[] for _ in range(n)] if history else None
+        self.last_err = np.full(n, np.nan)
+
+    def fail(self, i_designs, ev_points, evaluation):
+        """Mark designs failed, with the error of their point in ``evaluation``."""
         # the first failure of a design is the one it reports (the scalar loop raised there)
         for i, j in zip(i_designs, ev_points):
-            if error[i] is None:
-                error[i], message[i] = evaluation.error[j], evaluation.text(j)
-                active[i] = False
+            if self.error[i] is None:
+                self.error[i], self.message[i] = evaluation.error[j], evaluation.text(j)
+                self.active[i] = False
 
-    for it in range(1, max_iter + 1):
-        act = np.flatnonzero(active)
+    def check_convergence(self, tol, it):
+        """Record the residuals, retire the converged designs; the designs still going."""
+        act = np.flatnonzero(self.active)
         if act.size == 0:
-            break
-        err = _worst(f[act])
-        last_err[act] = err
-        if hist is not None:
-            lk = np.exp(x[act])
+            return act
+        err = _worst(self.f[act])
+        self.last_err[act] = err
+        if self.hist is not None:
+            lk = np.exp(self.x[act])
             for i, (lam_i, k_i), e in zip(act, lk, err):
-                hist[i].append((float(lam_i), float(k_i), float(e)))
+                self.hist[i].append((float(lam_i), float(k_i), float(e)))
         done = err <= tol
-        converged[act[done]] = True
-        iterations[act[done]] = it - 1
-        active[act[done]] = False
-        act = act[~done]
-        if act.size == 0:
-            break
-        # forward-difference Jacobian, both columns in one evaluation; where the forward point
-        # has no real solution or leaves the gas volume, a backward difference instead
+        self.converged[act[done]] = True
+        self.iterations[act[done]] = it - 1
+        self.active[act[done]] = False
+        return act[~done]
+
+    def jacobian(self, act):
+        """Forward-difference Jacobians (backward where the forward point fails): (act, jac)."""
+        problem, x, f = self.problem, self.x, self.f
+        # both columns in one evaluation; where the forward point has no real solution or
+        # leaves the gas volume, a backward difference instead
         na = act.size
         xp = np.concatenate([x[act], x[act]])
         xp[:na, 0] += _FD_STEP
@@ -317,26 +341,19 @@ def solve(problem: Problem, *, tol: float, max_iter: int, history: bool = False)
         for col in (0, 1):
             points = np.arange(col * na, (col + 1) * na)
             hard = points[evp.fail[points] & ~retryable[points]]
-            fail(act[hard % na], hard, evp)
+            self.fail(act[hard % na], hard, evp)
             if evb is not None:
                 back = np.flatnonzero(evb.fail & (retry // na == col))
-                fail(act[retry[back] % na], back, evb)
-        sel = active[act]
-        act, jac = act[sel], jac[sel]
-        if act.size == 0:
-            continue
-        fa = f[act]
-        det = jac[:, 0, 0] * jac[:, 1, 1] - jac[:, 0, 1] * jac[:, 1, 0]
-        ok = np.isfinite(det) & (det != 0.0)
-        safe = np.where(ok, det, 1.0)
-        dx = np.empty_like(fa)
-        dx[:, 0] = -(jac[:, 1, 1] * fa[:, 0] - jac[:, 0, 1] * fa[:, 1]) / safe
-        dx[:, 1] = -(-jac[:, 1, 0] * fa[:, 0] + jac[:, 0, 0] * fa[:, 1]) / safe
-        dx[~ok] = fa[~ok]  # a singular Jacobian: one plain fixed-point step
-        # backtracking: halve t until the map can be evaluated and the residual does not grow
+                self.fail(act[retry[back] % na], back, evb)
+        sel = self.active[act]
+        return act[sel], jac[sel]
+
+    def backtrack(self, act, dx):
+        """Halve the step until the map can be evaluated and the residual does not grow."""
+        problem, x, f = self.problem, self.x, self.f
         t = np.ones(act.size)
         pending = np.arange(act.size)
-        fmax = np.max(np.abs(fa), axis=1)
+        fmax = np.max(np.abs(f[act]), axis=1)
         while pending.size:
             rows = act[pending]
             xt = x[rows] + t[pending, None] * dx[pending]
@@ -350,40 +367,55 @@ def solve(problem: Problem, *, tol: float, max_iter: int, history: bool = False)
                 ia = rows[a]
                 x[ia] = xt[a]
                 f[ia] = evt.f[a]
-                for q_all, q_new in zip(parts, evt.parts):
+                for q_all, q_new in zip(self.parts, evt.parts):
                     q_all[ia] = q_new[a]
-                m[ia], sz[ia], sv[ia] = evt.m[a], evt.sz[a], evt.sv[a]
+                self.m[ia], self.sz[ia], self.sv[ia] = evt.m[a], evt.sz[a], evt.sv[a]
             if terminal.any():
                 tj = np.flatnonzero(terminal)
-                fail(rows[tj], tj, evt)
+                self.fail(rows[tj], tj, evt)
             again = ~accept & ~terminal
             t[pending[again]] *= 0.5
             pending = pending[again]
 
-    for i in np.flatnonzero(active):
-        error[i] = ConvergenceError
-        message[i] = (
-            f"statistical linearization did not converge in {max_iter} iterations "
-            f"(relative residual {last_err[i]:.3g} > tol {tol:.3g}); "
-            + _convergence_hint(problem, i, hist[i] if hist is not None else None)
+    def solution(self, tol, max_iter):
+        """The :class:`Solution`: NaN where a design failed, ConvergenceError where it ran out."""
+        hist, f = self.hist, self.f
+        for i in np.flatnonzero(self.active):
+            self.error[i] = ConvergenceError
+            self.message[i] = (
+                f"statistical linearization did not converge in {max_iter} iterations "
+                f"(relative residual {self.last_err[i]:.3g} > tol {tol:.3g}); "
+                + _convergence_hint(self.problem, i, hist[i] if hist is not None else None)
+            )
+        solved = self.converged
+        nan = np.where(solved, 0.0, np.nan)
+        lam, k = np.exp(self.x[:, 0]) + nan, np.exp(self.x[:, 1]) + nan
+        return Solution(
+            damping=lam,
+            stiffness=k,
+            mean_deflection=self.m + nan,
+            deflection_std=self.sz + nan,
+            velocity_std=self.sv + nan,
+            damping_parts=[q + nan for q in self.parts],
+            iterations=self.iterations,
+            converged=self.converged,
+            residual=np.where(solved, _worst(np.where(np.isfinite(f), f, 0.0)), np.nan),
+            error=self.error,
+            message=self.message,
+            history=hist,
         )
-    solved = converged
-    nan = np.where(solved, 0.0, np.nan)
-    lam, k = np.exp(x[:, 0]) + nan, np.exp(x[:, 1]) + nan
-    return Solution(
-        damping=lam,
-        stiffness=k,
-        mean_deflection=m + nan,
-        deflection_std=sz + nan,
-        velocity_std=sv + nan,
-        damping_parts=[q + nan for q in parts],
-        iterations=iterations,
-        converged=converged,
-        residual=np.where(solved, _worst(np.where(np.isfinite(f), f, 0.0)), np.nan),
-        error=error,
-        message=message,
-        history=hist,
-    )
+
+
+def _newton_step(fa, jac):
+    """The Newton step -J⁻¹ f of each design (a plain fixed-point step where J is singular)."""
+    det = jac[:, 0, 0] * jac[:, 1, 1] - jac[:, 0, 1] * jac[:, 1, 0]
+    ok = np.isfinite(det) & (det != 0.0)
+    safe = np.where(ok, det, 1.0)
+    dx = np.empty_like(fa)
+    dx[:, 0] = -(jac[:, 1, 1] * fa[:, 0] - jac[:, 0, 1] * fa[:, 1]) / safe
+    dx[:, 1] = -(-jac[:, 1, 0] * fa[:, 0] + jac[:, 0, 0] * fa[:, 1]) / safe
+    dx[~ok] = fa[~ok]  # a singular Jacobian: one plain fixed-point step
+    return dx
 
 
 def start_damping(hydraulic_damping, friction_force, tire_stiffness, intensity):

@@ -41,6 +41,7 @@ from ..linear.quarter_car import QuarterCar
 from ..model.suspension import HydropneumaticSuspension
 from ..road.iso8608 import ISO8608Road
 from .closure import check_closure, default_spring
+from .evaluation import SUSPENSION_FIELDS, evaluate, strut_flat
 from .validity import messages
 
 __all__ = ["LinearizationResult", "linearize"]
@@ -283,6 +284,30 @@ def linearize(
     >>> round(res.rms["weighted_body_acceleration"], 2)  # ISO 2631-1 Wk, m/s²
     0.94
     """
+    road, spring, stroke = _checked(suspension, road, spring, tol, max_iter, quadrature_nodes,
+                                    stroke, closure)  # fmt: skip
+    s = suspension
+    # The scalar call is the batch of one (evaluation.evaluate): one engine, and a batch row
+    # equals this result bit for bit. It costs about 0.6 ms, most of it numpy's per-call
+    # overhead on arrays of one (some 500 array operations); a float-only copy of the engine
+    # would be faster but would be a second implementation to keep equal. For many designs,
+    # linearize_batch does 10^5 per second.
+    cols, sol, error = evaluate(_design_columns(s, road, stroke), None, spring, road.model,
+                                road.convention, road.cutoff, tol, max_iter, quadrature_nodes,
+                                history=True, closure=closure, table=s.damper_table)  # fmt: skip
+    if error[0] is not None:
+        if sol.error[0] is not None:
+            sol.raise_for(0)
+        raise error[0](cols["error"][0].split(": ", 1)[1])
+    row = {name: _plain(col[0]) for name, col in cols.items()}
+    found = _validity_warnings(s, row)
+    for w in found:
+        warnings.warn(SuspensionTFWarning(str(w)), stacklevel=2)
+    return _result(s, road, spring, closure, stroke, row, tuple(sol.history[0]), found)
+
+
+def _checked(suspension, road, spring, tol, max_iter, quadrature_nodes, stroke, closure):
+    """The inputs of :func:`linearize`, checked: (road, spring, stroke) with the defaults."""
     if road is None:
         road = ISO8608Road("C", speed=20.0)
     if not isinstance(suspension, HydropneumaticSuspension):
@@ -296,15 +321,11 @@ def linearize(
     _check_options(spring, tol, max_iter, quadrature_nodes)
     if stroke is not None:
         stroke = check_positive("stroke", stroke, "m")
+    return road, spring, stroke
 
-    s = suspension
-    # The scalar call is the batch of one (suspension_tf.evaluation): one engine, and a batch
-    # row equals this result bit for bit. It costs about 0.6 ms, most of it numpy's per-call
-    # overhead on arrays of one (some 500 array operations); a float-only copy of the engine
-    # would be faster but would be a second implementation to keep equal. For many designs,
-    # linearize_batch does 10^5 per second.
-    from .evaluation import SUSPENSION_FIELDS, evaluate, strut_flat
 
+def _design_columns(s, road, stroke):
+    """One design as the engine's columns: arrays of length 1."""
     flat = {name: np.array([float(getattr(s, name))]) for name in SUSPENSION_FIELDS}
     if not s.is_paper_strut:
         flat.update({name: np.array([v]) for name, v in strut_flat(s).items()})
@@ -312,26 +333,11 @@ def linearize(
     flat["speed"] = np.array([road.speed])
     if stroke is not None:
         flat["stroke"] = np.array([stroke])
-    cols, sol, error = evaluate(flat, None, spring, road.model, road.convention, road.cutoff,
-                                tol, max_iter, quadrature_nodes, history=True,
-                                closure=closure, table=s.damper_table)  # fmt: skip
-    if error[0] is not None:
-        if sol.error[0] is not None:
-            sol.raise_for(0)
-        raise error[0](cols["error"][0].split(": ", 1)[1])
-    row = {name: _plain(col[0]) for name, col in cols.items()}
-    lam, k = row["equivalent_damping"], row["equivalent_stiffness"]
-    m, sz = row["mean_deflection"], row["deflection_std"]
-    car = QuarterCar(
-        sprung_mass=s.sprung_mass,
-        unsprung_mass=s.unsprung_mass,
-        tire_stiffness=s.tire_stiffness,
-        stiffness=k,
-        damping=lam,
-        gravity=s.gravity,
-    )
-    rms = {name: row[name] for name in RMS_NAMES}
-    tail = 0.5 * math.erfc(min((s.gas_limit_deflection - m) / (sz * math.sqrt(2.0)), 1e300))
+    return flat
+
+
+def _validity_warnings(s, row):
+    """The validity warnings of a solved design, with the values their sentences quote."""
     taylor_limit = s.gas_volume / ((s.polytropic_index + 1.0) * s.piston_area)
     values = dict(row, gas_limit=s.gas_limit_deflection, taylor_limit=taylor_limit,
                   compression_damping=s.compression_coefficient,
@@ -340,9 +346,20 @@ def linearize(
     values["damping_asymmetry"] = (
         max(s.compression_coefficient, s.rebound_coefficient) / lo if lo > 0 else math.inf
     )
-    found = tuple(messages([c for c in row["warnings"].split(";") if c], values))
-    for w in found:
-        warnings.warn(SuspensionTFWarning(str(w)), stacklevel=2)
+    return tuple(messages([c for c in row["warnings"].split(";") if c], values))
+
+
+def _result(s, road, spring, closure, stroke, row, history, found):
+    """The :class:`LinearizationResult` of a solved design's row of columns."""
+    lam, k = row["equivalent_damping"], row["equivalent_stiffness"]
+    m, sz = row["mean_deflection"], row["deflection_std"]
+    car = QuarterCar(sprung_mass=s.sprung_mass, unsprung_mass=s.unsprung_mass,
+                     tire_stiffness=s.tire_stiffness, stiffness=k, damping=lam,
+                     gravity=s.gravity)  # fmt: skip
+    tail = 0.5 * math.erfc(min((s.gas_limit_deflection - m) / (sz * math.sqrt(2.0)), 1e300))
+    optional = ("bump_stop_rate", "stroke_exceedance_probability", "damper_mean_force",
+                "asymmetry_mean_shift", "bump_stop_contact_fraction", "compression_stop_fraction",
+                "extension_stop_fraction", "bump_stop_mean_force")  # fmt: skip
     return LinearizationResult(
         suspension=s,
         road=road,
@@ -354,25 +371,18 @@ def linearize(
         mean_deflection=m,
         deflection_std=sz,
         velocity_std=row["velocity_std"],
-        rms=rms,
+        rms={name: row[name] for name in RMS_NAMES},
         car=car,
         iterations=row["iterations"],
         residual=row["residual"],
         converged=True,
-        history=tuple(sol.history[0]),
+        history=history,
         gas_limit_probability=tail,
         lift_off_probability=row["lift_off_probability"],
         stroke=stroke,
-        bump_stop_rate=row.get("bump_stop_rate"),
-        stroke_exceedance_probability=row.get("stroke_exceedance_probability"),
         warnings=found,
         closure=closure,
-        damper_mean_force=row.get("damper_mean_force"),
-        asymmetry_mean_shift=row.get("asymmetry_mean_shift"),
-        bump_stop_contact_fraction=row.get("bump_stop_contact_fraction"),
-        compression_stop_fraction=row.get("compression_stop_fraction"),
-        extension_stop_fraction=row.get("extension_stop_fraction"),
-        bump_stop_mean_force=row.get("bump_stop_mean_force"),
+        **{name: row.get(name) for name in optional},
     )
 
 

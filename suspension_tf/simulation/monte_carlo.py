@@ -625,6 +625,23 @@ def simulate(
     >>> sorted(mc.rms) == sorted(mc.prediction)
     True
     """
+    road, duration, dt, transient, runs, prediction, stroke = _checked(
+        road, duration, dt, transient, runs, prediction, stroke, max_steps, closure
+    )
+    spec = _spec(system, road, spring, dt, duration, transient, stroke=stroke)
+    # the |F| histogram's bins, now that the inputs are known to be valid
+    spec = dataclasses.replace(spec, p=(*spec.p[:-1], _force_bin(system, road)))
+    t0 = time.perf_counter()
+    acc, status = _run_ensemble(spec, _seed_states(seed, runs), executor, chunk_size, progress)
+    elapsed = time.perf_counter() - t0
+    _raise_failures(status, dt)
+    return _result(system, road, spec, acc, spring=spring, prediction=prediction,
+                   closure=closure, stroke=stroke, runs=runs, duration=duration, dt=dt,
+                   transient=transient, seed=seed, elapsed=elapsed)  # fmt: skip
+
+
+def _checked(road, duration, dt, transient, runs, prediction, stroke, max_steps, closure):
+    """The inputs of :func:`simulate`, checked, with the defaults filled in."""
     road = ISO8608Road("C", speed=20.0) if road is None else road
     if not isinstance(road, ISO8608Road):
         raise ParameterError(f"road must be an ISO8608Road, got {type(road).__name__}")
@@ -636,39 +653,12 @@ def simulate(
     if stroke is not None:
         stroke = check_positive("stroke", stroke, "m")
     _check_step_count(runs, duration, transient, dt, max_steps)
-    spec = _spec(system, road, spring, dt, duration, transient, stroke=stroke)
-    # the |F| histogram's bins, now that the inputs are known to be valid
-    spec = dataclasses.replace(spec, p=(*spec.p[:-1], _force_bin(system, road)))
-    states = _seed_states(seed, runs)
-    if chunk_size is None:
-        chunk_size = runs if executor is None else max(1, math.ceil(runs / 8))
-    chunk_size = _check_int("chunk_size", chunk_size, 1)
-    total = runs * (spec.n_transient + spec.n_record)
-    if progress is None:
-        progress = sys.stderr.isatty() and total > 5e8
-    bar = _Progress(total, bool(progress))
-    t0 = time.perf_counter()
-    chunks = [slice(i, min(i + chunk_size, runs)) for i in range(0, runs, chunk_size)]
-    acc = np.zeros((runs, _kernels.N_ACC + _kernels.N_FORCE_BINS))
-    status = np.zeros((runs, 2), dtype=np.int64)
-    if executor is None:
-        for sl in chunks:
-            acc[sl], status[sl], _ = _run_chunk(spec, states[sl], 0, bar)
-    else:
-        futures = {executor.submit(_run_chunk, spec, states[sl]): sl for sl in chunks}
-        try:
-            for fut in concurrent.futures.as_completed(futures):
-                sl = futures[fut]
-                acc[sl], status[sl], _ = fut.result()
-                bar((sl.stop - sl.start) * (spec.n_transient + spec.n_record))
-        except concurrent.futures.process.BrokenProcessPool as exc:
-            raise SimulationError(
-                "a worker process died. numba's OpenMP threads do not survive fork(): create the "
-                "pool with mp_context=multiprocessing.get_context('spawn') (or 'forkserver')"
-            ) from exc
-    bar.close()
-    elapsed = time.perf_counter() - t0
-    _raise_failures(status, dt)
+    return road, duration, dt, transient, runs, prediction, stroke
+
+
+def _result(system, road, spec, acc, *, spring, prediction, closure, stroke, runs, duration, dt,
+            transient, seed, elapsed):  # fmt: skip
+    """The :class:`MonteCarloResult` of the accumulators, with the prediction and warnings."""
     m, ms, mean, rms, rms_se, mean_se = _statistics(acc)
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", SuspensionTFWarning)
@@ -687,7 +677,7 @@ def simulate(
                                       else "linear")  # fmt: skip
     valid = tuple(_as_validity(w) for w in found) + tuple(checks)
     for w in valid:
-        warnings.warn(SuspensionTFWarning(str(w)), stacklevel=2)
+        warnings.warn(SuspensionTFWarning(str(w)), stacklevel=3)
     return MonteCarloResult(
         rms=dict(zip(names, rms.tolist())),
         rms_stderr=dict(zip(names, rms_se.tolist())),
@@ -712,6 +702,38 @@ def simulate(
         warnings=valid,
         moments=_moments(acc),
     )
+
+
+def _run_ensemble(spec, states, executor, chunk_size, progress):
+    """Every run's accumulators and status, chunk by chunk, here or on ``executor``."""
+    runs = states.shape[0]
+    if chunk_size is None:
+        chunk_size = runs if executor is None else max(1, math.ceil(runs / 8))
+    chunk_size = _check_int("chunk_size", chunk_size, 1)
+    total = runs * (spec.n_transient + spec.n_record)
+    if progress is None:
+        progress = sys.stderr.isatty() and total > 5e8
+    bar = _Progress(total, bool(progress))
+    chunks = [slice(i, min(i + chunk_size, runs)) for i in range(0, runs, chunk_size)]
+    acc = np.zeros((runs, _kernels.N_ACC + _kernels.N_FORCE_BINS))
+    status = np.zeros((runs, 2), dtype=np.int64)
+    if executor is None:
+        for sl in chunks:
+            acc[sl], status[sl], _ = _run_chunk(spec, states[sl], 0, bar)
+    else:
+        futures = {executor.submit(_run_chunk, spec, states[sl]): sl for sl in chunks}
+        try:
+            for fut in concurrent.futures.as_completed(futures):
+                sl = futures[fut]
+                acc[sl], status[sl], _ = fut.result()
+                bar((sl.stop - sl.start) * (spec.n_transient + spec.n_record))
+        except concurrent.futures.process.BrokenProcessPool as exc:
+            raise SimulationError(
+                "a worker process died. numba's OpenMP threads do not survive fork(): create the "
+                "pool with mp_context=multiprocessing.get_context('spawn') (or 'forkserver')"
+            ) from exc
+    bar.close()
+    return acc, status
 
 
 def _as_validity(w):
