@@ -26,8 +26,12 @@ import scipy.integrate
 import scipy.linalg
 
 from ..errors import ParameterError, UnstableSystemError
+from ..model.suspension import STANDARD_GRAVITY
+from .closed_forms import car_variances
 from .james import james_integral
+from .metrics import weighted_acceleration_variance
 from .transfer import RESPONSES, transfer_polynomials
+from .weighting import frequency_weighting, weighting_matrices
 
 __all__ = [
     "Covariance",
@@ -383,11 +387,7 @@ def weighted_rms(car, road, method: str = "lyapunov", weighting: str = "k") -> f
     >>> round(a / weighted_rms(car, road, method="closed_form"), 8)
     1.0
     """
-    from .weighting import frequency_weighting, weighting_matrices
-
     if method == "closed_form":
-        from .metrics import weighted_acceleration_variance
-
         if weighting not in ("k", "Wk", "wk"):
             raise ParameterError("method='closed_form' is implemented for Wk only")
         var = weighted_acceleration_variance(
@@ -476,30 +476,9 @@ def batch_rms(
     >>> r["body_acceleration"].shape
     (2,)
     """
-    from ..model.suspension import STANDARD_GRAVITY
-    from .closed_forms import car_variances
-    from .metrics import weighted_acceleration_variance
-
-    physical = (sprung_mass, unsprung_mass, tire_stiffness, stiffness, damping)
-    dimless = (damping_ratio, frequency_ratio, mass_ratio, tire_frequency)
-    names_p = ("sprung_mass", "unsprung_mass", "tire_stiffness", "stiffness", "damping")
-    names_d = ("damping_ratio", "frequency_ratio", "mass_ratio", "tire_frequency")
-    if all(v is not None for v in physical) and all(v is None for v in dimless):
-        arrays = [_positive_array(n, v) for n, v in zip(names_p, physical)]
-        m2, m1, kt, k, lam = arrays
-    elif all(v is not None for v in dimless) and all(v is None for v in physical):
-        xi, gam, mu, wt = (_positive_array(n, v) for n, v in zip(names_d, dimless))
-        m1 = np.ones(())
-        m2 = mu * m1
-        kt = m1 * wt**2
-        w0 = gam * wt
-        k = m2 * w0**2
-        lam = 2.0 * xi * m2 * w0
-    else:
-        raise ParameterError(
-            "give either all of sprung_mass, unsprung_mass, tire_stiffness, stiffness, damping "
-            "or all of damping_ratio, frequency_ratio, mass_ratio, tire_frequency"
-        )
+    m1, m2, kt, k, lam = _batch_cars(sprung_mass, unsprung_mass, tire_stiffness, stiffness,
+                                     damping, damping_ratio, frequency_ratio, mass_ratio,
+                                     tire_frequency)  # fmt: skip
     g = STANDARD_GRAVITY if gravity is None else _positive_array("gravity", gravity)
     try:
         m1, m2, kt, k, lam, g = np.broadcast_arrays(m1, m2, kt, k, lam, g)
@@ -519,20 +498,51 @@ def batch_rms(
                 f"{lam[i]:.4g} N*s/m): parameters too far outside physical ranges"
             )
     if weighted:
-        flat = [x.ravel() for x in (m1, m2, kt, k, lam)]
-        with np.errstate(all="ignore"):
-            var = weighted_acceleration_variance(*flat, w, a, filtered=road.model == "filtered")
-        bad = np.flatnonzero(~np.isfinite(var))
-        if bad.size:
-            i = np.unravel_index(bad[0], m1.shape)
-            raise UnstableSystemError(
-                f"the Wk-weighted acceleration is not computable in double precision for "
-                f"{bad.size} car(s), first at index {tuple(int(j) for j in i)} (m2 = "
-                f"{m2[i]:.4g} kg, m1 = {m1[i]:.4g} kg, kt = {kt[i]:.4g} N/m): its frequencies lie "
-                f"decades away from the weighting's 0.4-100 Hz"
-            )
-        out["weighted_body_acceleration"] = np.sqrt(var).reshape(m1.shape)
+        out["weighted_body_acceleration"] = _batch_weighted(road, m1, m2, kt, k, lam)
     return out
+
+
+def _batch_cars(sprung_mass, unsprung_mass, tire_stiffness, stiffness, damping, damping_ratio,
+                frequency_ratio, mass_ratio, tire_frequency):  # fmt: skip
+    """(m1, m2, kt, k, λ) from the physical or the characteristic parameters (one or the other)."""
+    physical = (sprung_mass, unsprung_mass, tire_stiffness, stiffness, damping)
+    dimless = (damping_ratio, frequency_ratio, mass_ratio, tire_frequency)
+    names_p = ("sprung_mass", "unsprung_mass", "tire_stiffness", "stiffness", "damping")
+    names_d = ("damping_ratio", "frequency_ratio", "mass_ratio", "tire_frequency")
+    if all(v is not None for v in physical) and all(v is None for v in dimless):
+        m2, m1, kt, k, lam = (_positive_array(n, v) for n, v in zip(names_p, physical))
+        return m1, m2, kt, k, lam
+    if all(v is not None for v in dimless) and all(v is None for v in physical):
+        xi, gam, mu, wt = (_positive_array(n, v) for n, v in zip(names_d, dimless))
+        m1 = np.ones(())
+        m2 = mu * m1
+        kt = m1 * wt**2
+        w0 = gam * wt
+        k = m2 * w0**2
+        lam = 2.0 * xi * m2 * w0
+        return m1, m2, kt, k, lam
+    raise ParameterError(
+        "give either all of sprung_mass, unsprung_mass, tire_stiffness, stiffness, damping "
+        "or all of damping_ratio, frequency_ratio, mass_ratio, tire_frequency"
+    )
+
+
+def _batch_weighted(road, m1, m2, kt, k, lam):
+    """The Wk-weighted body acceleration RMS of broadcast arrays of cars, m/s²."""
+    w, a = road.velocity_intensity, road.cutoff_angular_frequency
+    flat = [x.ravel() for x in (m1, m2, kt, k, lam)]
+    with np.errstate(all="ignore"):
+        var = weighted_acceleration_variance(*flat, w, a, filtered=road.model == "filtered")
+    bad = np.flatnonzero(~np.isfinite(var))
+    if bad.size:
+        i = np.unravel_index(bad[0], m1.shape)
+        raise UnstableSystemError(
+            f"the Wk-weighted acceleration is not computable in double precision for "
+            f"{bad.size} car(s), first at index {tuple(int(j) for j in i)} (m2 = "
+            f"{m2[i]:.4g} kg, m1 = {m1[i]:.4g} kg, kt = {kt[i]:.4g} N/m): its frequencies lie "
+            f"decades away from the weighting's 0.4-100 Hz"
+        )
+    return np.sqrt(var).reshape(m1.shape)
 
 
 def _positive_array(name, value):

@@ -287,6 +287,34 @@ def prepare(params, *, defaults=None, stroke=None, table=None, whole=True):
             shapes[name] = arrays[name].shape
         else:
             arrays[name] = np.asarray(float(getattr(base, name)))
+    classes = _road_columns(given, arrays, shapes)
+    if stroke is not None:
+        arrays["stroke"] = _numeric("stroke", stroke)
+        shapes["stroke"] = arrays["stroke"].shape
+    strut = any(name in given for name in STRUT_FIELDS) or (
+        defaults is not None and not defaults.is_paper_strut
+    )
+    if strut:
+        _strut_arrays(arrays, given, shapes, base)
+    for name, arr in arrays.items():
+        _validate_array(name, arr)
+    try:
+        shape = np.broadcast_shapes(*(a.shape for a in arrays.values()))
+    except ValueError:
+        listed = ", ".join(f"{k} {v}" for k, v in shapes.items())
+        raise ParameterError(f"the parameter arrays do not broadcast together: {listed}") from None
+    if table is None:
+        _check_damped(arrays, shape, strut)
+    flat = {k: np.broadcast_to(v, shape).ravel() for k, v in arrays.items()}
+    if strut and whole:  # (a sweep checks its columns one at a time: not the pairs)
+        _check_stops(flat, shape)
+    if classes is not None:
+        classes = np.broadcast_to(classes, shape).ravel()
+    return flat, shape, classes
+
+
+def _road_columns(given, arrays, shapes):
+    """Roughness and speed arrays (from road classes or Gd(n0)); the classes or None."""
     classes = None
     if "road_class" in given:
         raw = np.asarray(given["road_class"])
@@ -315,38 +343,22 @@ def prepare(params, *, defaults=None, stroke=None, table=None, whole=True):
         shapes["speed"] = arrays["speed"].shape
     else:
         arrays["speed"] = np.asarray(20.0)
-    if stroke is not None:
-        arrays["stroke"] = _numeric("stroke", stroke)
-        shapes["stroke"] = arrays["stroke"].shape
-    strut = any(name in given for name in STRUT_FIELDS) or (
-        defaults is not None and not defaults.is_paper_strut
-    )
-    if strut:
-        _strut_arrays(arrays, given, shapes, base)
-    for name, arr in arrays.items():
-        _validate_array(name, arr)
-    try:
-        shape = np.broadcast_shapes(*(a.shape for a in arrays.values()))
-    except ValueError:
-        listed = ", ".join(f"{k} {v}" for k, v in shapes.items())
-        raise ParameterError(f"the parameter arrays do not broadcast together: {listed}") from None
+    return classes
+
+
+def _check_damped(arrays, shape, strut):
+    """Refuse undamped designs (no orifice, no friction, no table): no stationary response."""
     if strut:
         both_zero = ((arrays["compression_damping"] == 0) & (arrays["rebound_damping"] == 0)
                      & (arrays["friction_force"] == 0))  # fmt: skip
     else:
         both_zero = (arrays["hydraulic_damping"] == 0) & (arrays["friction_force"] == 0)
-    if table is None and np.any(both_zero):
+    if np.any(both_zero):
         where = np.argwhere(np.broadcast_to(both_zero, shape))
         raise ParameterError(
             "hydraulic_damping and friction_force are both 0 (an undamped suspension has no "
             f"stationary response) at index {tuple(int(i) for i in where[0])}"
         )
-    flat = {k: np.broadcast_to(v, shape).ravel() for k, v in arrays.items()}
-    if strut and whole:  # (a sweep checks its columns one at a time: not the pairs)
-        _check_stops(flat, shape)
-    if classes is not None:
-        classes = np.broadcast_to(classes, shape).ravel()
-    return flat, shape, classes
 
 
 def _check_batch_options(spring, model, convention, cutoff, tol, max_iter, nodes):
@@ -534,8 +546,36 @@ def sweep(grid: dict, *, chunk_size: int = 50_000, executor=None, progress=None,
     >>> res.shape, len(res)
     ((2, 3), 6)
     """
+    names, columns = _grid_columns(grid)
+    shape = tuple(col.size for col in columns)
+    n = int(np.prod(shape, dtype=np.int64))
+    chunk_size = _check_chunk(chunk_size)
+    stroke, options = _sweep_options(grid, dict(options))
+    bounds = [(i, min(i + chunk_size, n)) for i in range(0, n, chunk_size)]
+
+    def chunk(lo, hi):
+        idx = np.unravel_index(np.arange(lo, hi), shape)
+        params = {name: col[i] for name, col, i in zip(names, columns, idx)}
+        return _sweep_chunk(params, stroke, options)
+
+    cols = _map_chunks(chunk, bounds, executor, progress, unit="design")
+    opts = {
+        "spring": options["spring"],
+        "model": options.get("model", "filtered"),
+        "convention": options.get("convention", "iso"),
+        "cutoff": float(options.get("cutoff", 0.011)),
+        "closure": options.get("closure", "gaussian"),
+        "damper_table": options.get("damper_table"),
+    }
+    return BatchResult(cols, shape, opts)
+
+
+def _grid_columns(grid):
+    """The grid's names and value arrays, each list checked on its own before any work."""
     if not hasattr(grid, "items"):
         raise ParameterError(f"grid must be a dict of value lists, got {type(grid).__name__}")
+    if not grid:
+        raise ParameterError("grid must name at least one parameter with a list of values")
     names = list(grid)
     columns = []
     for name, v in grid.items():
@@ -560,9 +600,11 @@ def sweep(grid: dict, *, chunk_size: int = 50_000, executor=None, progress=None,
     for name in ("oil_density", "flow_coefficient"):
         if name in grid and "orifice_area" not in grid:
             raise ParameterError(f"{name} needs orifice_area (it sets hydraulic_damping by Eq. 5)")
-    shape = tuple(col.size for col in columns)
-    n = int(np.prod(shape, dtype=np.int64))
-    chunk_size = _check_chunk(chunk_size)
+    return names, columns
+
+
+def _sweep_options(grid, options):
+    """The sweep's options, checked: (stroke, the options for linearize_batch)."""
     stroke = options.pop("stroke", None)
     extra = set(options) - {"spring", "model", "convention", "cutoff", "tol", "max_iter",
                             "quadrature_nodes", "closure", "damper_table"}  # fmt: skip
@@ -581,23 +623,7 @@ def sweep(grid: dict, *, chunk_size: int = 50_000, executor=None, progress=None,
     )  # fmt: skip
     if stroke is not None:
         prepare({}, stroke=stroke)
-    bounds = [(i, min(i + chunk_size, n)) for i in range(0, n, chunk_size)]
-
-    def chunk(lo, hi):
-        idx = np.unravel_index(np.arange(lo, hi), shape)
-        params = {name: col[i] for name, col, i in zip(names, columns, idx)}
-        return _sweep_chunk(params, stroke, options)
-
-    cols = _map_chunks(chunk, bounds, executor, progress, unit="design")
-    opts = {
-        "spring": options["spring"],
-        "model": options.get("model", "filtered"),
-        "convention": options.get("convention", "iso"),
-        "cutoff": float(options.get("cutoff", 0.011)),
-        "closure": options.get("closure", "gaussian"),
-        "damper_table": options.get("damper_table"),
-    }
-    return BatchResult(cols, shape, opts)
+    return stroke, options
 
 
 def _strut_arrays(arrays, given, shapes, base):

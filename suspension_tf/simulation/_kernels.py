@@ -153,6 +153,98 @@ if HAVE_NUMBA:
             f += _table(v2, tv, tf)
         return f
 
+    @njit(inline="always")
+    def _accumulate(acc, y0, af, z2, v2, y3, load, z2_prev, crossing, stroke, stop_c, stop_e, p,
+                    tv, tf):  # fmt: skip
+        """Add one recorded sample to a run's sums (the layout of ``acc`` above)."""
+        acc[0] += y0
+        acc[1] += z2
+        acc[2] += v2
+        acc[3] += y3
+        acc[4] += load * y3
+        acc[5] += y0 * y0
+        acc[6] += z2 * z2
+        acc[7] += v2 * v2
+        acc[8] += y3 * y3
+        acc[9] += load * load * y3 * y3
+        acc[10] += 1.0
+        if crossing:  # a crossing counts when both of its samples are recorded
+            if z2_prev < stroke <= z2:
+                acc[11] += 1.0
+            if z2_prev > -stroke >= z2:
+                acc[12] += 1.0
+        if z2 > stroke or z2 < -stroke:
+            acc[13] += 1.0
+        if load * y3 < -1.0:
+            acc[14] += 1.0
+        av = abs(v2)
+        v2sq = v2 * v2
+        z2sq = z2 * z2
+        acc[15] += av
+        acc[16] += av * v2sq
+        acc[17] += v2sq * v2sq
+        acc[18] += z2sq * z2
+        acc[19] += z2sq * z2sq
+        sat = v2 / p[P_EPS]
+        if sat > 1.0:
+            sat = 1.0
+        elif sat < -1.0:
+            sat = -1.0
+        fd = _damper(v2, p, tv, tf)
+        acc[20] += v2 * av
+        acc[21] += sat
+        acc[22] += fd * fd
+        acc[23] += fd * v2
+        if z2 > stop_c:
+            acc[24] += 1.0
+        elif z2 < -stop_e:
+            acc[25] += 1.0
+        if af > acc[26]:
+            acc[26] = af
+
+    @njit(inline="always")
+    def _bin_force(fhist, af, bin_width):
+        """Count |F| in its bin of the histogram (the last bin holds everything beyond)."""
+        b = af / bin_width
+        if b >= N_FORCE_BINS - 1:
+            fhist[N_FORCE_BINS - 1] += 1.0
+        else:
+            fhist[int(b)] += 1.0
+
+    @njit(inline="always")
+    def _history(row, t, y0, z2, v2, y3, load, zr, zu, zs, road_velocity):
+        """One row of run 0's time history."""
+        row[0] = t
+        row[1] = y0
+        row[2] = z2
+        row[3] = v2
+        row[4] = y3
+        row[5] = load * y3
+        row[6] = zr
+        row[7] = zu
+        row[8] = zs
+        row[9] = road_velocity
+
+    @njit(inline="always")
+    def _heun(zr, zr1, zu, zs, vu, vs, f1, m1, m2, kt, dt, p, tv, tf):
+        """One Heun step of the wheel and body: (zu, zs, vu, vs, the force at the predictor)."""
+        a1u = (kt * (zr - zu) - f1) / m1
+        a1s = f1 / m2
+        zu2 = zu + dt * vu
+        zs2 = zs + dt * vs
+        vu2 = vu + dt * a1u
+        vs2 = vs + dt * a1s
+        f2 = _force(zu2 - zs2, vu2 - vs2, p, tv, tf)
+        if f2 == np.inf:
+            return zu, zs, vu, vs, f2
+        a2u = (kt * (zr1 - zu2) - f2) / m1
+        a2s = f2 / m2
+        zu += 0.5 * dt * (vu + vu2)
+        zs += 0.5 * dt * (vs + vs2)
+        vu += 0.5 * dt * (a1u + a2u)
+        vs += 0.5 * dt * (a1s + a2s)
+        return zu, zs, vu, vs, f2
+
     @njit(parallel=True, cache=True)
     def advance(x, rng, spare, n_steps, start, record_from, p, q, weights, acc, hist, status,
                 tv, tf, fhist):  # fmt: skip
@@ -197,87 +289,21 @@ if HAVE_NUMBA:
                 if gk >= record_from:
                     y0 = f1 / m2
                     y3 = zr - zu
-                    acc[i, 0] += y0
-                    acc[i, 1] += z2
-                    acc[i, 2] += v2
-                    acc[i, 3] += y3
-                    acc[i, 4] += load * y3
-                    acc[i, 5] += y0 * y0
-                    acc[i, 6] += z2 * z2
-                    acc[i, 7] += v2 * v2
-                    acc[i, 8] += y3 * y3
-                    acc[i, 9] += load * load * y3 * y3
-                    acc[i, 10] += 1.0
-                    if gk > record_from:
-                        if z2_prev < stroke <= z2:
-                            acc[i, 11] += 1.0
-                        if z2_prev > -stroke >= z2:
-                            acc[i, 12] += 1.0
-                    if z2 > stroke or z2 < -stroke:
-                        acc[i, 13] += 1.0
-                    if load * y3 < -1.0:
-                        acc[i, 14] += 1.0
-                    av = abs(v2)
-                    v2sq = v2 * v2
-                    z2sq = z2 * z2
-                    acc[i, 15] += av
-                    acc[i, 16] += av * v2sq
-                    acc[i, 17] += v2sq * v2sq
-                    acc[i, 18] += z2sq * z2
-                    acc[i, 19] += z2sq * z2sq
-                    sat = v2 / p[P_EPS]
-                    if sat > 1.0:
-                        sat = 1.0
-                    elif sat < -1.0:
-                        sat = -1.0
-                    fd = _damper(v2, p, tv, tf)
-                    acc[i, 20] += v2 * av
-                    acc[i, 21] += sat
-                    acc[i, 22] += fd * fd
-                    acc[i, 23] += fd * v2
-                    if z2 > stop_c:
-                        acc[i, 24] += 1.0
-                    elif z2 < -stop_e:
-                        acc[i, 25] += 1.0
                     af = abs(f1)
-                    if af > acc[i, 26]:
-                        acc[i, 26] = af
+                    _accumulate(acc[i], y0, af, z2, v2, y3, load, z2_prev, gk > record_from,
+                                stroke, stop_c, stop_e, p, tv, tf)  # fmt: skip
                     if bin_width > 0.0:
-                        b = af / bin_width
-                        if b >= N_FORCE_BINS - 1:
-                            fhist[i, N_FORCE_BINS - 1] += 1.0
-                        else:
-                            fhist[i, int(b)] += 1.0
+                        _bin_force(fhist[i], af, bin_width)
                     h = gk - record_from
                     if i == 0 and h < n_hist:
-                        hist[h, 0] = gk * dt
-                        hist[h, 1] = y0
-                        hist[h, 2] = z2
-                        hist[h, 3] = v2
-                        hist[h, 4] = y3
-                        hist[h, 5] = load * y3
-                        hist[h, 6] = zr
-                        hist[h, 7] = zu
-                        hist[h, 8] = zs
-                        hist[h, 9] = (zr1 - zr) / dt
+                        _history(hist[h], gk * dt, y0, z2, v2, y3, load, zr, zu, zs,
+                                 (zr1 - zr) / dt)  # fmt: skip
                 z2_prev = z2
-                a1u = (kt * (zr - zu) - f1) / m1
-                a1s = f1 / m2
-                zu2 = zu + dt * vu
-                zs2 = zs + dt * vs
-                vu2 = vu + dt * a1u
-                vs2 = vs + dt * a1s
-                f2 = _force(zu2 - zs2, vu2 - vs2, p, tv, tf)
+                zu, zs, vu, vs, f2 = _heun(zr, zr1, zu, zs, vu, vs, f1, m1, m2, kt, dt, p, tv, tf)
                 if f2 == np.inf:
                     status[i, 0] = STATUS_GAS_LIMIT
                     status[i, 1] = start + k
                     break
-                a2u = (kt * (zr1 - zu2) - f2) / m1
-                a2s = f2 / m2
-                zu += 0.5 * dt * (vu + vu2)
-                zs += 0.5 * dt * (vs + vs2)
-                vu += 0.5 * dt * (a1u + a2u)
-                vs += 0.5 * dt * (a1s + a2s)
                 zr = zr1
                 if not (np.isfinite(vu) and np.isfinite(vs)):
                     status[i, 0] = STATUS_NONFINITE
