@@ -73,7 +73,7 @@ def main():
     print(f"linearize (paper defaults, class C, filtered): {t_ours * 1e3:8.3f} ms")
     print(f"  same through python-control:                  {t_base * 1e3:8.3f} ms")
     print(f"  ratio baseline/ours:                          {t_base / t_ours:8.1f}x")
-    # issue 8: the non-Gaussian closure against the Gaussian one it starts from
+    # the non-Gaussian closure against the Gaussian one it starts from
     t_ng = best(lambda: st.linearize(susp, road, closure="non-gaussian"), 50)
     t_gl = best(lambda: st.linearize(susp, road, spring="gaussian"), 50)
     print(f"linearize, closure='non-gaussian' (gas law):  {t_ng * 1e3:8.3f} ms")

@@ -1,5 +1,5 @@
 """Benchmark: Monte Carlo speed of real struts against the paper's strut, and of the paper's strut
-against the simulator before the real-strut elements (issue 9: within 20 %).
+against the simulator before the real-strut elements (the aim: within 20 %).
 
 Run by hand:  python benchmarks/bench_struts.py [--baseline-rev REV]
 
@@ -111,7 +111,7 @@ def main():
     paper = rates["paper"]
     print(f"paper's strut, before the elements ({args.baseline_rev}): {base / 1e6:7.2f} M steps/s")
     print(f"paper's strut, now:                              {now / 1e6:7.2f} M steps/s "
-          f"(ratio now/before {now / base:.3f}; issue 9 asks >= 0.8)")  # fmt: skip
+          f"(ratio now/before {now / base:.3f}; the aim is >= 0.8)")  # fmt: skip
     for name, r in rates.items():
         if name != "paper":
             print(f"{name:48s} {r / 1e6:7.2f} M steps/s (ratio to the paper's strut "

@@ -1,4 +1,4 @@
-"""Regenerate docs/closure-candidates.md: the closures tried for issue 8 and what each achieved.
+"""Regenerate docs/closure-candidates.md: the non-Gaussian closures tried and what each achieved.
 
 Run:  python docs/make_closure_candidates.py > docs/closure-candidates.md   (about a minute)
 

@@ -1,4 +1,4 @@
-"""Build docs/strut_validation.json: Monte Carlo of real struts, the reference for issue 9.
+"""Build docs/strut_validation.json: Monte Carlo of real struts, the reference for the real-strut validation.
 
 Run:  python docs/make_strut_validation.py        (about two minutes on two cores)
 

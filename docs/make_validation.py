@@ -106,7 +106,7 @@ def main():
         f"most {100 * dt_worst:.3f} % in any RMS. {n_lift} designs lift the tire off the road "
         f"more than {100 * LIFT:g} % of the time in the simulation (the linear tire of the "
         "model then pulls the wheel down; marked *lift* below): they are outside the model and "
-        "out of the accuracy figures, as the goal of issue 8 sets.\n"
+        "out of the accuracy figures, as the accuracy goal sets.\n"
     )
     print(
         "**The closures.** *gaussian*: the paper's method (Taylor spring; with the full gas law "
@@ -161,10 +161,10 @@ def main():
     failing = [SHORT[n] for n in RESPONSES if ng[n] > 2.0]
     print()
     if met_rms and met_mean:
-        print("**The goal of issue 8 is met on this grid**: every RMS of the non-Gaussian closure "
+        print("**The accuracy goal is met on this grid**: every RMS of the non-Gaussian closure "
               "within 2 % of the Monte Carlo and the mean deflection within 5 %.")  # fmt: skip
     else:
-        print("**The goal of issue 8 (every RMS within 2 %, the mean deflection within 5 %) is "
+        print("**The accuracy goal (every RMS within 2 %, the mean deflection within 5 %) is "
               "not met everywhere**: the non-Gaussian closure exceeds it for "
               + ", ".join(failing + ([] if met_mean else ["the mean deflection"]))
               + ".")  # fmt: skip
@@ -220,7 +220,7 @@ STRUTS = pathlib.Path(__file__).with_name("strut_validation.json")
 
 
 def struts():
-    """The real struts of issue 9 against docs/strut_validation.json."""
+    """The real struts (check valves, bump stops) against docs/strut_validation.json."""
     from make_strut_validation import suspension_of
 
     data = json.loads(STRUTS.read_text(encoding="utf-8"))

@@ -2,8 +2,8 @@
 
 Run:  python docs/make_validation_grid.py        (about 3 minutes on two cores)
 
-32 designs from a scrambled Latin hypercube (seed 2026) over the ranges of issue 8: ISO 8608
-classes B to E, speed 10-30 m/s, orifice R from half to twice the paper's, Coulomb friction
+32 designs from a scrambled Latin hypercube (seed 2026) over the ranges of the closure's
+accuracy goal: ISO 8608 classes B to E, speed 10-30 m/s, orifice R from half to twice the paper's, Coulomb friction
 0-1000 N, gas volume 0.6-1.5 times the paper's, sprung and unsprung mass each ±30 %; and the
 paper's own vehicle first. For each: the nonlinear model with the exact gas law, 128 runs x
 300 s after a 5 s transient (512 runs where a standard error would exceed 0.19 %: every RMS

@@ -291,7 +291,7 @@ class QuarterCar:
             out.append((float(wn / (2 * math.pi)), float((r1 + r2) / (2 * wn))))
         return tuple(sorted(out))
 
-    # --- responses (thin wrappers over spectra.py) ---------------------------------------------
+    # --- responses (thin wrappers over the spectra module) --------------------------------
     def psd(self, road, frequencies):
         """One-sided response PSDs per Hz on a frequency grid (Eq. 30, ISO convention).
 

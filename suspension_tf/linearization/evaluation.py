@@ -41,8 +41,8 @@ STRUT_FIELDS = (
     "bump_stop_extension",
     "bump_stop_stiffness",
 )
-"""Inputs of a real strut (issue 9): present in a batch only when one of them is given. In the
-flat arrays a missing clearance is inf and no stops is a stiffness of 0."""
+"""Inputs of a real strut (check valves, bump stops): present in a batch only when one of them is
+given. In the flat arrays a missing clearance is inf and no stops is a stiffness of 0."""
 
 STRUT_COLUMNS = ("damper_mean_force", "asymmetry_mean_shift")
 STOP_COLUMNS = (
