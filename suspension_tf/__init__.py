@@ -36,7 +36,10 @@ from .linearization.quarter_car import LinearizationResult, linearize
 from .model.damper_table import DamperTable
 from .model.strut import Strut
 from .model.suspension import STANDARD_GRAVITY, HydropneumaticSuspension
+from .road.iri import iri
 from .road.iso8608 import REFERENCE_SPATIAL_FREQUENCY, ROAD_CLASSES, ISO8608Road
+from .road.measured import MeasuredRoad
+from .road.profile import RoadProfile
 
 __version__ = "0.2.0"
 
@@ -55,11 +58,13 @@ __all__ = [
     "ISO8608Road",
     "LinearizationError",
     "LinearizationResult",
+    "MeasuredRoad",
     "MissingDependencyError",
     "NoRealSolutionError",
     "ParameterError",
     "QuarterCar",
     "ResponseSpectra",
+    "RoadProfile",
     "Strut",
     "SuspensionTFError",
     "SuspensionTFWarning",
@@ -67,6 +72,7 @@ __all__ = [
     "batch_rms",
     "car_variances",
     "covar",
+    "iri",
     "james_integral",
     "linearize",
     "linearize_batch",

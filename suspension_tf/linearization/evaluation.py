@@ -15,6 +15,7 @@ import numpy as np
 
 from ..errors import ParameterError, UnstableSystemError
 from ..linear.metrics import RMS_NAMES, lift_off_probability, response_rms, stroke_metrics
+from ..linear.quadrature import tabulated_rms
 from ..road.iso8608 import road_arrays
 from .fixed_point import build_problem, solve
 from .validity import check
@@ -69,7 +70,7 @@ def strut_flat(suspension):
 
 
 def evaluate(flat, classes, spring, model, convention, cutoff, tol, max_iter, nodes,
-             history=False, closure="gaussian", table=None):  # fmt: skip
+             history=False, closure="gaussian", table=None, spectrum=None):  # fmt: skip
     """Linearize the designs of ``flat`` and compute every column.
 
     Returns
@@ -78,10 +79,13 @@ def evaluate(flat, classes, spring, model, convention, cutoff, tol, max_iter, no
         The result columns (see :data:`~suspension_tf.batch.BATCH_COLUMNS`), the engine's
         :class:`~suspension_tf.fixed_point.Solution`, and per design the exception class of
         its failure (None where solved).
+
+    With ``spectrum`` (a measured road's quadrature grid: f in Hz, weights in Hz, G in m²/Hz)
+    every variance is an integral over that grid instead of a closed form.
     """
     with np.errstate(all="ignore"):  # overflow shows as a failed design, not as a warning
         return _evaluate(flat, classes, spring, model, convention, cutoff, tol, max_iter, nodes,
-                         history, closure, table)  # fmt: skip
+                         history, closure, table, spectrum)  # fmt: skip
 
 
 def _closure_solve(flat, problem, sol, tol, max_iter, history):
@@ -209,11 +213,11 @@ def _check_closure_strut(flat, table):
 
 
 def _evaluate(flat, classes, spring, model, convention, cutoff, tol, max_iter, nodes, history,
-              closure="gaussian", table=None):  # fmt: skip
+              closure="gaussian", table=None, spectrum=None):  # fmt: skip
     intensity, a = road_arrays(flat, model, convention, cutoff)
     if closure == "non-gaussian":
         _check_closure_strut(flat, table)
-    problem = build_problem(flat, intensity, a, spring, nodes, table=table)
+    problem = build_problem(flat, intensity, a, spring, nodes, table=table, spectrum=spectrum)
     sol = solve(problem, tol=tol, max_iter=max_iter, history=history)
     shape = outside = None
     if closure == "non-gaussian":
@@ -222,7 +226,7 @@ def _evaluate(flat, classes, spring, model, convention, cutoff, tol, max_iter, n
     strut = "compression_damping" in flat
     cols = _input_columns(flat, classes, strut)
     cols.update(_equivalent_columns(flat, sol, ok, table))
-    rms = _rms_columns(flat, sol, ok, shape, intensity, a, model == "filtered")
+    rms = _rms_columns(flat, sol, ok, shape, intensity, a, model == "filtered", spectrum)
     cols.update(rms)
     if strut or table is not None:
         cols.update(_strut_columns(problem, sol, ok))
@@ -280,7 +284,7 @@ def _equivalent_columns(flat, sol, ok, table):
     )
 
 
-def _rms_columns(flat, sol, ok, shape, intensity, a, filtered):
+def _rms_columns(flat, sol, ok, shape, intensity, a, filtered, spectrum=None):
     """The RMS responses of the solved designs (NaN elsewhere), with the closure's residual."""
     m1, m2, kt, g = (flat[k] for k in ("unsprung_mass", "sprung_mass", "tire_stiffness",
                                        "gravity"))  # fmt: skip
@@ -288,8 +292,11 @@ def _rms_columns(flat, sol, ok, shape, intensity, a, filtered):
     rms = {name: np.full(lam.size, np.nan) for name in RMS_NAMES}
     if ok.any():
         sel = np.flatnonzero(ok)
-        got = response_rms(m1[sel], m2[sel], kt[sel], k[sel], lam[sel], intensity[sel], a[sel],
-                           g[sel], filtered=filtered)  # fmt: skip
+        if spectrum is None:
+            got = response_rms(m1[sel], m2[sel], kt[sel], k[sel], lam[sel], intensity[sel],
+                               a[sel], g[sel], filtered=filtered)  # fmt: skip
+        else:
+            got = tabulated_rms(m1[sel], m2[sel], kt[sel], k[sel], lam[sel], g[sel], spectrum)
         for name in RMS_NAMES:
             rms[name][sel] = got[name]
     if shape is not None and ok.any():

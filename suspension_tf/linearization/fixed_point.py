@@ -32,6 +32,7 @@ from ..errors import (
     UnstableSystemError,
 )
 from ..linear.closed_forms import deflection_variances, white_road_damping
+from ..linear.quadrature import tabulated_deflection_variances
 from ..model.strut import StrutArrays
 from .elements import force_elements
 
@@ -76,6 +77,7 @@ class Problem:
     start_damping: np.ndarray
     spring_kind: str = "taylor"
     nodes: int = 20
+    spectrum: tuple | None = None
 
     @property
     def n(self) -> int:
@@ -155,9 +157,14 @@ class _Evaluation:
         ex = np.exp(x)
         lam, k = ex[:, 0], ex[:, 1]
         p = problem
-        var_z, var_v = deflection_variances(
-            p.m1[idx], p.m2[idx], p.kt[idx], k, lam, p.intensity[idx], p.cutoff[idx]
-        )
+        if p.spectrum is None:
+            var_z, var_v = deflection_variances(
+                p.m1[idx], p.m2[idx], p.kt[idx], k, lam, p.intensity[idx], p.cutoff[idx]
+            )
+        else:  # a tabulated (measured) road spectrum: quadrature over frequency
+            var_z, var_v = tabulated_deflection_variances(
+                p.m1[idx], p.m2[idx], p.kt[idx], k, lam, p.spectrum
+            )
         good = (var_z > 0.0) & (var_v > 0.0) & np.isfinite(var_z * var_v)
         if not good.all():
             var_z = np.where(good, var_z, 1.0)
@@ -426,7 +433,7 @@ def start_damping(hydraulic_damping, friction_force, tire_stiffness, intensity):
 
 
 def build_problem(params: dict, intensity, cutoff, spring: str, nodes: int = 20,
-                  table=None) -> Problem:  # fmt: skip
+                  table=None, spectrum=None) -> Problem:  # fmt: skip
     """The problem of arrays of designs: the car, the road and the strut's force elements.
 
     Parameters
@@ -443,6 +450,9 @@ def build_problem(params: dict, intensity, cutoff, spring: str, nodes: int = 20,
         Gauss–Hermite nodes of the Gaussian spring.
     table : DamperTable, optional
         A tabulated damper added to the orifice (the same for every design).
+    spectrum : (f, weights, G), optional
+        A tabulated road spectrum (Hz, Hz, m²/Hz one-sided) instead of the rational one of
+        ``intensity`` and ``cutoff`` (which then give only the starting damping).
 
     The velocity elements are, in this order, the orifice, the Coulomb friction and (with a
     table) the tabulated damper.
@@ -470,6 +480,7 @@ def build_problem(params: dict, intensity, cutoff, spring: str, nodes: int = 20,
         start_damping=lam0,
         spring_kind=spring,
         nodes=nodes,
+        spectrum=spectrum,
     )
 
 

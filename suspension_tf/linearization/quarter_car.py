@@ -40,6 +40,7 @@ from ..linear.metrics import RMS_NAMES
 from ..linear.quarter_car import QuarterCar
 from ..model.suspension import HydropneumaticSuspension
 from ..road.iso8608 import ISO8608Road
+from ..road.measured import MeasuredRoad
 from .closure import check_closure, default_spring
 from .evaluation import SUSPENSION_FIELDS, evaluate, strut_flat
 from .validity import messages
@@ -238,8 +239,10 @@ def linearize(
     Parameters
     ----------
     suspension : HydropneumaticSuspension
-    road : ISO8608Road, optional
-        Defaults to ``ISO8608Road("C", speed=20.0)`` (filtered model, ISO convention).
+    road : ISO8608Road or MeasuredRoad, optional
+        Defaults to ``ISO8608Road("C", speed=20.0)`` (filtered model, ISO convention). On a
+        :class:`~suspension_tf.MeasuredRoad` the variances are integrals of the response
+        spectra over its measured spectrum (quadrature), not closed forms.
     spring : {"taylor", "gaussian"}, optional
         Two-term Taylor gas spring (the paper) or the full gas law linearized in the Gaussian
         sense. Default: ``"taylor"`` for ``closure="gaussian"`` (the paper's method),
@@ -292,9 +295,11 @@ def linearize(
     # overhead on arrays of one (some 500 array operations); a float-only copy of the engine
     # would be faster but would be a second implementation to keep equal. For many designs,
     # linearize_batch does 10^5 per second.
+    spectrum = road.quadrature_grid() if isinstance(road, MeasuredRoad) else None
     cols, sol, error = evaluate(_design_columns(s, road, stroke), None, spring, road.model,
                                 road.convention, road.cutoff, tol, max_iter, quadrature_nodes,
-                                history=True, closure=closure, table=s.damper_table)  # fmt: skip
+                                history=True, closure=closure, table=s.damper_table,
+                                spectrum=spectrum)  # fmt: skip
     if error[0] is not None:
         if sol.error[0] is not None:
             sol.raise_for(0)
@@ -314,9 +319,16 @@ def _checked(suspension, road, spring, tol, max_iter, quadrature_nodes, stroke, 
         raise ParameterError(
             f"suspension must be a HydropneumaticSuspension, got {type(suspension).__name__}"
         )
-    if not isinstance(road, ISO8608Road):
-        raise ParameterError(f"road must be an ISO8608Road, got {type(road).__name__}")
+    if not isinstance(road, (ISO8608Road, MeasuredRoad)):
+        raise ParameterError(
+            f"road must be an ISO8608Road or a MeasuredRoad, got {type(road).__name__}"
+        )
     check_closure(closure)
+    if isinstance(road, MeasuredRoad) and closure != "gaussian":
+        raise ParameterError(
+            f"closure={closure!r} needs a rational road spectrum (an ISO8608Road); on a "
+            "MeasuredRoad use closure='gaussian'"
+        )
     spring = default_spring(spring, closure)
     _check_options(spring, tol, max_iter, quadrature_nodes)
     if stroke is not None:

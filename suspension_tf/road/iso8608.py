@@ -274,13 +274,13 @@ def road_arrays(flat, model, convention, cutoff):
 
     ``flat`` holds equal-length arrays ``roughness`` (Gd(n0), m³) and ``speed`` (m/s); ``model``,
     ``convention`` and ``cutoff`` (cycles/m) are as for :class:`ISO8608Road`. The arrays are what
-    the batched linearization evaluates; :attr:`ISO8608Road.intensity` is the scalar form.
+    the batched linearization evaluates; :attr:`ISO8608Road.velocity_intensity` is the scalar form.
     """
     n0 = REFERENCE_SPATIAL_FREQUENCY
     factor = 1.0 if convention == "iso" else 2.0
     intensity = 2.0 * math.pi**2 * flat["roughness"] * n0**2 * flat["speed"] * factor
     if model == "filtered":
         a = 2.0 * math.pi * cutoff * flat["speed"]
-    else:
+    else:  # white; or a measured road, whose fitted ISO W gives only the starting damping
         a = np.zeros_like(intensity)
     return intensity, a

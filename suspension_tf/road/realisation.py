@@ -18,11 +18,11 @@ from scipy.signal import lfilter
 from ..errors import ParameterError, check_positive
 from .iso8608 import ISO8608Road
 
-__all__ = ["RoadProfile", "road_profile", "road_step_parameters", "sinusoid_profile"]
+__all__ = ["RoadTimeHistory", "road_profile", "road_step_parameters", "sinusoid_profile"]
 
 
 @dataclass(frozen=True)
-class RoadProfile:
+class RoadTimeHistory:
     """A sampled road under the wheel.
 
     Attributes
@@ -83,7 +83,7 @@ def _rng(seed):
     return np.random.default_rng(int(seed))
 
 
-def road_profile(road: ISO8608Road, duration: float, dt: float, seed: int = 0) -> RoadProfile:
+def road_profile(road: ISO8608Road, duration: float, dt: float, seed: int = 0) -> RoadTimeHistory:
     """A realisation of ``road``'s excitation model, sampled exactly (not by Euler steps).
 
     The filtered model is Eq. 34, ``ż_r = -2π n00 v z_r + sqrt(W) w(t)``. Here the white noise
@@ -104,7 +104,7 @@ def road_profile(road: ISO8608Road, duration: float, dt: float, seed: int = 0) -
 
     Returns
     -------
-    RoadProfile
+    RoadTimeHistory
 
     Examples
     --------
@@ -121,7 +121,7 @@ def road_profile(road: ISO8608Road, duration: float, dt: float, seed: int = 0) -
     z[0] = 0.0 if road.model == "white" else math.sqrt(road.displacement_variance) * xi[0]
     # z[k] = phi z[k-1] + s xi[k]: a first-order recursion, done by scipy's IIR filter
     z[1:] = lfilter([s], [1.0, -phi], xi[1:], zi=[phi * z[0]])[0]
-    return RoadProfile(np.arange(n) * dt, z, dt, road.describe())
+    return RoadTimeHistory(np.arange(n) * dt, z, dt, road.describe())
 
 
 def sinusoid_profile(
@@ -130,7 +130,7 @@ def sinusoid_profile(
     dt: float,
     band: tuple[float, float] = (0.011, 2.83),
     seed: int = 0,
-) -> RoadProfile:
+) -> RoadTimeHistory:
     """ISO 8608 sum of sinusoids over a spatial band (ISO 8608 Annex C style).
 
     ``zr(t) = Σ sqrt(2 G(f_m) Δf) cos(2π f_m t + φ_m)`` with one sinusoid per frequency bin
@@ -151,7 +151,7 @@ def sinusoid_profile(
 
     Returns
     -------
-    RoadProfile
+    RoadTimeHistory
 
     Examples
     --------
@@ -181,4 +181,4 @@ def sinusoid_profile(
     phase = rng.uniform(0.0, 2.0 * math.pi, m.size)
     # irfft: x[k] = (1/n) Σ X[m] e^{2πimk/n} with Hermitian doubling, so X[m] = n A e^{iφ} / 2
     z = np.fft.irfft(0.5 * n * amp * np.exp(1j * phase), n)
-    return RoadProfile(np.arange(n) * dt, z, dt, f"{road.describe()}; sinusoids {lo}-{hi} c/m")
+    return RoadTimeHistory(np.arange(n) * dt, z, dt, f"{road.describe()}; sinusoids {lo}-{hi} c/m")

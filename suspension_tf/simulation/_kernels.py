@@ -247,7 +247,7 @@ if HAVE_NUMBA:
 
     @njit(parallel=True, cache=True)
     def advance(x, rng, spare, n_steps, start, record_from, p, q, weights, acc, hist, status,
-                tv, tf, fhist):  # fmt: skip
+                tv, tf, fhist, road_input, road_offset):  # fmt: skip
         """Advance every run by ``n_steps`` steps of ``q[5]`` seconds.
 
         x (R, 5) state; rng (R, 4) uint64 streams; spare (R, 2) Box–Muller cache; ``start`` the
@@ -258,7 +258,8 @@ if HAVE_NUMBA:
         be 0).
         status (R, 2): code and global step of a failure. tv, tf: the damper table's rows
         (used when p[P_TABLE] > 0). fhist (R, N_FORCE_BINS): counts of |F| per bin (untouched
-        when p[P_FORCE_BIN] is 0).
+        when p[P_FORCE_BIN] is 0). road_input: a road replayed instead of the random one (its
+        sample j at time j dt; empty for a random road), run i reading it from road_offset[i].
         """
         n_runs = x.shape[0]
         m1, m2, kt, phi, road_std, dt, load = q[0], q[1], q[2], q[3], q[4], q[5], q[6]
@@ -267,6 +268,7 @@ if HAVE_NUMBA:
         n_hist = hist.shape[0]
         bin_width = p[P_FORCE_BIN]
         stop_c, stop_e = p[P_STOP_C], p[P_STOP_E]
+        replay = road_input.shape[0] > 0
         for i in prange(n_runs):
             if status[i, 0] != STATUS_OK:
                 continue
@@ -274,10 +276,13 @@ if HAVE_NUMBA:
             zr, zu, zs, vu, vs = x[i, 0], x[i, 1], x[i, 2], x[i, 3], x[i, 4]
             z2_prev = x[i, 5]
             for k in range(n_steps):
-                g = 0.0
-                for j in range(n_sub):  # several fine draws make one coarse step (dt checks)
-                    g += weights[j] * _normal(s, spare, i)
-                zr1 = phi * zr + road_std * g
+                if replay:
+                    zr1 = road_input[road_offset[i] + start + k + 1]
+                else:
+                    g = 0.0
+                    for j in range(n_sub):  # several fine draws make one coarse step (dt checks)
+                        g += weights[j] * _normal(s, spare, i)
+                    zr1 = phi * zr + road_std * g
                 z2 = zu - zs
                 v2 = vu - vs
                 f1 = _force(z2, v2, p, tv, tf)

@@ -50,6 +50,7 @@ from ..linearization.validity import ValidityWarning, monte_carlo_warnings
 from ..model.suspension import HydropneumaticSuspension
 from ..progress import progress_bar
 from ..road.iso8608 import ISO8608Road
+from ..road.measured import MeasuredRoad
 from ..road.realisation import road_step_parameters
 from . import _kernels
 
@@ -86,6 +87,7 @@ class _Spec:
     initial_road_std: float
     table_velocity: tuple = (0.0, 1.0)
     table_force: tuple = (0.0, 0.0)
+    road_input: np.ndarray | None = None  # a replayed road, zr (m) at every step
 
 
 def _check_int(name, value, low):
@@ -144,7 +146,8 @@ def max_time_step(system, road: ISO8608Road | None = None) -> float:
     return min(tire, damping)
 
 
-def _spec(system, road, spring, dt, duration, transient, substeps=1, stroke=None, force_bin=0.0):
+def _spec(system, road, spring, dt, duration, transient, substeps=1, stroke=None, force_bin=0.0,
+          runs=1, loop=False):  # fmt: skip
     if not _kernels.HAVE_NUMBA:
         raise MissingDependencyError(
             "the time-domain simulation needs numba: pip install 'suspension-tf[simulation]'"
@@ -183,17 +186,44 @@ def _spec(system, road, spring, dt, duration, transient, substeps=1, stroke=None
             else f"the orifice damping's tangent 2 R v at v = 4 sigma = {vscale:.3g} m/s"
         )
         raise ParameterError(f"dt = {dt:g} s is too large: {what} needs dt <= {damping:.4g} s")
-    fine = dt / substeps
-    phi_f, s_f = road_step_parameters(road, fine)
-    phi, s = road_step_parameters(road, dt)
-    weights = tuple(phi_f ** (substeps - 1 - j) * s_f / s for j in range(substeps))
+    road_input = None
+    if isinstance(road, MeasuredRoad):
+        n_steps = runs * round(duration / dt) + round(transient / dt) + 1
+        road_input = _replayed_road(road, dt, n_steps, loop)
+        phi, s, weights, initial = 1.0, 0.0, (1.0,), 0.0
+    else:
+        fine = dt / substeps
+        phi_f, s_f = road_step_parameters(road, fine)
+        phi, s = road_step_parameters(road, dt)
+        weights = tuple(phi_f ** (substeps - 1 - j) * s_f / s for j in range(substeps))
+        initial = 0.0 if road.model == "white" else math.sqrt(road.displacement_variance)
     q = (m1, m2, kt, phi, s, dt, kt / ((m1 + m2) * g), math.inf if stroke is None else stroke)
-    initial = 0.0 if road.model == "white" else math.sqrt(road.displacement_variance)
     tv, tf = (0.0, 1.0), (0.0, 0.0)
     if isinstance(system, HydropneumaticSuspension) and system.damper_table is not None:
         tv, tf = system.damper_table.velocity, system.damper_table.force
     return _Spec(tuple(p), q, weights, round(transient / dt), round(duration / dt),
-                 initial, tv, tf)  # fmt: skip
+                 initial, tv, tf, road_input)  # fmt: skip
+
+
+def _replayed_road(road, dt, n_steps, loop):
+    """The profile under the wheel at every step (m, linear between samples, about its mean).
+
+    Runs take consecutive stretches of the profile; a profile too short for them is refused
+    with the length they need, unless ``loop`` (then it repeats, with a seam at its end).
+    """
+    profile = road.profile
+    need = road.speed * dt * (n_steps - 1)
+    if need > profile.length and not loop:
+        raise ParameterError(
+            f"the runs need {need:.6g} m of road profile (runs x duration + transient at "
+            f"{road.speed:g} m/s) but the profile is {profile.length:.6g} m long: use fewer "
+            "or shorter runs, a lower speed, a longer profile, or loop=True to repeat it"
+        )
+    s = road.speed * dt * np.arange(n_steps)
+    if loop:
+        s = np.mod(s, profile.length)
+    zr = np.interp(profile.distance[0] + s, profile.distance, profile.elevation)
+    return zr - float(np.mean(profile.elevation))
 
 
 def _seed_states(seed, runs):
@@ -207,7 +237,7 @@ def _seed_states(seed, runs):
 
 
 # --- one chunk of runs (runs anywhere: threads, processes, a cluster) ---------------------------
-def _run_chunk(spec: _Spec, states, history_steps: int = 0, progress=None):
+def _run_chunk(spec: _Spec, states, history_steps: int = 0, progress=None, first_run: int = 0):
     """Run the ensemble ``states`` (R, 4): (acc (R, N_ACC + N_FORCE_BINS), status (R, 2), history).
 
     The last N_FORCE_BINS columns of acc are each run's histogram of |F|.
@@ -224,11 +254,16 @@ def _run_chunk(spec: _Spec, states, history_steps: int = 0, progress=None):
     status = np.zeros((n_runs, 2), dtype=np.int64)
     hist = np.zeros((history_steps, 10))
     tv, tf = np.array(spec.table_velocity), np.array(spec.table_force)
+    road_input, offsets = np.zeros(0), np.zeros(n_runs, dtype=np.int64)
+    if spec.road_input is not None:  # run i replays the stretch after run i - 1's record
+        road_input = spec.road_input
+        offsets = (first_run + np.arange(n_runs, dtype=np.int64)) * spec.n_record
+        x[:, 0] = x[:, 1] = x[:, 2] = road_input[offsets]
     total = spec.n_transient + spec.n_record
     for start in range(0, total, _BLOCK):
         n = min(_BLOCK, total - start)
         _kernels.advance(x, states, spare, n, start, spec.n_transient, p, q, w, acc, hist, status,
-                         tv, tf, fhist)  # fmt: skip
+                         tv, tf, fhist, road_input, offsets)  # fmt: skip
         if progress is not None:
             progress(n * n_runs)
     return np.hstack([acc, fhist]), status, hist
@@ -568,6 +603,7 @@ def simulate(
     stroke: float | None = None,
     max_steps: float = DEFAULT_MAX_STEPS,
     closure: str = "gaussian",
+    loop: bool = False,
 ) -> MonteCarloResult:
     """Monte Carlo ensemble of the nonlinear quarter car on ``road``.
 
@@ -575,8 +611,10 @@ def simulate(
     ----------
     system : HydropneumaticSuspension or QuarterCar
         The nonlinear suspension, or a linear car (to check the simulator against Lyapunov).
-    road : ISO8608Road, optional
-        Defaults to ``ISO8608Road("C", speed=20.0)``.
+    road : ISO8608Road or MeasuredRoad, optional
+        Defaults to ``ISO8608Road("C", speed=20.0)``. A :class:`~suspension_tf.MeasuredRoad`
+        is replayed: its profile under the wheel at its speed (linear between samples), run i
+        on the stretch after run i - 1's record, so the runs' records are consecutive.
     duration : float, optional
         Recorded length of each run after the transient, s.
     dt : float, optional
@@ -612,6 +650,9 @@ def simulate(
         Largest number of trajectory-steps (runs × steps per run, transient included) that
         the call may take; the default, 2e11, is about an hour and a half on two cores.
         Raise it on purpose for longer runs.
+    loop : bool, optional
+        On a MeasuredRoad, repeat the profile when the runs need more than its length
+        (otherwise that is refused with the length they need).
 
     Returns
     -------
@@ -628,7 +669,8 @@ def simulate(
     road, duration, dt, transient, runs, prediction, stroke = _checked(
         road, duration, dt, transient, runs, prediction, stroke, max_steps, closure
     )
-    spec = _spec(system, road, spring, dt, duration, transient, stroke=stroke)
+    spec = _spec(system, road, spring, dt, duration, transient, stroke=stroke, runs=runs,
+                 loop=bool(loop))  # fmt: skip
     # the |F| histogram's bins, now that the inputs are known to be valid
     spec = dataclasses.replace(spec, p=(*spec.p[:-1], _force_bin(system, road)))
     t0 = time.perf_counter()
@@ -643,8 +685,10 @@ def simulate(
 def _checked(road, duration, dt, transient, runs, prediction, stroke, max_steps, closure):
     """The inputs of :func:`simulate`, checked, with the defaults filled in."""
     road = ISO8608Road("C", speed=20.0) if road is None else road
-    if not isinstance(road, ISO8608Road):
-        raise ParameterError(f"road must be an ISO8608Road, got {type(road).__name__}")
+    if not isinstance(road, (ISO8608Road, MeasuredRoad)):
+        raise ParameterError(
+            f"road must be an ISO8608Road or a MeasuredRoad, got {type(road).__name__}"
+        )
     duration, dt, transient, runs = _validate(duration, dt, transient, runs)
     check_closure(closure)
     prediction = default_spring(prediction, closure)
@@ -719,9 +763,10 @@ def _run_ensemble(spec, states, executor, chunk_size, progress):
     status = np.zeros((runs, 2), dtype=np.int64)
     if executor is None:
         for sl in chunks:
-            acc[sl], status[sl], _ = _run_chunk(spec, states[sl], 0, bar)
+            acc[sl], status[sl], _ = _run_chunk(spec, states[sl], 0, bar, sl.start)
     else:
-        futures = {executor.submit(_run_chunk, spec, states[sl]): sl for sl in chunks}
+        futures = {executor.submit(_run_chunk, spec, states[sl], 0, None, sl.start): sl
+                   for sl in chunks}  # fmt: skip
         try:
             for fut in concurrent.futures.as_completed(futures):
                 sl = futures[fut]
