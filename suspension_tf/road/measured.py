@@ -45,8 +45,9 @@ class MeasuredRoad:
     --------
     >>> from suspension_tf.road.synthesis import synthetic_profile
     >>> road = MeasuredRoad(synthetic_profile(256e-6, 2000.0, seed=3), speed=20.0)
-    >>> road.iso8608().road_class  # the fitted ISO 8608 road (w = 2) beside it
+    >>> road.fit().road_class  # the ISO 8608 class of its spectrum
     'C'
+    >>> iso = road.iso8608()  # the fitted ISO 8608 road (w = 2), one argument away
     """
 
     profile: RoadProfile
