@@ -113,6 +113,7 @@ def iri(distance, elevation, segment_length: float | None = None,
             raise ParameterError(
                 f"segment_length must be a positive length in m, got {segment_length!r}"
             )
+    origin = float(x[0])  # segments are counted from the profile's start
     x, y, smoothed = _smoothed(x, y, moving_average)
     if x[-1] - x[0] <= INITIAL_LENGTH:
         raise ParameterError(
@@ -125,14 +126,14 @@ def iri(distance, elevation, segment_length: float | None = None,
     total = 1e3 * float(np.sum(slope * weight) / np.sum(weight))
     segments = ()
     if segment_length is not None:
-        which = np.minimum(((x[1:] - x[0]) // segment_length).astype(np.int64),
-                           math.ceil((x[-1] - x[0]) / segment_length) - 1)  # fmt: skip
+        which = np.minimum(((x[1:] - origin) // segment_length).astype(np.int64),
+                           math.ceil((x[-1] - origin) / segment_length) - 1)  # fmt: skip
         num = np.bincount(which, slope * weight)
         den = np.bincount(which, weight)
         segs = []
         for j in np.flatnonzero(den > 0):
-            start = x[0] + j * segment_length
-            end = min(x[0] + (j + 1) * segment_length, x[-1])
+            start = max(origin + j * segment_length, x[0])
+            end = min(origin + (j + 1) * segment_length, x[-1])
             segs.append((float(start), float(end), 1e3 * float(num[j] / den[j])))
         segments = tuple(segs)
     return IRIResult(total, segments, float(x[-1] - x[0]), smoothed)
@@ -153,8 +154,11 @@ def _smoothed(x, y, moving_average):
         ys = np.convolve(y, np.full(k, 1.0 / k), mode="valid")
         xs = 0.5 * (x[: x.size - k + 1] + x[k - 1 :])
         return xs, ys, True
-    # irregular: the mean of the piecewise-linear profile over [x - b/2, x + b/2], exactly
-    keep = (x >= x[0] + 0.5 * base) & (x <= x[-1] - 0.5 * base)
+    # irregular: the mean of the piecewise-linear profile over 250 mm, exactly. Where the
+    # standard's k-point average spans 250 mm (k h = 0.25 m) the two differ by a relative
+    # (π h/L)²/2 at wavelength L (3e-4 at L = 3 m, h = 25 mm)
+    width = base
+    keep = (x >= x[0] + 0.5 * width) & (x <= x[-1] - 0.5 * width)
     xs = x[keep]
     area = np.concatenate([[0.0], np.cumsum(0.5 * (y[1:] + y[:-1]) * step)])
 
@@ -164,7 +168,7 @@ def _smoothed(x, y, moving_average):
         slope = (y[i + 1] - y[i]) / step[i]
         return area[i] + y[i] * s + 0.5 * slope * s * s
 
-    ys = (integral(xs + 0.5 * base) - integral(xs - 0.5 * base)) / base
+    ys = (integral(xs + 0.5 * width) - integral(xs - 0.5 * width)) / width
     return xs, ys, True
 
 
