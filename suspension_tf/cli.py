@@ -187,6 +187,15 @@ def _add_road_arguments(p, sweep=False):
         help="roughness Gd(n0) at n0 = 0.1 cycles/m, m^3, one-sided spatial PSD "
         "(default: the class's)",
     )
+    if not sweep:
+        which.add_argument(
+            "--road-profile",
+            default=None,
+            metavar="FILE",
+            help="a measured road: two-column text/CSV file of distance (m) and elevation "
+            "(m); its measured spectrum drives the linearization, the profile itself the "
+            "simulation (default: none, an ISO 8608 road)",
+        )
     g.add_argument(
         "--speed",
         type=conv,
@@ -293,7 +302,9 @@ def _strut_options(args):
     return out
 
 
-def _road(args) -> ISO8608Road:
+def _road(args):
+    if getattr(args, "road_profile", None) is not None:
+        return _measured_road(args)
     return ISO8608Road(
         road_class=args.road_class,
         roughness=args.road_roughness,
@@ -302,6 +313,20 @@ def _road(args) -> ISO8608Road:
         cutoff=0.011 if args.cutoff is None else args.cutoff,
         convention=args.convention,
     )
+
+
+def _measured_road(args):
+    from .road.measured import MeasuredRoad
+    from .road.profile import RoadProfile
+
+    for flag, value, default in (("--road-model", args.road_model, "filtered"),
+                                 ("--cutoff", args.cutoff, None),
+                                 ("--convention", args.convention, "iso")):  # fmt: skip
+        if value != default:
+            raise _UsageError(f"{flag} describes an ISO 8608 road; it does not apply to "
+                              "--road-profile")  # fmt: skip
+    profile = RoadProfile.read(args.road_profile)
+    return MeasuredRoad(profile, speed=20.0 if args.speed is None else args.speed)
 
 
 # --- commands ---------------------------------------------------------------------------------
@@ -593,7 +618,7 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--version", action="version", version=f"suspension-tf {_version()}")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
 
-    for add in (_add_analyze, _add_simulate, _add_sweep, _add_match):
+    for add in (_add_analyze, _add_simulate, _add_sweep, _add_match, _add_road):
         add(sub)
     return parser
 
@@ -763,6 +788,92 @@ def _add_match(sub):
     _add_stroke(m)
     m.add_argument("--json", action="store_true", help="print one JSON object (SI units)")
     m.set_defaults(func=_match)
+
+
+def _add_road(sub):
+    """The ``road`` command: a measured profile's class, waviness and IRI."""
+    r = sub.add_parser(
+        "road",
+        formatter_class=_Formatter,
+        help="ISO 8608 class, waviness and IRI (ASTM E1926) of a measured road profile",
+        description="Read a road profile (two columns: distance, elevation; text or CSV) and "
+        "report its ISO 8608 fit (class, roughness Gd(n0) in m^3 at n0 = 0.1 cycles/m, "
+        "waviness w, the band fitted; one-sided spatial PSD) and its International Roughness "
+        "Index in m/km (ASTM E1926), for the whole profile and per segment.",
+    )
+    r.add_argument("file", metavar="FILE", help="the profile file")
+    r.add_argument(
+        "--segment-length",
+        type=_number,
+        default=None,
+        help="also the IRI of fixed segments of this length, m, e.g. 100 (default: none)",
+    )
+    r.add_argument(
+        "--units",
+        default="m",
+        metavar="U[,U]",
+        help="unit of both columns, or distance,elevation: m, mm, cm, km, in, ft (default m)",
+    )
+    r.add_argument(
+        "--delimiter",
+        default=None,
+        help="column separator (default: commas, semicolons, tabs or whitespace)",
+    )
+    r.add_argument("--skiprows", type=int, default=0, help="lines to skip at the top (default 0)")
+    r.add_argument(
+        "--columns",
+        default="0,1",
+        metavar="I,J",
+        help="zero-based columns of distance and elevation (default 0,1)",
+    )
+    r.add_argument(
+        "--two-slope",
+        action="store_true",
+        help="also fit separate waviness below and above n0 (default: one)",
+    )
+    r.add_argument(
+        "--json",
+        action="store_true",
+        help="print one JSON object: iri (m/km), segments, roughness (m^3), "
+        "waviness, road_class, band (cycles/m), units",
+    )
+    r.add_argument(
+        "--plots",
+        metavar="DIR",
+        help="write profile.png, psd.png (on the ISO 8608 classes) and iri.png",
+    )
+    r.set_defaults(func=_road_command)
+
+
+def _road_command(args) -> int:
+    from .report import road_json, road_text
+    from .road.profile import RoadProfile
+
+    _check_plot_folder(args.plots)
+    units = tuple(args.units.split(",")) if "," in args.units else args.units
+    try:
+        columns = tuple(int(c) for c in args.columns.split(","))
+    except ValueError:
+        raise _UsageError(f"--columns must be two integers I,J, got {args.columns!r}") from None
+    profile = RoadProfile.read(args.file, delimiter=args.delimiter, skiprows=args.skiprows,
+                               columns=columns, units=units)  # fmt: skip
+    spectrum = profile.psd()
+    fit = profile.fit_iso8608(two_slope=args.two_slope)
+    result = profile.iri(segment_length=args.segment_length)
+    if args.plots:
+        from .plots import iri_plot, profile_plot, profile_psd_plot
+
+        os.makedirs(args.plots, exist_ok=True)
+        profile_plot(profile).savefig(os.path.join(args.plots, "profile.png"), dpi=110)
+        profile_psd_plot(spectrum, fit).savefig(os.path.join(args.plots, "psd.png"), dpi=110)
+        iri_plot(result).savefig(os.path.join(args.plots, "iri.png"), dpi=110)
+    if args.json:
+        print(json.dumps(road_json(profile, fit, result), indent=2))
+    else:
+        print(road_text(profile, fit, result, _version()))
+        if args.plots:
+            print(f"\nplots written to {args.plots}/")
+    return 0
 
 
 def main(argv=None) -> int:

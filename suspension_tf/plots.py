@@ -8,6 +8,7 @@ number in brackets) and keeps its legends off the data.
 
 from __future__ import annotations
 
+import itertools
 import math
 
 import numpy as np
@@ -22,8 +23,11 @@ __all__ = [
     "force_characteristics_plot",
     "friction_share_plot",
     "hysteresis_plot",
+    "iri_plot",
     "iteration_plot",
     "monte_carlo_plot",
+    "profile_plot",
+    "profile_psd_plot",
     "psd_plot",
     "stiffness_plot",
     "time_history_plot",
@@ -532,4 +536,97 @@ def design_chart_plot(chart, response="relative_dynamic_load", against="damping_
         + f"\nωt = {chart.tire_frequency:g} rad/s; {chart.road.describe()}",
         fontsize=9,
     )
+    return fig
+
+
+# --- measured roads -----------------------------------------------------------------------------
+def profile_plot(profile):
+    """Elevation (mm) against distance (m) of a road profile.
+
+    Examples
+    --------
+    >>> from suspension_tf.road import synthetic_profile
+    >>> fig = profile_plot(synthetic_profile(256e-6, 200.0, seed=0))
+    >>> fig.axes[0].get_xlabel()
+    'Distance (m)'
+    """
+    fig = _figure(figsize=(9.0, 3.0), layout="constrained")
+    ax = fig.subplots()
+    ax.plot(profile.distance, 1e3 * (profile.elevation - np.mean(profile.elevation)), lw=0.6)
+    ax.set_xlabel("Distance (m)")
+    ax.set_ylabel("Elevation about the mean (mm)")
+    ax.grid(True, alpha=0.3)
+    ax.set_title(f"Road profile {profile.name}: {profile.length:.6g} m at "
+                 f"{profile.spacing:.3g} m spacing", fontsize=9)  # fmt: skip
+    return fig
+
+
+def profile_psd_plot(spectrum, fit=None):
+    """A profile's one-sided spatial PSD Gd(n) (m³) on ISO 8608's class bands, with its fit.
+
+    The class limits (A/B ... G/H, dashed) are Gd(n0) (n/n0)^-2 at the geometric midpoints of
+    the classes; the fit is drawn over the band it used, with its octave-band averages.
+
+    Examples
+    --------
+    >>> from suspension_tf.road import synthetic_profile
+    >>> p = synthetic_profile(256e-6, 1000.0, seed=0)
+    >>> fig = profile_psd_plot(p.psd(), p.fit_iso8608())
+    >>> fig.axes[0].get_ylabel()
+    'Displacement PSD Gd(n) (m³), one-sided'
+    """
+    from .road.iso8608 import REFERENCE_SPATIAL_FREQUENCY, ROAD_CLASSES
+
+    n0 = REFERENCE_SPATIAL_FREQUENCY
+    fig = _figure(figsize=(7.5, 5.0), layout="constrained")
+    ax = fig.subplots()
+    n, gd = spectrum.spatial_frequency[1:], spectrum.psd[1:]
+    ax.loglog(n, gd, color="0.55", lw=0.7, label="Welch estimate")
+    grid = np.geomspace(0.011, 2.83, 50)
+    letters = list(ROAD_CLASSES)
+    for a, b in itertools.pairwise(letters):
+        limit = 2.0 * ROAD_CLASSES[a]
+        ax.loglog(grid, limit * (grid / n0) ** -2.0, color="0.2", lw=0.6, ls="--")
+        ax.text(grid[-1], limit * (grid[-1] / n0) ** -2.0, f" {a}/{b}", fontsize=7,
+                va="center")  # fmt: skip
+    if fit is not None:
+        band = np.geomspace(*fit.band, 50)
+        ax.loglog(band, fit.psd(band), color="C3", lw=1.6,
+                  label=f"ISO 8608 fit: class {fit.road_class}, Gd(n0) = "
+                        f"{fit.roughness:.3g} m³, w = {fit.waviness:.2f}")  # fmt: skip
+        ax.loglog(fit.centres, fit.band_psd, "o", color="C3", ms=4, label="octave-band means")
+    ax.set_xlim(min(n[0], 0.011), max(n[-1], 2.83))
+    ax.set_xlabel("Spatial frequency n (cycles/m)")
+    ax.set_ylabel("Displacement PSD Gd(n) (m³), one-sided")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8, loc="lower left")
+    ax.set_title("Road spectrum on the ISO 8608 classes (one-sided spatial PSD)", fontsize=9)
+    return fig
+
+
+def iri_plot(iri_result):
+    """IRI (m/km) per fixed segment, with the whole profile's as a line.
+
+    Examples
+    --------
+    >>> from suspension_tf.road import synthetic_profile
+    >>> fig = iri_plot(synthetic_profile(256e-6, 500.0, seed=0).iri(segment_length=100.0))
+    >>> fig.axes[0].get_ylabel()
+    'IRI (m/km)'
+    """
+    fig = _figure(figsize=(8.0, 3.2), layout="constrained")
+    ax = fig.subplots()
+    segs = iri_result.segments
+    if segs:
+        starts = np.array([a for a, _, _ in segs])
+        widths = np.array([b - a for a, b, _ in segs])
+        ax.bar(starts, [v for *_, v in segs], width=widths, align="edge", color="C0",
+               edgecolor="white", label="per segment")  # fmt: skip
+    ax.axhline(iri_result.iri, color="C3", lw=1.2, label=f"whole profile {iri_result.iri:.2f}")
+    ax.set_ylim(0.0, None)
+    ax.set_xlabel("Distance (m)")
+    ax.set_ylabel("IRI (m/km)")
+    ax.grid(True, axis="y", alpha=0.3)
+    ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.0, 1.0))
+    ax.set_title("International Roughness Index (ASTM E1926)", fontsize=9)
     return fig

@@ -18,7 +18,15 @@ from .linear.weighting import comfort_reaction
 from .linearization.batch import INPUT_UNITS, UNITS
 from .linearization.evaluation import STRUT_FIELDS, SUSPENSION_FIELDS
 
-__all__ = ["analyze_json", "analyze_text", "inputs_of", "simulate_json", "simulate_text"]
+__all__ = [
+    "analyze_json",
+    "analyze_text",
+    "inputs_of",
+    "road_json",
+    "road_text",
+    "simulate_json",
+    "simulate_text",
+]
 
 SUSPENSION_UNITS = {name: INPUT_UNITS[name] for name in SUSPENSION_FIELDS}
 ROAD_UNITS = {
@@ -28,6 +36,9 @@ ROAD_UNITS = {
     "model": "",
     "cutoff": "cycles/m",
     "convention": "",
+    "road_profile": "",
+    "waviness": "1",
+    "band": "cycles/m",
 }
 DEFINITIONS = (
     "definitions: mu = m2/m1 (mass ratio); omega_t = sqrt(kt/m1) and omega_0 = sqrt(k/m2); "
@@ -65,14 +76,20 @@ def inputs_of(suspension, road, **extra) -> dict:
         if s.damper_table is not None:
             out["damper_table"] = [list(r) for r in zip(s.damper_table.velocity,
                                                           s.damper_table.force)]  # fmt: skip
-    out.update(
-        road_class=road.road_class,
-        roughness=road.roughness_coefficient,
-        speed=road.speed,
-        model=road.model,
-        cutoff=road.cutoff if road.model == "filtered" else None,
-        convention=road.convention,
-    )
+    if road.model == "measured":
+        fit = road.fit()
+        out.update(road_profile=road.profile.name or None, road_class=fit.road_class,
+                   roughness=fit.roughness, waviness=fit.waviness, speed=road.speed,
+                   model="measured", band=list(road.band), convention="iso")  # fmt: skip
+    else:
+        out.update(
+            road_class=road.road_class,
+            roughness=road.roughness_coefficient,
+            speed=road.speed,
+            model=road.model,
+            cutoff=road.cutoff if road.model == "filtered" else None,
+            convention=road.convention,
+        )
     out.update(extra)
     return out
 
@@ -89,8 +106,21 @@ def _fmt(x, digits=5):
     return "-" if x is None else f"{x:.{digits}g}"
 
 
-def _inputs_lines(s, road, spring_text):
+def _road_text(road):
+    if road.model == "measured":
+        fit = road.fit()
+        return (f"{road.describe()} (quadrature of the measured spectrum; its ISO 8608 fit: "
+                f"class {fit.road_class}, Gd(n0) = {fit.roughness:.4g} m^3, w = "
+                f"{fit.waviness:.3g})")  # fmt: skip
     where = f"ISO 8608 class {road.road_class}" if road.road_class else "explicit roughness"
+    return (f"{where}: Gd(n0) = {road.roughness_coefficient:.4g} m^3 at n0 = 0.1 "
+            f"cycles/m, v = {road.speed:g} m/s, {road.model} model"
+            + (f" (n00 = {road.cutoff:g} cycles/m)" if road.model == "filtered" else "")
+            + (", ISO 8608 one-sided PSD" if road.convention == "iso"
+               else ", the paper's 2x PSD"))  # fmt: skip
+
+
+def _inputs_lines(s, road, spring_text):
     items = [
         ("vehicle", f"sprung mass m2 {s.sprung_mass:g} kg, unsprung mass m1 "
                     f"{s.unsprung_mass:g} kg, tire stiffness kt {s.tire_stiffness:g} N/m, "
@@ -101,11 +131,7 @@ def _inputs_lines(s, road, spring_text):
                   f"{_fmt(s.orifice_area(), 4)} m^2 at 880 kg/m^3, Cd 0.65), Coulomb "
                   f"friction Ff {s.friction_force:g} N"),
         *_real_strut_items(s),
-        ("road", f"{where}: Gd(n0) = {road.roughness_coefficient:.4g} m^3 at n0 = 0.1 "
-                 f"cycles/m, v = {road.speed:g} m/s, {road.model} model"
-                 + (f" (n00 = {road.cutoff:g} cycles/m)" if road.model == "filtered" else "")
-                 + (", ISO 8608 one-sided PSD" if road.convention == "iso"
-                    else ", the paper's 2x PSD")),
+        ("road", _road_text(road)),
         ("model", spring_text),
     ]  # fmt: skip
     lines = ["inputs"]
@@ -397,3 +423,67 @@ def simulate_json(mc, suspension, road, **extra_inputs) -> dict:
         units["prediction_events"] = {k: UNITS.get(k, "") for k in out["prediction_events"]}
     out["units"] = units
     return out
+
+
+# --- a measured road ----------------------------------------------------------------------------
+ROAD_REPORT_UNITS = {
+    "iri": "m/km",
+    "segments": "start m, end m, iri m/km",
+    "roughness": "m^3 (Gd(n0) at n0 = 0.1 cycles/m, one-sided spatial PSD)",
+    "waviness": "1",
+    "road_class": "ISO 8608 class A-H",
+    "band": "cycles/m",
+    "length": "m",
+    "spacing": "m",
+}
+
+
+def road_json(profile, fit, iri_result) -> dict:
+    """The ``suspension-tf road`` JSON: IRI (whole, per segment), ISO 8608 fit, units."""
+    return {
+        "profile": profile.name,
+        "length": profile.length,
+        "spacing": profile.spacing,
+        "regular": profile.is_regular,
+        "iri": iri_result.iri,
+        "segments": [{"start": a, "end": b, "iri": v} for a, b, v in iri_result.segments],
+        "roughness": fit.roughness,
+        "roughness_interval": list(fit.roughness_interval),
+        "waviness": fit.waviness,
+        "waviness_interval": list(fit.waviness_interval),
+        "waviness_low": fit.waviness_low,
+        "waviness_high": fit.waviness_high,
+        "road_class": fit.road_class,
+        "band": list(fit.band),
+        "r_squared": fit.r_squared,
+        "units": ROAD_REPORT_UNITS,
+    }
+
+
+def road_text(profile, fit, iri_result, version: str = "") -> str:
+    """The ``suspension-tf road`` report: class, Gd(n0), w, band, IRI whole and per segment."""
+    lines = [f"suspension_tf {version} - road profile {profile.name}".rstrip(), ""]
+    spacing = "regular" if profile.is_regular else "irregular (median)"
+    lines.append(f"profile   {profile.length:.6g} m, {profile.distance.size} samples, spacing "
+                 f"{profile.spacing:.4g} m ({spacing})")  # fmt: skip
+    lo, hi = fit.roughness_interval
+    wl, wh = fit.waviness_interval
+    lines += [
+        f"ISO 8608  class {fit.road_class}: Gd(n0) = {fit.roughness:.4g} m^3 (95 % "
+        f"{lo:.3g}-{hi:.3g}) at n0 = 0.1 cycles/m, waviness w = {fit.waviness:.3f} (95 % "
+        f"{wl:.3f}-{wh:.3f}), fitted on octave bands over {fit.band[0]:.3g}-{fit.band[1]:.3g} "
+        f"cycles/m (one-sided spatial PSD; R^2 {fit.r_squared:.3f})",
+    ]
+    if fit.waviness_low is not None:
+        lines.append(f"          two slopes: w1 = {fit.waviness_low:.3f} below n0, "
+                     f"w2 = {fit.waviness_high:.3f} above")  # fmt: skip
+    smooth = ", 250 mm moving average" if iri_result.smoothed else ""
+    lines.append(f"IRI       {iri_result.iri:.3f} m/km over {iri_result.length:.6g} m "
+                 f"(ASTM E1926{smooth})")  # fmt: skip
+    if iri_result.segments:
+        lines += ["", "  start m     end m   IRI m/km"]
+        lines += [f"  {a:7.6g}  {b:8.6g}   {v:8.3f}" for a, b, v in iri_result.segments]
+    out = []
+    for line in lines:
+        out += _wrap(line, "") if len(line) > 100 else [line]
+    return "\n".join(out)

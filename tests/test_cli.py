@@ -252,13 +252,13 @@ def test_simulate_bad_input_exit_2(capsys, args, needle):
 def test_help_shows_every_default_and_version(capsys):
     import re
 
-    for command in ("analyze", "simulate", "sweep", "match"):
+    for command in ("analyze", "simulate", "sweep", "match", "road"):
         with pytest.raises(SystemExit):
             main([command, "--help"])
         out = capsys.readouterr().out.split("options:", 1)[1]  # after the usage lines
         # one block per flag: its line and the indented lines below it
         blocks = re.split(r"^\s{2}(?=--[a-z])", out, flags=re.M)[1:]
-        assert len(blocks) > 10
+        assert len(blocks) > (5 if command == "road" else 10)
         for block in blocks:
             flag = block.split()[0].rstrip(",")
             if flag in ("--help", "--json", "--plots", "--output", "--damping-ratio",

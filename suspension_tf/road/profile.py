@@ -158,7 +158,7 @@ class RoadProfile:
             if header:
                 fh.write("distance_m,elevation_m\n")
             for xi, yi in zip(self.distance, self.elevation):
-                fh.write(f"{xi!r},{yi!r}\n")
+                fh.write(f"{float(xi)!r},{float(yi)!r}\n")
 
 
 def _split(line, delimiter):
