@@ -1,4 +1,4 @@
-"""Write the six notebooks of notebooks/ (without outputs) from the cells below.
+"""Write the notebooks of notebooks/ (without outputs) from the cells below.
 
 Run:  python docs/make_notebooks.py
 
@@ -520,6 +520,102 @@ for n in st.RESPONSES:
     assert abs(ng.rms[n] / mc.rms[n] - 1) < 0.02 + 3 * mc.rms_stderr[n] / mc.rms[n], n
 assert all(abs(z) < 4 for zs in zscores.values() for z in zs.values())
 assert all(abs(v) < 0.002 for v in c.relative_difference.values())
+"""),
+]
+
+
+NOTEBOOKS["08_measured_roads"] = [
+    md("""
+# Measured roads: class, IRI, spectrum, and the suspension's response on that very road
+
+A ride engineer has measured longitudinal profiles, not ISO 8608 classes. Here a profile is read,
+classified (its ISO 8608 fit: roughness Gd(n0), waviness w, class), rated (its International
+Roughness Index, ASTM E1926), and then drives the paper's suspension: in the frequency domain on
+its *measured* spectrum, on the ISO road fitted to it, and in Monte Carlo replaying the profile
+itself. The profile shipped with the package is synthetic (made by
+`docs/make_example_profile.py`, a Gaussian class C road, 5 km at 0.25 m); `st.RoadProfile.read`
+reads a real one the same way. PSDs here are ISO 8608's: one-sided, spatial, m³ per cycle/m.
+"""),
+    code("""
+%matplotlib inline
+import numpy as np
+import suspension_tf as st
+from suspension_tf.road import example_profile, spectral_iri
+from suspension_tf.plots import profile_plot, profile_psd_plot, iri_plot
+
+profile = example_profile()  # or st.RoadProfile.read("my_profile.csv", units=("m", "mm"))
+fit = profile.fit_iso8608(two_slope=True)
+rated = profile.iri(segment_length=500.0)
+print(f"{profile.length:.0f} m at {profile.spacing} m spacing")
+print(f"ISO 8608 class {fit.road_class}: Gd(n0) = {fit.roughness * 1e6:.0f}e-6 m^3, "
+      f"w = {fit.waviness:.2f} (95 % {fit.waviness_interval[0]:.2f}-{fit.waviness_interval[1]:.2f}), "
+      f"over {fit.band[0]:.3f}-{fit.band[1]:.2f} cycles/m")
+print(f"two slopes: w1 = {fit.waviness_low:.2f} below n0, w2 = {fit.waviness_high:.2f} above")
+print(f"IRI = {rated.iri:.2f} m/km over the whole profile")
+profile_plot(profile)
+"""),
+    code("""
+profile_psd_plot(profile.psd(), fit)
+"""),
+    md("""
+### IRI per segment, and the IRI the spectrum predicts
+
+For a Gaussian profile the golden car's rectified slope is Gaussian too, so its mean is √(2/π)
+times its standard deviation: the spectrum alone predicts the IRI. Segment by segment the IRI
+scatters about it, as any 500 m of a random road does.
+"""),
+    code("""
+n0 = 0.1
+# the IRI of the fitted road sampled as this profile is (folded about 1/h, interpolated)
+predicted = spectral_iri(lambda n: fit.roughness * (n / n0) ** -fit.waviness,
+                         band=(0.011, 2.83), spacing=profile.spacing)
+print(f"IRI measured {rated.iri:.2f} m/km, predicted from the fitted spectrum {predicted:.2f} m/km")
+for start, end, value in rated.segments:
+    print(f"  {start:6.0f}-{end:6.0f} m   {value:.2f} m/km")
+iri_plot(rated)
+"""),
+    md("""
+### The suspension on this road
+
+`st.MeasuredRoad` turns the profile into the road under the wheel at a speed: its measured
+one-sided PSD G(f) = Gd(f/v)/v (m²/Hz). That spectrum is not rational, so `linearize` integrates
+the response spectra over frequency (quadrature) at every step of the fixed point; the fitted
+ISO 8608 road (w = 2, the classes' slope) is one argument away, and shows what the idealisation
+costs. `simulate` replays the profile itself: each run drives the nonlinear car over the next
+stretch of the road.
+"""),
+    code("""
+susp = st.HydropneumaticSuspension.paper()
+road = st.MeasuredRoad(profile, speed=20.0)
+measured = st.linearize(susp, road, spring="gaussian")
+fitted = st.linearize(susp, road.iso8608(), spring="gaussian")
+
+from suspension_tf.simulation import simulate
+mc = simulate(susp, road, duration=30.0, runs=8, transient=5.0)  # 8 consecutive 600 m stretches
+names = ["body_acceleration", "suspension_deflection", "suspension_velocity", "tire_deflection",
+         "relative_dynamic_load"]
+units = {"body_acceleration": "m/s^2", "suspension_deflection": "m", "suspension_velocity": "m/s",
+         "tire_deflection": "m", "relative_dynamic_load": "1"}
+print(f"{'RMS':24s} {'measured spectrum':>18s} {'fitted ISO road':>16s} {'Monte Carlo':>16s}")
+for n in names:
+    print(f"{n:24s} {measured.rms[n]:14.4g} {units[n]:>3s} {fitted.rms[n]:12.4g} {units[n]:>3s} "
+          f"{mc.rms[n]:9.4g} ± {mc.rms_stderr[n]:.2g} {units[n]}")
+"""),
+    md("""
+The Gaussian linearization's known errors (docs/validation.md: the deflection and its velocity
+low by 5–7 %, the body acceleration and tire within about 2 %) are the same on the measured road
+as on ISO roads; the fitted ISO road differs from the measured spectrum by what the profile's
+own spectrum departs from the class line.
+"""),
+    code("""
+from suspension_tf.linearization.validity import DOCUMENTED_ACCURACY
+assert fit.road_class == "C" and abs(fit.waviness - 2.0) < 0.15
+assert abs(rated.iri / predicted - 1) < 0.05
+assert len(rated.segments) == 10
+for n in names:
+    tol = DOCUMENTED_ACCURACY["gaussian"][n] + 3 * mc.rms_stderr[n] / mc.rms[n]
+    assert abs(measured.rms[n] / mc.rms[n] - 1) < tol, n
+    assert abs(measured.rms[n] / fitted.rms[n] - 1) < 0.05, n
 """),
 ]
 

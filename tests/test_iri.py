@@ -113,18 +113,23 @@ def test_regular_profiles_get_the_standards_k_point_average():
     assert not applied  # no smoothing at 0.25 m and coarser
 
 
-def test_spectral_iri_matches_long_realisations():
+@pytest.mark.parametrize("spacing", [0.25, 0.1, 0.05])
+def test_spectral_iri_matches_long_realisations(spacing):
+    """The spectrum of the sampled road (folded, k-point averaged, interpolated) predicts the
+    IRI of its realisations; at 0.1 m the standard averages 3 points (0.25/0.1 rounded up)."""
     g0, band = 256e-6, (0.011, 2.83)
 
     def psd(n):
-        return g0 * (n / 0.1) ** -2.0 if band[0] <= n <= band[1] else 0.0
+        return g0 * (n / 0.1) ** -2.0
 
-    expected = spectral_iri(psd, band=band)
-    values = [synthetic_profile(g0, 2000.0, spacing=0.05, band=band, seed=s).iri().iri
+    expected = spectral_iri(psd, band=band, spacing=spacing)
+    values = [synthetic_profile(g0, 2000.0, spacing=spacing, band=band, seed=s).iri().iri
               for s in range(16)]  # fmt: skip
     mean, se = np.mean(values), np.std(values, ddof=1) / np.sqrt(len(values))
     assert abs(mean - expected) < 3 * se, (mean, se, expected)
     assert se / mean < 0.02  # a real check: the realisations pin it to a few per cent
+    if spacing == 0.05:  # fine sampling: the continuous road's IRI, with the 250 mm average
+        assert spectral_iri(psd, band=band) == pytest.approx(expected, rel=2e-3)
 
 
 def test_segments_carry_the_state_and_cover_the_profile():

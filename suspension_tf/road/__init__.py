@@ -8,7 +8,7 @@ cycles/m) is the default.
 from .iri import GOLDEN_CAR, IRIResult, iri, spectral_iri
 from .iso8608 import REFERENCE_SPATIAL_FREQUENCY, ROAD_CLASSES, ISO8608Road
 from .measured import MeasuredRoad
-from .profile import RoadProfile
+from .profile import RoadProfile, example_profile
 from .realisation import RoadTimeHistory, road_profile, road_step_parameters, sinusoid_profile
 from .spectrum import (
     ISO8608_BAND,
@@ -32,6 +32,7 @@ __all__ = [
     "ProfileSpectrum",
     "RoadProfile",
     "RoadTimeHistory",
+    "example_profile",
     "fit_iso8608",
     "iri",
     "profile_psd",

@@ -147,7 +147,7 @@ def _smoothed(x, y, moving_average):
         return x, y, False
     regular = np.all(np.abs(step - np.median(step)) <= 1e-6 * np.median(step))
     if regular:
-        k = max(1, round(base / float(np.median(step))))
+        k = _box_points(float(np.median(step)))
         if k == 1:
             return x, y, False
         # the standard's k-point average, placed at the centre of its window
@@ -170,6 +170,12 @@ def _smoothed(x, y, moving_average):
 
     ys = (integral(xs + 0.5 * width) - integral(xs - 0.5 * width)) / width
     return xs, ys, True
+
+
+def _box_points(spacing):
+    """Points k of the standard's moving average at this spacing: 0.25 m / h rounded half up
+    (the standard's NINT: 2.5 points at 0.1 m are 3), at least 1."""
+    return max(1, math.floor(MOVING_AVERAGE_BASE / spacing + 0.5 + 1e-9))
 
 
 def _relative_velocity(x, y):
@@ -223,7 +229,8 @@ def _scan(lam, t, drive, q0):
     return q
 
 
-def spectral_iri(spatial_psd, moving_average: bool = True, band=(1e-4, 100.0)) -> float:
+def spectral_iri(spatial_psd, moving_average: bool = True, band=(1e-4, 100.0),
+                 spacing: float | None = None) -> float:  # fmt: skip
     """The IRI expected on a Gaussian road of a given spectrum, m/km.
 
     For a Gaussian profile the rectified slope is Gaussian too, so its mean is √(2/π) times
@@ -238,7 +245,13 @@ def spectral_iri(spatial_psd, moving_average: bool = True, band=(1e-4, 100.0)) -
     moving_average : bool, optional
         Include the 250 mm moving average (as for a profile sampled finer than 0.25 m).
     band : (float, float), optional
-        Spatial frequencies integrated over, cycles/m.
+        Spatial frequencies of the road's spectrum, cycles/m (zero outside).
+    spacing : float, optional
+        The IRI of the road *sampled* at this spacing (m), as :func:`iri` computes it: the
+        samples' spectrum is the road's folded about multiples of 1/h, smoothed by the
+        standard's k-point average (gain ``sin(kπnh)/(k sin(πnh))``) and the linear
+        interpolation between samples (gain ``(sin(πnh)/(πnh))²``). At 0.25 m this is some
+        4 % below the continuous road's IRI.
 
     Examples
     --------
@@ -255,16 +268,44 @@ def spectral_iri(spatial_psd, moving_average: bool = True, band=(1e-4, 100.0)) -
     eye = np.eye(4)
     base = MOVING_AVERAGE_BASE
 
+    def road(n):
+        return float(psd(n)) if lo <= n <= hi else 0.0
+
+    if spacing is None:
+        seen, top = road, hi
+
+        def smoothing(n):
+            arg = math.pi * n * base
+            return (math.sin(arg) / arg) ** 2 if moving_average else 1.0
+    else:
+        h = float(spacing)
+        if not (math.isfinite(h) and h > 0.0):
+            raise ParameterError(f"spacing must be a positive length in m, got {spacing!r}")
+        k = _box_points(h) if moving_average and h < base else 1
+        top = 40.0 / h  # the interpolation's images fall off as (πnh)^-4
+
+        def seen(n):  # the samples' spectrum: the road folded about multiples of 1/h
+            m = math.floor(n * h + 0.5)
+            return sum(road(abs(n - j / h)) for j in range(m - 8, m + 9))
+
+        def smoothing(n):
+            arg = math.pi * n * h
+            if arg == 0.0:
+                return 1.0
+            box = math.sin(k * arg) / (k * math.sin(arg)) if k > 1 else 1.0
+            return box**2 * (math.sin(arg) / arg) ** 4
+
     def integrand(log_n):
         n = math.exp(log_n)
         s = 2j * math.pi * n * v
-        h = c @ np.linalg.solve(s * eye - a, b)
-        m = 1.0
-        if moving_average:
-            arg = math.pi * n * base
-            m = math.sin(arg) / arg
-        return float(abs(h) ** 2 * m * m * float(psd(n))) * n
+        gain = c @ np.linalg.solve(s * eye - a, b)
+        return float(abs(gain) ** 2 * smoothing(n) * seen(n)) * n
 
-    var, _ = scipy.integrate.quad(integrand, math.log(lo), math.log(hi), limit=400,
-                                  epsrel=1e-10)  # fmt: skip
+    points = None
+    if spacing is not None:
+        points = [
+            math.log(j / float(spacing)) for j in range(1, 40) if lo < j / float(spacing) < top
+        ]
+    var, _ = scipy.integrate.quad(integrand, math.log(lo), math.log(top), limit=2000,
+                                  epsrel=1e-10, points=points)  # fmt: skip
     return 1e3 * math.sqrt(2.0 / math.pi) * math.sqrt(var) / v

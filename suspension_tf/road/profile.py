@@ -17,7 +17,7 @@ from .iri import iri
 from .sampling import checked_samples, is_regular, regular_samples
 from .spectrum import fit_iso8608, profile_psd
 
-__all__ = ["LENGTH_UNITS", "RoadProfile"]
+__all__ = ["LENGTH_UNITS", "RoadProfile", "example_profile"]
 
 LENGTH_UNITS = {"m": 1.0, "mm": 1e-3, "cm": 1e-2, "km": 1e3, "in": 0.0254, "ft": 0.3048}
 """Units a profile file may be in, with their size in metres."""
@@ -208,3 +208,24 @@ def _is_number(text):
     except ValueError:
         return False
     return True
+
+
+def example_profile() -> RoadProfile:
+    """The example profile shipped with the package: synthetic, ISO 8608 class C, 5 km, m.
+
+    Made by ``docs/make_example_profile.py`` (a Gaussian random road with the class C spectrum
+    Gd(n0) = 256e-6 m³, w = 2, over 0.011–2.83 cycles/m, 0.25 m spacing); free to
+    redistribute. Its file, a two-column CSV (distance m, elevation mm), is
+    ``suspension_tf/road/data/synthetic_class_c.csv``.
+
+    Examples
+    --------
+    >>> p = example_profile()
+    >>> p.length, p.spacing  # m
+    (4999.75, 0.25)
+    """
+    import importlib.resources
+
+    ref = importlib.resources.files("suspension_tf.road") / "data" / "synthetic_class_c.csv"
+    with importlib.resources.as_file(ref) as path:
+        return RoadProfile.read(path, units=("m", "mm"))
