@@ -73,6 +73,7 @@ def test_nothing_points_outside_the_repository():
         ("make_validity.py", "validity.md"),
         ("make_validation.py", "validation.md"),
         ("make_closure_candidates.py", "closure-candidates.md"),
+        ("make_road_profiles.py", "road-profiles.md"),
     ],
 )
 def test_generated_docs_are_current(script, target):
@@ -88,6 +89,13 @@ def test_closure_coefficients_are_the_fit_of_the_training_data():
     """linearization/closure_coefficients.py is what docs/make_closure_fit.py makes."""
     run = subprocess.run([sys.executable, str(ROOT / "docs" / "make_closure_fit.py"), "--check"],
                          capture_output=True, text=True, cwd=ROOT)  # fmt: skip
+    assert run.returncode == 0, run.stdout + run.stderr
+
+
+def test_example_profile_is_what_its_script_makes():
+    """suspension_tf/road/data/synthetic_class_c.csv is what docs/make_example_profile.py makes."""
+    run = subprocess.run([sys.executable, str(ROOT / "docs" / "make_example_profile.py"),
+                          "--check"], capture_output=True, text=True, cwd=ROOT)  # fmt: skip
     assert run.returncode == 0, run.stdout + run.stderr
 
 
@@ -110,14 +118,14 @@ def test_theory_names_tests_that_exist():
 
 
 def test_notebooks_are_stored_without_outputs_and_as_generated():
-    """The six notebooks exist, carry no outputs, and are what docs/make_notebooks.py writes."""
+    """The notebooks exist, carry no outputs, and are what docs/make_notebooks.py writes."""
     import json
 
     sys.path.insert(0, str(ROOT / "docs"))
     import make_notebooks
 
     names = sorted(p.stem for p in (ROOT / "notebooks").glob("*.ipynb"))
-    assert names == sorted(make_notebooks.NOTEBOOKS) and len(names) == 6
+    assert names == sorted(make_notebooks.NOTEBOOKS) and len(names) >= 7
     for name, cells in make_notebooks.NOTEBOOKS.items():
         nb = json.loads((ROOT / "notebooks" / f"{name}.ipynb").read_text(encoding="utf-8"))
         stored = ["".join(c["source"]) for c in nb["cells"]]
