@@ -196,6 +196,13 @@ def _add_road_arguments(p, sweep=False):
             "(m); its measured spectrum drives the linearization, the profile itself the "
             "simulation (default: none, an ISO 8608 road)",
         )
+        g.add_argument(
+            "--profile-units",
+            default="m",
+            metavar="U[,U]",
+            help="unit of both columns of --road-profile, or distance,elevation: m, mm, cm, km, "
+            "in, ft (default m)",
+        )
     g.add_argument(
         "--speed",
         type=conv,
@@ -325,7 +332,9 @@ def _measured_road(args):
         if value != default:
             raise _UsageError(f"{flag} describes an ISO 8608 road; it does not apply to "
                               "--road-profile")  # fmt: skip
-    profile = RoadProfile.read(args.road_profile)
+    units = args.profile_units
+    profile = RoadProfile.read(args.road_profile, units=tuple(units.split(",")) if "," in units
+                               else units)  # fmt: skip
     return MeasuredRoad(profile, speed=20.0 if args.speed is None else args.speed)
 
 
@@ -394,6 +403,7 @@ def _simulate(args) -> int:
         stroke=args.stroke,
         max_steps=args.max_steps,
         closure=args.closure,
+        loop=args.loop_profile,
     )
     if args.plots:
         _write_simulation_plots(res, args)
@@ -696,6 +706,12 @@ def _add_simulate(sub):
         default=2e11,
         help="refuse runs of more trajectory-steps (runs x steps) than this "
         "(default 2e11, about 1.5 h)",
+    )
+    s.add_argument(
+        "--loop-profile",
+        action="store_true",
+        help="with --road-profile: repeat the profile when the runs need more than its length "
+        "(default: refuse, with the length they need)",
     )
     s.add_argument(
         "--progress",

@@ -63,3 +63,31 @@ def test_analyze_and_simulate_on_a_profile(profile_file, capsys):
                  "--duration", "15", "--json"]) == 0  # fmt: skip
     sim = json.loads(capsys.readouterr().out)
     assert sim["rms"]["body_acceleration"] > 0
+    assert (
+        main(
+            [
+                "simulate",
+                "--road-profile",
+                str(profile_file),
+                "--runs",
+                "8",
+                "--duration",
+                "20",
+                "--loop-profile",
+            ]
+        )
+        == 0
+    )  # 3.3 km on a 2 km profile
+    capsys.readouterr()
+
+
+def test_profile_units_are_applied(profile_file, tmp_path, capsys):
+    mm = tmp_path / "mm.csv"
+    lines = profile_file.read_text().splitlines()
+    mm.write_text("\n".join([lines[0]] + [f"{a},{1e3 * float(b)}" for a, b in
+                                          (ln.split(",") for ln in lines[1:])]) + "\n")  # fmt: skip
+    assert main(["analyze", "--road-profile", str(profile_file), "--json"]) == 0
+    in_m = json.loads(capsys.readouterr().out)["rms"]["body_acceleration"]
+    assert main(["analyze", "--road-profile", str(mm), "--profile-units", "m,mm", "--json"]) == 0
+    in_mm = json.loads(capsys.readouterr().out)["rms"]["body_acceleration"]
+    assert in_mm == pytest.approx(in_m, rel=1e-9)
