@@ -13,7 +13,9 @@ import io
 import json
 import math
 import os
+import re
 import sys
+import traceback
 import warnings
 
 import numpy as np
@@ -28,7 +30,15 @@ _PAPER = HydropneumaticSuspension.paper()
 
 
 class _Parser(argparse.ArgumentParser):
-    """argparse that reports a usage error as one line on stderr, exit code 2."""
+    """argparse that reports a usage error as one line on stderr, exit code 2.
+
+    It reads negative numbers in scientific notation (``-1e-6``) as values, not as options, so
+    that the value's own range check speaks.
+    """
+
+    def __init__(self, *args, **kwargs):
+        super().__init__(*args, **kwargs)
+        self._negative_number_matcher = _NEGATIVE_NUMBER
 
     def error(self, message):
         raise _UsageError(message)
@@ -38,7 +48,41 @@ class _UsageError(Exception):
     pass
 
 
-class _Formatter(argparse.RawDescriptionHelpFormatter):
+_NEGATIVE_NUMBER = re.compile(r"^-(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$")
+
+
+def _repeated_flag(argv):
+    """The first option given twice in ``argv`` (its later value would silently win), or None."""
+    seen = set()
+    for token in argv:
+        if token == "--":
+            break
+        if token.startswith("--") and len(token) > 2:
+            flag = token.split("=", 1)[0]
+            if flag in seen:
+                return flag
+            seen.add(flag)
+    return None
+
+
+_PYTHON_TO_FLAGS = (
+    (re.compile(r"\bloop=True\b"), "--loop-profile"),
+    (
+        re.compile(r"\b(spring|closure|road_model|convention)='([\w-]+)'"),
+        lambda m: f"--{m.group(1).replace('_', '-')} {m.group(2)}",
+    ),
+    (re.compile(r"\bgive stroke=$"), "give --stroke"),
+)
+
+
+def _cli_words(text: str) -> str:
+    """A library message in the command line's words: flags, not Python arguments."""
+    for pattern, repl in _PYTHON_TO_FLAGS:
+        text = pattern.sub(repl, text)
+    return text
+
+
+class _Formatter(argparse.HelpFormatter):
     def __init__(self, prog):
         super().__init__(prog, max_help_position=34, width=100)
 
@@ -176,8 +220,9 @@ def _add_road_arguments(p, sweep=False):
         which.add_argument(
             "--road-class",
             default=None,
+            type=str.upper,
             choices=list(ROAD_CLASSES),
-            help="ISO 8608 class at its geometric-mean roughness (default C)",
+            help="ISO 8608 class at its geometric-mean roughness, either case (default C)",
         )
     which.add_argument(
         "--road-roughness",
@@ -312,6 +357,9 @@ def _strut_options(args):
 def _road(args):
     if getattr(args, "road_profile", None) is not None:
         return _measured_road(args)
+    if args.road_model == "white" and args.cutoff is not None:
+        raise _UsageError("--cutoff is the filtered road's low cut-off; --road-model white has "
+                          "none (drop --cutoff, or use --road-model filtered)")  # fmt: skip
     return ISO8608Road(
         road_class=args.road_class,
         roughness=args.road_roughness,
@@ -347,7 +395,7 @@ def _version():
 
 def _emit_warnings(ws):
     for w in ws:
-        print(f"suspension-tf: warning: {w}", file=sys.stderr)
+        print(f"suspension-tf: warning: {_cli_words(str(w))}", file=sys.stderr)
 
 
 def _check_plot_folder(folder):
@@ -577,6 +625,11 @@ def _match(args) -> int:
     from .linearization.quarter_car import linearize
     from .report import analyze_json, analyze_text
 
+    for flag, value in (("--hydraulic-damping", args.hydraulic_damping),
+                        ("--orifice-area", args.orifice_area),
+                        ("--gas-volume", args.gas_volume)):  # fmt: skip
+        if value is not None:
+            raise _UsageError(f"{flag} is what match computes: do not give it")
     susp, road = _suspension(args), _road(args)
     design = match(
         susp,
@@ -584,8 +637,9 @@ def _match(args) -> int:
         damping_ratio=args.damping_ratio,
         frequency_ratio=args.frequency_ratio,
         spring=args.spring,
+        closure=args.closure,
     )
-    res = linearize(design, road, spring=args.spring, stroke=args.stroke)
+    res = linearize(design, road, spring=args.spring, stroke=args.stroke, closure=args.closure)
     ac = design.orifice_area()
     if args.json:
         out = analyze_json(
@@ -605,7 +659,7 @@ def _match(args) -> int:
     else:
         print(
             f"matched design for xi_e = {args.damping_ratio:g}, gamma = "
-            f"{args.frequency_ratio:g} ({args.spring} spring)\n"
+            f"{args.frequency_ratio:g} ({res.spring} spring, {args.closure} closure)\n"
             f"  orifice coefficient R  {design.hydraulic_damping:.6g} N*s^2/m^2\n"
             f"  orifice area Ac        {ac * 1e6:.6g} mm^2 (Eq. 5, rho 880 kg/m^3, Cd 0.65)\n"
             f"  gas volume V0          {design.gas_volume * 1e3:.6g} L "
@@ -626,6 +680,11 @@ def build_parser() -> argparse.ArgumentParser:
         "statistical linearization (Zhang, Cao & Ruan 2018). SI units throughout.",
     )
     parser.add_argument("--version", action="version", version=f"suspension-tf {_version()}")
+    parser.add_argument(
+        "--debug",
+        action="store_true",
+        help="show the traceback of an internal error (default: one line)",
+    )
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
 
     for add in (_add_analyze, _add_simulate, _add_sweep, _add_match, _add_road):
@@ -798,10 +857,12 @@ def _add_match(sub):
     m.add_argument(
         "--spring",
         choices=["taylor", "gaussian"],
-        default="taylor",
-        help="spring of the linearization to match (default taylor)",
+        default=None,
+        help="spring of the linearization to match (default taylor with --closure gaussian, "
+        "gaussian with non-gaussian)",
     )
     _add_stroke(m)
+    _add_closure(m, "the linearization to match (non-gaussian: Newton from the Gaussian match)")
     m.add_argument("--json", action="store_true", help="print one JSON object (SI units)")
     m.set_defaults(func=_match)
 
@@ -893,24 +954,46 @@ def _road_command(args) -> int:
 
 
 def main(argv=None) -> int:
-    """Entry point of ``suspension-tf``; returns the exit code."""
+    """Entry point of ``suspension-tf``; returns the exit code.
+
+    Bad input (a value out of range, a file that cannot be read, a design the method cannot
+    linearize) exits 2 with one line on stderr; anything else is a defect of suspension_tf and
+    exits 1 with one line asking for a report (``--debug`` shows the traceback).
+    """
+    argv = list(sys.argv[1:] if argv is None else argv)
+    debug = "--debug" in argv
+    argv = [a for a in argv if a != "--debug"]
     parser = build_parser()
+    if not argv:
+        parser.print_help()
+        return 2
     try:
+        repeated = _repeated_flag(argv)
+        if repeated:
+            raise _UsageError(f"{repeated} is given twice: give each flag once")
         args = parser.parse_args(argv)
         with warnings.catch_warnings():
             # the commands print their validity warnings themselves, one line each
             warnings.simplefilter("ignore", SuspensionTFWarning)
             return args.func(args)
     except _UsageError as exc:
-        print(f"suspension-tf: error: {exc}", file=sys.stderr)
+        print(f"suspension-tf: error: {_cli_words(str(exc))}", file=sys.stderr)
         return 2
-    except (SuspensionTFError, ValueError, OSError, ArithmeticError) as exc:
-        msg = " ".join(str(exc).split())
+    except (SuspensionTFError, OSError) as exc:
+        msg = " ".join(_cli_words(str(exc)).split())
         print(f"suspension-tf: error: {msg}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         print("suspension-tf: interrupted", file=sys.stderr)
         return 130
+    except Exception as exc:  # a defect: say so, not "bad input"
+        if debug:
+            traceback.print_exc()
+        msg = " ".join(str(exc).split())
+        print(f"suspension-tf: internal error (a defect of suspension_tf, please report it "
+              f"with the command line; --debug shows the traceback): "
+              f"{type(exc).__name__}: {msg}", file=sys.stderr)  # fmt: skip
+        return 1
 
 
 if __name__ == "__main__":  # pragma: no cover

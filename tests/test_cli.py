@@ -167,7 +167,6 @@ def test_orifice_area_flag(capsys):
         (["analyze", "--speed", "fast"], "invalid float"),
         (["analyze", "--hydraulic-damping", "0"], "both 0"),
         (["frobnicate"], "invalid choice"),
-        ([], "required"),
     ],
 )
 def test_bad_input_exit_2_one_line(capsys, args, needle):

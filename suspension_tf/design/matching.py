@@ -12,14 +12,22 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import warnings
 
 import numpy as np
 import scipy.optimize
 
-from ..errors import ParameterError, UnreachableTargetError, check_positive
+from ..errors import (
+    LinearizationError,
+    ParameterError,
+    SuspensionTFWarning,
+    UnreachableTargetError,
+    check_positive,
+)
 from ..linear.closed_forms import SQRT_2_OVER_PI, SQRT_8_OVER_PI, deflection_variances
+from ..linearization.closure import check_closure, default_spring
 from ..linearization.elements import GaussianGasSpring
-from ..linearization.quarter_car import SPRINGS
+from ..linearization.quarter_car import _check_options, linearize
 from ..model.suspension import HydropneumaticSuspension
 from ..road.iso8608 import ISO8608Road
 
@@ -39,8 +47,9 @@ def match(
     *,
     damping_ratio: float,
     frequency_ratio: float,
-    spring: str = "taylor",
+    spring: str | None = None,
     quadrature_nodes: int = 20,
+    closure: str = "gaussian",
 ) -> HydropneumaticSuspension:
     """The suspension with ``hydraulic_damping`` and ``gas_volume`` set to hit (ξe, γ).
 
@@ -55,9 +64,14 @@ def match(
     frequency_ratio : float
         Target γ = ω0 / ωt, dimensionless.
     spring : {"taylor", "gaussian"}, optional
-        The spring model of the linearization that must hit the target.
+        The spring model of the linearization that must hit the target (default: as for
+        :func:`~suspension_tf.linearize` with this closure).
     quadrature_nodes : int, optional
         Gauss–Hermite nodes of the Gaussian spring.
+    closure : {"gaussian", "non-gaussian"}, optional
+        The closure of the linearization that must hit the target. The Gaussian closure is
+        inverted in closed form; for the non-Gaussian one that design is the start of Newton's
+        method on (log R, log V0), each step a linearization with that closure.
 
     Returns
     -------
@@ -92,19 +106,35 @@ def match(
             "match inverts the paper's strut (one orifice coefficient R, no table, no bump "
             "stops); for this strut use optimize over its parameters"
         )
-    if spring not in SPRINGS:
-        raise ParameterError(f"spring must be one of {SPRINGS}, got {spring!r}")
+    check_closure(closure)
+    spring = default_spring(spring, closure)
+    _check_options(spring, 1e-10, 50, quadrature_nodes)
     xi = _number("damping_ratio", damping_ratio)
     gam = _number("frequency_ratio", frequency_ratio)
-    s = suspension
+    design = _gaussian_match(suspension, road, xi, gam, spring, quadrature_nodes)
+    if closure == "gaussian":
+        return design
+    return _closure_match(design, road, xi, gam, spring, closure)
+
+
+def _gaussian_match(s, road, xi, gam, spring, quadrature_nodes):
+    """The closed-form inversion of the Gaussian closure (module docstring)."""
     m1, m2, kt = s.unsprung_mass, s.sprung_mass, s.tire_stiffness
     wt = math.sqrt(kt / m1)
     w0 = gam * wt
     k = m2 * w0 * w0
     lam = 2.0 * xi * m2 * w0
-    var_z, var_v = deflection_variances(
-        m1, m2, kt, k, lam, road.velocity_intensity, road.cutoff_angular_frequency
-    )
+    with np.errstate(all="ignore"):
+        var_z, var_v = deflection_variances(
+            m1, m2, kt, k, lam, road.velocity_intensity, road.cutoff_angular_frequency
+        )
+    if not all(math.isfinite(v) and v > 0.0 for v in (k, lam, var_z, var_v)):
+        raise UnreachableTargetError(
+            f"damping_ratio {xi:g} and frequency_ratio {gam:g} give an equivalent car "
+            f"(k = {k:.4g} N/m, lambda = {lam:.4g} N*s/m) whose deflection variances on this "
+            f"road are not finite and positive in double precision: the targets (or the "
+            f"masses and tire) are too far outside physical ranges"
+        )
     sz, sv = math.sqrt(var_z), math.sqrt(var_v)
     friction = SQRT_2_OVER_PI * s.friction_force / sv
     if friction >= lam:
@@ -116,8 +146,61 @@ def match(
             f"{gam:g}); lower the friction or raise the target"
         )
     r = (lam - friction) / (SQRT_8_OVER_PI * sv)
-    volume = _gas_volume(s, k, sz, spring, quadrature_nodes, gam)
+    try:
+        volume = _gas_volume(s, k, sz, spring, quadrature_nodes, gam)
+    except UnreachableTargetError:
+        raise
+    except (ZeroDivisionError, OverflowError, ValueError) as exc:
+        raise UnreachableTargetError(
+            f"no gas volume gives frequency_ratio {gam:g} (k = {k:.4g} N/m at sigma = {sz:.4g} "
+            f"m) for the static load m2 g = {s.sprung_mass * s.gravity:.4g} N: the inputs are "
+            f"outside the range double precision can handle ({type(exc).__name__})"
+        ) from None
+    if not (math.isfinite(r) and r > 0.0 and math.isfinite(volume) and volume > 0.0):
+        raise UnreachableTargetError(
+            f"damping_ratio {xi:g} and frequency_ratio {gam:g} need an orifice coefficient "
+            f"R = {r:.4g} N*s^2/m^2 and a gas volume V0 = {volume:.4g} m^3, which are not "
+            f"finite positive numbers: the targets are too far outside physical ranges"
+        )
     return dataclasses.replace(s, hydraulic_damping=r, gas_volume=volume)
+
+
+def _closure_match(design, road, xi, gam, spring, closure, tol=1e-9, max_iter=30):
+    """Newton on x = (log R, log V0) until the closure's linearization hits (ξe, γ)."""
+    target = np.log([xi, gam])
+
+    def residual(x):
+        trial = dataclasses.replace(design, hydraulic_damping=math.exp(x[0]),
+                                    gas_volume=math.exp(x[1]))  # fmt: skip
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", SuspensionTFWarning)
+            res = linearize(trial, road, spring=spring, closure=closure)
+        return np.log([res.damping_ratio, res.frequency_ratio]) - target
+
+    x = np.log([design.hydraulic_damping, design.gas_volume])
+    try:
+        f = residual(x)
+        for _ in range(max_iter):
+            if np.max(np.abs(f)) < tol:
+                return dataclasses.replace(design, hydraulic_damping=math.exp(x[0]),
+                                           gas_volume=math.exp(x[1]))  # fmt: skip
+            jac = np.empty((2, 2))
+            for j in range(2):
+                step = np.zeros(2)
+                step[j] = 1e-6
+                jac[:, j] = (residual(x + step) - f) / 1e-6
+            x = x - np.linalg.solve(jac, f)
+            f = residual(x)
+    except (LinearizationError, np.linalg.LinAlgError) as exc:
+        raise UnreachableTargetError(
+            f"no design with closure={closure!r} reaches damping_ratio {xi:g} and "
+            f"frequency_ratio {gam:g} from the Gaussian match: {exc}"
+        ) from None
+    raise UnreachableTargetError(
+        f"Newton's method on (R, V0) for closure={closure!r} did not reach damping_ratio "
+        f"{xi:g} and frequency_ratio {gam:g} in {max_iter} steps (relative miss "
+        f"{float(np.max(np.abs(f))):.3g})"
+    )
 
 
 def _gas_volume(s, k, sigma, spring, nodes, gam):
@@ -156,6 +239,11 @@ def _gas_volume(s, k, sigma, spring, nodes, gam):
     hi = n * weight * area / k  # where k1 alone equals k: the gas law is stiffer, k(hi) > k
     while spring_of(hi) > k:
         hi *= 2.0
+    if not (math.isfinite(lo) and math.isfinite(hi) and lo < hi):
+        raise UnreachableTargetError(
+            f"frequency_ratio {gam:g}: no gas volume between {lo:.4g} and {hi:.4g} m^3 gives "
+            f"the equivalent stiffness k = {k:.6g} N/m (inputs outside physical ranges)"
+        )
     return scipy.optimize.brentq(lambda v: spring_of(v) - k, lo, hi, xtol=1e-15, rtol=1e-14)
 
 
@@ -170,6 +258,3 @@ def _gaussian_stiffness(s, sigma, nodes):
         return None if fails else float(k[0])
 
     return stiffness
-
-
-# --- optimisation --------------------------------------------------------------------------------

@@ -1,0 +1,103 @@
+"""The command line as a new user meets it: no flag silently ignored, errors that say the truth."""
+
+import json
+
+import pytest
+
+from suspension_tf import cli
+from suspension_tf.cli import main
+
+
+def run(capsys, *args):
+    code = main(list(args))
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def test_bare_command_prints_usage(capsys):
+    code, out, err = run(capsys)
+    assert code == 2 and "usage: suspension-tf" in out and "analyze" in out and err == ""
+
+
+def test_top_level_description_wraps(capsys):
+    with pytest.raises(SystemExit):
+        main(["--help"])
+    out = capsys.readouterr().out
+    assert max(len(line) for line in out.splitlines()) <= 100
+
+
+@pytest.mark.parametrize(
+    "args, needle",
+    [
+        (["analyze", "--road-roughness", "-1e-6"], "roughness must be finite and > 0"),
+        (["analyze", "--gas-volume", "-2.5E-3"], "gas_volume"),
+        (["analyze", "--speed", "10", "--speed", "20"], "--speed is given twice"),
+        (["sweep", "--speed", "10,20", "--speed=30"], "--speed is given twice"),
+        (["analyze", "--road-model", "white", "--cutoff", "0.02"], "--cutoff"),
+        (
+            [
+                "match",
+                "--damping-ratio",
+                "0.3",
+                "--frequency-ratio",
+                "0.25",
+                "--hydraulic-damping",
+                "2e5",
+            ],
+            "--hydraulic-damping is what match computes",
+        ),
+        (
+            [
+                "match",
+                "--damping-ratio",
+                "0.3",
+                "--frequency-ratio",
+                "0.25",
+                "--gas-volume",
+                "0.003",
+            ],
+            "--gas-volume is what match computes",
+        ),
+    ],
+)
+def test_flags_are_never_silently_ignored(capsys, args, needle):
+    code, out, err = run(capsys, *args)
+    assert code == 2 and out == "" and needle in err and err.count("\n") == 1, err
+
+
+def test_road_class_letters_either_case_everywhere(capsys):
+    code, out, _ = run(capsys, "analyze", "--road-class", "c", "--json")
+    assert code == 0 and json.loads(out)["inputs"]["road_class"] == "C"
+    code, out, _ = run(capsys, "sweep", "--road-class", "c,D", "--json")
+    assert code == 0
+
+
+def test_match_takes_a_closure(capsys):
+    code, out, _ = run(capsys, "match", "--damping-ratio", "0.3", "--frequency-ratio", "0.25",
+                       "--closure", "non-gaussian", "--json")  # fmt: skip
+    assert code == 0
+    res = json.loads(out)
+    assert res["damping_ratio"] == pytest.approx(0.3, rel=1e-8)
+    assert res["frequency_ratio"] == pytest.approx(0.25, rel=1e-8)
+
+
+def test_messages_use_flags_not_python_syntax():
+    assert cli._cli_words("the Taylor spring is stiff; prefer spring='gaussian'") == (
+        "the Taylor spring is stiff; prefer --spring gaussian")  # fmt: skip
+    assert "--closure gaussian" in cli._cli_words("use closure='gaussian' for this strut")
+    assert "--loop-profile" in cli._cli_words("a longer profile, or loop=True to repeat it")
+
+
+def test_user_errors_exit_2_defects_exit_1(capsys, monkeypatch):
+    code, _, err = run(capsys, "analyze", "--gas-volume", "0")  # a user error: exit 2
+    assert code == 2 and "gas_volume" in err
+
+    def broken(args):
+        raise ZeroDivisionError("float division by zero")
+
+    monkeypatch.setattr(cli, "_analyze", broken)
+    code, _, err = run(capsys, "analyze")
+    assert code == 1 and "internal error" in err and "ZeroDivisionError" in err
+    assert err.count("\n") == 1 and "Traceback" not in err
+    code, _, err = run(capsys, "analyze", "--debug")
+    assert code == 1 and "Traceback" in err
