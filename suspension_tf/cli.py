@@ -8,10 +8,7 @@ code 0.
 from __future__ import annotations
 
 import argparse
-import csv
-import io
 import json
-import math
 import os
 import re
 import sys
@@ -127,7 +124,10 @@ def _values(text):
 def _add_suspension_arguments(p, sweep=False):
     conv = _values if sweep else _number
     metavar = "V[,V...|A:B:N]" if sweep else None
-    g = p.add_argument_group("suspension (defaults: the paper's Table 2, masses unswapped)")
+    g = p.add_argument_group(
+        "suspension (defaults: the paper's Table 2, with the sprung mass 3250 kg and the "
+        "unsprung 650 kg, which the table prints the other way round)"
+    )
     for flag, field, unit, text in _SUSPENSION_FLAGS:
         g.add_argument(
             flag,
@@ -199,8 +199,9 @@ def _add_strut_arguments(p, conv, metavar):
         "--damper-table",
         metavar="FILE.csv",
         default=None,
-        help="measured damper: CSV of velocity (m/s) and force (N) rows, linear between rows; "
-        "added to the orifice, whose R then defaults to 0 (default: no table)",
+        help="measured damper: CSV of velocity (m/s) and force (N) rows, linear between rows, "
+        "velocity positive in compression and force positive resisting it (rebound rows "
+        "negative in both); added to the orifice, whose R then defaults to 0 (default: no table)",
     )
 
 
@@ -562,9 +563,9 @@ def _sweep(args) -> int:
         damper_table=_table_of(args),
     )
     if args.json:
-        text = json.dumps(_json_rows(res), indent=1, allow_nan=False)
+        text = json.dumps(res.to_json(), indent=1, allow_nan=False)
     else:
-        text = _csv(res)
+        text = res.to_csv()
     if args.output:
         with open(args.output, "w", encoding="utf-8", newline="") as fh:
             fh.write(text if text.endswith("\n") else text + "\n")
@@ -585,39 +586,6 @@ def _sweep(args) -> int:
             file=sys.stderr,
         )
     return 0
-
-
-def _cell(v):
-    if isinstance(v, (bool, np.bool_)):
-        return "true" if v else "false"
-    if isinstance(v, (float, np.floating)):
-        return "" if not math.isfinite(v) else repr(float(v))
-    if isinstance(v, (int, np.integer)):
-        return str(int(v))
-    return str(v)
-
-
-def _csv(res) -> str:
-    buf = io.StringIO()
-    w = csv.writer(buf, lineterminator="\n")
-    names = list(res.keys())
-    w.writerow(names)
-    cols = [res[n] for n in names]
-    for i in range(len(res)):
-        w.writerow([_cell(c[i]) for c in cols])
-    return buf.getvalue()
-
-
-def _json_rows(res):
-    rows = []
-    for row in res.to_records():
-        rows.append(
-            {
-                k: (None if isinstance(v, float) and not math.isfinite(v) else v)
-                for k, v in row.items()
-            }
-        )
-    return rows
 
 
 def _match(args) -> int:

@@ -53,8 +53,9 @@ def _columns(designs):
     }
 
 
+# (the deflection's and velocity's std are the RMS columns, compared below)
 COMPARED = ("equivalent_damping", "equivalent_stiffness", "mean_deflection", "damping_ratio",
-            "frequency_ratio", "deflection_std", "velocity_std")  # fmt: skip
+            "frequency_ratio")  # fmt: skip
 
 
 @settings(max_examples=25, deadline=None)
@@ -172,7 +173,6 @@ def test_sweep_is_the_cartesian_product():
         ({"polytropic_index": [1.4, 1.0]}, r"polytropic_index must be finite and > 1"),
         ({"road_class": ["C", "Z"]}, r"road_class must be one of A, B, .*'Z' at index \(1,\)"),
         ({"road_class": "C", "roughness": 1e-4}, "not both"),
-        ({"hydraulic_damping": [0.0, 1.0], "friction_force": 0.0}, r"both 0 .* index \(0,\)"),
     ],
 )  # fmt: skip
 def test_bad_input_is_rejected_before_any_work(params, match):
@@ -203,3 +203,40 @@ def test_sweep_bad_input():
         sweep({"speed": [10.0, -1.0]})
     with pytest.raises(ParameterError, match="unknown sweep option"):
         sweep({"speed": [10.0]}, colour="red")
+
+
+def test_undamped_designs_are_marked_rows_not_an_abort():
+    """A grid that reaches R = 0 with Ff = 0 marks those rows; the others are solved."""
+    res = sweep({"hydraulic_damping": [0.0, 1.7e5], "friction_force": [0.0, 300.0]})
+    assert res["converged"].tolist() == [False, False, True, True]
+    assert res["error"][0].startswith("ParameterError: hydraulic_damping and friction_force")
+    assert res["error"][1].startswith("NoRealSolutionError")  # friction alone: its own failure
+    assert math.isnan(res["equivalent_damping"][0]) and res["hydraulic_damping"][0] == 0.0
+    alone = linearize_batch({"hydraulic_damping": [1.7e5], "friction_force": [300.0]})
+    assert res["equivalent_damping"][3] == alone["equivalent_damping"][0]  # unaffected
+
+
+def test_tables_carry_their_settings_and_units_without_pandas(tmp_path):
+    import csv
+
+    from suspension_tf import DamperTable
+
+    table = DamperTable(velocity=[-1.0, 0.0, 1.0], force=[-2e3, 0.0, 1e3])
+    res = linearize_batch({"hydraulic_damping": [0.0, 1e5]}, damper_table=table,
+                          closure="gaussian", spring="gaussian")  # fmt: skip
+    path = tmp_path / "t.csv"
+    text = res.to_csv(path)
+    assert path.read_text() == text
+    lines = text.splitlines()
+    settings = [line for line in lines if line.startswith("# setting ")]
+    assert "# setting spring: gaussian" in settings and "# setting closure: gaussian" in settings
+    assert any(line.startswith("# setting damper_table: [[-1.0, -2000.0]") for line in settings)
+    units = next(line for line in lines if line.startswith("# units: "))
+    assert "equivalent_stiffness [N/m]" in units and "damping_ratio [1]" in units
+    rows = list(csv.DictReader(line for line in lines if not line.startswith("#")))
+    assert float(rows[1]["equivalent_damping"]) == res["equivalent_damping"][1]
+    whole = res.to_json()
+    assert whole["settings"]["damper_table"][0] == [-1.0, -2000.0]
+    assert whole["units"]["mean_deflection"] == "m" and len(whole["rows"]) == 2
+    # no column twice under two names
+    assert "deflection_std" not in res.keys() and "velocity_std" not in res.keys()

@@ -330,7 +330,11 @@ def test_sweep_csv_values_lists_and_ranges(capsys, tmp_path):
                        "--road-class", "B,D", "--friction", "100")  # fmt: skip
     assert rc == 0
     assert all(line.startswith("suspension-tf: warning: ") for line in err.splitlines())
-    rows = list(csv_module.DictReader(out.splitlines()))
+    lines = out.splitlines()
+    header = [line for line in lines if line.startswith("#")]  # settings and units
+    assert "# setting spring: taylor" in header and any("equivalent_damping [N*s/m]" in h
+                                                         for h in header)  # fmt: skip
+    rows = list(csv_module.DictReader(line for line in lines if not line.startswith("#")))
     assert len(rows) == 12
     ref = sweep({"hydraulic_damping": [1e5, 2e5], "friction_force": [100.0],
                  "road_class": ["B", "D"], "speed": [10.0, 20.0, 30.0]})  # fmt: skip
@@ -343,8 +347,11 @@ def test_sweep_csv_values_lists_and_ranges(capsys, tmp_path):
     rc, out, _ = run(capsys, "sweep", "--json", "--gas-volume", "1e-3,2e-3", "--road-class",
                      "C,H", "--output", str(path))  # fmt: skip
     assert rc == 0 and out == ""
-    data = json.loads(path.read_text())
+    whole = json.loads(path.read_text())
+    assert whole["settings"]["road_model"] == "filtered" and whole["units"]["gas_volume"] == "m^3"
+    data = whole["rows"]
     assert len(data) == 4 and {r["road_class"] for r in data} == {"C", "H"}
+    assert "deflection_std" not in data[0] and "suspension_deflection" in data[0]
     failed = [r for r in data if not r["converged"]]
     assert failed and all(r["equivalent_damping"] is None and r["error"] for r in failed)
 

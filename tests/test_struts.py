@@ -361,7 +361,7 @@ def test_cli_simulate_reports_stops_and_force(capsys):
 def test_cli_sweep_over_clearance(capsys):
     code, out, _ = run(capsys, "sweep", "--bump-stop-clearance", "0.01,0.02",
                        "--bump-stop-stiffness", "2e6", "--json")  # fmt: skip
-    rows = json.loads(out)
+    rows = json.loads(out)["rows"]
     assert code == 0 and [r["bump_stop_clearance"] for r in rows] == [0.01, 0.02]
     assert rows[0]["bump_stop_contact_fraction"] > rows[1]["bump_stop_contact_fraction"]
 
@@ -389,3 +389,19 @@ def test_cli_table_warning_one_line(capsys, tmp_path):
     code, _, err = run(capsys, "analyze", "--damper-table", str(p))
     assert code == 0
     assert "warning: damper table: the force at zero velocity is 100 N" in err
+
+
+def test_damper_table_refuses_a_two_dimensional_column_and_hints_at_the_sign():
+    from suspension_tf import DamperTable, ParameterError
+
+    with pytest.raises(ParameterError, match="one-dimensional"):
+        DamperTable(velocity=[[0.0, 1.0]], force=[[0.0, 1.0]])
+    with pytest.raises(ParameterError, match="velocity positive in compression"):
+        DamperTable(velocity=[-1.0, 0.0, 1.0], force=[2e3, 0.0, 1e3])
+
+
+def test_damper_table_help_states_the_sign_convention(capsys):
+    with pytest.raises(SystemExit):
+        main(["analyze", "--help"])
+    text = " ".join(capsys.readouterr().out.split())
+    assert "velocity positive in compression" in text and "masses unswapped" not in text

@@ -64,13 +64,12 @@ RESULT_COLUMNS = (
     "mass_ratio",
     "hydraulic_equivalent_damping",
     "friction_equivalent_damping",
-    "deflection_std",
-    "velocity_std",
     "residual",
     *RMS_NAMES,
     "lift_off_probability",
 )
 STROKE_COLUMNS = ("bump_stop_rate", "stroke_exceedance_probability")
+_SAME_AS_RMS = ("deflection_std", "velocity_std")  # = suspension_deflection and _velocity
 BATCH_COLUMNS = (*RESULT_COLUMNS, "warnings", "iterations", "converged", "error")
 STRUT_RESULT_COLUMNS = STRUT_COLUMNS
 """Extra columns of a real strut: ``damper_mean_force`` (N) and ``asymmetry_mean_shift`` (m)."""
@@ -90,8 +89,6 @@ UNITS = {
     "damping_ratio": "1",
     "frequency_ratio": "1",
     "mass_ratio": "1",
-    "deflection_std": "m",
-    "velocity_std": "m/s",
     "residual": "1",
     "iterations": "1",
     "converged": "",
@@ -193,6 +190,66 @@ class BatchResult:
             ) from None
         return pd.DataFrame(self.columns)
 
+    def settings(self) -> dict:
+        """The run's settings (closure, spring, road model, cutoff, convention, damper table),
+        so that a table read a year later says how it was made."""
+        table = self.options.get("damper_table")
+        from .. import __version__
+
+        return {
+            "suspension_tf": __version__,
+            "closure": self.options.get("closure", "gaussian"),
+            "spring": self.options.get("spring"),
+            "road_model": self.options.get("model", "filtered"),
+            "cutoff": self.options.get("cutoff"),
+            "convention": self.options.get("convention", "iso"),
+            "damper_table": None if table is None else [
+                [float(v), float(f)] for v, f in zip(table.velocity, table.force)],
+            "psd": "ISO 8608 one-sided spatial Gd(n), m^3 at n0 = 0.1 cycles/m"
+            if self.options.get("convention", "iso") == "iso" else "the paper's 2x ISO level",
+        }  # fmt: skip
+
+    def units(self) -> dict:
+        """The SI unit of every column ("1": dimensionless; "": not a quantity)."""
+        return {name: UNITS.get(name, "") for name in self.columns}
+
+    def to_csv(self, path=None) -> str:
+        """The table as CSV, with a header block of ``#`` lines giving the settings and every
+        column's unit; written to ``path`` if given. Needs no pandas.
+
+        Examples
+        --------
+        >>> text = linearize_batch({"hydraulic_damping": [1e5, 2e5]}).to_csv()
+        >>> text.splitlines()[0]
+        '# suspension_tf batch linearization: one row per design, SI units'
+        """
+        import csv
+        import io
+
+        buf = io.StringIO()
+        buf.write("# suspension_tf batch linearization: one row per design, SI units\n")
+        for key, value in self.settings().items():
+            buf.write(f"# setting {key}: {value}\n")
+        buf.write("# units: " + ", ".join(f"{k} [{u or '-'}]" for k, u in self.units().items())
+                  + "\n")  # fmt: skip
+        w = csv.writer(buf, lineterminator="\n")
+        names = list(self.columns)
+        w.writerow(names)
+        cols = [self.columns[n] for n in names]
+        for i in range(len(self)):
+            w.writerow([_csv_cell(c[i]) for c in cols])
+        text = buf.getvalue()
+        if path is not None:
+            with open(path, "w", encoding="utf-8", newline="") as fh:
+                fh.write(text)
+        return text
+
+    def to_json(self) -> dict:
+        """``{"settings": ..., "units": ..., "rows": [...]}`` (NaN as None): the sweep's JSON."""
+        rows = [{k: (None if isinstance(v, float) and not math.isfinite(v) else v)
+                 for k, v in row.items()} for row in self.to_records()]  # fmt: skip
+        return {"settings": self.settings(), "units": self.units(), "rows": rows}
+
     @classmethod
     def concatenate(cls, parts, shape=None):
         """Rows of several results, in order."""
@@ -206,6 +263,16 @@ def _plain(v):
     if isinstance(v, np.generic):
         return v.item()
     return v
+
+
+def _csv_cell(v):
+    if isinstance(v, (bool, np.bool_)):
+        return "true" if v else "false"
+    if isinstance(v, (float, np.floating)):
+        return "" if not math.isfinite(v) else repr(float(v))
+    if isinstance(v, (int, np.integer)):
+        return str(int(v))
+    return str(v)
 
 
 # --- input handling ----------------------------------------------------------------------------
@@ -303,8 +370,6 @@ def prepare(params, *, defaults=None, stroke=None, table=None, whole=True):
     except ValueError:
         listed = ", ".join(f"{k} {v}" for k, v in shapes.items())
         raise ParameterError(f"the parameter arrays do not broadcast together: {listed}") from None
-    if table is None:
-        _check_damped(arrays, shape, strut)
     flat = {k: np.broadcast_to(v, shape).ravel() for k, v in arrays.items()}
     if strut and whole:  # (a sweep checks its columns one at a time: not the pairs)
         _check_stops(flat, shape)
@@ -344,21 +409,6 @@ def _road_columns(given, arrays, shapes):
     else:
         arrays["speed"] = np.asarray(20.0)
     return classes
-
-
-def _check_damped(arrays, shape, strut):
-    """Refuse undamped designs (no orifice, no friction, no table): no stationary response."""
-    if strut:
-        both_zero = ((arrays["compression_damping"] == 0) & (arrays["rebound_damping"] == 0)
-                     & (arrays["friction_force"] == 0))  # fmt: skip
-    else:
-        both_zero = (arrays["hydraulic_damping"] == 0) & (arrays["friction_force"] == 0)
-    if np.any(both_zero):
-        where = np.argwhere(np.broadcast_to(both_zero, shape))
-        raise ParameterError(
-            "hydraulic_damping and friction_force are both 0 (an undamped suspension has no "
-            f"stationary response) at index {tuple(int(i) for i in where[0])}"
-        )
 
 
 def _check_batch_options(spring, model, convention, cutoff, tol, max_iter, nodes):
@@ -454,8 +504,11 @@ def linearize_batch(
 
     def chunk(lo, hi):
         sub = {k: v[lo:hi] for k, v in flat.items()}
-        return evaluate(sub, None if classes is None else classes[lo:hi], *args,
+        cols = evaluate(sub, None if classes is None else classes[lo:hi], *args,
                         closure=closure, table=damper_table)[0]  # fmt: skip
+        for name in _SAME_AS_RMS:
+            del cols[name]
+        return cols
 
     cols = _map_chunks(chunk, bounds, executor, progress, unit="design")
     return BatchResult(cols, tuple(shape), opts)

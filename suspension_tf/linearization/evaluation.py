@@ -217,6 +217,12 @@ def _evaluate(flat, classes, spring, model, convention, cutoff, tol, max_iter, n
     intensity, a = road_arrays(flat, model, convention, cutoff)
     if closure == "non-gaussian":
         _check_closure_strut(flat, table)
+    undamped = _undamped(flat, table)
+    if undamped is not None:  # solved with a stand-in orifice, then marked failed
+        flat = dict(flat)
+        for name in ("hydraulic_damping", "compression_damping", "rebound_damping"):
+            if name in flat:
+                flat[name] = np.where(undamped, 1.0, flat[name])
     problem = build_problem(flat, intensity, a, spring, nodes, table=table, spectrum=spectrum)
     sol = solve(problem, tol=tol, max_iter=max_iter, history=history)
     shape = outside = None
@@ -244,7 +250,23 @@ def _evaluate(flat, classes, spring, model, convention, cutoff, tol, max_iter, n
         for i in np.flatnonzero(mask & ok):
             warn[i] = code if not warn[i] else f"{warn[i]};{code}"
     cols["warnings"] = warn
-    return _close(flat, cols, sol, ok, intensity)
+    if undamped is not None:
+        for name in ("hydraulic_damping", "compression_damping", "rebound_damping"):
+            if name in cols:
+                cols[name] = np.where(undamped, 0.0, cols[name])
+    return _close(flat, cols, sol, ok, intensity, undamped)
+
+
+def _undamped(flat, table):
+    """Designs with no orifice, no friction and no table (no stationary response), or None."""
+    if table is not None:
+        return None
+    if "compression_damping" in flat:
+        r_zero = (flat["compression_damping"] == 0.0) & (flat["rebound_damping"] == 0.0)
+    else:
+        r_zero = flat["hydraulic_damping"] == 0.0
+    mask = r_zero & (flat["friction_force"] == 0.0)
+    return mask if mask.any() else None
 
 
 def _input_columns(flat, classes, strut):
@@ -333,10 +355,20 @@ _REPORTED = ("equivalent_damping", "equivalent_stiffness", "mean_deflection", "d
 """Columns that must be finite for a design to count as solved."""
 
 
-def _close(flat, cols, sol, ok, intensity):
+def _close(flat, cols, sol, ok, intensity, undamped=None):
     """Mark the designs whose results are unusable as failed; NaN their result columns."""
     cls = np.array(sol.error, dtype=object)
     messages = np.array(sol.message, dtype=object)
+    if undamped is not None:
+        for i in np.flatnonzero(undamped):
+            cls[i], messages[i] = (
+                ParameterError,
+                (
+                    "hydraulic_damping and friction_force are both 0: an undamped suspension has "
+                    "no stationary response to a random road; give one of them a value > 0"
+                ),
+            )
+        ok &= ~undamped
     # responses that overflow or underflow double precision: the design fails, with the why
     finite = np.ones(ok.size, dtype=bool)
     for name in _REPORTED:

@@ -67,7 +67,9 @@ class DamperTable:
                 raise ParameterError(
                     f"damper table row {i + 1}: force {float(f[i])!r} N at {float(v[i])!r} m/s "
                     f"is less than {float(f[i - 1])!r} N at {float(v[i - 1])!r} m/s: a passive "
-                    "damper's force does not decrease as the velocity increases"
+                    "damper's force does not decrease as the velocity increases (the convention: "
+                    "velocity positive in compression, force positive resisting compression, so "
+                    "rebound rows have negative velocity and negative force)"
                 )
         if not np.any(np.diff(f) > 0):
             raise ParameterError("damper table: the force is constant; it damps nothing")
@@ -161,9 +163,14 @@ class DamperTable:
 
 def _column(name, values, unit):
     try:
-        arr = np.asarray(values, dtype=float).ravel()
+        arr = np.asarray(values, dtype=float)
     except (TypeError, ValueError):
         raise ParameterError(f"damper table: {name} must be numbers in {unit}") from None
+    if arr.ndim != 1:
+        raise ParameterError(
+            f"damper table: {name} must be a one-dimensional list of numbers in {unit}, got "
+            f"an array of shape {arr.shape}"
+        )
     bad = np.flatnonzero(~np.isfinite(arr))
     if bad.size:
         i = int(bad[0])
