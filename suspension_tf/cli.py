@@ -557,7 +557,7 @@ def _sweep(args) -> int:
         spring=args.spring,
         model=args.road_model,
         convention=args.convention,
-        progress=sys.stderr.isatty() if args.progress is None else args.progress == "on",
+        progress=None if args.progress is None else args.progress == "on",
         chunk_size=args.chunk_size,
         closure=args.closure,
         damper_table=_table_of(args),
@@ -793,7 +793,8 @@ def _add_sweep(sub):
         "--progress",
         choices=["on", "off"],
         default=None,
-        help="progress bar on stderr (default: on when stderr is a terminal)",
+        help="progress on stderr: a bar on a terminal (after the first second), else a line "
+        "every 5 s (default on; off: nothing)",
     )
     w.set_defaults(func=_sweep)
 

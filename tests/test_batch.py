@@ -240,3 +240,39 @@ def test_tables_carry_their_settings_and_units_without_pandas(tmp_path):
     assert whole["units"]["mean_deflection"] == "m" and len(whole["rows"]) == 2
     # no column twice under two names
     assert "deflection_std" not in res.keys() and "velocity_std" not in res.keys()
+
+
+def test_progress_moves_within_a_chunk_and_logs_lines_off_a_terminal(monkeypatch):
+    """One chunk of many designs still moves the bar several times (pieces of about half a
+    second), with rows equal to the run without progress; off a terminal it writes lines."""
+    import io
+
+    from suspension_tf import progress
+
+    updates = []
+
+    class Recorder:
+        def update(self, n=1):
+            updates.append(n)
+
+        def close(self):
+            pass
+
+    grid = {
+        "hydraulic_damping": np.linspace(1e5, 3e5, 40),
+        "gas_volume": np.linspace(1.5e-3, 3e-3, 50),
+    }
+    quiet = sweep(grid, progress=False, chunk_size=10_000)
+    import suspension_tf.linearization.batch as batch_module
+
+    def bar(**kw):  # the sweep's own bar records; the inner batches run silent
+        return progress._Silent() if kw.get("enabled") is False else Recorder()
+
+    monkeypatch.setattr(batch_module, "progress_bar", bar)
+    shown = sweep(grid, progress=True, chunk_size=10_000)
+    assert len(updates) > 1 and sum(updates) == 2000  # one chunk, several moves
+    np.testing.assert_array_equal(shown["equivalent_damping"], quiet["equivalent_damping"])
+    stream = io.StringIO()
+    line = progress.LineProgress(100, unit="design", desc="sweep", every=0.0, stream=stream)
+    line.update(40)
+    assert stream.getvalue().startswith("sweep: 40/100 designs (40 %)")

@@ -104,7 +104,7 @@ class _Evaluator:
         failed = np.zeros(m, dtype=bool)
         for road in self.roads:
             p = dict(params, roughness=road.roughness_coefficient, speed=road.speed)
-            res = linearize_batch(p, spring=self.spring, model=road.model,
+            res = linearize_batch(p, spring=self.spring, model=road.model, progress=False,
                                   convention=road.convention, cutoff=road.cutoff,
                                   stroke=self.stroke,
                                   damper_table=self.base.damper_table)  # fmt: skip

@@ -151,7 +151,9 @@ def friction_share(
         return FrictionShare(rough, s0, parameter, values, lam3 / (lam2 + lam3), None)
     grid = {parameter: values[:, None], "roughness": rough[None, :], "speed": speed}
     params = {f: getattr(base, f) for f in _FIELDS if f not in grid}
-    res = linearize_batch({**params, **grid}, model=model, convention=convention, spring=spring)
+    res = linearize_batch(
+        {**params, **grid}, model=model, convention=convention, spring=spring, progress=False
+    )
     share = res.grid("friction_equivalent_damping") / res.grid("equivalent_damping")
     return FrictionShare(rough, s0, parameter, values, share, res)
 
@@ -212,7 +214,9 @@ def stiffness_study(
     masses = np.asarray(sprung_masses, dtype=float)
     grid = {"sprung_mass": masses[:, None], "roughness": rough[None, :], "speed": speed}
     params = {f: getattr(base, f) for f in _FIELDS if f not in grid}
-    res = linearize_batch({**params, **grid}, model=model, convention=convention, spring=spring)
+    res = linearize_batch(
+        {**params, **grid}, model=model, convention=convention, spring=spring, progress=False
+    )
     k = res.grid("equivalent_stiffness")
     k1 = base.polytropic_index * masses * base.gravity * base.piston_area / base.gas_volume
     return StiffnessStudy(rough, masses, k, k1, np.sqrt(k / masses[:, None]) / (2 * math.pi), res)

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import concurrent.futures
 import math
+import time
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -19,6 +20,7 @@ from ..errors import MissingDependencyError, ParameterError
 from ..linear.metrics import METRIC_UNITS, RMS_NAMES
 from ..model.damper_table import DamperTable
 from ..model.suspension import HydropneumaticSuspension
+from ..progress import _Silent as _SilentBar
 from ..progress import progress_bar
 from ..road.iso8608 import _CONVENTIONS, _MODELS, ROAD_CLASSES
 from .closure import check_closure, default_spring
@@ -532,8 +534,7 @@ def _map_chunks(fn, bounds, executor, progress, unit):
     concatenation of all the parts would need).
     """
     total = bounds[-1][1] - bounds[0][0]
-    bar = progress_bar(total=total, enabled=progress, unit=unit, auto_min=10 * (bounds[0][1] -
-                       bounds[0][0]) if len(bounds) > 10 else None)  # fmt: skip
+    bar = progress_bar(total=total, enabled=progress, unit=unit)
     start = bounds[0][0]
     cols = {}
 
@@ -549,8 +550,9 @@ def _map_chunks(fn, bounds, executor, progress, unit):
 
     try:
         if executor is None:
+            pieces = _Pieces(bar)
             for lo, hi in bounds:
-                put(lo, hi, fn(lo, hi))
+                pieces.run(lo, hi, fn, put)
         else:
             futures = {executor.submit(fn, lo, hi): (lo, hi) for lo, hi in bounds}
             for fut in concurrent.futures.as_completed(futures):
@@ -559,6 +561,29 @@ def _map_chunks(fn, bounds, executor, progress, unit):
         return cols
     finally:
         bar.close()
+
+
+class _Pieces:
+    """Splits a chunk into pieces of about half a second when progress is shown, so that the
+    bar moves at least once a second; the rows do not depend on the pieces (one engine)."""
+
+    def __init__(self, bar):
+        self.active = not isinstance(bar, _SilentBar)
+        self.size = 256
+
+    def run(self, lo, hi, fn, put):
+        """``put(a, b, fn(a, b))`` over the pieces of [lo, hi)."""
+        if not self.active:
+            put(lo, hi, fn(lo, hi))
+            return
+        a = lo
+        while a < hi:
+            b = min(hi, a + self.size)
+            t = time.perf_counter()
+            put(a, b, fn(a, b))
+            took = time.perf_counter() - t
+            self.size = int(min(max(16, self.size * 0.5 / max(took, 1e-3)), 1_000_000))
+            a = b
 
 
 GRID_EXTRAS = ("orifice_area", "oil_density", "flow_coefficient", "cutoff", "stroke",
@@ -736,7 +761,7 @@ def _sweep_chunk(params, stroke, options):
         stroke = params.pop("stroke").astype(float)
     cutoffs = params.pop("cutoff", None)
     if cutoffs is None:
-        res = linearize_batch(params, stroke=stroke, **options).columns
+        res = linearize_batch(params, stroke=stroke, progress=False, **options).columns
         n = len(res["equivalent_damping"])
     else:
         cutoffs = cutoffs.astype(float)
@@ -746,7 +771,9 @@ def _sweep_chunk(params, stroke, options):
             rows = np.flatnonzero(cutoffs == value)
             sub = {k: v[rows] for k, v in params.items()}
             st = stroke[rows] if isinstance(stroke, np.ndarray) else stroke
-            part = linearize_batch(sub, stroke=st, cutoff=float(value), **options).columns
+            part = linearize_batch(
+                sub, stroke=st, cutoff=float(value), progress=False, **options
+            ).columns
             if res is None:
                 res = {k: np.empty(n, dtype=v.dtype) for k, v in part.items()}
             for k, v in part.items():
