@@ -306,9 +306,13 @@ def _refine(ev, box, start, grid_best, limits):
             cache[key] = (float(o[0]), {k: float(v[0]) for k, v in mg.items()})
         return cache[key]
 
+    # the objective scaled by the grid's best (a best of exactly 0, e.g. no lift-off at all
+    # on a smooth road, is scaled by 1: the grid point is then already optimal)
+    scale = grid_best if grid_best > 0.0 else 1.0
+
     def fun(t):
         o = evaluate(t)[0]
-        return o / grid_best if math.isfinite(o) else 1e6
+        return o / scale if math.isfinite(o) else 1e6
 
     cons = [
         {"type": "ineq", "fun": (lambda t, name=name: max(evaluate(t)[1][name], -1e3))}
@@ -333,6 +337,16 @@ def _refine(ev, box, start, grid_best, limits):
     return t_best, o_best, m_best, f"SLSQP: {sol.message}"
 
 
+def _current(s, name):
+    """The value a field has in effect (an orifice coefficient defaults to R), or None."""
+    if name == "compression_damping":
+        return float(s.compression_coefficient)
+    if name == "rebound_damping":
+        return float(s.rebound_coefficient)
+    value = getattr(s, name)
+    return None if value is None else float(value)
+
+
 def _bounds(s, over, bounds):
     bounds = {} if bounds is None else dict(bounds)
     unknown = [k for k in bounds if k not in over]
@@ -340,12 +354,27 @@ def _bounds(s, over, bounds):
         raise ParameterError(f"bounds given for {unknown}, which are not in over={over!r}")
     box = []
     for name in over:
-        v = float(getattr(s, name))
+        v = _current(s, name)
         if name in bounds:
-            lo, hi = bounds[name]
+            pair = bounds[name]
+            try:
+                lo, hi = pair
+            except (TypeError, ValueError):
+                raise ParameterError(
+                    f"bounds[{name!r}] must be a pair (low, high) in the field's SI unit, got "
+                    f"{pair!r}"
+                ) from None
             if isinstance(lo, bool) or isinstance(hi, bool):
-                raise ParameterError(f"bounds[{name!r}] must be numbers, got {bounds[name]!r}")
-            lo, hi = float(lo), float(hi)
+                raise ParameterError(f"bounds[{name!r}] must be numbers, got {pair!r}")
+            try:
+                lo, hi = float(lo), float(hi)
+            except (TypeError, ValueError):
+                raise ParameterError(f"bounds[{name!r}] must be numbers, got {pair!r}") from None
+        elif v is None:
+            raise ParameterError(
+                f"{name} is not set on this strut (no {name.replace('_', ' ')}): give "
+                f"bounds[{name!r}] = (low, high) in its SI unit"
+            )
         elif name == "friction_force":
             lo, hi = 0.0, max(10.0 * v, 0.05 * s.sprung_mass * s.gravity)
         elif name == "polytropic_index":

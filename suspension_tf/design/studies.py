@@ -84,6 +84,27 @@ class FrictionShare:
     batch: BatchResult | None = None
 
 
+def _suspension(suspension):
+    if suspension is None:
+        return HydropneumaticSuspension.paper()
+    if not isinstance(suspension, HydropneumaticSuspension):
+        raise ParameterError(
+            f"suspension must be a HydropneumaticSuspension, got {type(suspension).__name__}"
+        )
+    return suspension
+
+
+def _values(name, values):
+    """A non-empty 1-D array of finite numbers, or a ParameterError naming ``name``."""
+    try:
+        arr = np.atleast_1d(np.asarray(values, dtype=float))
+    except (TypeError, ValueError):
+        raise ParameterError(f"{name} must be numbers, got {values!r}") from None
+    if arr.ndim != 1 or arr.size == 0 or not np.all(np.isfinite(arr)):
+        raise ParameterError(f"{name} must be a non-empty list of finite numbers, got {values!r}")
+    return arr
+
+
 def friction_share(
     suspension: HydropneumaticSuspension | None = None,
     *,
@@ -126,12 +147,12 @@ def friction_share(
     >>> bool(fs.share[0, 0] > fs.share[0, 1])  # rougher road, smaller share
     True
     """
-    base = HydropneumaticSuspension.paper() if suspension is None else suspension
-    rough = np.asarray(DEFAULT_ROUGHNESS if roughness is None else roughness, dtype=float)
+    base = _suspension(suspension)
+    rough = _values("roughness", DEFAULT_ROUGHNESS if roughness is None else roughness)
     if sprung_masses is not None:
-        parameter, values = "sprung_mass", np.asarray(sprung_masses, dtype=float)
+        parameter, values = "sprung_mass", _values("sprung_masses", sprung_masses)
     else:
-        parameter, values = "friction_force", np.asarray(friction_forces, dtype=float)
+        parameter, values = "friction_force", _values("friction_forces", friction_forces)
     s0 = _paper_road_coefficient(rough, speed)
     if not closed_loop:
         if model != "white":

@@ -19,6 +19,7 @@ import math
 
 import numpy as np
 
+from ..errors import ParameterError
 from .transfer import DimensionlessParameters
 
 __all__ = [
@@ -30,6 +31,18 @@ __all__ = [
     "white_road_damping",
     "white_road_variances",
 ]
+
+
+def _require(name, value, unit, low="positive"):
+    """``value`` as an array, all finite and > 0 (or >= 0): else a ParameterError naming it."""
+    arr = np.asarray(value, dtype=float)
+    bad = ~np.isfinite(arr) | ((arr <= 0.0) if low == "positive" else (arr < 0.0))
+    if np.any(bad):
+        first = arr.ravel()[np.flatnonzero(bad.ravel())[0]]
+        need = "> 0" if low == "positive" else ">= 0"
+        raise ParameterError(f"{name} must be finite and {need} {unit}, got {float(first)!r}")
+    return arr
+
 
 # Gaussian equivalents: E[v R v|v|]/σ² = sqrt(8/π) R σ; E[v Ff sign(v)]/σ² = sqrt(2/π) Ff/σ
 SQRT_8_OVER_PI = math.sqrt(8.0 / math.pi)
@@ -62,6 +75,8 @@ def white_road_variances(
     >>> round(v["suspension_velocity"], 4)  # W ωt / (4 μ ξ γ)
     50.0
     """
+    _require("intensity", intensity, "m^2/s")
+    _require("gravity", gravity, "m/s^2")
     xi, g, mu, wt = p.damping_ratio, p.frequency_ratio, p.mass_ratio, p.tire_frequency
     half_w = intensity / 2.0  # the paper's π S0 is W/2
     tire = (
@@ -117,6 +132,10 @@ def white_road_damping(hydraulic_damping, friction_force, tire_stiffness, intens
     >>> round(float(lam / (4 * 1.7e5**2 * 7.8e5 * 0.01) ** (1 / 3)), 12)
     1.0
     """
+    _require("hydraulic_damping", hydraulic_damping, "N*s^2/m^2", low="nonnegative")
+    _require("friction_force", friction_force, "N", low="nonnegative")
+    _require("tire_stiffness", tire_stiffness, "N/m")
+    _require("intensity", intensity, "m^2/s")
     c = np.sqrt(np.multiply(intensity, tire_stiffness) / 2.0)
     alpha = SQRT_8_OVER_PI * np.asarray(hydraulic_damping, dtype=float) * c
     beta = SQRT_2_OVER_PI * np.asarray(friction_force, dtype=float) / c
@@ -222,6 +241,17 @@ def car_variances(m1, m2, kt, k, lam, intensity, cutoff, gravity):
     >>> float(v["suspension_velocity"]) == 0.01 * 7.8e5 / (2 * 3.0e4)   # W kt / (2 λ)
     True
     """
+    for name, value, unit in (
+        ("m1", m1, "kg"),
+        ("m2", m2, "kg"),
+        ("kt", kt, "N/m"),
+        ("k", k, "N/m"),
+        ("lam", lam, "N*s/m"),
+        ("intensity", intensity, "m^2/s"),
+        ("gravity", gravity, "m/s^2"),
+    ):
+        _require(name, value, unit)
+    _require("cutoff", cutoff, "rad/s", low="nonnegative")
     if np.ndim(cutoff) == 0 and cutoff == 0.0:
         return _white_car_variances(m1, m2, kt, k, lam, intensity, gravity)
     a = cutoff

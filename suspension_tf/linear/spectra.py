@@ -356,6 +356,14 @@ def rms(car, road, method: str = "lyapunov", weighted: bool = False) -> dict[str
         if weighted:
             wmethod = "closed_form" if method == "james" else method
             out["weighted_body_acceleration"] = weighted_rms(car, road, method=wmethod)
+    bad = [name for name, value in out.items() if not math.isfinite(value)]
+    if bad:
+        raise UnstableSystemError(
+            f"the RMS of {', '.join(bad)} is not finite in double precision by method "
+            f"{method!r} (car: m2 = {car.sprung_mass:.4g} kg, m1 = {car.unsprung_mass:.4g} kg, "
+            f"kt = {car.tire_stiffness:.4g} N/m, g = {car.gravity:.4g} m/s^2; road: "
+            f"{road.describe()}): the inputs are too far outside physical ranges"
+        )
     return out
 
 
@@ -549,6 +557,8 @@ def _positive_array(name, value):
     arr = np.asarray(value)
     if arr.dtype == bool or arr.dtype.kind not in "iuf":
         raise ParameterError(f"{name} must be numeric, got {value!r}")
+    if arr.size == 0:
+        raise ParameterError(f"{name} must hold at least one value, got an empty array")
     arr = arr.astype(float)
     bad = ~(np.isfinite(arr) & (arr > 0))
     if bad.any():

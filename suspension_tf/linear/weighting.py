@@ -276,6 +276,12 @@ def weighted_variance(numerator, denominator, scale, weighting: str = "k"):
     scale = np.atleast_1d(np.asarray(scale, dtype=float))
     n_designs, p1 = den.shape
     p = p1 - 1
+    if p < 1 or num.shape[1] > p or num.shape[0] != n_designs:
+        raise ParameterError(
+            f"weighted_variance needs a strictly proper n/d, one row per design: numerator "
+            f"shape {num.shape} (q <= p coefficients), denominator shape {den.shape} (p + 1); "
+            f"got q = {num.shape[1]}, p = {p}"
+        )
     # ascending coefficients, numerator padded to p terms
     da = den[:, ::-1] / den[:, :1]
     na = np.zeros((n_designs, p))

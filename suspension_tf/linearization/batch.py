@@ -19,6 +19,7 @@ import numpy as np
 from ..errors import MissingDependencyError, ParameterError
 from ..linear.metrics import METRIC_UNITS, RMS_NAMES
 from ..model.damper_table import DamperTable
+from ..model.strut import orifice_coefficient
 from ..model.suspension import HydropneumaticSuspension
 from ..progress import _Silent as _SilentBar
 from ..progress import progress_bar
@@ -755,7 +756,7 @@ def _sweep_chunk(params, stroke, options):
         rho = params.pop("oil_density", np.full(ac.shape, 880.0)).astype(float)
         cd = params.pop("flow_coefficient", np.full(ac.shape, 0.65)).astype(float)
         area = params.get("piston_area", HydropneumaticSuspension.paper().piston_area)
-        params["hydraulic_damping"] = (np.asarray(area) / (cd * ac)) ** 2 * rho * area / 2.0
+        params["hydraulic_damping"] = orifice_coefficient(np.asarray(area), ac, rho, cd)
         extras.update(orifice_area=ac, oil_density=rho, flow_coefficient=cd)
     if "stroke" in params:
         stroke = params.pop("stroke").astype(float)

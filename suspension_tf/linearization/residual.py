@@ -128,8 +128,13 @@ def residual_responses(m1, m2, kt, k, lam, intensity, cutoff, hydraulic_damping,
         for combo in itertools.combinations_with_replacement(range(nx), order):
             counts = np.bincount(combo, minlength=nx)
             multi = math.factorial(order) / np.prod([math.factorial(c) for c in counts])
-            poles.append(w[:, list(combo)].sum(axis=1))
-            coefs.append(weight * multi * np.prod(r[:, list(combo)], axis=1))
+            # sums and products term by term, not reductions: a row then does not depend on
+            # how many rows there are (numpy's reductions may pair terms differently)
+            pole, coef = w[:, combo[0]], r[:, combo[0]]
+            for j in combo[1:]:
+                pole, coef = pole + w[:, j], coef * r[:, j]
+            poles.append(pole)
+            coefs.append(weight * multi * coef)
     poles, coefs = np.stack(poles, axis=1), np.stack(coefs, axis=1)
     total = coefs.sum(axis=1).real  # R_e(0)
     coefs = coefs / total[:, None]  # unit residual variance

@@ -16,7 +16,7 @@ import numpy as np
 from ..errors import ParameterError, check_nonnegative, check_positive
 from .damper_table import DamperTable
 
-__all__ = ["STRUT_FIELD_UNITS", "Strut", "StrutArrays"]
+__all__ = ["STRUT_FIELD_UNITS", "Strut", "StrutArrays", "orifice_coefficient"]
 
 STRUT_FIELD_UNITS = {
     "piston_area": "m²",
@@ -31,6 +31,29 @@ STRUT_FIELD_UNITS = {
     "bump_stop_stiffness": "N/m",
 }
 """The numeric fields of a :class:`Strut` and their SI units (``damper_table`` is a table)."""
+
+
+def orifice_coefficient(piston_area, orifice_area, oil_density=880.0, flow_coefficient=0.65):
+    """The quadratic orifice coefficient of Eq. 5, R = (A / (Cd Ac))² ρ A / 2, N·s²/m².
+
+    From Bernoulli's flow through an orifice of area Ac (m²) with discharge coefficient Cd, oil
+    density ρ (kg/m³) and piston area A (m²). Arrays broadcast (a sweep over orifice areas).
+
+    Examples
+    --------
+    >>> round(float(orifice_coefficient(0.0123, 1e-4)))  # N·s²/m²
+    193794
+    """
+    with np.errstate(over="ignore", divide="ignore", invalid="ignore"):
+        r = (np.asarray(piston_area) / (np.asarray(flow_coefficient) * np.asarray(orifice_area))
+             ) ** 2 * np.asarray(oil_density) * np.asarray(piston_area) / 2.0  # fmt: skip
+    if not np.all(np.isfinite(r)):
+        raise ParameterError(
+            f"the orifice coefficient (A / (Cd Ac))^2 rho A / 2 is not finite for piston area "
+            f"{piston_area!r} m², orifice area {orifice_area!r} m², oil density {oil_density!r} "
+            f"kg/m³ and flow coefficient {flow_coefficient!r}: Cd Ac is too small"
+        )
+    return r if np.ndim(r) else float(r)
 
 
 def _validate(s) -> None:

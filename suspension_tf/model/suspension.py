@@ -6,7 +6,7 @@ from dataclasses import dataclass, field
 
 from ..errors import ParameterError, check_positive
 from .damper_table import DamperTable
-from .strut import Strut
+from .strut import Strut, orifice_coefficient
 
 __all__ = ["PAPER_GAS_PRESSURE", "STANDARD_GRAVITY", "HydropneumaticSuspension"]
 
@@ -215,7 +215,7 @@ class HydropneumaticSuspension:
         if cd > 1.0:
             raise ParameterError(f"flow_coefficient must be in (0, 1], got {cd!r}")
         area = check_positive("piston_area", kwargs.get("piston_area"), "m²")
-        r = (area / (cd * ac)) ** 2 * rho * area / 2.0
+        r = orifice_coefficient(area, ac, rho, cd)
         return cls(hydraulic_damping=r, **kwargs)
 
     def orifice_area(self, oil_density: float = 880.0, flow_coefficient: float = 0.65) -> float:

@@ -207,11 +207,12 @@ class ISO8608Road:
         f = np.asarray(frequency, dtype=float)
         w = 2.0 * math.pi * f
         a = self.cutoff_angular_frequency
-        return (
-            2.0 * self.velocity_intensity * w**2 / (w**2 + a**2)
-            if a
-            else (np.full_like(f, 2.0 * self.velocity_intensity))
-        )
+        if not a:
+            return np.full_like(f, 2.0 * self.velocity_intensity)
+        with np.errstate(over="ignore", divide="ignore"):
+            ratio = np.where(w > 0.0, a / np.where(w > 0.0, w, 1.0), np.inf)
+            # w²/(w² + a²) as 1/(1 + (a/w)²): no overflow for a large cutoff or speed
+            return 2.0 * self.velocity_intensity / (1.0 + ratio * ratio)
 
     # --- shaping filters -----------------------------------------------------------------------
     def velocity_filter_matrices(self):

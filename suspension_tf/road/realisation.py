@@ -71,10 +71,20 @@ def road_step_parameters(road: ISO8608Road, dt: float) -> tuple[float, float]:
 def _samples(duration, dt):
     duration = check_positive("duration", duration, "s")
     dt = check_positive("dt", dt, "s")
-    n = round(duration / dt)
+    n = duration / dt
+    if n > _MAX_SAMPLES:
+        raise ParameterError(
+            f"duration {duration:g} s at dt = {dt:g} s is {n:.3g} samples, which would need "
+            f"{8 * n / 1e9:.3g} GB: use a larger dt or a shorter duration (at most "
+            f"{_MAX_SAMPLES:.0e} samples)"
+        )
+    n = round(n)
     if n < 2:
         raise ParameterError(f"duration {duration} s must span at least 2 steps of dt = {dt} s")
     return n, dt
+
+
+_MAX_SAMPLES = 5e8
 
 
 def _rng(seed):

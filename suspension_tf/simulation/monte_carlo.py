@@ -197,12 +197,22 @@ def _spec(system, road, spring, dt, duration, transient, substeps=1, stroke=None
         phi, s = road_step_parameters(road, dt)
         weights = tuple(phi_f ** (substeps - 1 - j) * s_f / s for j in range(substeps))
         initial = 0.0 if road.model == "white" else math.sqrt(road.displacement_variance)
+        if initial > _MAX_ROAD_STD:
+            raise ParameterError(
+                f"cutoff = {road.cutoff:g} cycles/m gives the filtered road a displacement std "
+                f"of {initial:.3g} m: in double precision a simulation in absolute displacements "
+                f"cannot resolve the car's motion on top of that; use a cutoff of at least "
+                f"{road.cutoff * (initial / _MAX_ROAD_STD) ** 2:.3g} cycles/m, or the white model"
+            )
     q = (m1, m2, kt, phi, s, dt, kt / ((m1 + m2) * g), math.inf if stroke is None else stroke)
     tv, tf = (0.0, 1.0), (0.0, 0.0)
     if isinstance(system, HydropneumaticSuspension) and system.damper_table is not None:
         tv, tf = system.damper_table.velocity, system.damper_table.force
     return _Spec(tuple(p), q, weights, round(transient / dt), round(duration / dt),
                  initial, tv, tf, road_input)  # fmt: skip
+
+
+_MAX_ROAD_STD = 1e4  # m: beyond it, eps times the road's level swamps the suspension's motion
 
 
 def _replayed_road(road, dt, n_steps, loop):
