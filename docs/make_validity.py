@@ -1,7 +1,8 @@
 """Regenerate docs/validity.md: the validity checks, their thresholds and reasons.
 
 Run:  python docs/make_validity.py > docs/validity.md
-The thresholds are read from suspension_tf.linearization.validity, so the page cannot drift from the code.
+The thresholds are read from suspension_tf.linearization.validity, so the page cannot drift
+from the code.
 """
 
 from __future__ import annotations
@@ -48,9 +49,32 @@ REASONS = {
         "errors grow past those of the stop-free strut (docs/validation.md, bump stops)",
     ),
     "damping-asymmetry": (
-        "max(Rr/Rc, Rc/Rr) ≥ {t:g}",
+        "max/min of the damper force at ±σ_v ≥ {t:g} (Rr/Rc for an orifice; the same measure "
+        "for a damper table)",
         "the Gaussian velocity's mean orifice force (Rc − Rr) σ²/2 overstates the jacking, and "
         "the deflection error grows with the ratio (docs/validation.md, asymmetric orifice)",
+    ),
+    "stroke-exceeded": (
+        "P(deflection beyond ±stroke) > {t:g} (with a stroke)",
+        "the strut would spend that share of the time on its stops, which a strut without bump "
+        "stops does not have: the responses are outside the model",
+    ),
+    "table-extrapolated": (
+        "P(ż2 outside the damper table's velocities) > {t:g}",
+        "beyond its rows a table is its end slopes continued: the damper there is a guess",
+    ),
+    "implausible-tire-deflection": (
+        "static tire deflection (m1 + m2) g / kt > {t:g} m",
+        "no tire deflects that far under its static load: a tire stiffness or mass off by a unit",
+    ),
+    "implausible-gas-pressure": (
+        "static gas pressure m2 g / A > {t:g} Pa",
+        "hydropneumatic struts run at a few MPa to some 20 MPa: a piston area or mass off by a "
+        "unit",
+    ),
+    "implausible-speed": (
+        "speed > {t:g} m/s",
+        "faster than road vehicles drive: a speed in km/h, or off by a unit",
     ),
 }
 
@@ -95,10 +119,21 @@ def main():
                                               bump_stop_stiffness=2e6), {}),
         "--compression-damping 1e5 --rebound-damping 3e5": (
             st.HydropneumaticSuspension.paper(compression_damping=1e5, rebound_damping=3e5), {}),
+        "--damper-table (rows -1, 0, 1 m/s: -2.5e5, 0, 1e5 N)": (
+            st.HydropneumaticSuspension.paper(hydraulic_damping=0.0, damper_table=st.DamperTable(
+                velocity=[-1.0, 0.0, 1.0], force=[-2.5e5, 0.0, 1e5])), {}),
+        "--damper-table (rows -1, 0, 1 mm/s: -10, 0, 10 N)": (
+            st.HydropneumaticSuspension.paper(damper_table=st.DamperTable(
+                velocity=[-1e-3, 0.0, 1e-3], force=[-10.0, 0.0, 10.0])), {}),
+        "--stroke 0.001": (st.HydropneumaticSuspension.paper(), {}, {"stroke": 0.001}),
+        "--tire-stiffness 1e3": (st.HydropneumaticSuspension.paper(tire_stiffness=1e3), {}),
+        "--piston-area 1e-9": (st.HydropneumaticSuspension.paper(piston_area=1e-9), {}),
+        "--speed 1e6": (st.HydropneumaticSuspension.paper(), {"speed": 1e6}),
     }  # fmt: skip
     listed = []
-    for flag, (susp, road) in cases.items():
-        codes = [w.code for w in st.linearize(susp, st.ISO8608Road(**road)).warnings]
+    for flag, (susp, road, *more) in cases.items():
+        kwargs = more[0] if more else {}
+        codes = [w.code for w in st.linearize(susp, st.ISO8608Road(**road), **kwargs).warnings]
         listed.append(f"`analyze {flag}`: {', '.join(codes)}")
     print(
         f"\nThe paper's vehicle on class C at 20 m/s raises {len(res.warnings)} warnings. "

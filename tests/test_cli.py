@@ -284,6 +284,10 @@ def test_python_dash_m_runs_the_cli():
         (["--sprung-mass", "1e-3"], "damping-ratio"),
         (["--bump-stop-clearance", "0.01", "--bump-stop-stiffness", "2e6"], "bump-stop-contact"),
         (["--compression-damping", "1e5", "--rebound-damping", "3e5"], "damping-asymmetry"),
+        (["--stroke", "0.001"], "stroke-exceeded"),
+        (["--tire-stiffness", "1e3"], "implausible-tire-deflection"),
+        (["--piston-area", "1e-9"], "implausible-gas-pressure"),
+        (["--speed", "1e6"], "implausible-speed"),
     ],
 )
 def test_out_of_range_cases_warn_on_stderr_with_exit_0(capsys, args, code):

@@ -73,3 +73,20 @@ def test_rice_rate_and_exceedance_of_a_gaussian_deflection(stroke, mean):
     assert float(rate) == pytest.approx(nu / v * 1000.0, rel=1e-12)
     norm = scipy.stats.norm(mean, sz)
     assert float(exceed) == pytest.approx(norm.sf(stroke) + norm.cdf(-stroke), rel=1e-12)
+
+
+def test_damper_tables_warn_like_orifices():
+    """An asymmetric table warns as the same asymmetric orifice does; a table driven far beyond
+    its rows warns with the share of the velocity outside it."""
+    from suspension_tf import DamperTable
+
+    road = st.ISO8608Road("C")
+    asymmetric = DamperTable(velocity=[-1.0, 0.0, 1.0], force=[-2.5e5, 0.0, 1e5])
+    with pytest.warns(st.SuspensionTFWarning, match="damping-asymmetry"):
+        st.linearize(st.HydropneumaticSuspension.paper(hydraulic_damping=0.0,
+                                                       damper_table=asymmetric), road)  # fmt: skip
+    tiny = DamperTable(velocity=[-1e-3, 0.0, 1e-3], force=[-10.0, 0.0, 10.0])
+    with pytest.warns(st.SuspensionTFWarning, match=r"table-extrapolated: .* 99\.\d % of the"):
+        st.linearize(st.HydropneumaticSuspension.paper(damper_table=tiny), road)
+    res = st.linearize_batch({"hydraulic_damping": [1.7e5]}, damper_table=tiny)
+    assert "table-extrapolated" in res["warnings"][0]

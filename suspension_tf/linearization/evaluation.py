@@ -18,7 +18,7 @@ from ..linear.metrics import RMS_NAMES, lift_off_probability, response_rms, stro
 from ..linear.quadrature import tabulated_rms
 from ..road.iso8608 import road_arrays
 from .fixed_point import build_problem, solve
-from .validity import check
+from .validity import check, damper_asymmetry, statics, table_outside
 
 __all__ = ["STRUT_FIELDS", "SUSPENSION_FIELDS", "evaluate", "strut_flat"]
 
@@ -242,7 +242,9 @@ def _evaluate(flat, classes, spring, model, convention, cutoff, tol, max_iter, n
                                       sol.velocity_std, flat["speed"])  # fmt: skip
         cols["bump_stop_rate"] = rate
         cols["stroke_exceedance_probability"] = exceed
-    flags = _validity_flags(flat, sol, cols, spring, strut)
+    if strut or table is not None:
+        cols["damping_asymmetry"] = np.where(ok, _asymmetry(flat, sol, table), np.nan)
+    flags = _validity_flags(flat, sol, cols, spring, strut, table)
     if outside is not None:
         flags["closure-extrapolated"] = outside
     warn = np.full(ok.size, "", dtype=object)
@@ -326,9 +328,24 @@ def _rms_columns(flat, sol, ok, shape, intensity, a, filtered, spectrum=None):
     return rms
 
 
-def _validity_flags(flat, sol, cols, spring, strut):
+def _asymmetry(flat, sol, table):
+    """The damper's asymmetry at ±σv (orifice and table): see ``validity.damper_asymmetry``."""
+    if "compression_damping" in flat:
+        rc, rr = flat["compression_damping"], flat["rebound_damping"]
+    else:
+        rc = rr = flat["hydraulic_damping"]
+    return damper_asymmetry(rc, rr, sol.velocity_std, table)
+
+
+def _validity_flags(flat, sol, cols, spring, strut, table=None):
     """Per validity code, the designs outside the method's validity (see :mod:`.validity`)."""
+    extra = statics(flat["unsprung_mass"], flat["sprung_mass"], flat["tire_stiffness"],
+                    flat["gravity"], flat["piston_area"], flat["speed"])  # fmt: skip
+    if table is not None:
+        extra["table_outside_fraction"] = table_outside(table, sol.velocity_std)
     return check(
+        **extra,
+        stroke_exceedance_probability=cols.get("stroke_exceedance_probability"),
         friction_force=flat["friction_force"],
         sprung_mass=flat["sprung_mass"],
         gravity=flat["gravity"],
@@ -341,12 +358,7 @@ def _validity_flags(flat, sol, cols, spring, strut):
         body_acceleration=cols["body_acceleration"],
         taylor=spring == "taylor",
         bump_stop_contact_fraction=cols.get("bump_stop_contact_fraction"),
-        damping_asymmetry=(
-            np.maximum(flat["compression_damping"], flat["rebound_damping"])
-            / np.minimum(flat["compression_damping"], flat["rebound_damping"])
-            if strut
-            else None
-        ),
+        damping_asymmetry=cols.get("damping_asymmetry"),
     )
 
 
@@ -389,6 +401,7 @@ def _close(flat, cols, sol, ok, intensity, undamped=None):
             )
         ok &= ~inside
     for name in (*_REPORTED, "lift_off_probability", "hydraulic_equivalent_damping",
+                 "damping_asymmetry",
                  "friction_equivalent_damping", "residual", "mass_ratio",
                  "bump_stop_rate", "stroke_exceedance_probability", *STRUT_COLUMNS,
                  *STOP_COLUMNS):  # fmt: skip

@@ -43,7 +43,7 @@ from ..road.iso8608 import ISO8608Road
 from ..road.measured import MeasuredRoad
 from .closure import check_closure, default_spring
 from .evaluation import SUSPENSION_FIELDS, evaluate, strut_flat
-from .validity import messages
+from .validity import messages, statics, table_outside
 
 __all__ = ["LinearizationResult", "linearize"]
 
@@ -305,7 +305,7 @@ def linearize(
             sol.raise_for(0)
         raise error[0](cols["error"][0].split(": ", 1)[1])
     row = {name: _plain(col[0]) for name, col in cols.items()}
-    found = _validity_warnings(s, row)
+    found = _validity_warnings(s, row, road)
     for w in found:
         warnings.warn(SuspensionTFWarning(str(w)), stacklevel=2)
     return _result(s, road, spring, closure, stroke, row, tuple(sol.history[0]), found)
@@ -348,16 +348,16 @@ def _design_columns(s, road, stroke):
     return flat
 
 
-def _validity_warnings(s, row):
+def _validity_warnings(s, row, road):
     """The validity warnings of a solved design, with the values their sentences quote."""
     taylor_limit = s.gas_volume / ((s.polytropic_index + 1.0) * s.piston_area)
-    values = dict(row, gas_limit=s.gas_limit_deflection, taylor_limit=taylor_limit,
-                  compression_damping=s.compression_coefficient,
-                  rebound_damping=s.rebound_coefficient)  # fmt: skip
-    lo = min(s.compression_coefficient, s.rebound_coefficient)
-    values["damping_asymmetry"] = (
-        max(s.compression_coefficient, s.rebound_coefficient) / lo if lo > 0 else math.inf
-    )
+    values = dict(row, gas_limit=s.gas_limit_deflection, taylor_limit=taylor_limit)
+    values.update(statics(s.unsprung_mass, s.sprung_mass, s.tire_stiffness, s.gravity,
+                          s.piston_area, road.speed))  # fmt: skip
+    if s.damper_table is not None:
+        values.update(table_low=s.damper_table.velocity[0], table_high=s.damper_table.velocity[-1],
+                      table_outside_fraction=float(table_outside(s.damper_table,
+                                                                 row["velocity_std"])))  # fmt: skip
     return tuple(messages([c for c in row["warnings"].split(";") if c], values))
 
 

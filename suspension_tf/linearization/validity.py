@@ -61,7 +61,12 @@ THRESHOLDS = {
     "damping-ratio": (0.05, 2.0),  # ξe
     "body-acceleration": 10.0,  # m/s² RMS
     "bump-stop-contact": 0.01,  # fraction of time on either stop
-    "damping-asymmetry": 2.0,  # max(Rr/Rc, Rc/Rr)
+    "damping-asymmetry": 2.0,  # max/min of the damper force at ±σv (orifice and table)
+    "stroke-exceeded": 0.01,  # P(|z2| beyond the stroke)
+    "table-extrapolated": 0.01,  # P(ż2 outside the damper table's velocities)
+    "implausible-tire-deflection": 0.2,  # m: static tire deflection (m1 + m2) g / kt
+    "implausible-gas-pressure": 50e6,  # Pa: static gas pressure m2 g / A
+    "implausible-speed": 100.0,  # m/s (360 km/h)
 }
 """The thresholds of the checks (see the module docstring for the reasons)."""
 
@@ -92,6 +97,11 @@ def check(
     taylor=True,
     bump_stop_contact_fraction=None,
     damping_asymmetry=None,
+    stroke_exceedance_probability=None,
+    table_outside_fraction=None,
+    static_tire_deflection=None,
+    gas_pressure=None,
+    speed=None,
 ):
     """Codes of the checks each design fails: a dict code → boolean array (NaN rows False)."""
     t = THRESHOLDS
@@ -112,7 +122,49 @@ def check(
             out["bump-stop-contact"] = bump_stop_contact_fraction > t["bump-stop-contact"]
         if damping_asymmetry is not None:
             out["damping-asymmetry"] = damping_asymmetry >= t["damping-asymmetry"]
+        if stroke_exceedance_probability is not None:
+            out["stroke-exceeded"] = stroke_exceedance_probability > t["stroke-exceeded"]
+        if table_outside_fraction is not None:
+            out["table-extrapolated"] = table_outside_fraction > t["table-extrapolated"]
+        for code, value in (("implausible-tire-deflection", static_tire_deflection),
+                            ("implausible-gas-pressure", gas_pressure),
+                            ("implausible-speed", speed)):  # fmt: skip
+            if value is not None:
+                out[code] = np.asarray(value) > t[code]
     return {k: np.asarray(v, dtype=bool) for k, v in out.items()}
+
+
+def statics(m1, m2, kt, gravity, piston_area, speed):
+    """The static quantities the plausibility checks read: tire deflection (m), gas pressure
+    (Pa) and speed (m/s), arrays."""
+    return {
+        "static_tire_deflection": (m1 + m2) * gravity / kt,
+        "gas_pressure": m2 * gravity / piston_area,
+        "speed": speed,
+    }
+
+
+def damper_asymmetry(compression, rebound, velocity_std, table=None):
+    """max/min of the damper's force magnitude at +σv and −σv (orifice plus table), arrays:
+    Rr/Rc for the orifice alone, and the same measure for any way of entering the damper."""
+    sv = np.asarray(velocity_std, dtype=float)
+    push = compression * sv * sv
+    pull = rebound * sv * sv
+    if table is not None:
+        push = push + np.asarray(table.force_at(sv))
+        pull = pull - np.asarray(table.force_at(-sv))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        lo, hi = np.minimum(push, pull), np.maximum(push, pull)
+        return np.where(lo > 0.0, hi / np.where(lo > 0.0, lo, 1.0), np.inf)
+
+
+def table_outside(table, velocity_std):
+    """P(ż2 outside the table's velocities) for ż2 ~ N(0, σv²), arrays."""
+    from scipy.special import ndtr
+
+    sv = np.asarray(velocity_std, dtype=float)
+    lo, hi = table.velocity[0], table.velocity[-1]
+    return ndtr(lo / sv) + ndtr(-hi / sv)
 
 
 def messages(codes, v: dict) -> list[ValidityWarning]:
@@ -143,7 +195,7 @@ def messages(codes, v: dict) -> list[ValidityWarning]:
             text = (
                 f"the deflection std {v['deflection_std']:.4g} m is more than half the Taylor "
                 f"limit k1/(2 k2) = {v['taylor_limit']:.4g} m: the two-term series is no longer "
-                f"close to the gas law; prefer spring='gaussian'"
+                f"close to the gas law; use spring='gaussian'"
             )
         elif code == "damping-ratio":
             lo, hi = THRESHOLDS["damping-ratio"]
@@ -167,10 +219,45 @@ def messages(codes, v: dict) -> list[ValidityWarning]:
             )
         elif code == "damping-asymmetry":
             text = (
-                f"the orifice is asymmetric by {v['damping_asymmetry']:.3g}x (compression "
-                f"{v['compression_damping']:.4g}, rebound {v['rebound_damping']:.4g} "
-                "N*s^2/m^2): the Gaussian mean damper force overstates the mean-deflection "
-                "shift, and the deflection error grows with the ratio (docs/validation.md)"
+                f"the damper is asymmetric by {v['damping_asymmetry']:.3g}x (its force at "
+                f"+/- the velocity std {v['velocity_std']:.3g} m/s, orifice and table): the "
+                "Gaussian mean damper force overstates the mean-deflection shift, and the "
+                "deflection error grows with the ratio (measured from 2x on: docs/validation.md)"
+            )
+        elif code == "stroke-exceeded":
+            text = (
+                f"the deflection is beyond the stroke {v['stroke']:.4g} m "
+                f"{100 * v['stroke_exceedance_probability']:.3g} % of the time (more than "
+                f"{100 * THRESHOLDS['stroke-exceeded']:g} %): the strut would live on its stops, "
+                "which the model without bump stops does not have; give the stops "
+                "(bump_stop_compression, bump_stop_extension, bump_stop_stiffness)"
+            )
+        elif code == "table-extrapolated":
+            text = (
+                f"the deflection velocity (std {v['velocity_std']:.3g} m/s) lies outside the "
+                f"damper table's {v['table_low']:.4g} to {v['table_high']:.4g} m/s "
+                f"{100 * v['table_outside_fraction']:.3g} % of the time: the table's end slopes "
+                "are extrapolated there; measure the damper at higher velocities"
+            )
+        elif code == "implausible-tire-deflection":
+            text = (
+                f"the static tire deflection (m1 + m2) g / kt = "
+                f"{v['static_tire_deflection']:.4g} m is implausible for a tire (more than "
+                f"{THRESHOLDS['implausible-tire-deflection']:g} m): check tire_stiffness "
+                f"({v['tire_stiffness']:.4g} N/m) and the masses"
+            )
+        elif code == "implausible-gas-pressure":
+            text = (
+                f"the static gas pressure m2 g / A = {v['gas_pressure'] / 1e6:.4g} MPa is "
+                f"implausible for a hydropneumatic strut (more than "
+                f"{THRESHOLDS['implausible-gas-pressure'] / 1e6:g} MPa): check piston_area "
+                f"({v['piston_area']:.4g} m^2) and sprung_mass"
+            )
+        elif code == "implausible-speed":
+            text = (
+                f"the speed {v['speed']:.4g} m/s is implausible for a road vehicle (more than "
+                f"{THRESHOLDS['implausible-speed']:g} m/s, "
+                f"{3.6 * THRESHOLDS['implausible-speed']:g} km/h): check speed"
             )
         elif code == "body-acceleration":
             text = (
