@@ -17,6 +17,7 @@ from .linear.transfer import RESPONSES
 from .linear.weighting import comfort_reaction
 from .linearization.batch import INPUT_UNITS, UNITS
 from .linearization.evaluation import STRUT_FIELDS, SUSPENSION_FIELDS
+from .model.suspension import HydropneumaticSuspension
 
 __all__ = [
     "analyze_json",
@@ -126,9 +127,7 @@ def _inputs_lines(s, road, spring_text):
                     f"{s.unsprung_mass:g} kg, tire stiffness kt {s.tire_stiffness:g} N/m, "
                     f"g {s.gravity:g} m/s^2"),
         ("strut", f"piston area A {s.piston_area:g} m^2, gas volume V0 {s.gas_volume:g} m^3, "
-                  f"polytropic index n {s.polytropic_index:g}, orifice coefficient R "
-                  f"{s.hydraulic_damping:g} N*s^2/m^2 (orifice area "
-                  f"{_fmt(s.orifice_area(), 4)} m^2 at 880 kg/m^3, Cd 0.65), Coulomb "
+                  f"polytropic index n {s.polytropic_index:g}, {_orifice_text(s)}Coulomb "
                   f"friction Ff {s.friction_force:g} N"),
         *_real_strut_items(s),
         ("road", _road_text(road)),
@@ -140,6 +139,22 @@ def _inputs_lines(s, road, spring_text):
     return lines
 
 
+def _damper_word(s):
+    if s.damper_table is None:
+        return "orifice"
+    return "damper table" if s.hydraulic_damping == 0.0 else "orifice and table"
+
+
+def _orifice_text(s):
+    """The strut line's orifice: R with its area, or nothing where Rc/Rr or a table stand in."""
+    asymmetric = (s.compression_coefficient != s.hydraulic_damping
+                  or s.rebound_coefficient != s.hydraulic_damping)  # fmt: skip
+    if asymmetric or (s.damper_table is not None and s.hydraulic_damping == 0.0):
+        return ""
+    return (f"orifice coefficient R {s.hydraulic_damping:g} N*s^2/m^2 (orifice area "
+            f"{_fmt(s.orifice_area(), 4)} m^2 at 880 kg/m^3, Cd 0.65), ")  # fmt: skip
+
+
 def _real_strut_items(s):
     """The report's lines for an asymmetric orifice, a damper table and bump stops."""
     items = []
@@ -148,13 +163,14 @@ def _real_strut_items(s):
         or s.rebound_coefficient != s.hydraulic_damping
     ):
         items.append(("orifice", f"compression Rc {s.compression_coefficient:g} N*s^2/m^2, "
-                                 f"rebound Rr {s.rebound_coefficient:g} N*s^2/m^2 (these replace "
-                                 "R)"))  # fmt: skip
+                                 f"rebound Rr {s.rebound_coefficient:g} N*s^2/m^2"))  # fmt: skip
     t = s.damper_table
     if t is not None:
         text = (f"damper table of {len(t.velocity)} rows, {t.velocity[0]:g} to "
                 f"{t.velocity[-1]:g} m/s, {t.force[0]:g} to {t.force[-1]:g} N (linear between "
-                "rows, end slopes beyond), added to the orifice")  # fmt: skip
+                "rows, end slopes beyond)"
+                + (", added to the orifice" if s.hydraulic_damping or s.compression_damping
+                   else ", the whole damper"))  # fmt: skip
         items.append(("table", text))
     if s.bump_stop_stiffness > 0:
         sides = []
@@ -174,17 +190,22 @@ def _wrap(text, first, width=96):
 
 def _static_lines(s):
     k1, k2, _ = s.taylor_coefficients
-    body = math.sqrt(k1 / s.sprung_mass) / (2 * math.pi)
+    body = math.sqrt(k1 / s.sprung_mass) / (2 * math.pi)  # Hz
     wheel = math.sqrt((s.tire_stiffness + k1) / s.unsprung_mass) / (2 * math.pi)
+    paper = HydropneumaticSuspension.paper()
+    note = ""
+    if (s.sprung_mass, s.piston_area, s.gravity) == (paper.sprung_mass, paper.piston_area,
+                                                     paper.gravity):  # fmt: skip
+        note = " (Table 2 prints 5 MPa; docs/errata.md E3)"
+    limit = s.gas_volume / ((s.polytropic_index + 1) * s.piston_area)
     return [
         "static (at rest)",
-        f"  gas pressure p0 = m2 g / A {s.static_gas_pressure / 1e6:.4g} MPa (Table 2 prints "
-        f"5 MPa; docs/errata.md E3)",
+        f"  gas pressure p0 = m2 g / A {s.static_gas_pressure / 1e6:.4g} MPa{note}",
         f"  static load m2 g {s.sprung_mass * s.gravity:.5g} N",
         f"  Taylor coefficients k1 = n m2 g A/V0 {k1:.6g} N/m, k2 = n(n+1)/2 m2 g (A/V0)^2 "
         f"{k2:.6g} N/m^2",
         f"  gas-volume limit V0/A {s.gas_limit_deflection * 1e3:.5g} mm; Taylor limit "
-        f"k1/(2 k2) = V0/((n+1) A) {k1 / (2 * k2) * 1e3:.5g} mm",
+        f"k1/(2 k2) = V0/((n+1) A) {limit * 1e3:.5g} mm",
         f"  uncoupled frequencies: body sqrt(k1/m2) {body:.4g} Hz, wheel sqrt((kt+k1)/m1) "
         f"{wheel:.4g} Hz",
     ]
@@ -226,8 +247,9 @@ def analyze_text(res, version: str = "") -> str:
         *_static_lines(s),
         "",
         "equivalent linear suspension (Eq. 24)",
-        f"  damping lambda            {res.equivalent_damping:12.6g} N*s/m (orifice "
-        f"{res.hydraulic_equivalent_damping:.6g}, friction {res.friction_equivalent_damping:.6g})",
+        f"  damping lambda            {res.equivalent_damping:12.6g} N*s/m "
+        f"({_damper_word(res.suspension)} {res.hydraulic_equivalent_damping:.6g}, friction "
+        f"{res.friction_equivalent_damping:.6g})",
         f"  stiffness k               {res.equivalent_stiffness:12.6g} N/m",
         f"  mean deflection m_z2      {res.mean_deflection * 1e3:12.5g} mm   "
         + (

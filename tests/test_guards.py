@@ -90,3 +90,28 @@ def test_damper_tables_warn_like_orifices():
         st.linearize(st.HydropneumaticSuspension.paper(damper_table=tiny), road)
     res = st.linearize_batch({"hydraulic_damping": [1.7e5]}, damper_table=tiny)
     assert "table-extrapolated" in res["warnings"][0]
+
+
+def test_taylor_failure_messages_name_the_true_cause():
+    from suspension_tf.linearization.elements import _taylor_message
+
+    k1, k2 = 2.744e5, 2.025e6  # the paper's strut: limit k1/(2 k2) = 0.0678 m
+    limit = k1 / (2 * k2)
+    big_sigma = _taylor_message(k1, k2, 0.1, 0.0, limit, 2e-3, 0.0123, 1.4)
+    assert "exceeds the Taylor limit" in big_sigma and "gas volume V0 = 0.002" in big_sigma
+    pulled = _taylor_message(k1, k2, 0.003, -1e5, limit, 2e-3, 0.0123, 1.4)
+    assert "exceeds" not in pulled and "the mean force it must carry, L = -1e+05 N" in pulled
+    tiny = _taylor_message(5e-298, 0.0, 0.0075, 0.0, float("inf"), 1e300, 0.0123, 1.4)
+    assert "outside double precision" in tiny and "too small" not in tiny
+
+
+def test_reports_say_what_the_strut_is(capsys):
+    assert main(["analyze", "--compression-damping", "1e5", "--rebound-damping", "2e5"]) == 0
+    out = capsys.readouterr().out
+    assert "compression Rc 100000" in out and "orifice coefficient R" not in out
+    assert main(["analyze", "--sprung-mass", "3000"]) == 0
+    assert "Table 2 prints 5 MPa" not in capsys.readouterr().out  # not the paper's vehicle
+    assert main(["analyze"]) == 0
+    assert "Table 2 prints 5 MPa" in capsys.readouterr().out
+    assert main(["analyze", "--gas-volume", "1e300", "--spring", "gaussian"]) == 0  # no crash
+    capsys.readouterr()

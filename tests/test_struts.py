@@ -405,3 +405,12 @@ def test_damper_table_help_states_the_sign_convention(capsys):
         main(["analyze", "--help"])
     text = " ".join(capsys.readouterr().out.split())
     assert "velocity positive in compression" in text and "masses unswapped" not in text
+
+
+def test_a_table_only_damper_is_reported_as_the_table(tmp_path, capsys):
+    path = tmp_path / "d.csv"
+    path.write_text("velocity,force\n-1,-2e5\n0,0\n1,1e5\n")
+    assert main(["analyze", "--damper-table", str(path)]) == 0
+    out = capsys.readouterr().out
+    assert "orifice area inf" not in out and "orifice coefficient R 0" not in out
+    assert "the whole damper" in out and "(damper table " in out

@@ -334,19 +334,14 @@ class TaylorGasSpring:
         m = -2.0 * (k2 * sigma * sigma - load) / (k + k1)
         failures = []
         if bad.any():
-            limit = k1 / (2.0 * k2)
+            with np.errstate(all="ignore"):
+                limit = k1 / (2.0 * k2)
             v0, area, n = self.volume[idx], self.area[idx], self.index[idx]
+            loads = np.broadcast_to(np.asarray(load, dtype=float), sigma.shape)
 
             def message(j):
-                need = (n[j] + 1.0) * area[j] * sigma[j]
-                return (
-                    f"the Taylor spring's equivalent stiffness sqrt(k1^2 - 4 k2^2 sigma^2) is "
-                    f"imaginary: the suspension deflection std sigma = {sigma[j]:.4g} m exceeds "
-                    f"the Taylor limit k1/(2 k2) = V0/((n+1) A) = {limit[j]:.4g} m. The gas "
-                    f"volume V0 = {v0[j]:.4g} m^3 is too small for this road at piston area "
-                    f"A = {area[j]:.4g} m^2 (it would need V0 > (n+1) A sigma = {need:.3g} m^3 "
-                    f"at this sigma), or the road is too rough for this suspension"
-                )
+                return _taylor_message(k1[j], k2[j], sigma[j], loads[j], limit[j], v0[j],
+                                       area[j], n[j])  # fmt: skip
 
             failures.append(Failure(bad, NoRealSolutionError, message))
         return m, k, failures
@@ -527,3 +522,32 @@ def force_elements(strut, static_load, spring: str = "taylor", nodes: int = 20) 
     if s.damper_table is not None:
         elements.append(TabulatedDamper(s.damper_table))
     return ForceElements(elements, element, k1, r)
+
+
+def _taylor_message(k1, k2, sigma, load, limit, v0, area, n):
+    """Why the Taylor spring has no real equivalent stiffness: the true cause, with numbers."""
+    head = (
+        "the Taylor spring's equivalent stiffness sqrt(k1^2 - 4 k2 (k2 sigma^2 - L)) is imaginary"
+    )
+    if not (k1 * k1 > 0.0 and k2 > 0.0 and math.isfinite(k1 * k1) and math.isfinite(limit)):
+        return (
+            f"{head}: its coefficients k1 = {k1:.4g} N/m and k2 = {k2:.4g} N/m^2 are outside "
+            f"double precision (A/V0 = {area / v0:.4g} 1/m with V0 = {v0:.4g} m^3 and "
+            f"A = {area:.4g} m^2): give a plausible gas volume and piston area"
+        )
+    if sigma <= limit:  # the deflection is fine: the mean force it must carry is not
+        most = k1 * k1 / (4.0 * k2) - k2 * sigma * sigma
+        return (
+            f"{head}: the mean force it must carry, L = {load:.4g} N (the damper's mean force "
+            f"with the sign of a pull into rebound), is beyond what the Taylor spring can carry "
+            f"at the deflection std sigma = {sigma:.4g} m, -(k1^2/(4 k2) - k2 sigma^2) = "
+            f"{-most:.4g} N: the damper is too asymmetric for this spring model"
+        )
+    need = (n + 1.0) * area * sigma
+    return (
+        f"{head}: the suspension deflection std sigma = {sigma:.4g} m exceeds the Taylor "
+        f"limit k1/(2 k2) = V0/((n+1) A) = {limit:.4g} m. The gas volume V0 = {v0:.4g} m^3 is "
+        f"too small for this road at piston area A = {area:.4g} m^2 (it would need "
+        f"V0 > (n+1) A sigma = {need:.3g} m^3 at this sigma), or the road is too rough for "
+        f"this suspension"
+    )
