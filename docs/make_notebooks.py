@@ -20,7 +20,6 @@ SETUP = """%matplotlib inline
 import warnings
 import numpy as np
 import suspension_tf as st
-warnings.simplefilter("ignore", st.SuspensionTFWarning)  # the cases below are in range
 """
 
 
@@ -54,8 +53,11 @@ print(f"equivalent damping   lambda = {res.equivalent_damping:9.0f} N*s/m")
 print(f"equivalent stiffness k      = {res.equivalent_stiffness:9.0f} N/m")
 print(f"mean deflection      m_z2   = {res.mean_deflection * 1e3:9.3f} mm (the strut rides extended)")
 print(f"damping ratio xi_e = {res.damping_ratio:.3f}, frequency ratio gamma = {res.frequency_ratio:.3f}")
+units = {"body_acceleration": "m/s^2", "suspension_deflection": "m", "suspension_velocity": "m/s",
+         "tire_deflection": "m", "relative_dynamic_load": "1 (of the static load)",
+         "weighted_body_acceleration": "m/s^2 (ISO 2631-1 Wk)"}
 for name, value in res.rms.items():
-    print(f"  RMS {name:28s} {value:.4g}")
+    print(f"  RMS {name:28s} {value:.4g} {units[name]}")
 """
     ),
     md("""
@@ -71,7 +73,7 @@ rate at which a given stroke is hit (Rice's formula), size the bump stops.
 from suspension_tf.linear import comfort_reaction
 aw = res.rms["weighted_body_acceleration"]
 print(f"Wk-weighted acceleration {aw:.3f} m/s^2: {comfort_reaction(aw)}")
-print(f"tire lift-off probability {res.lift_off_probability:.2e}")
+print(f"tire lift-off probability {res.lift_off_probability:.2e} (a fraction of the time)")
 stroke = st.linearize(susp, road, stroke=0.03)
 print(f"a 30 mm stroke is hit {stroke.bump_stop_rate:.3g} times per km")
 """),
@@ -124,7 +126,7 @@ The gas spring stiffens in compression: the two-term Taylor series the paper lin
 (Eq. 18) follows it closely only over small strokes.
 """),
     code("""
-z = np.linspace(-0.06, 0.06, 1201)
+z = np.linspace(-0.06, 0.06, 1200)  # (an even count: z = 0, where both forces vanish, is skipped)
 k1, k2, _ = susp.taylor_coefficients
 rel = np.abs((k1 * z + k2 * z**2) / susp.spring_force(z) - 1)
 within = np.min(np.abs(z[rel > 0.01]))
@@ -273,12 +275,17 @@ The full gas law (`spring="gaussian"`: `k = E[F_k']` by Gauss–Hermite quadratu
 the stroke, the two-term Taylor spring softens: errata E21.
 """),
     code("""
-for spring in ("taylor", "gaussian"):
-    ks = [st.linearize(susp, st.ISO8608Road(c, speed=20.0), spring=spring).equivalent_stiffness
-          for c in "ABCDE"]
+with warnings.catch_warnings():
+    # expected: on class E the paper's tire leaves the road (tire-lift-off), printed below
+    warnings.simplefilter("ignore", st.SuspensionTFWarning)
+    stiffness = {spring: [st.linearize(susp, st.ISO8608Road(c, speed=20.0),
+                                       spring=spring).equivalent_stiffness for c in "ABCDE"]
+                 for spring in ("taylor", "gaussian")}
+    rough = st.linearize(susp, st.ISO8608Road("E"), spring="gaussian")
+for spring, ks in stiffness.items():
     print(spring, [f"{k / 1e3:.1f}" for k in ks], "kN/m for classes A-E")
-taylor = [st.linearize(susp, st.ISO8608Road(c), spring="taylor").equivalent_stiffness for c in "ABCDE"]
-gas = [st.linearize(susp, st.ISO8608Road(c), spring="gaussian").equivalent_stiffness for c in "ABCDE"]
+print("class E:", rough.warnings[0])
+taylor, gas = stiffness["taylor"], stiffness["gaussian"]
 """),
     md("""
 ### Where the method has no answer
@@ -319,15 +326,15 @@ comes out 5 % low against Monte Carlo (docs/validation.md). `closure="non-gaussi
 velocity's and the deflection's actual shape (fitted, semi-empirical):
 """),
     code("""
-import json, pathlib
-grid = json.loads(pathlib.Path("../docs/validation_grid.json").read_text())
-ref = grid["designs"][0]   # the paper's car, class C, 20 m/s, Monte Carlo
+from suspension_tf.simulation import simulate
 paper = st.HydropneumaticSuspension.paper()
+mc = simulate(paper, road, duration=60.0, runs=32, seed=0)  # the nonlinear car, Monte Carlo
 g = st.linearize(paper, road)
 ng = st.linearize(paper, road, closure="non-gaussian")
 for n in ("suspension_deflection", "suspension_velocity"):
-    print(f"{n}: Gaussian {100 * (g.rms[n] / ref['rms'][n] - 1):+.2f} %, "
-          f"non-Gaussian {100 * (ng.rms[n] / ref['rms'][n] - 1):+.2f} % of Monte Carlo")
+    print(f"{n}: Gaussian {100 * (g.rms[n] / mc.rms[n] - 1):+.2f} %, "
+          f"non-Gaussian {100 * (ng.rms[n] / mc.rms[n] - 1):+.2f} % of Monte Carlo "
+          f"(standard error {100 * mc.rms_stderr[n] / mc.rms[n]:.2f} %)")
 """),
     md("""
 ### Claims of this notebook
@@ -343,7 +350,8 @@ assert isinstance(last_error, st.GasVolumeExhaustedError)
 assert np.all(np.diff(share.share, axis=1) < 0)
 assert np.all(np.diff(sty.stiffness, axis=0) > 0)
 n = "suspension_deflection"
-assert abs(ng.rms[n] / ref["rms"][n] - 1) < 0.01 and g.rms[n] / ref["rms"][n] - 1 < -0.04
+se = 3 * mc.rms_stderr[n] / mc.rms[n]
+assert abs(ng.rms[n] / mc.rms[n] - 1) < 0.01 + se and g.rms[n] / mc.rms[n] - 1 < -0.04 + se
 """),
 ]
 

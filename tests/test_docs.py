@@ -2,6 +2,7 @@
 are current, and nothing in the repository points outside it."""
 
 import ast
+import json
 import pathlib
 import re
 import subprocess
@@ -160,3 +161,17 @@ def test_readme_python_example_runs(capsys):
 
     check = st.linearize(namespace["design"], namespace["road"])
     assert abs(check.damping_ratio - 0.35) < 1e-8 and abs(check.frequency_ratio - 0.25) < 1e-8
+
+
+def test_notebooks_silence_no_warning_wholesale_and_read_no_outside_file():
+    """Each notebook catches the warnings a cell expects, in that cell; none reads a file
+    outside notebooks/ by a relative path (it would break when the notebook is copied)."""
+    for path in (ROOT / "notebooks").glob("*.ipynb"):
+        nb = json.loads(path.read_text(encoding="utf-8"))
+        first = "".join(nb["cells"][1]["source"]) if len(nb["cells"]) > 1 else ""
+        assert 'simplefilter("ignore"' not in first.split("\n\n")[0], path.name
+        for cell in nb["cells"]:
+            text = "".join(cell["source"])
+            assert "../" not in text, f"{path.name} reads outside notebooks/"
+            if 'simplefilter("ignore"' in text:
+                assert "catch_warnings" in text, f"{path.name} silences warnings for good"
