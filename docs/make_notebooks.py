@@ -371,7 +371,8 @@ from suspension_tf.plots import design_chart_plot
 from suspension_tf.design import design_chart
 by_xi = design_chart(damping_ratio=np.linspace(0.05, 1.0, 96))
 by_gamma = design_chart(frequency_ratio=np.linspace(0.05, 0.6, 111))
-print(by_xi.road.describe())
+road = by_xi.road
+print(f"class {road.road_class} at {road.speed:.4g} m/s ({3.6 * road.speed:.0f} km/h), {road.model} model")
 design_chart_plot(by_xi, "relative_dynamic_load", "damping_ratio")
 """
     ),
@@ -408,17 +409,10 @@ at 20 m/s), with comfort (Wk-weighted acceleration) and road holding beside each
 R and V0 that give a target ξe and γ.
 """),
     code("""
+from suspension_tf.plots import sweep_tradeoff_plot
 sweep = st.sweep({"hydraulic_damping": np.linspace(0.6e5, 4e5, 30), "gas_volume": [1.5e-3, 2e-3, 3e-3]})
-from matplotlib.figure import Figure
-fig = Figure(figsize=(7, 3.8), layout="constrained"); ax = fig.subplots()
-for j, v0 in enumerate([1.5e-3, 2e-3, 3e-3]):
-    ax.plot(sweep.grid("weighted_body_acceleration")[:, j], sweep.grid("relative_dynamic_load")[:, j],
-            "o-", ms=3, label=f"V0 = {v0 * 1e3:g} L")
-ax.set_xlabel("Wk-weighted body acceleration RMS (m/s²)")
-ax.set_ylabel("Relative dynamic tire load RMS (-)")
-ax.set_title("Comfort against road holding as R varies (arrows of R increase to the right)", fontsize=9)
-ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0)); ax.grid(alpha=0.3)
-fig
+sweep_tradeoff_plot(sweep, "weighted_body_acceleration", "relative_dynamic_load",
+                    along="hydraulic_damping", by="gas_volume")
 """),
     code("""
 from suspension_tf.design import match

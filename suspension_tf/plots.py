@@ -12,6 +12,7 @@ import itertools
 import math
 
 import numpy as np
+from matplotlib.ticker import MaxNLocator
 
 from .linear.spectra import response_psd
 from .linear.transfer import RESPONSE_UNITS, RESPONSES
@@ -30,6 +31,7 @@ __all__ = [
     "profile_psd_plot",
     "psd_plot",
     "stiffness_plot",
+    "sweep_tradeoff_plot",
     "time_history_plot",
 ]
 
@@ -65,10 +67,13 @@ def default_frequencies(car, points: int = 600):
 
 
 def bode_plot(car, outputs=None, frequencies=None):
-    """Bode magnitude and phase of Eq. 25–26 (road displacement input).
+    """Bode magnitude and phase of Eq. 25–26 (road displacement input), the modes marked.
 
-    The phase is wrapped to (-180°, 180°]: an unwrapped phase of the velocity and acceleration
-    outputs runs to -440° and reads as a fault.
+    The phase is wrapped to (-180°, 180°] and its line broken where it wraps (an unwrapped phase
+    of the velocity and acceleration outputs runs to -440° and reads as a fault; a line drawn
+    across the wrap reads as a jump of the response). The body and wheel modes are dotted
+    lines. At most three outputs a row, each a gain panel above its phase panel;
+    ``fig.bode_axes[name]`` gives the (gain, phase) axes of an output.
 
     Parameters
     ----------
@@ -86,35 +91,57 @@ def bode_plot(car, outputs=None, frequencies=None):
     --------
     >>> from suspension_tf import QuarterCar
     >>> fig = bode_plot(QuarterCar.from_dimensionless(0.3, 0.2, 5.0, 60.0))
-    >>> len(fig.axes), fig.axes[5].get_ylabel()
+    >>> len(fig.axes), fig.bode_axes["tire_deflection"][1].get_ylabel()
     (10, 'Phase (deg)')
     """
     outputs = list(RESPONSES if outputs is None else outputs)
     f = default_frequencies(car) if frequencies is None else np.asarray(frequencies, float)
     tfs = car.transfer_functions()
-    fig = _figure(figsize=(3.2 * len(outputs), 5.5), layout="constrained")
-    axes = fig.subplots(2, len(outputs), sharex=True, squeeze=False)
+    ncols = min(3, len(outputs))
+    rows = math.ceil(len(outputs) / ncols)
+    fig = _figure(figsize=(4.2 * ncols, 4.6 * rows), layout="constrained")
+    grid = fig.subplots(2 * rows, ncols, squeeze=False)
+    modes = car.modes()
+    fig.bode_axes = {}
     for j, name in enumerate(outputs):
+        ax_m, ax_p = grid[2 * (j // ncols), j % ncols], grid[2 * (j // ncols) + 1, j % ncols]
+        ax_p.sharex(ax_m)
         h = np.array([complex(tfs[name](2j * math.pi * fi)) for fi in f])
-        mag, ax_m, ax_p = np.abs(h), axes[0, j], axes[1, j]
-        ax_m.loglog(f, mag)
+        ax_m.loglog(f, np.abs(h))
         ax_m.set_title(f"{_TITLES[name]} / road", fontsize=9)
         unit = RESPONSE_UNITS[name].replace("^2", "²")
         ax_m.set_ylabel(f"Gain |H| ({unit} per m)")
-        ax_p.semilogx(f, np.degrees(np.angle(h)))
+        phase = np.degrees(np.angle(h))
+        wraps = np.flatnonzero(np.abs(np.diff(phase)) > 180.0)
+        shown = phase.copy()
+        shown[wraps + 1] = np.nan  # break the line where the phase wraps
+        ax_p.semilogx(f, shown)
         ax_p.set_ylim(-185.0, 185.0)
         ax_p.set_yticks([-180, -90, 0, 90, 180])
         ax_p.set_ylabel("Phase (deg)")
         ax_p.set_xlabel("Frequency f (Hz)")
+        for (fn, _), label in zip(modes, ("body", "wheel")):
+            for ax in (ax_m, ax_p):
+                ax.axvline(fn, color="0.4", lw=0.8, ls=":")
+            ax_m.text(fn, 0.02, f" {label} {fn:.3g} Hz", transform=ax_m.get_xaxis_transform(),
+                      fontsize=7, color="0.3", rotation=90, va="bottom")  # fmt: skip
         for ax in (ax_m, ax_p):
             ax.grid(True, which="both", alpha=0.3)
+        fig.bode_axes[name] = (ax_m, ax_p)
+    for j in range(len(outputs), rows * ncols):
+        fig.delaxes(grid[2 * (j // ncols), j % ncols])
+        fig.delaxes(grid[2 * (j // ncols) + 1, j % ncols])
     fig.suptitle("Frequency response of the equivalent linear car: road displacement to each "
-                 "response [Eq. 25–26]", fontsize=10)  # fmt: skip
+                 "response [Eq. 25–26]; dotted: the body and wheel modes", fontsize=10)  # fmt: skip
     return fig
 
 
 def psd_plot(car, road, frequencies=None, outputs=None):
-    """Response PSDs (Eq. 30) beside the road PSD, one-sided per Hz.
+    """Response PSDs (Eq. 30) beside the road PSD: one-sided, temporal, per Hz.
+
+    The frequency axis runs to 80 Hz at least, the band of the ISO 2631-1 Wk weighting, whose
+    weighted body acceleration is drawn dashed beside the unweighted one; each panel's range is
+    six decades below its peak, so that no axis spends decades on an empty tail.
 
     Parameters
     ----------
@@ -129,8 +156,14 @@ def psd_plot(car, road, frequencies=None, outputs=None):
     -------
     matplotlib.figure.Figure
     """
+    from .linear.weighting import frequency_weighting
+
     outputs = list(RESPONSES if outputs is None else outputs)
-    f = default_frequencies(car) if frequencies is None else np.asarray(frequencies, float)
+    if frequencies is None:
+        f = default_frequencies(car)
+        f = np.geomspace(f[0], max(f[-1], 80.0), f.size)
+    else:
+        f = np.asarray(frequencies, float)
     spec = response_psd(car, road, f)
     ncols = 3
     nrows = math.ceil((len(outputs) + 1) / ncols)
@@ -140,17 +173,35 @@ def psd_plot(car, road, frequencies=None, outputs=None):
     axes[0].set_title("Road displacement (input)", fontsize=9)
     axes[0].set_ylabel("Road displacement PSD (m²/Hz)")
     for ax, name in zip(axes[1:], outputs):
-        ax.loglog(f, spec[name])
+        ax.loglog(f, spec[name], label="unweighted")
+        if name == "body_acceleration":
+            wk = np.abs(frequency_weighting(f, "k")) ** 2 * spec[name]
+            ax.loglog(f, wk, ls="--", color="C1", label="ISO 2631-1 Wk-weighted")
+            ax.legend(fontsize=7, loc="lower center")
         ax.set_title(_TITLES[name], fontsize=9)
         ax.set_ylabel(f"{_TITLES[name]} PSD ({_squared(RESPONSE_UNITS[name])}/Hz)")
     for ax in axes[len(outputs) + 1 :]:
         ax.set_visible(False)
     for ax in axes[: len(outputs) + 1]:
+        top = max(float(np.nanmax(line.get_ydata())) for line in ax.lines)
+        ax.set_ylim(top * 1e-6, top * 3.0)
+        ax.set_xlim(f[0], f[-1])
         ax.set_xlabel("Frequency f (Hz)")
         ax.grid(True, which="both", alpha=0.3)
-    fig.suptitle(f"Response PSDs of the equivalent linear car, one-sided per Hz [Eq. 30]\n"
-                 f"{road.describe()}", fontsize=9)  # fmt: skip
+    fig.suptitle("Response PSDs of the equivalent linear car, one-sided per Hz (temporal) "
+                 f"[Eq. 30]\n{_road_title(road)}", fontsize=9)  # fmt: skip
     return fig
+
+
+def _road_title(road):
+    """The road in a figure title, its level in the units of the temporal PSDs shown."""
+    if getattr(road, "model", "") == "measured":
+        return road.describe()
+    g1 = float(road.temporal_psd(1.0))
+    what = f"ISO 8608 class {road.road_class}" if road.road_class else "ISO 8608 road"
+    return (f"{what}, {road.model} model, at {road.speed:g} m/s: G(1 Hz) = {g1:.3g} m²/Hz "
+            f"(one-sided, temporal; from Gd(n0) = {road.roughness_coefficient:.3g} m³, "
+            f"spatial)")  # fmt: skip
 
 
 ROAD_VELOCITY_WINDOW = 0.01
@@ -222,48 +273,75 @@ def time_history_plot(history, window: float = ROAD_VELOCITY_WINDOW):
     return fig
 
 
-def monte_carlo_plot(result, z: float = 1.96):
-    """Bar chart: Monte Carlo RMS (with ±z standard errors) beside the linearization.
+def monte_carlo_plot(result, z: float = 1.96, absolute: bool = False):
+    """The linearization against Monte Carlo: its error, or both RMS values in their units.
 
-    Each response is normalised by its Monte Carlo RMS, so the five share one axis.
+    By default one axis: for each response the linearization's difference from the Monte
+    Carlo RMS, in %, as a point with the Monte Carlo's ±z standard errors as its error bar,
+    on a zero line (no bar of Monte Carlo at 1, which says nothing). With ``absolute=True``,
+    one panel a response (at most three a row): the Monte Carlo RMS with its error bar and the
+    linearization's, in SI units.
 
     Parameters
     ----------
     result : MonteCarloResult
     z : float, optional
         Error-bar half-width in standard errors (1.96: 95 %).
+    absolute : bool, optional
+        Absolute values, one panel per response.
 
     Returns
     -------
     matplotlib.figure.Figure
     """
     names = list(RESPONSES)
-    x = np.arange(len(names))
     mc = np.array([result.rms[n] for n in names])
     se = np.array([result.rms_stderr[n] for n in names])
-    fig = _figure(figsize=(9.0, 4.2), layout="constrained")
+    pred = None if result.prediction is None else np.array([result.prediction[n] for n in names])
+    note = (f"{result.runs} runs × {result.duration:g} s, dt = {result.dt:g} s; error bars "
+            f"±{z:g} standard errors of the Monte Carlo")  # fmt: skip
+    if absolute:
+        return _monte_carlo_absolute(names, mc, se, pred, z, note, result.prediction_note)
+    fig = _figure(figsize=(8.5, 4.0), layout="constrained")
     ax = fig.subplots()
-    ratios = [1.0]
-    ax.bar(x - 0.2, np.ones_like(mc), 0.4, yerr=z * se / mc, capsize=4, label="Monte Carlo")
-    if result.prediction is not None:
-        pred = np.array([result.prediction[n] for n in names]) / mc
-        ratios += list(pred)
-        ax.bar(x + 0.2, pred, 0.4, label="linearization")
-        for xi, r in zip(x, pred):
-            ax.annotate(f"{100 * (r - 1):+.1f} %", (xi + 0.2, r), ha="center", va="bottom",
-                        fontsize=8)  # fmt: skip
+    x = np.arange(len(names))
+    ax.axhline(0.0, color="0.3", lw=0.8)
+    if pred is not None:
+        diff = 100.0 * (pred / mc - 1.0)
+        ax.errorbar(x, diff, yerr=100.0 * z * se / mc, fmt="o", capsize=4, color="C1",
+                    label="linearization − Monte Carlo")  # fmt: skip
+        for xi, d in zip(x, diff):
+            ax.annotate(f"{d:+.1f} %", (xi, d), xytext=(8, 0), textcoords="offset points",
+                        ha="left", va="center", fontsize=8)  # fmt: skip
+        reach = float(np.max(np.abs(diff) + 100.0 * z * se / mc))
+        ax.set_ylim(-1.25 * max(reach, 1.0), 1.25 * max(reach, 1.0))
     ax.set_xticks(x, [_TITLES[n] for n in names], rotation=20, ha="right", fontsize=8)
-    ax.set_ylabel("RMS / Monte Carlo RMS (-)")
-    ax.axhline(1.0, color="0.3", lw=0.8)
-    # a ratio chart: zoom on the differences (the axis does not start at 0)
-    spread = max(0.05, max(abs(r - 1.0) for r in ratios) + 3 * float(np.max(z * se / mc)))
-    ax.set_ylim(1.0 - 1.6 * spread, 1.0 + 1.4 * spread)
-    ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)
-    ax.set_title(
-        f"Linearized RMS against Monte Carlo ({result.runs} runs × {result.duration:g} s, "
-        f"dt = {result.dt:g} s; error bars ±{z:g} SE)\n{result.prediction_note}",
-        fontsize=8,
-    )
+    ax.set_xlim(-0.5, len(names) - 0.3)
+    ax.set_ylabel("Linearized RMS / Monte Carlo RMS − 1 (%)")
+    ax.grid(True, axis="y", alpha=0.3)
+    ax.set_title(f"Linearized RMS against Monte Carlo ({note})\n{result.prediction_note}",
+                 fontsize=8)  # fmt: skip
+    return fig
+
+
+def _monte_carlo_absolute(names, mc, se, pred, z, note, prediction_note):
+    ncols = 3
+    rows = math.ceil(len(names) / ncols)
+    fig = _figure(figsize=(3.4 * ncols, 2.8 * rows), layout="constrained")
+    axes = fig.subplots(rows, ncols, squeeze=False).ravel()
+    for ax, name, m, e, k in zip(axes, names, mc, se, range(len(names))):
+        ax.errorbar([0], [m], yerr=[z * e], fmt="o", capsize=4, color="C0", label="Monte Carlo")
+        if pred is not None:
+            ax.plot([1], [pred[k]], "s", color="C1", label="linearization")
+        ax.set_xlim(-0.7, 1.7)
+        ax.set_xticks([0, 1], ["Monte Carlo", "linearized"], fontsize=8)
+        ax.set_ylabel(f"RMS ({RESPONSE_UNITS[name].replace('^2', '²')})")
+        ax.set_title(_TITLES[name], fontsize=9)
+        ax.grid(True, axis="y", alpha=0.3)
+    for ax in axes[len(names) :]:
+        fig.delaxes(ax)
+    fig.suptitle(f"RMS of the nonlinear car and of its linearization ({note})\n"
+                 f"{prediction_note}", fontsize=8)  # fmt: skip
     return fig
 
 
@@ -313,7 +391,15 @@ def force_characteristics_plot(suspension, stroke=None, velocity=None):
     b.set_title("Damper forces against velocity [Fig. 5]", fontsize=9)
     for ax in (a, b):
         ax.grid(True, alpha=0.3)
-        ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)
+        ax.legend(loc="upper left", fontsize=7, framealpha=0.9)
+    if s.friction_force > 0:  # the friction is small beside the orifice: a zoom where it shows
+        inset = b.inset_axes([0.6, 0.08, 0.37, 0.37])
+        vz = np.linspace(-0.05 * vmax, 0.05 * vmax, 201)
+        inset.plot(vz, s.friction_force * np.sign(vz) / 1e3, color="C1")
+        inset.plot(vz, s.damper_force(vz) / 1e3, color="k", lw=1.0)
+        inset.set_title(f"|ż2| < {0.05 * vmax:g} m/s", fontsize=7)
+        inset.tick_params(labelsize=6)
+        inset.grid(True, alpha=0.3)
     return fig
 
 
@@ -385,6 +471,7 @@ def iteration_plot(result):
     c.set_ylabel("Relative residual (-)")
     for ax in (a, b, c):
         ax.set_xlabel("Newton iteration")
+        ax.xaxis.set_major_locator(MaxNLocator(integer=True))
         ax.grid(True, which="both", alpha=0.3)
     fig.suptitle(f"Statistical linearization, iterate by iterate ({result.spring} spring, "
                  f"{result.closure} closure); dotted: tol 1e-10", fontsize=9)  # fmt: skip
@@ -453,31 +540,89 @@ def friction_share_plot(study):
 
 
 def stiffness_plot(study):
-    """Equivalent stiffness against roughness for several loads (Fig. 9).
+    """Equivalent stiffness against roughness for several loads (Fig. 9), and its change.
 
-    Dashed lines: the small-deflection stiffness k1 of each load.
+    Left, as the paper: k (kN/m), dashed the small-deflection stiffness k1 of each load. Right:
+    k/k1 − 1 in %, on a range that shows the trend (the loads' k1 differ by far more than each
+    k moves with the road).
 
     Parameters
     ----------
     study : StiffnessStudy
-        From :func:`suspension_tf.studies.stiffness_study`.
+        From :func:`suspension_tf.design.stiffness_study`.
 
     Returns
     -------
     matplotlib.figure.Figure
     """
-    fig = _figure(figsize=(7.5, 4.0), layout="constrained")
-    ax = fig.subplots()
+    fig = _figure(figsize=(11.0, 4.0), layout="constrained")
+    ax, rel = fig.subplots(1, 2)
     for m2, k, k1 in zip(study.sprung_mass, study.stiffness, study.linear_stiffness):
         (line,) = ax.semilogx(study.roughness, k / 1e3, label=f"m2 = {m2:g} kg")
         ax.axhline(k1 / 1e3, color=line.get_color(), ls="--", lw=0.8)
-    _road_classes(ax, study.roughness.min(), study.roughness.max())
-    ax.set_xlabel("Road roughness Gd(n0) at n0 = 0.1 cycles/m (m³)")
+        rel.semilogx(study.roughness, 100.0 * (k / k1 - 1.0), color=line.get_color())
+    for a in (ax, rel):
+        _road_classes(a, study.roughness.min(), study.roughness.max())
+        a.set_xlabel("Road roughness Gd(n0) at n0 = 0.1 cycles/m (m³)")
+        a.grid(True, which="both", alpha=0.3)
     ax.set_ylabel("Equivalent stiffness k (kN/m)")
-    ax.grid(True, which="both", alpha=0.3)
-    ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)
+    rel.set_ylabel("k / k1 − 1 (%)")
+    ax.legend(loc="best", fontsize=8)
     ax.set_title("Equivalent stiffness against road roughness; dashed: k1 [Fig. 9]", fontsize=9,
                  pad=14)  # fmt: skip
+    rel.set_title("Its change from the small-deflection stiffness k1", fontsize=9, pad=14)
+    return fig
+
+
+def sweep_tradeoff_plot(result, x="weighted_body_acceleration", y="relative_dynamic_load",
+                        along="hydraulic_damping", by="gas_volume"):  # fmt: skip
+    """Two responses of a 2-D sweep against each other: one curve per value of ``by``, with an
+    arrow in the direction ``along`` grows (comfort against road holding as R varies).
+
+    Parameters
+    ----------
+    result : BatchResult
+        A :func:`~suspension_tf.sweep` over exactly ``along`` and ``by`` (in either order).
+    x, y : str
+        Result columns (SI units, :data:`~suspension_tf.linearization.batch.UNITS`).
+    along, by : str
+        The swept inputs: along each curve, and one curve each.
+
+    Examples
+    --------
+    >>> import suspension_tf as st
+    >>> res = st.sweep({"hydraulic_damping": [1e5, 2e5, 3e5], "gas_volume": [1.5e-3, 3e-3]})
+    >>> fig = sweep_tradeoff_plot(res)
+    >>> len(fig.axes[0].lines)
+    2
+    """
+    from .linearization.batch import UNITS
+
+    grid = {name: result.grid(name) for name in (x, y, along, by)}
+    axis = 0 if np.ptp(grid[along][:, 0] if grid[along].ndim == 2 else grid[along]) > 0 else 1
+    if axis == 1:
+        grid = {k: v.T for k, v in grid.items()}
+    fig = _figure(figsize=(7.5, 4.2), layout="constrained")
+    ax = fig.subplots()
+    for j in range(grid[by].shape[1]):
+        xs, ys = grid[x][:, j], grid[y][:, j]
+        (line,) = ax.plot(xs, ys, "o-", ms=3,
+                          label=f"{by} = {grid[by][0, j]:.4g} {UNITS.get(by, '')}")  # fmt: skip
+        k = len(xs) // 2
+        if len(xs) > 2 and np.isfinite(xs[k : k + 2]).all() and np.isfinite(ys[k : k + 2]).all():
+            ax.annotate(
+                "",
+                xy=(xs[k + 1], ys[k + 1]),
+                xytext=(xs[k], ys[k]),
+                arrowprops={"arrowstyle": "->", "color": line.get_color(), "lw": 1.5},
+            )
+    unit = {n: UNITS.get(n, "") for n in (x, y)}
+    ax.set_xlabel(f"{x.replace('_', ' ')} RMS ({unit[x].replace('^2', '²') or '-'})")
+    ax.set_ylabel(f"{y.replace('_', ' ')} RMS ({unit[y].replace('^2', '²') or '-'})")
+    ax.grid(alpha=0.3)
+    ax.legend(loc="best", fontsize=8)
+    ax.set_title(f"{y.replace('_', ' ')} against {x.replace('_', ' ')}; arrows: "
+                 f"{along.replace('_', ' ')} increasing", fontsize=9)  # fmt: skip
     return fig
 
 

@@ -16,19 +16,31 @@ def test_bode_axes_are_labelled_in_si():
     assert len(axes) == 10
     for ax in axes:
         assert UNIT.search(ax.get_ylabel())
-    assert axes[-1].get_xlabel() == "Frequency f (Hz)"
-    assert axes[0].get_ylabel() == "Gain |H| (m/s² per m)"
-    assert axes[0].get_title() == "Body acceleration / road"
+    gain, phase_ax = fig.bode_axes["body_acceleration"]
+    assert phase_ax.get_xlabel() == "Frequency f (Hz)"
+    assert gain.get_ylabel() == "Gain |H| (m/s² per m)"
+    assert gain.get_title() == "Body acceleration / road"
+    # at most three panels a row
+    assert len({round(ax.get_position().x0, 3) for ax in axes}) <= 3
     # the phase is wrapped, and is the transfer function's
-    f = axes[5].lines[0].get_xdata()
-    phase = axes[5].lines[0].get_ydata()
-    assert phase.min() >= -180.0 and phase.max() <= 180.0
+    f = phase_ax.lines[0].get_xdata()
+    phase = phase_ax.lines[0].get_ydata()
+    assert np.nanmin(phase) >= -180.0 and np.nanmax(phase) <= 180.0
     h = CAR.transfer_functions()["body_acceleration"]
     assert phase[300] == pytest.approx(np.degrees(np.angle(complex(h(2j * np.pi * f[300])))))
-    velocity = axes[7].lines[0].get_ydata()  # the suspension velocity: unwrapped it reached -440
-    assert velocity.min() >= -180.0
+    velocity = fig.bode_axes["suspension_velocity"][1].lines[0].get_ydata()
+    assert np.nanmin(velocity) >= -180.0  # unwrapped it reached -440
+    # no line across a wrap: every step of the drawn phase is under 180 degrees
+    for _, ax in fig.bode_axes.values():
+        y = ax.lines[0].get_ydata()
+        steps = np.abs(np.diff(y))
+        assert np.all(steps[np.isfinite(steps)] < 180.0)
+    # the two modes are marked
+    modes = [fn for fn, _ in CAR.modes()]
+    marked = [ln.get_xdata()[0] for ln in gain.lines[1:]]
+    assert marked == pytest.approx(modes)
     # the plotted magnitude is the transfer function's
-    line = axes[0].lines[0]
+    line = gain.lines[0]
     f, mag = line.get_xdata(), line.get_ydata()
     h = CAR.transfer_functions()["body_acceleration"]
     assert abs(abs(complex(h(2j * 3.141592653589793 * f[100]))) / mag[100] - 1) < 1e-12
@@ -41,7 +53,14 @@ def test_psd_plot_has_road_and_responses():
     assert len(visible) == 3
     assert visible[0].get_ylabel() == "Road displacement PSD (m²/Hz)"
     assert visible[1].get_ylabel() == "Body acceleration PSD ((m/s²)²/Hz)"
-    assert "one-sided per Hz" in fig._suptitle.get_text()
+    title = fig._suptitle.get_text()
+    assert "one-sided per Hz" in title and "m²/Hz" in title and "m^3" not in title
+    assert visible[0].get_xlim()[1] >= 80.0  # the Wk weighting's band
+    wk = visible[1].lines[1]  # the Wk-weighted body acceleration beside it
+    assert wk.get_label() == "ISO 2631-1 Wk-weighted"
+    for ax in visible:  # no decades of empty tail
+        lo, hi = ax.get_ylim()
+        assert hi / lo <= 3e6 + 1
     from suspension_tf.linear.spectra import response_psd
 
     f = visible[2].lines[0].get_xdata()
@@ -76,11 +95,17 @@ def test_time_history_and_monte_carlo_plots():
     mc = simulate(susp, duration=2.0, transient=0.2, runs=3)
     fig = monte_carlo_plot(mc)
     ax = fig.axes[0]
-    assert ax.get_ylabel() == "RMS / Monte Carlo RMS (-)"
-    heights = [p.get_height() for p in ax.patches]
-    assert heights[:5] == [1.0] * 5
-    pred = [mc.prediction[n] / mc.rms[n] for n in mc.rms]
-    assert heights[5:] == pytest.approx(pred)
+    assert ax.get_ylabel() == "Linearized RMS / Monte Carlo RMS − 1 (%)"
+    assert not ax.patches  # points with error bars, no bars of Monte Carlo at 1
+    points = ax.lines[1].get_ydata()  # (the zero line is the first)
+    pred = [100 * (mc.prediction[n] / mc.rms[n] - 1) for n in mc.rms]
+    assert list(points) == pytest.approx(pred)
+    # the labels stand beside the points, not on the error bars' caps
+    assert all(t.get_position() != t.xy and t.get_ha() == "left" for t in ax.texts)
+    absolute = monte_carlo_plot(mc, absolute=True)
+    first = absolute.axes[0]
+    assert first.get_ylabel() == "RMS (m/s²)" and len(absolute.axes) == 5
+    assert first.lines[0].get_ydata()[0] == pytest.approx(mc.rms["body_acceleration"])
 
 
 def test_study_plots_label_and_plot_the_data():
@@ -136,8 +161,43 @@ def test_force_characteristics_plot_draws_the_element_forces():
     total = s.hydraulic_damping * v * np.abs(v) + 400.0 * np.sign(v)
     assert np.allclose(b.lines[-1].get_ydata(), total / 1e3, rtol=1e-12)
     assert [t.get_text() for t in b.get_legend().get_texts()][-1] == "total damper force"
-    for ax in (a, b):
-        assert ax.get_legend()._bbox_to_anchor.x0 > ax.get_window_extent().x1 - 1
+    for ax in (a, b):  # legends inside the axes: no white gap beside them
+        assert ax.get_legend()._bbox_to_anchor is None
+    # the friction, tiny beside the orifice at 0.5 m/s, shows in its own zoom
+    inset = b.child_axes[0]
+    friction = inset.lines[0].get_ydata()
+    assert np.nanmax(np.abs(friction)) == pytest.approx(0.4)
+    lo, hi = inset.get_ylim()
+    assert hi - lo < 5 * 0.4  # the zoom's range is of the friction's size
+
+
+def test_iteration_ticks_are_integers_and_stiffness_trend_shows():
+    from suspension_tf import HydropneumaticSuspension, linearize
+    from suspension_tf.design import stiffness_study
+    from suspension_tf.plots import iteration_plot, stiffness_plot
+
+    fig = iteration_plot(linearize(HydropneumaticSuspension.paper()))
+    ticks = fig.axes[0].get_xticks()
+    assert np.allclose(ticks, np.round(ticks))
+    sty = stiffness_study(roughness=np.geomspace(1e-6, 1e-3, 7))
+    fig = stiffness_plot(sty)
+    rel = fig.axes[1]
+    assert rel.get_ylabel() == "k / k1 − 1 (%)"
+    y = np.concatenate([ln.get_ydata() for ln in rel.lines if len(ln.get_ydata()) == 7])
+    lo, hi = rel.get_ylim()
+    assert (np.ptp(y)) > 0.3 * (hi - lo)  # the trend fills the axis
+
+
+def test_sweep_tradeoff_plot_draws_each_curve_with_an_arrow():
+    import suspension_tf as st
+    from suspension_tf.plots import sweep_tradeoff_plot
+
+    res = st.sweep({"hydraulic_damping": [1e5, 2e5, 3e5], "gas_volume": [1.5e-3, 3e-3]})
+    fig = sweep_tradeoff_plot(res)
+    ax = fig.axes[0]
+    assert len(ax.lines) == 2 and len(ax.texts) == 2  # two curves, an arrow each
+    assert np.allclose(ax.lines[0].get_xdata(), res.grid("weighted_body_acceleration")[:, 0])
+    assert "arrows: hydraulic damping increasing" in ax.get_title()
 
 
 def test_hysteresis_plot_loops_and_equivalent():

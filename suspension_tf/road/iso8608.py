@@ -264,7 +264,7 @@ class ISO8608Road:
         )
         return (
             f"{what}, Gd(n0)={self.roughness_coefficient:.4g} m^3 at n0=0.1 cycles/m, "
-            f"v={self.speed:g} m/s, {self.model} model"
+            f"v={self.speed:.4g} m/s ({3.6 * self.speed:.4g} km/h), {self.model} model"
             + (f" (n00={self.cutoff:g} cycles/m)" if self.model == "filtered" else "")
             + f", {conv}"
         )
