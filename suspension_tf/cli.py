@@ -93,6 +93,7 @@ _SUSPENSION_FLAGS = (
     ("--piston-area", "piston_area", "m^2", "equivalent piston area A"),
     ("--gas-volume", "gas_volume", "m^3", "gas volume at static equilibrium V0"),
     ("--polytropic-index", "polytropic_index", "-", "polytropic index n of the gas (> 1)"),
+    ("--tire-damping", "tire_damping", "N*s/m", "tire damping ct (0: the paper's tire)"),
 )
 
 
@@ -500,6 +501,7 @@ _SWEEP_FIELDS = {
     "oil_density": "oil_density",
     "friction": "friction_force",
     "gravity": "gravity",
+    "tire_damping": "tire_damping",
     "road_roughness": "roughness",
     "speed": "speed",
     "cutoff": "cutoff",

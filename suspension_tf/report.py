@@ -125,7 +125,8 @@ def _inputs_lines(s, road, spring_text):
     items = [
         ("vehicle", f"sprung mass m2 {s.sprung_mass:g} kg, unsprung mass m1 "
                     f"{s.unsprung_mass:g} kg, tire stiffness kt {s.tire_stiffness:g} N/m, "
-                    f"g {s.gravity:g} m/s^2"),
+                    + (f"tire damping ct {s.tire_damping:g} N*s/m, " if s.tire_damping else "")
+                    + f"g {s.gravity:g} m/s^2"),
         ("strut", f"piston area A {s.piston_area:g} m^2, gas volume V0 {s.gas_volume:g} m^3, "
                   f"polytropic index n {s.polytropic_index:g}, {_orifice_text(s)}Coulomb "
                   f"friction Ff {s.friction_force:g} N"),

@@ -8,7 +8,7 @@ from dataclasses import dataclass
 import control
 import numpy as np
 
-from ..errors import ParameterError, check_positive
+from ..errors import ParameterError, check_nonnegative, check_positive
 from ..model.suspension import STANDARD_GRAVITY
 from .spectra import response_psd, rms
 from .transfer import (
@@ -48,6 +48,12 @@ class QuarterCar:
         Suspension viscous damping λ, N·s/m.
     gravity : float, optional
         g, m/s², used only to normalise the dynamic tire load by (m1 + m2) g.
+    tire_damping : float, optional
+        Tire damping ct, N·s/m (0: the paper's tire). The tire force is then
+        ``kt z1 + ct ż1``; ``relative_dynamic_load`` stays its elastic part ``kt z1 / ((m1 +
+        m2) g)``, because on a road whose velocity is white (both ISO models) the damping part
+        has no finite variance. The closed forms and the James route have no tire damping
+        (they refuse it); Lyapunov and quadrature take it.
 
     Examples
     --------
@@ -63,8 +69,12 @@ class QuarterCar:
     stiffness: float
     damping: float
     gravity: float = STANDARD_GRAVITY
+    tire_damping: float = 0.0
 
     def __post_init__(self):
+        object.__setattr__(
+            self, "tire_damping", check_nonnegative("tire_damping", self.tire_damping, "N·s/m")
+        )
         for name, unit in (
             ("sprung_mass", "kg"),
             ("unsprung_mass", "kg"),
@@ -142,15 +152,16 @@ class QuarterCar:
         velocity. Plain numpy arrays, for inner loops.
         """
         m1, m2, kt, k, lam = self._symbols()
+        ct = self.tire_damping
         a = np.array(
             [
                 [0.0, 0.0, -1.0, 0.0],
                 [0.0, 0.0, 1.0, -1.0],
-                [kt / m1, -k / m1, -lam / m1, lam / m1],
+                [kt / m1, -k / m1, -(lam + ct) / m1 if ct else -lam / m1, lam / m1],
                 [0.0, k / m2, lam / m2, -lam / m2],
             ]
         )
-        b = np.array([[1.0], [0.0], [0.0], [0.0]])
+        b = np.array([[1.0], [0.0], [ct / m1], [0.0]])  # ct ż1 = ct (żr - żu)
         c = np.array(
             [
                 [0.0, k / m2, lam / m2, -lam / m2],
@@ -202,6 +213,11 @@ class QuarterCar:
         if input != "road_displacement":
             raise ParameterError(
                 f"input must be 'road_displacement' or 'road_velocity', got {input!r}"
+            )
+        if self.tire_damping:
+            raise ParameterError(
+                "with tire damping the road displacement drives the car through its derivative "
+                "(ct żr): use input='road_velocity'"
             )
         m1, m2, kt, k, lam = self._symbols()
         a = np.array(
@@ -256,6 +272,18 @@ class QuarterCar:
         >>> round(abs(complex(tfs["sprung_displacement"](0.0))), 12)  # the body follows
         1.0
         """
+        if self.tire_damping:  # from the road-velocity realisation, times s
+            vel = self.state_space("road_velocity")
+            s = control.tf([1.0, 0.0], [1.0])
+            return {
+                name: control.tf(
+                    control.ss2tf(vel[i, 0]) * s,
+                    inputs="road_displacement",
+                    outputs=name,
+                    name=name,
+                )
+                for i, name in enumerate(RESPONSES)
+            }
         polys = transfer_polynomials(self.dimensionless, self.gravity)
         den = polys.pop("denominator")
         return {

@@ -214,6 +214,7 @@ def _response_rational(car, road, name):
 
 def rms_james(car, road) -> dict[str, float]:
     """RMS of each response by the James/Åström integral of Eq. 25–26 times the road filter."""
+    _no_tire_damping(car, "method='james' (Eq. 25-26)")
     out = {}
     for name in RESPONSES:
         num, den = _response_rational(car, road, name)
@@ -396,6 +397,7 @@ def weighted_rms(car, road, method: str = "lyapunov", weighting: str = "k") -> f
     1.0
     """
     if method == "closed_form":
+        _no_tire_damping(car, "method='closed_form'")
         if weighting not in ("k", "Wk", "wk"):
             raise ParameterError("method='closed_form' is implemented for Wk only")
         var = weighted_acceleration_variance(
@@ -551,6 +553,14 @@ def _batch_weighted(road, m1, m2, kt, k, lam):
             f"decades away from the weighting's 0.4-100 Hz"
         )
     return np.sqrt(var).reshape(m1.shape)
+
+
+def _no_tire_damping(car, what):
+    if getattr(car, "tire_damping", 0.0):
+        raise ParameterError(
+            f"{what} has no tire damping (tire_damping = {car.tire_damping:g} N*s/m): use "
+            "method='lyapunov' or 'quadrature'"
+        )
 
 
 def _positive_array(name, value):

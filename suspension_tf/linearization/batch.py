@@ -48,6 +48,7 @@ INPUT_UNITS = {
     "hydraulic_damping": "N*s^2/m^2",
     "friction_force": "N",
     "gravity": "m/s^2",
+    "tire_damping": "N*s/m",
     "road_class": "",
     "roughness": "m^3",
     "speed": "m/s",
@@ -123,6 +124,7 @@ _POSITIVE = {
     "stroke",
 }
 _NONNEGATIVE = {"hydraulic_damping", "friction_force", "compression_damping", "rebound_damping",
+                "tire_damping",
                 "bump_stop_stiffness"}  # fmt: skip
 _CLEARANCES = {"bump_stop_compression", "bump_stop_extension"}
 

@@ -14,6 +14,7 @@ import math
 import numpy as np
 
 from ..errors import ParameterError, UnstableSystemError
+from ..linear.damped_tire import damped_tire_variances
 from ..linear.metrics import RMS_NAMES, lift_off_probability, response_rms, stroke_metrics
 from ..linear.quadrature import tabulated_rms
 from ..road.iso8608 import road_arrays
@@ -32,6 +33,7 @@ SUSPENSION_FIELDS = (
     "hydraulic_damping",
     "friction_force",
     "gravity",
+    "tire_damping",
 )
 
 
@@ -210,6 +212,11 @@ def _check_closure_strut(flat, table):
             "closure='non-gaussian' is fitted to the paper's strut (one orifice coefficient, "
             "Coulomb friction, no table, no bump stops); use closure='gaussian' for this strut"
         )
+    if "tire_damping" in flat and np.any(flat["tire_damping"] > 0.0):
+        raise ParameterError(
+            "closure='non-gaussian' is for the paper's undamped tire; with tire_damping > 0 "
+            "use closure='gaussian'"
+        )
 
 
 def _evaluate(flat, classes, spring, model, convention, cutoff, tol, max_iter, nodes, history,
@@ -319,6 +326,7 @@ def _rms_columns(flat, sol, ok, shape, intensity, a, filtered, spectrum=None):
         if spectrum is None:
             got = response_rms(m1[sel], m2[sel], kt[sel], k[sel], lam[sel], intensity[sel],
                                a[sel], g[sel], filtered=filtered)  # fmt: skip
+            got = _damped_rms(flat, sel, got, k, lam, intensity, a)
         else:
             got = tabulated_rms(m1[sel], m2[sel], kt[sel], k[sel], lam[sel], g[sel], spectrum)
         for name in RMS_NAMES:
@@ -335,6 +343,31 @@ def _asymmetry(flat, sol, table):
     else:
         rc = rr = flat["hydraulic_damping"]
     return damper_asymmetry(rc, rr, sol.velocity_std, table)
+
+
+def _damped_rms(flat, sel, got, k, lam, intensity, a):
+    """The RMS of the solved designs whose tire is damped, by Lyapunov (the rest as given)."""
+    ct = flat.get("tire_damping")
+    if ct is None or not np.any(ct[sel] > 0.0):
+        return got
+    rows = np.flatnonzero(ct[sel] > 0.0)
+    ii = sel[rows]
+    var = damped_tire_variances(
+        flat["unsprung_mass"][ii],
+        flat["sprung_mass"][ii],
+        flat["tire_stiffness"][ii],
+        ct[ii],
+        k[ii],
+        lam[ii],
+        intensity[ii],
+        a[ii],
+        flat["gravity"][ii],
+        weighted=True,
+    )
+    got = {name: np.array(v, dtype=float, copy=True) for name, v in got.items()}
+    for name, v in var.items():
+        got[name][rows] = np.sqrt(v)
+    return got
 
 
 def _validity_flags(flat, sol, cols, spring, strut, table=None):

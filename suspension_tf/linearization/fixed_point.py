@@ -32,6 +32,7 @@ from ..errors import (
     UnstableSystemError,
 )
 from ..linear.closed_forms import deflection_variances, white_road_damping
+from ..linear.damped_tire import damped_tire_variances
 from ..linear.quadrature import tabulated_deflection_variances
 from ..model.strut import StrutArrays
 from .elements import force_elements
@@ -78,6 +79,7 @@ class Problem:
     spring_kind: str = "taylor"
     nodes: int = 20
     spectrum: tuple | None = None
+    tire_damping: np.ndarray | None = None  # ct, N·s/m; None: the paper's undamped tire
 
     @property
     def n(self) -> int:
@@ -161,6 +163,8 @@ class _Evaluation:
             var_z, var_v = deflection_variances(
                 p.m1[idx], p.m2[idx], p.kt[idx], k, lam, p.intensity[idx], p.cutoff[idx]
             )
+            if p.tire_damping is not None:  # damped tires: Lyapunov, row by row
+                var_z, var_v = _damped(p, idx, k, lam, var_z, var_v)
         else:  # a tabulated (measured) road spectrum: quadrature over frequency
             var_z, var_v = tabulated_deflection_variances(
                 p.m1[idx], p.m2[idx], p.kt[idx], k, lam, p.spectrum
@@ -272,6 +276,20 @@ def solve(problem: Problem, *, tol: float, max_iter: int, history: bool = False)
             continue
         nw.backtrack(act, _newton_step(nw.f[act], jac))
     return nw.solution(tol, max_iter)
+
+
+def _damped(p, idx, k, lam, var_z, var_v):
+    """The deflection variances of the designs whose tire is damped, by Lyapunov."""
+    ct = p.tire_damping[idx]
+    rows = np.flatnonzero(ct > 0.0)
+    if rows.size == 0:
+        return var_z, var_v
+    ii = idx[rows]
+    got = damped_tire_variances(p.m1[ii], p.m2[ii], p.kt[ii], ct[rows], k[rows], lam[rows],
+                                p.intensity[ii], p.cutoff[ii], p.gravity[ii])  # fmt: skip
+    var_z, var_v = var_z.copy(), var_v.copy()
+    var_z[rows], var_v[rows] = got["suspension_deflection"], got["suspension_velocity"]
+    return var_z, var_v
 
 
 class _Newton:
@@ -481,7 +499,13 @@ def build_problem(params: dict, intensity, cutoff, spring: str, nodes: int = 20,
         spring_kind=spring,
         nodes=nodes,
         spectrum=spectrum,
+        tire_damping=_tire_damping(params),
     )
+
+
+def _tire_damping(params):
+    ct = params.get("tire_damping")
+    return None if ct is None or not np.any(ct > 0.0) else np.asarray(ct, dtype=float)
 
 
 def _table_start(r, ff, kt, intensity, damper):

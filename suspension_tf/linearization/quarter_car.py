@@ -367,7 +367,7 @@ def _result(s, road, spring, closure, stroke, row, history, found):
     m, sz = row["mean_deflection"], row["deflection_std"]
     car = QuarterCar(sprung_mass=s.sprung_mass, unsprung_mass=s.unsprung_mass,
                      tire_stiffness=s.tire_stiffness, stiffness=k, damping=lam,
-                     gravity=s.gravity)  # fmt: skip
+                     gravity=s.gravity, tire_damping=s.tire_damping)  # fmt: skip
     tail = 0.5 * math.erfc(min((s.gas_limit_deflection - m) / (sz * math.sqrt(2.0)), 1e300))
     optional = ("bump_stop_rate", "stroke_exceedance_probability", "damper_mean_force",
                 "asymmetry_mean_shift", "bump_stop_contact_fraction", "compression_stop_fraction",

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from ..errors import ParameterError, check_positive
+from ..errors import ParameterError, check_nonnegative, check_positive
 from .damper_table import DamperTable
 from .strut import Strut, orifice_coefficient
 
@@ -65,6 +65,9 @@ class HydropneumaticSuspension:
         ``kb (z2 + se)`` below -se.
     bump_stop_stiffness : float, optional
         Stop stiffness kb, N/m (> 0 when a clearance is given).
+    tire_damping : float, optional
+        Tire damping ct, N·s/m (0, the default: the paper's tire): the tire force is
+        ``kt z1 + ct ż1``. The relative dynamic load stays the elastic part ``kt z1``.
 
     Examples
     --------
@@ -88,6 +91,7 @@ class HydropneumaticSuspension:
     bump_stop_compression: float | None = None
     bump_stop_extension: float | None = None
     bump_stop_stiffness: float = 0.0
+    tire_damping: float = 0.0
 
     strut: Strut = field(init=False, repr=False, compare=False)
     """The strut alone, built from this car's strut fields (its static load is ``m2 g``)."""
@@ -99,6 +103,9 @@ class HydropneumaticSuspension:
             ("tire_stiffness", "N/m"),
         ):
             object.__setattr__(self, name, check_positive(name, getattr(self, name), unit))
+        object.__setattr__(
+            self, "tire_damping", check_nonnegative("tire_damping", self.tire_damping, "N·s/m")
+        )
         strut = Strut(**{f: getattr(self, f) for f in _STRUT_FIELDS})
         object.__setattr__(self, "gravity", check_positive("gravity", self.gravity, "m/s²"))
         for f in _STRUT_FIELDS:  # the strut's validated values (floats) stand for the inputs

@@ -35,7 +35,8 @@ HAVE_NUMBA = numba is not None
  P_REBOUND, P_STOP_C, P_STOP_E, P_STOP_K, P_TABLE, P_FORCE_BIN) = range(16)  # fmt: skip
 N_P = 16
 SPRING_LINEAR, SPRING_TAYLOR, SPRING_GAS = 0.0, 1.0, 2.0
-# Layout of q: m1, m2, kt, phi, road step std, dt, load normaliser kt/((m1+m2) g), stroke S
+# Layout of q: m1, m2, kt, phi, road step std, dt, load normaliser kt/((m1+m2) g), stroke S,
+# tire damping ct
 N_OUT = 5  # body_acceleration, suspension_deflection, suspension_velocity, tire_deflection, load
 # Layout of acc: sums (5), sums of squares (5), count, then event counts of the recorded
 # samples: up-crossings of +S, down-crossings of -S, samples beyond ±S, samples with the
@@ -226,9 +227,14 @@ if HAVE_NUMBA:
         row[9] = road_velocity
 
     @njit(inline="always")
-    def _heun(zr, zr1, zu, zs, vu, vs, f1, m1, m2, kt, dt, p, tv, tf):
-        """One Heun step of the wheel and body: (zu, zs, vu, vs, the force at the predictor)."""
-        a1u = (kt * (zr - zu) - f1) / m1
+    def _heun(zr, zr1, zu, zs, vu, vs, f1, m1, m2, kt, ct, dt, p, tv, tf):
+        """One Heun step of the wheel and body: (zu, zs, vu, vs, the force at the predictor).
+
+        A damped tire adds ct (żr - żu), with żr = (zr1 - zr)/dt over the step: the step's
+        impulse ct Δzr is then exact for any road, white road velocity included.
+        """
+        vr = (zr1 - zr) / dt
+        a1u = (kt * (zr - zu) + ct * (vr - vu) - f1) / m1
         a1s = f1 / m2
         zu2 = zu + dt * vu
         zs2 = zs + dt * vs
@@ -237,7 +243,7 @@ if HAVE_NUMBA:
         f2 = _force(zu2 - zs2, vu2 - vs2, p, tv, tf)
         if f2 == np.inf:
             return zu, zs, vu, vs, f2
-        a2u = (kt * (zr1 - zu2) - f2) / m1
+        a2u = (kt * (zr1 - zu2) + ct * (vr - vu2) - f2) / m1
         a2s = f2 / m2
         zu += 0.5 * dt * (vu + vu2)
         zs += 0.5 * dt * (vs + vs2)
@@ -263,7 +269,7 @@ if HAVE_NUMBA:
         """
         n_runs = x.shape[0]
         m1, m2, kt, phi, road_std, dt, load = q[0], q[1], q[2], q[3], q[4], q[5], q[6]
-        stroke = q[7]
+        stroke, ct = q[7], q[8]
         n_sub = weights.shape[0]
         n_hist = hist.shape[0]
         bin_width = p[P_FORCE_BIN]
@@ -304,7 +310,8 @@ if HAVE_NUMBA:
                         _history(hist[h], gk * dt, y0, z2, v2, y3, load, zr, zu, zs,
                                  (zr1 - zr) / dt)  # fmt: skip
                 z2_prev = z2
-                zu, zs, vu, vs, f2 = _heun(zr, zr1, zu, zs, vu, vs, f1, m1, m2, kt, dt, p, tv, tf)
+                zu, zs, vu, vs, f2 = _heun(zr, zr1, zu, zs, vu, vs, f1, m1, m2, kt, ct, dt, p, tv,
+                                           tf)  # fmt: skip
                 if f2 == np.inf:
                     status[i, 0] = STATUS_GAS_LIMIT
                     status[i, 1] = start + k

@@ -123,7 +123,7 @@ def _time_step_limits(system, road):
         k = system.linear_stiffness + system.bump_stop_stiffness
         c = 2.0 * r_max * vscale + slope
     omega = math.sqrt((kt + k) / m1)
-    rate = c * (1.0 / m1 + 1.0 / m2)
+    rate = c * (1.0 / m1 + 1.0 / m2) + getattr(system, "tire_damping", 0.0) / m1
     return 0.2 / omega, (1.0 / rate if rate > 0 else math.inf), omega, vscale
 
 
@@ -204,7 +204,8 @@ def _spec(system, road, spring, dt, duration, transient, substeps=1, stroke=None
                 f"cannot resolve the car's motion on top of that; use a cutoff of at least "
                 f"{road.cutoff * (initial / _MAX_ROAD_STD) ** 2:.3g} cycles/m, or the white model"
             )
-    q = (m1, m2, kt, phi, s, dt, kt / ((m1 + m2) * g), math.inf if stroke is None else stroke)
+    q = (m1, m2, kt, phi, s, dt, kt / ((m1 + m2) * g), math.inf if stroke is None else stroke,
+         float(getattr(system, "tire_damping", 0.0)))  # fmt: skip
     tv, tf = (0.0, 1.0), (0.0, 0.0)
     if isinstance(system, HydropneumaticSuspension) and system.damper_table is not None:
         tv, tf = system.damper_table.velocity, system.damper_table.force
