@@ -167,108 +167,150 @@ def table_outside(table, velocity_std):
     return ndtr(lo / sv) + ndtr(-hi / sv)
 
 
+def _friction_holds_load(v):
+    return (
+        f"the Coulomb friction Ff = {v['friction_force']:.4g} N is at or above the "
+        f"static load m2 g = {v['sprung_mass'] * v['gravity']:.4g} N: the strut sticks "
+        f"for long spells, which the Gaussian equivalent sqrt(2/pi) Ff/sigma (sliding "
+        f"friction) does not describe; expect the Monte Carlo to disagree"
+    )
+
+
+def _tire_lift_off(v):
+    return (
+        f"the relative dynamic tire load has RMS {v['relative_dynamic_load']:.3g}: the "
+        f"tire would leave the road {100 * v['lift_off_probability']:.3g} % of the time "
+        f"(P(load < -1) > {100 * THRESHOLDS['tire-lift-off']:g} %), which the linear "
+        f"tire of the model cannot do"
+    )
+
+
+def _gas_volume_limit(v):
+    return (
+        f"|m_z2| + 3 sigma_z2 = {abs(v['mean_deflection']) + 3 * v['deflection_std']:.4g}"
+        f" m is more than half the gas-volume limit V0/A = {v['gas_limit']:.4g} m: the "
+        f"gas spring is strongly nonlinear over the strokes"
+    )
+
+
+def _taylor_limit(v):
+    return (
+        f"the deflection std {v['deflection_std']:.4g} m is more than half the Taylor "
+        f"limit k1/(2 k2) = {v['taylor_limit']:.4g} m: the two-term series is no longer "
+        f"close to the gas law; use spring='gaussian'"
+    )
+
+
+def _damping_ratio(v):
+    lo, hi = THRESHOLDS["damping-ratio"]
+    return (
+        f"the equivalent damping ratio xi_e = {v['damping_ratio']:.4g} is far outside "
+        f"what a vehicle suspension has ({lo:g} to {hi:g}); check the damping, masses "
+        f"and stiffnesses"
+    )
+
+
+def _closure_extrapolated(v):
+    return (
+        "the design's features (damper relaxation against velocity frequency, friction "
+        "share, spring asymmetry) lie outside the box the non-Gaussian closure was "
+        "fitted to (docs/make_closure_fit.py): its shape factors are extrapolated"
+    )
+
+
+def _bump_stop_contact(v):
+    return (
+        f"the strut is on a bump stop {100 * v['bump_stop_contact_fraction']:.3g} % of "
+        f"the time (more than {100 * THRESHOLDS['bump-stop-contact']:g} %): the Gaussian "
+        "equivalent of the stops smooths a kink the response keeps hitting; check the "
+        "accuracy against Monte Carlo (simulate; docs/validation.md)"
+    )
+
+
+def _damping_asymmetry(v):
+    return (
+        f"the damper is asymmetric by {v['damping_asymmetry']:.3g}x (its force at "
+        f"+/- the velocity std {v['velocity_std']:.3g} m/s, orifice and table): the "
+        "Gaussian mean damper force overstates the mean-deflection shift, and the "
+        "deflection error grows with the ratio (measured from 2x on: docs/validation.md)"
+    )
+
+
+def _stroke_exceeded(v):
+    return (
+        f"the deflection is beyond the stroke {v['stroke']:.4g} m "
+        f"{100 * v['stroke_exceedance_probability']:.3g} % of the time (more than "
+        f"{100 * THRESHOLDS['stroke-exceeded']:g} %): the strut would live on its stops, "
+        "which the model without bump stops does not have; give the stops "
+        "(bump_stop_compression, bump_stop_extension, bump_stop_stiffness)"
+    )
+
+
+def _table_extrapolated(v):
+    return (
+        f"the deflection velocity (std {v['velocity_std']:.3g} m/s) lies outside the "
+        f"damper table's {v['table_low']:.4g} to {v['table_high']:.4g} m/s "
+        f"{100 * v['table_outside_fraction']:.3g} % of the time: the table's end slopes "
+        "are extrapolated there; measure the damper at higher velocities"
+    )
+
+
+def _implausible_tire_deflection(v):
+    return (
+        f"the static tire deflection (m1 + m2) g / kt = "
+        f"{v['static_tire_deflection']:.4g} m is implausible for a tire (more than "
+        f"{THRESHOLDS['implausible-tire-deflection']:g} m): check tire_stiffness "
+        f"({v['tire_stiffness']:.4g} N/m) and the masses"
+    )
+
+
+def _implausible_gas_pressure(v):
+    return (
+        f"the static gas pressure m2 g / A = {v['gas_pressure'] / 1e6:.4g} MPa is "
+        f"implausible for a hydropneumatic strut (more than "
+        f"{THRESHOLDS['implausible-gas-pressure'] / 1e6:g} MPa): check piston_area "
+        f"({v['piston_area']:.4g} m^2) and sprung_mass"
+    )
+
+
+def _implausible_speed(v):
+    return (
+        f"the speed {v['speed']:.4g} m/s is implausible for a road vehicle (more than "
+        f"{THRESHOLDS['implausible-speed']:g} m/s, "
+        f"{3.6 * THRESHOLDS['implausible-speed']:g} km/h): check speed"
+    )
+
+
+def _body_acceleration(v):
+    return (
+        f"the RMS body acceleration {v['body_acceleration']:.4g} m/s^2 is beyond "
+        f"{THRESHOLDS['body-acceleration']:g} m/s^2 (about 1 g), physically implausible "
+        f"for a body on a road; check the inputs"
+    )
+
+
+_TEXTS = {
+    "friction-holds-load": _friction_holds_load,
+    "tire-lift-off": _tire_lift_off,
+    "gas-volume-limit": _gas_volume_limit,
+    "taylor-limit": _taylor_limit,
+    "damping-ratio": _damping_ratio,
+    "closure-extrapolated": _closure_extrapolated,
+    "bump-stop-contact": _bump_stop_contact,
+    "damping-asymmetry": _damping_asymmetry,
+    "stroke-exceeded": _stroke_exceeded,
+    "table-extrapolated": _table_extrapolated,
+    "implausible-tire-deflection": _implausible_tire_deflection,
+    "implausible-gas-pressure": _implausible_gas_pressure,
+    "implausible-speed": _implausible_speed,
+    "body-acceleration": _body_acceleration,
+}
+"""The sentence of each validity code, from the design's values (SI units)."""
+
+
 def messages(codes, v: dict) -> list[ValidityWarning]:
     """The warnings of one design: ``codes`` it fails, ``v`` its scalar values (SI)."""
-    out = []
-    for code in codes:
-        if code == "friction-holds-load":
-            text = (
-                f"the Coulomb friction Ff = {v['friction_force']:.4g} N is at or above the "
-                f"static load m2 g = {v['sprung_mass'] * v['gravity']:.4g} N: the strut sticks "
-                f"for long spells, which the Gaussian equivalent sqrt(2/pi) Ff/sigma (sliding "
-                f"friction) does not describe; expect the Monte Carlo to disagree"
-            )
-        elif code == "tire-lift-off":
-            text = (
-                f"the relative dynamic tire load has RMS {v['relative_dynamic_load']:.3g}: the "
-                f"tire would leave the road {100 * v['lift_off_probability']:.3g} % of the time "
-                f"(P(load < -1) > {100 * THRESHOLDS['tire-lift-off']:g} %), which the linear "
-                f"tire of the model cannot do"
-            )
-        elif code == "gas-volume-limit":
-            text = (
-                f"|m_z2| + 3 sigma_z2 = {abs(v['mean_deflection']) + 3 * v['deflection_std']:.4g}"
-                f" m is more than half the gas-volume limit V0/A = {v['gas_limit']:.4g} m: the "
-                f"gas spring is strongly nonlinear over the strokes"
-            )
-        elif code == "taylor-limit":
-            text = (
-                f"the deflection std {v['deflection_std']:.4g} m is more than half the Taylor "
-                f"limit k1/(2 k2) = {v['taylor_limit']:.4g} m: the two-term series is no longer "
-                f"close to the gas law; use spring='gaussian'"
-            )
-        elif code == "damping-ratio":
-            lo, hi = THRESHOLDS["damping-ratio"]
-            text = (
-                f"the equivalent damping ratio xi_e = {v['damping_ratio']:.4g} is far outside "
-                f"what a vehicle suspension has ({lo:g} to {hi:g}); check the damping, masses "
-                f"and stiffnesses"
-            )
-        elif code == "closure-extrapolated":
-            text = (
-                "the design's features (damper relaxation against velocity frequency, friction "
-                "share, spring asymmetry) lie outside the box the non-Gaussian closure was "
-                "fitted to (docs/make_closure_fit.py): its shape factors are extrapolated"
-            )
-        elif code == "bump-stop-contact":
-            text = (
-                f"the strut is on a bump stop {100 * v['bump_stop_contact_fraction']:.3g} % of "
-                f"the time (more than {100 * THRESHOLDS['bump-stop-contact']:g} %): the Gaussian "
-                "equivalent of the stops smooths a kink the response keeps hitting; check the "
-                "accuracy against Monte Carlo (simulate; docs/validation.md)"
-            )
-        elif code == "damping-asymmetry":
-            text = (
-                f"the damper is asymmetric by {v['damping_asymmetry']:.3g}x (its force at "
-                f"+/- the velocity std {v['velocity_std']:.3g} m/s, orifice and table): the "
-                "Gaussian mean damper force overstates the mean-deflection shift, and the "
-                "deflection error grows with the ratio (measured from 2x on: docs/validation.md)"
-            )
-        elif code == "stroke-exceeded":
-            text = (
-                f"the deflection is beyond the stroke {v['stroke']:.4g} m "
-                f"{100 * v['stroke_exceedance_probability']:.3g} % of the time (more than "
-                f"{100 * THRESHOLDS['stroke-exceeded']:g} %): the strut would live on its stops, "
-                "which the model without bump stops does not have; give the stops "
-                "(bump_stop_compression, bump_stop_extension, bump_stop_stiffness)"
-            )
-        elif code == "table-extrapolated":
-            text = (
-                f"the deflection velocity (std {v['velocity_std']:.3g} m/s) lies outside the "
-                f"damper table's {v['table_low']:.4g} to {v['table_high']:.4g} m/s "
-                f"{100 * v['table_outside_fraction']:.3g} % of the time: the table's end slopes "
-                "are extrapolated there; measure the damper at higher velocities"
-            )
-        elif code == "implausible-tire-deflection":
-            text = (
-                f"the static tire deflection (m1 + m2) g / kt = "
-                f"{v['static_tire_deflection']:.4g} m is implausible for a tire (more than "
-                f"{THRESHOLDS['implausible-tire-deflection']:g} m): check tire_stiffness "
-                f"({v['tire_stiffness']:.4g} N/m) and the masses"
-            )
-        elif code == "implausible-gas-pressure":
-            text = (
-                f"the static gas pressure m2 g / A = {v['gas_pressure'] / 1e6:.4g} MPa is "
-                f"implausible for a hydropneumatic strut (more than "
-                f"{THRESHOLDS['implausible-gas-pressure'] / 1e6:g} MPa): check piston_area "
-                f"({v['piston_area']:.4g} m^2) and sprung_mass"
-            )
-        elif code == "implausible-speed":
-            text = (
-                f"the speed {v['speed']:.4g} m/s is implausible for a road vehicle (more than "
-                f"{THRESHOLDS['implausible-speed']:g} m/s, "
-                f"{3.6 * THRESHOLDS['implausible-speed']:g} km/h): check speed"
-            )
-        elif code == "body-acceleration":
-            text = (
-                f"the RMS body acceleration {v['body_acceleration']:.4g} m/s^2 is beyond "
-                f"{THRESHOLDS['body-acceleration']:g} m/s^2 (about 1 g), physically implausible "
-                f"for a body on a road; check the inputs"
-            )
-        else:  # pragma: no cover - codes come from check()
-            raise KeyError(code)
-        out.append(ValidityWarning(code, text))
-    return out
+    return [ValidityWarning(code, _TEXTS[code](v)) for code in codes]
 
 
 DOCUMENTED_ACCURACY = {
