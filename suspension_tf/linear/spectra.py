@@ -498,15 +498,8 @@ def batch_rms(
     with np.errstate(all="ignore"):
         out = {n: np.sqrt(v) for n, v in car_variances(m1, m2, kt, k, lam, w, a, g).items()}
     for name, v in out.items():
-        bad = np.flatnonzero(~np.isfinite(v))
-        if bad.size:
-            i = np.unravel_index(bad[0], m1.shape)
-            raise UnstableSystemError(
-                f"the {name} RMS is not finite in double precision for {bad.size} car(s), "
-                f"first at index {tuple(int(j) for j in i)} (m2 = {m2[i]:.4g} kg, m1 = "
-                f"{m1[i]:.4g} kg, kt = {kt[i]:.4g} N/m, k = {k[i]:.4g} N/m, lambda = "
-                f"{lam[i]:.4g} N*s/m): parameters too far outside physical ranges"
-            )
+        _refuse_nonfinite(v, (m1, m2, kt, k, lam), f"the {name} RMS is not finite",
+                          "parameters too far outside physical ranges")  # fmt: skip
     if weighted:
         out["weighted_body_acceleration"] = _batch_weighted(road, m1, m2, kt, k, lam)
     return out
@@ -543,16 +536,26 @@ def _batch_weighted(road, m1, m2, kt, k, lam):
     flat = [x.ravel() for x in (m1, m2, kt, k, lam)]
     with np.errstate(all="ignore"):
         var = weighted_acceleration_variance(*flat, w, a, filtered=road.model == "filtered")
-    bad = np.flatnonzero(~np.isfinite(var))
+    _refuse_nonfinite(
+        var.reshape(m1.shape),
+        (m1, m2, kt, k, lam),
+        "the Wk-weighted acceleration is not computable",
+        "its frequencies lie decades away from the weighting's 0.4-100 Hz",
+    )
+    return np.sqrt(var).reshape(m1.shape)
+
+
+def _refuse_nonfinite(values, cars, what, why):
+    """An UnstableSystemError naming the first car (m1, m2, kt, k, λ) whose value is not finite."""
+    bad = np.flatnonzero(~np.isfinite(values))
     if bad.size:
+        m1, m2, kt, k, lam = cars
         i = np.unravel_index(bad[0], m1.shape)
         raise UnstableSystemError(
-            f"the Wk-weighted acceleration is not computable in double precision for "
-            f"{bad.size} car(s), first at index {tuple(int(j) for j in i)} (m2 = "
-            f"{m2[i]:.4g} kg, m1 = {m1[i]:.4g} kg, kt = {kt[i]:.4g} N/m): its frequencies lie "
-            f"decades away from the weighting's 0.4-100 Hz"
+            f"{what} in double precision for {bad.size} car(s), first at index "
+            f"{tuple(int(j) for j in i)} (m2 = {m2[i]:.4g} kg, m1 = {m1[i]:.4g} kg, kt = "
+            f"{kt[i]:.4g} N/m, k = {k[i]:.4g} N/m, lambda = {lam[i]:.4g} N*s/m): {why}"
         )
-    return np.sqrt(var).reshape(m1.shape)
 
 
 def _no_tire_damping(car, what):
