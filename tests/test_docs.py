@@ -175,3 +175,31 @@ def test_notebooks_silence_no_warning_wholesale_and_read_no_outside_file():
             assert "../" not in text, f"{path.name} reads outside notebooks/"
             if 'simplefilter("ignore"' in text:
                 assert "catch_warnings" in text, f"{path.name} silences warnings for good"
+
+
+def test_notebook_cells_have_deterministic_ids_and_say_their_units():
+    """Regenerating the notebooks changes nothing (ids from name and place); notebook 01 prints
+    units with its RMS values, notebook 05 no title promising arrows it does not draw and its
+    speed in km/h too."""
+    sys.path.insert(0, str(ROOT / "docs"))
+    import make_notebooks
+
+    for name in make_notebooks.NOTEBOOKS:
+        nb = json.loads((ROOT / "notebooks" / f"{name}.ipynb").read_text(encoding="utf-8"))
+        assert [c["id"] for c in nb["cells"]] == [f"{name[:2]}-{i:03d}"
+                                                  for i in range(len(nb["cells"]))]  # fmt: skip
+    first = "".join(
+        "".join(c["source"])
+        for c in json.loads(
+            (ROOT / "notebooks" / "01_quickstart.ipynb").read_text(encoding="utf-8")
+        )["cells"]
+    )
+    assert "{value:.4g} {units[name]}" in first
+    design = "".join(
+        "".join(c["source"])
+        for c in json.loads(
+            (ROOT / "notebooks" / "05_design_study.ipynb").read_text(encoding="utf-8")
+        )["cells"]
+    )
+    assert "arrows of R increase" not in design and "sweep_tradeoff_plot" in design
+    assert "km/h" in design
