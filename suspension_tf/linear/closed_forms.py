@@ -136,6 +136,13 @@ def white_road_damping(hydraulic_damping, friction_force, tire_stiffness, intens
     _require("friction_force", friction_force, "N", low="nonnegative")
     _require("tire_stiffness", tire_stiffness, "N/m")
     _require("intensity", intensity, "m^2/s")
+    return white_road_damping_unchecked(
+        hydraulic_damping, friction_force, tire_stiffness, intensity
+    )
+
+
+def white_road_damping_unchecked(hydraulic_damping, friction_force, tire_stiffness, intensity):
+    """:func:`white_road_damping` without the argument checks (the engine's inner loop)."""
     c = np.sqrt(np.multiply(intensity, tire_stiffness) / 2.0)
     alpha = SQRT_8_OVER_PI * np.asarray(hydraulic_damping, dtype=float) * c
     beta = SQRT_2_OVER_PI * np.asarray(friction_force, dtype=float) / c
@@ -252,6 +259,11 @@ def car_variances(m1, m2, kt, k, lam, intensity, cutoff, gravity):
     ):
         _require(name, value, unit)
     _require("cutoff", cutoff, "rad/s", low="nonnegative")
+    return car_variances_unchecked(m1, m2, kt, k, lam, intensity, cutoff, gravity)
+
+
+def car_variances_unchecked(m1, m2, kt, k, lam, intensity, cutoff, gravity):
+    """:func:`car_variances` without the argument checks (the engine's inner loop)."""
     if np.ndim(cutoff) == 0 and cutoff == 0.0:
         return _white_car_variances(m1, m2, kt, k, lam, intensity, gravity)
     a = cutoff

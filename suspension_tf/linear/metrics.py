@@ -20,7 +20,7 @@ import math
 import numpy as np
 from scipy.special import ndtr
 
-from .closed_forms import car_variances
+from .closed_forms import car_variances_unchecked
 from .weighting import weighted_variance
 
 __all__ = [
@@ -97,7 +97,7 @@ def response_rms(m1, m2, kt, k, lam, intensity, cutoff, gravity, filtered=True, 
     >>> sorted(r) == sorted(RMS_NAMES)
     True
     """
-    var = car_variances(m1, m2, kt, k, lam, intensity, cutoff, gravity)
+    var = car_variances_unchecked(m1, m2, kt, k, lam, intensity, cutoff, gravity)
     out = {name: np.atleast_1d(np.sqrt(v)) for name, v in var.items()}
     if weighted:
         out["weighted_body_acceleration"] = np.sqrt(

@@ -27,7 +27,7 @@ import scipy.linalg
 
 from ..errors import ParameterError, UnstableSystemError
 from ..model.suspension import STANDARD_GRAVITY
-from .closed_forms import car_variances
+from .closed_forms import car_variances_unchecked
 from .james import james_integral
 from .metrics import weighted_acceleration_variance
 from .transfer import RESPONSES, transfer_polynomials
@@ -496,7 +496,8 @@ def batch_rms(
         raise ParameterError("the car parameter arrays do not broadcast together") from None
     w, a = road.velocity_intensity, road.cutoff_angular_frequency
     with np.errstate(all="ignore"):
-        out = {n: np.sqrt(v) for n, v in car_variances(m1, m2, kt, k, lam, w, a, g).items()}
+        var = car_variances_unchecked(m1, m2, kt, k, lam, w, a, g)  # the arrays are checked
+        out = {n: np.sqrt(v) for n, v in var.items()}
     for name, v in out.items():
         _refuse_nonfinite(v, (m1, m2, kt, k, lam), f"the {name} RMS is not finite",
                           "parameters too far outside physical ranges")  # fmt: skip

@@ -31,7 +31,7 @@ from ..errors import (
     NoRealSolutionError,
     UnstableSystemError,
 )
-from ..linear.closed_forms import deflection_variances, white_road_damping
+from ..linear.closed_forms import deflection_variances, white_road_damping_unchecked
 from ..linear.damped_tire import damped_tire_variances
 from ..linear.quadrature import tabulated_deflection_variances
 from ..model.strut import StrutArrays
@@ -446,7 +446,7 @@ def _newton_step(fa, jac):
 def start_damping(hydraulic_damping, friction_force, tire_stiffness, intensity):
     """Starting λ: the white-road closed form (exact there, close on a filtered road)."""
     return np.atleast_1d(
-        white_road_damping(hydraulic_damping, friction_force, tire_stiffness, intensity)
+        white_road_damping_unchecked(hydraulic_damping, friction_force, tire_stiffness, intensity)
     )
 
 
