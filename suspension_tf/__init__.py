@@ -36,6 +36,7 @@ from .linearization.quarter_car import LinearizationResult, linearize
 from .model.damper_table import DamperTable
 from .model.strut import Strut
 from .model.suspension import STANDARD_GRAVITY, HydropneumaticSuspension
+from .model.vehicle import Axle, Vehicle
 from .road.iri import iri
 from .road.iso8608 import REFERENCE_SPATIAL_FREQUENCY, ROAD_CLASSES, ISO8608Road
 from .road.measured import MeasuredRoad
@@ -48,6 +49,7 @@ __all__ = [
     "RESPONSES",
     "ROAD_CLASSES",
     "STANDARD_GRAVITY",
+    "Axle",
     "BatchResult",
     "ConvergenceError",
     "Covariance",
@@ -69,6 +71,7 @@ __all__ = [
     "SuspensionTFError",
     "SuspensionTFWarning",
     "UnstableSystemError",
+    "Vehicle",
     "batch_rms",
     "car_variances",
     "covar",

@@ -21,13 +21,13 @@ LAYERS = {
 # every name users import today, where they import it (a contract: notebooks, README, users)
 PUBLIC = {
     "suspension_tf": [
-        "REFERENCE_SPATIAL_FREQUENCY", "RESPONSES", "ROAD_CLASSES", "STANDARD_GRAVITY",
+        "REFERENCE_SPATIAL_FREQUENCY", "RESPONSES", "ROAD_CLASSES", "STANDARD_GRAVITY", "Axle",
         "BatchResult", "ConvergenceError", "Covariance", "DamperTable", "DimensionlessParameters",
         "GasVolumeExhaustedError", "HydropneumaticSuspension", "ISO8608Road",
         "LinearizationError", "LinearizationResult", "MeasuredRoad", "MissingDependencyError",
         "NoRealSolutionError", "ParameterError", "QuarterCar", "ResponseSpectra", "RoadProfile",
         "Strut",
-        "SuspensionTFError", "SuspensionTFWarning", "UnstableSystemError", "batch_rms",
+        "SuspensionTFError", "SuspensionTFWarning", "UnstableSystemError", "Vehicle", "batch_rms",
         "car_variances", "covar", "iri", "james_integral", "linearize", "linearize_batch",
         "output_covariance", "response_psd", "rms_james", "rms_lyapunov", "rms_quadrature",
         "sweep", "transfer_polynomials", "weighted_rms", "white_road_damping",

@@ -39,6 +39,7 @@ from ..errors import ParameterError, SuspensionTFWarning, check_positive
 from ..linear.metrics import RMS_NAMES
 from ..linear.quarter_car import QuarterCar
 from ..model.suspension import HydropneumaticSuspension
+from ..model.vehicle import Vehicle
 from ..road.iso8608 import ISO8608Road
 from ..road.measured import MeasuredRoad
 from .closure import check_closure, default_spring
@@ -287,6 +288,11 @@ def linearize(
     >>> round(res.rms["weighted_body_acceleration"], 2)  # ISO 2631-1 Wk, m/s²
     0.94
     """
+    if isinstance(suspension, Vehicle):  # every strut of a vehicle at once
+        from .vehicle import linearize_vehicle
+
+        return linearize_vehicle(suspension, road, spring or "taylor", tol=tol,
+                                 max_iter=max_iter, quadrature_nodes=quadrature_nodes)  # fmt: skip
     road, spring, stroke = _checked(suspension, road, spring, tol, max_iter, quadrature_nodes,
                                     stroke, closure)  # fmt: skip
     s = suspension

@@ -1,0 +1,99 @@
+"""Whole vehicles on one track: static loads, the decoupling identity, the exact wheelbase delay."""
+
+import numpy as np
+import pytest
+
+import suspension_tf as st
+from suspension_tf import Axle, ParameterError, Strut, Vehicle
+from suspension_tf.linearization.vehicle import _matrices, _responses, linearize_vehicle
+
+ROAD = st.ISO8608Road("C", speed=20.0)
+M, A, B = 6500.0, 1.8, 2.2
+
+
+def half_car(pitch_inertia=M * A * B, rear_strut=None):
+    strut = Strut.paper()
+    return Vehicle(M, pitch_inertia, [Axle(A, 650.0, 7.8e5, strut),
+                                      Axle(-B, 600.0, 7.0e5, rear_strut or strut)])  # fmt: skip
+
+
+def test_static_loads_follow_the_lever_rule_or_are_given():
+    v = half_car()
+    g = st.STANDARD_GRAVITY
+    assert v.static_loads == pytest.approx((M * g * B / (A + B), M * g * A / (A + B)), rel=1e-15)
+    axles = [Axle(x, 600.0, 7e5, Strut.paper()) for x in (2.0, -1.0, -2.5)]
+    with pytest.raises(ParameterError, match="indeterminate: give axle_loads"):
+        Vehicle(M, 2e4, axles)
+    w = M * g
+    loads = (w * 0.4, w * 0.35, w * 0.25)
+    with pytest.raises(ParameterError, match="no moment about the CG"):
+        Vehicle(M, 2e4, axles, axle_loads=loads)
+    # loads with no moment: 2 L1 - L2 - 2.5 L3 = 0 and L1 + L2 + L3 = w
+    l3 = 0.2 * w
+    l1 = (w - l3 + 2.5 * l3) / 3.0
+    ok = Vehicle(M, 2e4, axles, axle_loads=(l1, w - l1 - l3, l3))
+    assert ok.wheel_names == ("axle1", "axle2", "axle3")
+    with pytest.raises(ParameterError, match="from the front"):
+        Vehicle(
+            M, 2e4, [Axle(-2.0, 600.0, 7e5, Strut.paper()), Axle(1.0, 600.0, 7e5, Strut.paper())]
+        )
+
+
+def test_a_half_car_with_iy_m_a_b_is_two_quarter_cars():
+    """Iy = M a b: the body's front and rear move independently, each a quarter car of mass
+    M b/(a+b) and M a/(a+b), charged for its load: the same fixed point, to 1e-10."""
+    res = st.linearize(half_car(), ROAD)
+    for name, m2, m1, kt in (("front", M * B / (A + B), 650.0, 7.8e5),
+                             ("rear", M * A / (A + B), 600.0, 7.0e5)):  # fmt: skip
+        q = st.linearize(st.HydropneumaticSuspension.from_strut(
+            Strut.paper(), sprung_mass=m2, unsprung_mass=m1, tire_stiffness=kt), ROAD)  # fmt: skip
+        assert res.equivalent_damping[name] == pytest.approx(q.equivalent_damping, rel=1e-10)
+        assert res.equivalent_stiffness[name] == pytest.approx(q.equivalent_stiffness, rel=1e-10)
+        assert res.mean_deflection[name] == pytest.approx(q.mean_deflection, rel=1e-10)
+        for out in ("suspension_deflection", "suspension_velocity", "tire_deflection",
+                    "relative_dynamic_load"):  # fmt: skip
+            assert res.rms[f"{name}.{out}"] == pytest.approx(q.rms[out], rel=1e-10), out
+        assert res.lift_off_probability[name] == pytest.approx(q.lift_off_probability, rel=1e-6)
+
+
+def _frequency_domain(vehicle, lam, k, output_row, road):
+    """∫ |Σ_i H_i(j2πf) e^{-j2πf τ_i}|² G(f) df on a fine grid: the delay in frequency, as an
+    independent route to the same variance."""
+    a, b, _, _ = _matrices(vehicle, lam, k)
+    n = a.shape[0]
+    taus = [(vehicle.axles[0].position - ax.position) / road.speed for ax in vehicle.axles]
+    f = np.concatenate([np.linspace(1e-4, 20.0, 400_001)[:-1], np.geomspace(20.0, 2000.0, 20_001)])
+    total = np.zeros(f.size)
+    chunk = 20_000
+    for lo in range(0, f.size, chunk):
+        fs = f[lo : lo + chunk]
+        s = 2j * np.pi * fs
+        h = np.linalg.solve(
+            s[:, None, None] * np.eye(n)[None] - a[None], b[None].repeat(fs.size, 0)
+        )
+        y = np.einsum("j,fji->fi", output_row, h)
+        total[lo : lo + chunk] = np.abs((y * np.exp(-s[:, None] * np.array(taus))).sum(1)) ** 2
+    integrand = total * road.temporal_psd(f)
+    return float(np.trapezoid(integrand, f))
+
+
+def test_the_exact_delay_equals_the_frequency_domain_integral():
+    """A coupled half car (Iy ≠ M a b), at a fixed equivalent (λ, k): the Lyapunov-and-matrix-
+    exponential covariance against the oscillating frequency integral of the delayed inputs."""
+    v = half_car(pitch_inertia=1.5e4)
+    lam, k = np.array([3.2e4, 2.7e4]), np.array([2.9e5, 2.4e5])
+    var, _ = _responses(v, ROAD, lam, k)
+    _, _, jac, _ = _matrices(v, lam, k)
+    n_q = 4
+    row = np.concatenate([jac[1], np.zeros(n_q)])  # the rear strut's deflection
+    ref = _frequency_domain(v, lam, k, row, ROAD)
+    assert var["rear.suspension_deflection"] == pytest.approx(ref, rel=1e-5)
+
+
+def test_vehicle_errors_name_the_input():
+    with pytest.raises(ParameterError, match="not implemented yet"):
+        Axle(1.0, 600.0, 7e5, Strut.paper(), track_width=2.0)
+    with pytest.raises(ParameterError, match="strut must be a Strut"):
+        Axle(1.0, 600.0, 7e5, "strut")
+    with pytest.raises(ParameterError, match="model='filtered'"):
+        linearize_vehicle(half_car(), st.ISO8608Road("C", model="white"))
