@@ -11,10 +11,11 @@ ROAD = st.ISO8608Road("C", speed=20.0)
 M, A, B = 6500.0, 1.8, 2.2
 
 
-def half_car(pitch_inertia=M * A * B, rear_strut=None):
+def half_car(pitch_inertia=M * A * B, rear_strut=None, points=None):
     strut = Strut.paper()
     return Vehicle(M, pitch_inertia, [Axle(A, 650.0, 7.8e5, strut),
-                                      Axle(-B, 600.0, 7.0e5, rear_strut or strut)])  # fmt: skip
+                                      Axle(-B, 600.0, 7.0e5, rear_strut or strut)],
+                   points=points)  # fmt: skip
 
 
 def test_static_loads_follow_the_lever_rule_or_are_given():
@@ -42,7 +43,7 @@ def test_static_loads_follow_the_lever_rule_or_are_given():
 def test_a_half_car_with_iy_m_a_b_is_two_quarter_cars():
     """Iy = M a b: the body's front and rear move independently, each a quarter car of mass
     M b/(a+b) and M a/(a+b), charged for its load: the same fixed point, to 1e-10."""
-    res = st.linearize(half_car(), ROAD)
+    res = st.linearize(half_car(points={"front": A, "rear": (-B, 0.0)}), ROAD)
     for name, m2, m1, kt in (("front", M * B / (A + B), 650.0, 7.8e5),
                              ("rear", M * A / (A + B), 600.0, 7.0e5)):  # fmt: skip
         q = st.linearize(st.HydropneumaticSuspension.from_strut(
@@ -54,6 +55,10 @@ def test_a_half_car_with_iy_m_a_b_is_two_quarter_cars():
                     "relative_dynamic_load"):  # fmt: skip
             assert res.rms[f"{name}.{out}"] == pytest.approx(q.rms[out], rel=1e-10), out
         assert res.lift_off_probability[name] == pytest.approx(q.lift_off_probability, rel=1e-6)
+        # the body point over the axle moves as the quarter car's body, Wk-weighted too
+        for mine, theirs in (("acceleration", "body_acceleration"),
+                             ("weighted_acceleration", "weighted_body_acceleration")):  # fmt: skip
+            assert res.rms[f"{name}.{mine}"] == pytest.approx(q.rms[theirs], rel=1e-9)
 
 
 def _frequency_domain(vehicle, lam, k, output_row, road):
@@ -95,5 +100,7 @@ def test_vehicle_errors_name_the_input():
         Axle(1.0, 600.0, 7e5, Strut.paper(), track_width=2.0)
     with pytest.raises(ParameterError, match="strut must be a Strut"):
         Axle(1.0, 600.0, 7e5, "strut")
+    with pytest.raises(ParameterError, match="has no roll"):
+        half_car(points={"driver": (2.5, 0.6)})
     with pytest.raises(ParameterError, match="model='filtered'"):
         linearize_vehicle(half_car(), st.ISO8608Road("C", model="white"))

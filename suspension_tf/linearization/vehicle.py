@@ -25,6 +25,7 @@ import numpy as np
 import scipy.linalg
 
 from ..errors import ConvergenceError, ParameterError, UnstableSystemError
+from ..linear.weighting import weighting_matrices
 from ..model.vehicle import Vehicle
 from ..road.iso8608 import ISO8608Road
 from .elements import force_elements
@@ -41,7 +42,9 @@ class VehicleLinearizationResult:
     equivalent_damping, equivalent_stiffness, mean_deflection : dict
         Per wheel name: λ (N·s/m), k (N/m), the mean strut deflection (m).
     rms : dict
-        ``heave_acceleration`` (m/s²), ``pitch_acceleration`` (rad/s²) and per wheel
+        ``heave_acceleration`` (m/s²), ``pitch_acceleration`` (rad/s²), per body point
+        ``<point>.acceleration`` and ``<point>.weighted_acceleration`` (m/s², ISO 2631-1 Wk),
+        and per wheel
         ``<wheel>.suspension_deflection`` (m), ``.suspension_velocity`` (m/s),
         ``.tire_deflection`` (m), ``.relative_dynamic_load`` (1: the dynamic tire force over
         the wheel's static load W_i + m_u g).
@@ -80,9 +83,29 @@ def _matrices(vehicle, lam, k):
     return a, b, jac, inv
 
 
-def _covariance(vehicle, road, lam, k):
-    """Covariance of u = (w_1 … w_N, x) with the delays exact, and the system's matrices."""
-    a, b, jac, inv = _matrices(vehicle, lam, k)
+def _with_weighting(a, b, rows):
+    """The car's state extended by an ISO 2631-1 Wk filter for each acceleration row (the
+    filter is linear and time-invariant, so each partial response gets its own copy)."""
+    if not rows:
+        return a, b
+    aw, bw, _, _ = weighting_matrices("k")
+    n, nw = a.shape[0], aw.shape[0]
+    big_a = np.zeros((n + nw * len(rows), n + nw * len(rows)))
+    big_a[:n, :n] = a
+    for r, row in enumerate(rows):
+        s = slice(n + r * nw, n + (r + 1) * nw)
+        big_a[s, :n] = bw @ row[None, :]
+        big_a[s, s] = aw
+    return big_a, np.vstack([b, np.zeros((nw * len(rows), b.shape[1]))])
+
+
+def _covariance(vehicle, road, lam, k, weighted_rows=()):
+    """Covariance of u = (w_1 … w_N, x) with the delays exact, and the system's matrices.
+
+    ``weighted_rows`` (acceleration rows over the car's state) add a Wk filter each to x.
+    """
+    a0, b0, jac, inv = _matrices(vehicle, lam, k)
+    a, b = _with_weighting(a0, b0, list(weighted_rows))
     n, n_ax = a.shape[0], len(vehicle.axles)
     pole = road.cutoff_angular_frequency
     big = np.zeros((1 + n_ax * n, 1 + n_ax * n))
@@ -120,23 +143,40 @@ def _covariance(vehicle, road, lam, k):
     to_x[:n_ax, :n_ax] = np.eye(n_ax)
     for i in range(n_ax):
         to_x[n_ax:, offsets[n_ax + i] : offsets[n_ax + i + 1]] = np.eye(n)
-    return to_x @ cov @ to_x.T, a, jac, inv
+    return to_x @ cov @ to_x.T, a0, jac, inv
 
 
-def _responses(vehicle, road, lam, k):
-    """Variances of every output of the equivalent vehicle (dict) and each strut's (σz², σv²)."""
-    cov, a, jac, _ = _covariance(vehicle, road, lam, k)
+def _responses(vehicle, road, lam, k, points=False):
+    """Variances of every output of the equivalent vehicle (dict) and each strut's (σz², σv²).
+
+    With ``points``, also each body point's vertical acceleration and its Wk-weighted RMS.
+    """
     n_ax = len(vehicle.axles)
     n_q = 2 + n_ax
+    a0 = _matrices(vehicle, lam, k)[0]
+    point_rows = [a0[n_q] + x * a0[n_q + 1] for x in vehicle.points.values()] if points else []
+    cov, a, jac, _ = _covariance(vehicle, road, lam, k, point_rows)
+    n_w = cov.shape[0] - n_ax - 2 * n_q  # the weighting filters' states, after x
+    pad = np.zeros(n_w)
     rows = {}
     for i in range(n_ax):
-        defl = np.concatenate([np.zeros(n_ax), jac[i], np.zeros(n_q)])
-        vel = np.concatenate([np.zeros(n_ax), np.zeros(n_q), jac[i]])
-        tire = np.zeros(n_ax + 2 * n_q)
+        defl = np.concatenate([np.zeros(n_ax), jac[i], np.zeros(n_q), pad])
+        vel = np.concatenate([np.zeros(n_ax), np.zeros(n_q), jac[i], pad])
+        tire = np.zeros(n_ax + 2 * n_q + n_w)
         tire[i], tire[n_ax + 2 + i] = 1.0, -1.0
         rows[i] = (defl, vel, tire)
-    acc = np.hstack([np.zeros((n_q, n_ax)), a[n_q:, :]])  # q̈ = A[n_q:] x
+    acc = np.hstack([np.zeros((n_q, n_ax)), a[n_q:, :], np.zeros((n_q, n_w))])  # q̈ = A[n_q:] x
     var = {"heave_acceleration": acc[0] @ cov @ acc[0], "pitch_acceleration": acc[1] @ cov @ acc[1]}
+    if points:
+        _, _, cw, dw = weighting_matrices("k")
+        nw = cw.shape[1]
+        for r, (name, x) in enumerate(vehicle.points.items()):
+            row = acc[0] + x * acc[1]
+            var[f"{name}.acceleration"] = row @ cov @ row
+            wrow = float(dw[0, 0]) * row
+            start = n_ax + 2 * n_q + r * nw
+            wrow[start : start + nw] += cw[0]
+            var[f"{name}.weighted_acceleration"] = wrow @ cov @ wrow
     strut = []
     g = vehicle.gravity
     for i, name in enumerate(vehicle.wheel_names):
@@ -241,7 +281,7 @@ def linearize_vehicle(vehicle: Vehicle, road: ISO8608Road | None = None, spring:
             f"steps (relative residual {float(np.max(np.abs(f))):.3g})"
         )
     ex = np.exp(x).reshape(-1, 2)
-    var, _ = _responses(vehicle, road, ex[:, 0], ex[:, 1])
+    var, _ = _responses(vehicle, road, ex[:, 0], ex[:, 1], points=True)
     from scipy.special import ndtr
 
     rms = {key: math.sqrt(v) for key, v in var.items()}

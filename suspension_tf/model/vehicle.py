@@ -64,6 +64,22 @@ class Axle:
             )
 
 
+def _points(points):
+    """{name: x} from {name: x or (x, y)}; one track: y must be 0."""
+    out = {}
+    for name, where in (points or {}).items():
+        xy = (where, 0.0) if isinstance(where, (int, float)) else tuple(where)
+        if len(xy) != 2 or not all(isinstance(c, (int, float)) and math.isfinite(c) for c in xy):
+            raise ParameterError(f"points[{name!r}] must be x or (x, y) in m, got {where!r}")
+        if xy[1] != 0.0:
+            raise ParameterError(
+                f"points[{name!r}]: y = {xy[1]!r} m, but a vehicle on one track has no roll; "
+                "give y = 0 (two tracks are not implemented yet)"
+            )
+        out[str(name)] = float(xy[0])
+    return out
+
+
 @dataclass(frozen=True)
 class Vehicle:
     """A rigid body on axles (one track), each wheel with its strut and tire.
@@ -78,6 +94,9 @@ class Vehicle:
         From the front; at least two, at distinct positions.
     axle_loads : sequence of float, optional
         Static load of each axle's strut, N (needed with three or more axles).
+    points : dict, optional
+        Named body points whose vertical acceleration is an output, ``{"driver": (2.5, 0.0)}``
+        (x, y in m from the CG; one track: y = 0), or x alone.
     gravity : float, optional
         g, m/s².
 
@@ -94,6 +113,7 @@ class Vehicle:
     pitch_inertia: float
     axles: tuple
     axle_loads: tuple | None = None
+    points: dict | None = None
     gravity: float = STANDARD_GRAVITY
     static_loads: tuple = field(init=False, repr=False, compare=False)
 
@@ -112,6 +132,7 @@ class Vehicle:
             )
         object.__setattr__(self, "axles", axles)
         object.__setattr__(self, "static_loads", self._loads(xs))
+        object.__setattr__(self, "points", _points(self.points))
 
     def _loads(self, xs):
         weight = self.body_mass * self.gravity
