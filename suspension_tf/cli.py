@@ -409,6 +409,8 @@ def _analyze(args) -> int:
     from .linearization.quarter_car import linearize
     from .report import analyze_json, analyze_text
 
+    if args.vehicle is not None:
+        return _analyze_vehicle(args)
     _check_plot_folder(args.plots)
     susp, road = _suspension(args), _road(args)
     res = linearize(susp, road, spring=args.spring, stroke=args.stroke, closure=args.closure)
@@ -422,6 +424,29 @@ def _analyze(args) -> int:
         if args.plots:
             print(f"\nplots written to {args.plots}/")
     _emit_warnings(res.warnings)
+    return 0
+
+
+def _analyze_vehicle(args) -> int:
+    from .linearization.vehicle import linearize_vehicle
+    from .model.vehicle_file import read_vehicle
+    from .report import vehicle_json, vehicle_text
+
+    given = [flag for flag, field, _, _ in _SUSPENSION_FLAGS if getattr(args, field) is not None]
+    given += [f"--{n.replace('_', '-')}" for n in ("hydraulic_damping", "orifice_area",
+              "friction", "stroke", "plots") if getattr(args, n, None) is not None]  # fmt: skip
+    if given or args.closure != "gaussian" or args.road_profile is not None:
+        extra = given[0] if given else ("--closure" if args.closure != "gaussian" else
+                                        "--road-profile")  # fmt: skip
+        raise _UsageError(f"{extra} does not apply to --vehicle (the file gives the vehicle; "
+                          "the Gaussian closure on an ISO 8608 road)")  # fmt: skip
+    vehicle = read_vehicle(args.vehicle)
+    road = _road(args)
+    res = linearize_vehicle(vehicle, road, spring=args.spring or "taylor")
+    if args.json:
+        print(json.dumps(vehicle_json(res, args.vehicle), indent=2))
+    else:
+        print(vehicle_text(res, args.vehicle, _version()))
     return 0
 
 
@@ -688,6 +713,14 @@ def _add_analyze(sub):
         help="print one JSON object (SI units, with inputs and units)",
     )
     a.add_argument("--plots", metavar="DIR", help="write bode.png and psd.png to DIR")
+    a.add_argument(
+        "--vehicle",
+        metavar="FILE.toml",
+        default=None,
+        help="a whole vehicle (one track: half car, multi-axle truck) from a TOML "
+        "file, every strut linearized at once with the wheelbase delay exact "
+        "(default: the quarter car of the flags)",
+    )
     a.set_defaults(func=_analyze)
 
 

@@ -27,6 +27,8 @@ __all__ = [
     "road_text",
     "simulate_json",
     "simulate_text",
+    "vehicle_json",
+    "vehicle_text",
 ]
 
 SUSPENSION_UNITS = {name: INPUT_UNITS[name] for name in SUSPENSION_FIELDS}
@@ -506,6 +508,74 @@ def road_text(profile, fit, iri_result, version: str = "") -> str:
     if iri_result.segments:
         lines += ["", "  start m     end m   IRI m/km"]
         lines += [f"  {a:7.6g}  {b:8.6g}   {v:8.3f}" for a, b, v in iri_result.segments]
+    out = []
+    for line in lines:
+        out += (
+            _wrap(line, "") if len(line) > 100 and not line.startswith(("wheel", " ")) else [line]
+        )
+    return "\n".join(out)
+
+
+# --- a whole vehicle ----------------------------------------------------------------------------
+def vehicle_json(res, source="") -> dict:
+    """The JSON of ``suspension-tf analyze --vehicle``: per wheel and body, SI units."""
+    v = res.vehicle
+    return {
+        "vehicle": str(source),
+        "wheels": list(v.wheel_names),
+        "static_loads": dict(zip(v.wheel_names, v.static_loads)),
+        "equivalent_damping": res.equivalent_damping,
+        "equivalent_stiffness": res.equivalent_stiffness,
+        "mean_deflection": res.mean_deflection,
+        "rms": res.rms,
+        "lift_off_probability": res.lift_off_probability,
+        "road": {
+            "roughness": res.road.roughness_coefficient,
+            "speed": res.road.speed,
+            "model": res.road.model,
+            "cutoff": res.road.cutoff,
+        },
+        "units": {
+            "static_loads": "N",
+            "equivalent_damping": "N*s/m",
+            "equivalent_stiffness": "N/m",
+            "mean_deflection": "m",
+            "rms": "heave and point accelerations m/s^2, pitch rad/s^2, deflection m, "
+            "velocity m/s, tire deflection m, relative dynamic load 1",
+            "road": "roughness m^3 (Gd(n0), one-sided spatial), speed m/s, cutoff cycles/m",
+        },
+    }
+
+
+def vehicle_text(res, source="", version="") -> str:
+    """The report of ``suspension-tf analyze --vehicle``."""
+    v = res.vehicle
+    lines = [f"suspension_tf {version} - whole vehicle {source}".rstrip(), "",
+             f"body      M {v.body_mass:g} kg, Iy {v.pitch_inertia:g} kg m^2; "
+             f"{len(v.axles)} axles on one track; road {res.road.describe()}", "",
+             "wheel    x m   W (N)  lambda N*s/m    k (N/m)  m_z2 mm  z2 mm  ż2 m/s  z1 mm  "
+             "load   P(lift)"]  # fmt: skip
+    for i, name in enumerate(v.wheel_names):
+        r = res.rms
+        lines.append(
+            f"{name:7s}{v.axles[i].position:5.3g} {v.static_loads[i]:7.5g} "
+            f"{res.equivalent_damping[name]:13.6g} {res.equivalent_stiffness[name]:10.6g} "
+            f"{1e3 * res.mean_deflection[name]:8.4g} "
+            f"{1e3 * r[name + '.suspension_deflection']:6.4g} "
+            f"{r[name + '.suspension_velocity']:7.4g} {1e3 * r[name + '.tire_deflection']:6.4g} "
+            f"{r[name + '.relative_dynamic_load']:6.4g} {res.lift_off_probability[name]:9.3g}"
+        )
+    heave, pitch = res.rms["heave_acceleration"], res.rms["pitch_acceleration"]
+    lines += ["", f"body      heave acceleration {heave:.4g} m/s^2 RMS, pitch acceleration "
+                  f"{pitch:.4g} rad/s^2 RMS"]  # fmt: skip
+    for p, x in v.points.items():
+        acc, wk = res.rms[p + ".acceleration"], res.rms[p + ".weighted_acceleration"]
+        lines.append(f"point     {p} (x = {x:g} m): {acc:.4g} m/s^2 RMS, Wk-weighted {wk:.4g} "
+                     "m/s^2 (ISO 2631-1)")  # fmt: skip
+    lines += ["", f"Newton converged in {res.iterations} iterations; the wheelbase delay exact "
+                  "(matrix exponentials of the augmented Lyapunov system); RMS values about the "
+                  "mean; the relative dynamic load is the dynamic tire force over the wheel's "
+                  "static load."]  # fmt: skip
     out = []
     for line in lines:
         out += _wrap(line, "") if len(line) > 100 else [line]

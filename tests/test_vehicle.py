@@ -104,3 +104,44 @@ def test_vehicle_errors_name_the_input():
         half_car(points={"driver": (2.5, 0.6)})
     with pytest.raises(ParameterError, match="model='filtered'"):
         linearize_vehicle(half_car(), st.ISO8608Road("C", model="white"))
+
+
+def test_vehicle_files_and_the_command_line(tmp_path, capsys):
+    import json
+    import pathlib
+
+    from suspension_tf.cli import main
+    from suspension_tf.model.vehicle_file import read_vehicle
+
+    root = pathlib.Path(__file__).resolve().parents[1] / "examples"
+    truck = read_vehicle(root / "truck_2axle.toml")
+    assert truck.wheel_names == ("front", "rear") and truck.points == {"driver": 2.6}
+    hauler = read_vehicle(root / "hauler_3axle.toml")
+    assert len(hauler.axles) == 3
+    assert main(["analyze", "--vehicle", str(root / "truck_2axle.toml"), "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    ref = st.linearize(truck, ROAD)
+    assert out["rms"]["driver.weighted_acceleration"] == ref.rms["driver.weighted_acceleration"]
+    assert out["equivalent_stiffness"]["rear"] == ref.equivalent_stiffness["rear"]
+    bad = tmp_path / "bad.toml"
+    cases = [
+        ("[body]\nmass = 6500.0\n", "body.pitch_inertia: missing"),
+        ("[body]\nmass = 6500.0\npitch_inertia = 2e4\nwheels = 3\n", "body.wheels: unknown key"),
+        ("[body]\nmass = -1.0\npitch_inertia = 2e4\n" + 2 * (
+            "[[axle]]\nposition = 1.0\nunsprung_mass = 600.0\ntire_stiffness = 7e5\n"
+            "strut = {piston_area = 0.0123, gas_volume = 0.002}\n"),
+         "body: body_mass must be finite and > 0 kg, got -1.0"),
+        ("[body]\nmass = 6500.0\npitch_inertia = 2e4\n[[axle]]\nposition = 1.8\n"
+         "unsprung_mass = 650.0\ntire_stiffness = 7.8e5\n"
+         "strut = {piston_area = 0.0123, gas_volume = -0.002}\n"
+         "[[axle]]\nposition = -2.2\nunsprung_mass = 650.0\ntire_stiffness = 7.8e5\n"
+         "strut = {piston_area = 0.0123, gas_volume = 0.002}\n", "axle[1].strut: gas_volume"),
+        ("not toml = = 1", "not valid TOML"),
+    ]  # fmt: skip
+    for text, needle in cases:
+        bad.write_text(text)
+        assert main(["analyze", "--vehicle", str(bad)]) == 2
+        err = capsys.readouterr().err
+        assert needle in err and err.count("\n") == 1, (needle, err)
+    assert main(["analyze", "--vehicle", str(root / "truck_2axle.toml"), "--gas-volume", "1"]) == 2
+    assert "does not apply to --vehicle" in capsys.readouterr().err

@@ -155,7 +155,7 @@ class Vehicle:
                 f"axle_loads must be {len(xs)} positive loads in N, got {self.axle_loads!r}"
             )
         total, moment = sum(loads), sum(w * x for w, x in zip(loads, xs))
-        if abs(total - weight) > 1e-9 * weight or abs(moment) > 1e-9 * weight * max(map(abs, xs)):
+        if abs(total - weight) > 1e-6 * weight or abs(moment) > 1e-6 * weight * max(map(abs, xs)):
             raise ParameterError(
                 f"axle_loads must sum to M g = {weight:.6g} N (they sum to {total:.6g} N) and "
                 f"have no moment about the CG (they have {moment:.6g} N*m)"
