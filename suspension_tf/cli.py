@@ -277,6 +277,16 @@ def _add_road_arguments(p, sweep=False):
         default="iso",
         help="PSD convention: iso = ISO 8608 one-sided; paper = 2x, as Eq. 31 (default iso)",
     )
+    g.add_argument(
+        "--coherence",
+        type=_coherence,
+        default="loehe-zehelein",
+        metavar="NAME|OMEGA_P,P,A[,W]",
+        help="left/right track coherence of a two-track --vehicle (normalised cross-spectrum): "
+        "identical, uncorrelated, loehe-zehelein (the class's preset; uncorrelated for F-H) "
+        "or the parameters of (1 + (Omega B^a / Omega_p)^w)^-p, Omega_p in rad "
+        "(default loehe-zehelein)",
+    )
 
 
 def _add_closure(p, what="the linearization"):
@@ -356,6 +366,17 @@ def _strut_options(args):
     return out
 
 
+def _coherence(text):
+    if "," not in text:
+        return text
+    try:
+        return tuple(float(v) for v in text.split(","))
+    except ValueError:
+        raise argparse.ArgumentTypeError(
+            f"--coherence {text!r}: give a name or OMEGA_P,P,A[,W] as numbers"
+        ) from None
+
+
 def _road(args):
     if getattr(args, "road_profile", None) is not None:
         return _measured_road(args)
@@ -369,6 +390,7 @@ def _road(args):
         model=args.road_model,
         cutoff=0.011 if args.cutoff is None else args.cutoff,
         convention=args.convention,
+        coherence=getattr(args, "coherence", "loehe-zehelein"),
     )
 
 
@@ -717,7 +739,7 @@ def _add_analyze(sub):
         "--vehicle",
         metavar="FILE.toml",
         default=None,
-        help="a whole vehicle (one track: half car, multi-axle truck) from a TOML "
+        help="a whole vehicle (half car, full car, multi-axle truck) from a TOML "
         "file, every strut linearized at once with the wheelbase delay exact "
         "(default: the quarter car of the flags)",
     )

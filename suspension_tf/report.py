@@ -523,10 +523,11 @@ def vehicle_json(res, source="") -> dict:
     return {
         "vehicle": str(source),
         "wheels": list(v.wheel_names),
-        "static_loads": dict(zip(v.wheel_names, v.static_loads)),
+        "static_loads": {w.name: w.static_load for w in v.wheels},
         "equivalent_damping": res.equivalent_damping,
         "equivalent_stiffness": res.equivalent_stiffness,
         "mean_deflection": res.mean_deflection,
+        "mean_pose": res.mean_pose,
         "rms": res.rms,
         "lift_off_probability": res.lift_off_probability,
         "road": {
@@ -534,31 +535,42 @@ def vehicle_json(res, source="") -> dict:
             "speed": res.road.speed,
             "model": res.road.model,
             "cutoff": res.road.cutoff,
+            "coherence": _coherence_json(res.road),
         },
         "units": {
             "static_loads": "N",
             "equivalent_damping": "N*s/m",
             "equivalent_stiffness": "N/m",
             "mean_deflection": "m",
-            "rms": "heave and point accelerations m/s^2, pitch rad/s^2, deflection m, "
+            "mean_pose": "heave m, pitch and roll rad",
+            "rms": "heave and point accelerations m/s^2, pitch and roll rad/s^2, deflection m, "
             "velocity m/s, tire deflection m, relative dynamic load 1",
             "road": "roughness m^3 (Gd(n0), one-sided spatial), speed m/s, cutoff cycles/m",
         },
     }
 
 
+def _coherence_json(road):
+    c = road.track_coherence
+    if c.kind != "parametric":
+        return c.kind
+    return {"omega_p": c.omega_p, "p": c.p, "a": c.a, "w": c.w}
+
+
 def vehicle_text(res, source="", version="") -> str:
     """The report of ``suspension-tf analyze --vehicle``."""
     v = res.vehicle
     lines = [f"suspension_tf {version} - whole vehicle {source}".rstrip(), "",
-             f"body      M {v.body_mass:g} kg, Iy {v.pitch_inertia:g} kg m^2; "
-             f"{len(v.axles)} axles on one track; road {res.road.describe()}", "",
-             "wheel    x m   W (N)  lambda N*s/m    k (N/m)  m_z2 mm  z2 mm  ż2 m/s  z1 mm  "
+             f"body      M {v.body_mass:g} kg, Iy {v.pitch_inertia:g} kg m^2"
+             + (f", Ix {v.roll_inertia:g} kg m^2" if v.two_tracks else "")
+             + f"; {len(v.axles)} axles on {'two tracks' if v.two_tracks else 'one track'}; "
+             f"road {res.road.describe()}", "",
+             "wheel          x m   W (N)  lambda N*s/m    k (N/m)  m_z2 mm  z2 mm  ż2 m/s  z1 mm  "
              "load   P(lift)"]  # fmt: skip
-    for i, name in enumerate(v.wheel_names):
-        r = res.rms
+    for wheel in v.wheels:
+        r, name = res.rms, wheel.name
         lines.append(
-            f"{name:7s}{v.axles[i].position:5.3g} {v.static_loads[i]:7.5g} "
+            f"{name:13s}{wheel.x:5.3g} {wheel.static_load:7.5g} "
             f"{res.equivalent_damping[name]:13.6g} {res.equivalent_stiffness[name]:10.6g} "
             f"{1e3 * res.mean_deflection[name]:8.4g} "
             f"{1e3 * r[name + '.suspension_deflection']:6.4g} "
@@ -568,14 +580,22 @@ def vehicle_text(res, source="", version="") -> str:
     heave, pitch = res.rms["heave_acceleration"], res.rms["pitch_acceleration"]
     lines += ["", f"body      heave acceleration {heave:.4g} m/s^2 RMS, pitch acceleration "
                   f"{pitch:.4g} rad/s^2 RMS"]  # fmt: skip
-    for p, x in v.points.items():
+    if v.two_tracks:
+        lines[-1] += f", roll acceleration {res.rms['roll_acceleration']:.4g} rad/s^2 RMS"
+    for p, (x, y) in v.points.items():
         acc, wk = res.rms[p + ".acceleration"], res.rms[p + ".weighted_acceleration"]
-        lines.append(f"point     {p} (x = {x:g} m): {acc:.4g} m/s^2 RMS, Wk-weighted {wk:.4g} "
-                     "m/s^2 (ISO 2631-1)")  # fmt: skip
+        lines.append(f"point     {p} (x = {x:g} m, y = {y:g} m): {acc:.4g} m/s^2 RMS, "
+                     f"Wk-weighted {wk:.4g} m/s^2 (ISO 2631-1)")  # fmt: skip
+    tracks = ""
+    if v.two_tracks:
+        c = res.road.track_coherence
+        tracks = (f"left/right coherence {c.kind}" if c.kind != "parametric" else
+                  f"left/right coherence (1 + (Omega B^{c.a:g} / {c.omega_p:g})^{c.w:g})"
+                  f"^-{c.p:g}, its cross-track terms by quadrature") + "; "  # fmt: skip
     lines += ["", f"Newton converged in {res.iterations} iterations; the wheelbase delay exact "
-                  "(matrix exponentials of the augmented Lyapunov system); RMS values about the "
-                  "mean; the relative dynamic load is the dynamic tire force over the wheel's "
-                  "static load."]  # fmt: skip
+                  "(matrix exponentials of the augmented Lyapunov system); " + tracks +
+                  "RMS values about the mean; the relative dynamic load is the dynamic tire "
+                  "force over the wheel's static load."]  # fmt: skip
     out = []
     for line in lines:
         out += _wrap(line, "") if len(line) > 100 else [line]

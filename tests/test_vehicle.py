@@ -96,8 +96,6 @@ def test_the_exact_delay_equals_the_frequency_domain_integral():
 
 
 def test_vehicle_errors_name_the_input():
-    with pytest.raises(ParameterError, match="not implemented yet"):
-        Axle(1.0, 600.0, 7e5, Strut.paper(), track_width=2.0)
     with pytest.raises(ParameterError, match="strut must be a Strut"):
         Axle(1.0, 600.0, 7e5, "strut")
     with pytest.raises(ParameterError, match="has no roll"):
@@ -115,7 +113,7 @@ def test_vehicle_files_and_the_command_line(tmp_path, capsys):
 
     root = pathlib.Path(__file__).resolve().parents[1] / "examples"
     truck = read_vehicle(root / "truck_2axle.toml")
-    assert truck.wheel_names == ("front", "rear") and truck.points == {"driver": 2.6}
+    assert truck.wheel_names == ("front", "rear") and truck.points == {"driver": (2.6, 0.0)}
     hauler = read_vehicle(root / "hauler_3axle.toml")
     assert len(hauler.axles) == 3
     assert main(["analyze", "--vehicle", str(root / "truck_2axle.toml"), "--json"]) == 0

@@ -1,19 +1,15 @@
 """Statistical linearization of every strut of a vehicle at once, the wheelbase delay exact.
 
-The equivalent linear vehicle (one track): generalised coordinates q = (z, θ, z_u1 … z_uN),
-mass matrix diag(M, Iy, m_u1 …), strut i with deflection z2_i = j_i·q, j_i = (−1, −x_i, e_i),
-force k_i z2_i + λ_i ż2_i, tire kt_i (w_i − z_ui). Axle i reads the road at its place:
-w_i(t) = ξ(t − τ_i), τ_i = (x_1 − x_i)/v, with ξ the filtered ISO 8608 road (Eq. 34).
-
-The delay, exactly (no Padé, no quadrature): by superposition x = Σ x_i, x_i the response to the
-road at axle i alone; x_i(t) = x_i'(t − τ_i) with x_i' the response to the undelayed road. With
-z̄ = (ξ, x_1', …, x_N') stationary (Ā z̄ + B̄ n), P̄ from its Lyapunov equation and
-E[z̄(t + τ) z̄(t)ᵀ] = e^{Āτ} P̄ (τ ≥ 0), every delayed cross term is a block of one matrix
-exponential times P̄: E[u_p(t) u_q(t)ᵀ] = R_pq(τ_q − τ_p) for any two of the w_i and x_i.
+The equivalent linear vehicle: generalised coordinates q = (z, θ[, φ], z_u per wheel), mass
+matrix diag(M, Iy[, Ix], m_u …), strut i with deflection z2_i = J_i·q,
+J_i = (−1, −x_i[, −y_i], e_i), force k_i z2_i + λ_i ż2_i, tire kt_i (w_i − z_ui). Wheel i reads
+its track at its place: w_i(t) = ξ(t − τ_i), τ_i = (x_1 − x_i)/v (the covariances, the delay
+exact, are in :mod:`.vehicle_covariance`).
 
 The fixed point: the struts' equivalents (λ_i, k_i) from their deflection and velocity
 variances by the quarter car's force elements (each strut charged for its static load W_i),
-solved by Newton's method on (log λ_i, log k_i).
+the mean strut forces and the mean pose from the body's equilibria with the tires' compliance,
+solved by Newton's method on (log λ, log k) per axle (mirror wheels are alike).
 """
 
 from __future__ import annotations
@@ -22,13 +18,14 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.linalg
+from scipy.special import ndtr
 
-from ..errors import ConvergenceError, ParameterError, UnstableSystemError
+from ..errors import ConvergenceError, ParameterError
 from ..linear.weighting import weighting_matrices
 from ..model.vehicle import Vehicle
 from ..road.iso8608 import ISO8608Road
 from .elements import force_elements
+from .vehicle_covariance import coherence_correction, frequency_grid, state_covariance
 
 __all__ = ["VehicleLinearizationResult", "linearize_vehicle"]
 
@@ -51,6 +48,9 @@ class VehicleLinearizationResult:
     lift_off_probability : dict
         Per wheel, P(relative dynamic load < −1) for a Gaussian load.
     iterations : int
+    mean_pose : dict
+        The body's mean ``heave`` (m), ``pitch`` and (two tracks) ``roll`` (rad) on the road,
+        relative to its static pose.
     """
 
     vehicle: Vehicle
@@ -61,26 +61,37 @@ class VehicleLinearizationResult:
     rms: dict
     lift_off_probability: dict
     iterations: int
+    mean_pose: dict
 
 
 def _matrices(vehicle, lam, k):
-    """(A, input columns B_i, strut rows J, mass matrix) of the equivalent linear vehicle."""
-    axles = vehicle.axles
-    n_q = 2 + len(axles)
-    mass = np.diag([vehicle.body_mass, vehicle.pitch_inertia, *[a.unsprung_mass for a in axles]])
-    jac = np.zeros((len(axles), n_q))
-    stiff, damp = np.zeros((n_q, n_q)), np.zeros((n_q, n_q))
-    inputs = np.zeros((n_q, len(axles)))
-    for i, axle in enumerate(axles):
-        jac[i, 0], jac[i, 1], jac[i, 2 + i] = -1.0, -axle.position, 1.0
-        stiff += k[i] * np.outer(jac[i], jac[i])
-        damp += lam[i] * np.outer(jac[i], jac[i])
-        stiff[2 + i, 2 + i] += axle.tire_stiffness
-        inputs[2 + i, i] = axle.tire_stiffness
-    inv = np.linalg.inv(mass)
-    a = np.block([[np.zeros((n_q, n_q)), np.eye(n_q)], [-inv @ stiff, -inv @ damp]])
-    b = np.vstack([np.zeros((n_q, len(axles))), inv @ inputs])
-    return a, b, jac, inv
+    """(A, input columns B_i, strut rows J, inverse mass matrix) of the equivalent vehicle.
+
+    q = (z, θ[, φ], z_u per wheel); strut i: z2_i = J_i q, J_i = (−1, −x_i[, −y_i], e_i).
+    """
+    wheels = vehicle.wheels
+    body = [vehicle.body_mass, vehicle.pitch_inertia]
+    if vehicle.two_tracks:
+        body.append(vehicle.roll_inertia)
+    n_b, n_w = len(body), len(wheels)
+    n_q = n_b + n_w
+    mass = np.array(body + [w.unsprung_mass for w in wheels])
+    jac = np.zeros((n_w, n_q))
+    inputs = np.zeros((n_q, n_w))
+    tire = np.zeros(n_q)
+    for i, wheel in enumerate(wheels):
+        jac[i, :n_b] = (-1.0, -wheel.x, -wheel.y)[:n_b]
+        jac[i, n_b + i] = 1.0
+        tire[n_b + i] = wheel.tire_stiffness
+        inputs[n_b + i, i] = wheel.tire_stiffness
+    stiff = jac.T @ (np.asarray(k)[:, None] * jac) + np.diag(tire)
+    damp = jac.T @ (np.asarray(lam)[:, None] * jac)
+    inv = 1.0 / mass
+    a = np.block(
+        [[np.zeros((n_q, n_q)), np.eye(n_q)], [-inv[:, None] * stiff, -inv[:, None] * damp]]
+    )
+    b = np.vstack([np.zeros((n_q, n_w)), inv[:, None] * inputs])
+    return a, b, jac, np.diag(inv)
 
 
 def _with_weighting(a, b, rows):
@@ -99,116 +110,159 @@ def _with_weighting(a, b, rows):
     return big_a, np.vstack([b, np.zeros((nw * len(rows), b.shape[1]))])
 
 
-def _covariance(vehicle, road, lam, k, weighted_rows=()):
-    """Covariance of u = (w_1 … w_N, x) with the delays exact, and the system's matrices.
-
-    ``weighted_rows`` (acceleration rows over the car's state) add a Wk filter each to x.
-    """
-    a0, b0, jac, inv = _matrices(vehicle, lam, k)
-    a, b = _with_weighting(a0, b0, list(weighted_rows))
-    n, n_ax = a.shape[0], len(vehicle.axles)
-    pole = road.cutoff_angular_frequency
-    big = np.zeros((1 + n_ax * n, 1 + n_ax * n))
-    big[0, 0] = -pole
-    for i in range(n_ax):
-        s = slice(1 + i * n, 1 + (i + 1) * n)
-        big[s, s] = a
-        big[s, 0] = b[:, i]
-    noise = np.zeros((1 + n_ax * n, 1))
-    noise[0, 0] = math.sqrt(road.velocity_intensity)
-    if np.max(np.linalg.eigvals(big).real) >= 0.0:
-        raise UnstableSystemError("the equivalent linear vehicle is not asymptotically stable")
-    p = scipy.linalg.solve_continuous_lyapunov(big, -noise @ noise.T)
+def _delays(vehicle, road):
     x0 = vehicle.axles[0].position
-    delays = [(x0 - ax.position) / road.speed for ax in vehicle.axles]
-    blocks = [slice(0, 1)] * n_ax + [slice(1 + i * n, 1 + (i + 1) * n) for i in range(n_ax)]
-    lags = delays + delays
-    cache = {}
-
-    def lagged(tau):  # E[z(t + tau) z(t)^T] for tau >= 0
-        if tau not in cache:
-            cache[tau] = scipy.linalg.expm(big * tau) @ p if tau > 0.0 else p
-        return cache[tau]
-
-    sizes = [1] * n_ax + [n] * n_ax
-    offsets = np.concatenate([[0], np.cumsum(sizes)])
-    cov = np.zeros((offsets[-1], offsets[-1]))
-    for pi, (bp, tp) in enumerate(zip(blocks, lags)):
-        for qi, (bq, tq) in enumerate(zip(blocks, lags)):
-            d = tq - tp
-            block = lagged(d)[bp, bq] if d >= 0.0 else lagged(-d)[bq, bp].T
-            cov[offsets[pi] : offsets[pi + 1], offsets[qi] : offsets[qi + 1]] = block
-    # u = (w, x_1 … x_N) → (w, x = Σ x_i)
-    to_x = np.zeros((n_ax + n, offsets[-1]))
-    to_x[:n_ax, :n_ax] = np.eye(n_ax)
-    for i in range(n_ax):
-        to_x[n_ax:, offsets[n_ax + i] : offsets[n_ax + i + 1]] = np.eye(n)
-    return to_x @ cov @ to_x.T, a0, jac, inv
+    return [(x0 - w.x) / road.speed for w in vehicle.wheels]
 
 
-def _responses(vehicle, road, lam, k, points=False):
-    """Variances of every output of the equivalent vehicle (dict) and each strut's (σz², σv²).
+def _tracks(vehicle, road):
+    """(sources, pairs): the wheels each independent road source feeds, and the left/right
+    wheel pairs (i, j, B_ij) whose cross-spectrum a partial coherence adds by quadrature."""
+    wheels = vehicle.wheels
+    everyone = [list(range(len(wheels)))]
+    if not vehicle.two_tracks:
+        return everyone, []
+    kind = road.track_coherence.kind
+    if kind == "identical":
+        return everyone, []
+    left = [i for i, w in enumerate(wheels) if w.side == "left"]
+    right = [i for i, w in enumerate(wheels) if w.side == "right"]
+    if kind == "uncorrelated":
+        return [left, right], []
+    pairs = [(i, j, wheels[i].y - wheels[j].y) for i in left for j in right]
+    return [left, right], pairs
 
-    With ``points``, also each body point's vertical acceleration and its Wk-weighted RMS.
+
+def _outputs(vehicle, a, jac, points):
+    """(name, row over u = (w, x), Wk-weighted?) for the struts, and with ``points`` every
+    output of the result."""
+    n_w, n_q = jac.shape
+    zeros_q, zeros_w = np.zeros(n_q), np.zeros(n_w)
+    out = []
+    for i, wheel in enumerate(vehicle.wheels):
+        out.append((f"{wheel.name}.suspension_deflection", np.r_[zeros_w, jac[i], zeros_q], False))
+        out.append((f"{wheel.name}.suspension_velocity", np.r_[zeros_w, zeros_q, jac[i]], False))
+    if not points:
+        return out
+    n_b = n_q - n_w
+    for i, wheel in enumerate(vehicle.wheels):
+        tire = np.zeros(n_w + 2 * n_q)
+        tire[i], tire[n_w + n_b + i] = 1.0, -1.0
+        out.append((f"{wheel.name}.tire_deflection", tire, False))
+    acc = np.hstack([np.zeros((n_b, n_w)), a[n_q : n_q + n_b]])  # body rows of q̈ = A[n_q:] x
+    names = ["heave_acceleration", "pitch_acceleration", "roll_acceleration"][:n_b]
+    out += [(name, acc[r], False) for r, name in enumerate(names)]
+    for name, (x, y) in vehicle.points.items():
+        row = acc[0] + x * acc[1] + (y * acc[2] if n_b == 3 else 0.0)
+        out.append((f"{name}.acceleration", row, False))
+        out.append((f"{name}.weighted_acceleration", row, True))
+    return out
+
+
+def _responses(vehicle, road, lam, k, points=False, grid=None):
+    """Variances of the outputs (dict) and each strut's (σz², σv²), per wheel.
+
+    Without ``points`` only the struts' (what the fixed point needs); with it, every output.
     """
-    n_ax = len(vehicle.axles)
-    n_q = 2 + n_ax
-    a0 = _matrices(vehicle, lam, k)[0]
-    point_rows = [a0[n_q] + x * a0[n_q + 1] for x in vehicle.points.values()] if points else []
-    cov, a, jac, _ = _covariance(vehicle, road, lam, k, point_rows)
-    n_w = cov.shape[0] - n_ax - 2 * n_q  # the weighting filters' states, after x
-    pad = np.zeros(n_w)
-    rows = {}
-    for i in range(n_ax):
-        defl = np.concatenate([np.zeros(n_ax), jac[i], np.zeros(n_q), pad])
-        vel = np.concatenate([np.zeros(n_ax), np.zeros(n_q), jac[i], pad])
-        tire = np.zeros(n_ax + 2 * n_q + n_w)
-        tire[i], tire[n_ax + 2 + i] = 1.0, -1.0
-        rows[i] = (defl, vel, tire)
-    acc = np.hstack([np.zeros((n_q, n_ax)), a[n_q:, :], np.zeros((n_q, n_w))])  # q̈ = A[n_q:] x
-    var = {"heave_acceleration": acc[0] @ cov @ acc[0], "pitch_acceleration": acc[1] @ cov @ acc[1]}
-    if points:
-        _, _, cw, dw = weighting_matrices("k")
-        nw = cw.shape[1]
-        for r, (name, x) in enumerate(vehicle.points.items()):
-            row = acc[0] + x * acc[1]
-            var[f"{name}.acceleration"] = row @ cov @ row
-            wrow = float(dw[0, 0]) * row
-            start = n_ax + 2 * n_q + r * nw
-            wrow[start : start + nw] += cw[0]
-            var[f"{name}.weighted_acceleration"] = wrow @ cov @ wrow
-    strut = []
+    a, b, jac, _ = _matrices(vehicle, lam, k)
+    n_w = b.shape[1]
+    outs = _outputs(vehicle, a, jac, points)
+    weighted = [row[n_w:] for _, row, wt in outs if wt]
+    big_a, big_b = _with_weighting(a, b, weighted)
+    delays = _delays(vehicle, road)
+    sources, pairs = _tracks(vehicle, road)
+    cov = state_covariance(big_a, big_b, delays, road, sources)
+    extra = big_a.shape[0] - a.shape[0]
+    _, _, cw, dw = weighting_matrices("k")
+    nw = cw.shape[1]
+    var, r = {}, 0
+    for name, row, wt in outs:
+        full = np.r_[row, np.zeros(extra)]
+        if wt:
+            full[: row.size] *= float(dw[0, 0])
+            start = row.size + r * nw
+            full[start : start + nw] += cw[0]
+            r += 1
+        value = float(full @ cov @ full)
+        # a variance that cancels to zero (roll on identical tracks) can round below it
+        var[name] = (
+            max(value, 0.0) if value > -1e-12 * float(abs(full) @ abs(cov) @ abs(full)) else value
+        )
+    if pairs:
+        rows = np.array([row for _, row, _ in outs])
+        mask = np.array([wt for _, _, wt in outs])
+        grid = frequency_grid(a, delays, road) if grid is None else grid
+        extra_var = coherence_correction(a, b, delays, road, rows, mask, pairs, grid)
+        for (name, _, _), dv in zip(outs, extra_var):
+            var[name] += float(dv)
     g = vehicle.gravity
-    for i, name in enumerate(vehicle.wheel_names):
-        defl, vel, tire = rows[i]
-        axle = vehicle.axles[i]
-        var[f"{name}.suspension_deflection"] = defl @ cov @ defl
-        var[f"{name}.suspension_velocity"] = vel @ cov @ vel
-        var[f"{name}.tire_deflection"] = tire @ cov @ tire
-        load = axle.tire_stiffness / (vehicle.static_loads[i] + axle.unsprung_mass * g)
-        var[f"{name}.relative_dynamic_load"] = load * load * var[f"{name}.tire_deflection"]
-        strut.append((var[f"{name}.suspension_deflection"], var[f"{name}.suspension_velocity"]))
+    strut = []
+    for wheel in vehicle.wheels:
+        n = wheel.name
+        if points:
+            load = wheel.tire_stiffness / (wheel.static_load + wheel.unsprung_mass * g)
+            var[f"{n}.relative_dynamic_load"] = load * load * var[f"{n}.tire_deflection"]
+        strut.append((var[f"{n}.suspension_deflection"], var[f"{n}.suspension_velocity"]))
     return var, strut
 
 
+def _damping(wheel, spring, nodes, sv):
+    """(λ, mean damper force, the element set) of a wheel's strut at velocity std ``sv``."""
+    el = force_elements(wheel.strut, wheel.static_load, spring, nodes)
+    lam, mean_force = 0.0, 0.0
+    for e in el.velocity_elements:
+        part, force = e.damping(_IDX, np.array([sv]))
+        lam += float(np.asarray(part)[0])
+        mean_force += 0.0 if force is None else float(np.asarray(force)[0])
+    return lam, mean_force, el
+
+
+_IDX = np.array([0])
+
+
 def _equivalents(vehicle, strut_variances, spring, nodes):
-    """Each strut's (λ, k, m) at its deflection and velocity std (the quarter car's elements)."""
-    out = []
-    idx = np.array([0])
-    for axle, load, (vz, vv) in zip(vehicle.axles, vehicle.static_loads, strut_variances):
-        el = force_elements(axle.strut, load, spring, nodes)
-        sv, sz = np.array([math.sqrt(vv)]), np.array([math.sqrt(vz)])
-        lam, mean_force = 0.0, 0.0
-        for e in el.velocity_elements:
-            part, force = e.damping(idx, sv)
-            lam += float(np.asarray(part)[0])
-            mean_force += 0.0 if force is None else float(np.asarray(force)[0])
-        m, k, failures = el.spring.solve_mean(idx, sz, np.array([-mean_force]))
-        if failures:
-            f = failures[0]
-            raise f.error(f.message(0))
-        out.append((lam, float(k[0]), float(m[0])))
-    return out
+    """Each strut's (λ, k, m) at its deflection and velocity std, and the mean pose.
+
+    The mean strut forces F̄ need not vanish (three axles, four wheels: statically
+    indeterminate); with the tires' compliance they and the mean pose (z̄, θ̄[, φ̄]) solve
+    the body's equilibria Σ P_i F̄_i = 0 and each wheel's compatibility
+    m_i(F̄_i) + F̄_i/kt_i + P_i·pose = 0, P_i = (1, x_i[, y_i]), by Newton's method
+    (dm_i/dF̄_i = 1/k_i). With two axles on one track that gives F̄ = 0 at once.
+    """
+    wheels = vehicle.wheels
+    n_b = 3 if vehicle.two_tracks else 2
+    damp = [
+        _damping(w, spring, nodes, math.sqrt(vv)) for w, (_, vv) in zip(wheels, strut_variances)
+    ]
+    sz = [np.array([math.sqrt(vz)]) for vz, _ in strut_variances]
+    pose_rows = np.array([(1.0, w.x, w.y)[:n_b] for w in wheels])
+    compliance = np.array([1.0 / w.tire_stiffness for w in wheels])
+    force = np.zeros(len(wheels))
+    scale = max(w.static_load for w in wheels)
+
+    def springs(f):
+        m, kk = np.empty(f.size), np.empty(f.size)
+        for i, (_, mean_damper, el) in enumerate(damp):
+            mi, ki, failures = el.spring.solve_mean(_IDX, sz[i], np.array([f[i] - mean_damper]))
+            if failures:
+                raise failures[0].error(failures[0].message(0))
+            m[i], kk[i] = float(mi[0]), float(ki[0])
+        return m, kk
+
+    n_w = len(wheels)
+    kkt = np.zeros((n_w + n_b, n_w + n_b))
+    kkt[:n_w, n_w:], kkt[n_w:, :n_w] = pose_rows, pose_rows.T
+    pose = np.zeros(n_b)
+    for _ in range(60):
+        m, kk = springs(force)
+        rhs = -np.r_[m + force * compliance + pose_rows @ pose, pose_rows.T @ force]
+        kkt[:n_w, :n_w] = np.diag(1.0 / kk + compliance)
+        step = np.linalg.solve(kkt, rhs)
+        force, pose = force + step[:n_w], pose + step[n_w:]
+        if np.max(np.abs(step[:n_w])) <= 1e-13 * scale:
+            break
+    m, kk = springs(force)
+    return [(d[0], float(kk[i]), float(m[i])) for i, d in enumerate(damp)], pose
 
 
 def linearize_vehicle(vehicle: Vehicle, road: ISO8608Road | None = None, spring: str = "taylor",
@@ -248,21 +302,28 @@ def linearize_vehicle(vehicle: Vehicle, road: ISO8608Road | None = None, spring:
             "the vehicle needs an ISO8608Road with model='filtered' (a stationary road "
             "displacement: its axles read it at different places)"
         )
-    names = vehicle.wheel_names
-    lam0 = []
-    for axle, load in zip(vehicle.axles, vehicle.static_loads):
-        k1 = axle.strut.linear_stiffness(load)
-        lam0.append((k1, 2.0 * 0.3 * math.sqrt(k1 * load / vehicle.gravity)))
-    x = np.log(np.array([[lam, k] for k, lam in lam0]).ravel())
+    wheels = vehicle.wheels
+    # mirror wheels share their equivalents: the vehicle and the road's statistics are
+    # symmetric left/right, so one unknown pair (log λ, log k) per axle
+    axle_of = np.array([w.axle for w in wheels])
+    first = [int(np.flatnonzero(axle_of == i)[0]) for i in range(len(vehicle.axles))]
+    start = []
+    for i in first:
+        w = wheels[i]
+        k1 = w.strut.linear_stiffness(w.static_load)
+        start.append((2.0 * 0.3 * math.sqrt(k1 * w.static_load / vehicle.gravity), k1))
+    x = np.log(np.array(start).ravel())
+    a0 = _matrices(vehicle, *np.exp(x).reshape(-1, 2)[axle_of].T)[0]
+    grid = frequency_grid(a0, _delays(vehicle, road), road) if _tracks(vehicle, road)[1] else None
 
     def residual(xv):
-        ex = np.exp(xv).reshape(-1, 2)
-        _, strut = _responses(vehicle, road, ex[:, 0], ex[:, 1])
-        eq = _equivalents(vehicle, strut, spring, quadrature_nodes)
-        new = np.log(np.array([[lam, k] for lam, k, _ in eq]).ravel())
-        return new - xv, eq
+        ex = np.exp(xv).reshape(-1, 2)[axle_of]
+        _, strut = _responses(vehicle, road, ex[:, 0], ex[:, 1], grid=grid)
+        eq, pose = _equivalents(vehicle, _axle_mean(strut, axle_of), spring, quadrature_nodes)
+        new = np.log(np.array([eq[i][:2] for i in first]).ravel())
+        return new - xv, (eq, pose)
 
-    f, eq = residual(x)
+    f, (eq, pose) = residual(x)
     iterations = 0
     for _ in range(max_iter):
         if np.max(np.abs(f)) < tol:
@@ -274,17 +335,16 @@ def linearize_vehicle(vehicle: Vehicle, road: ISO8608Road | None = None, spring:
             step[j] = 1e-7
             jac[:, j] = (residual(x + step)[0] - f) / 1e-7
         x = x - np.linalg.solve(jac, f)
-        f, eq = residual(x)
+        f, (eq, pose) = residual(x)
     if np.max(np.abs(f)) >= tol:
         raise ConvergenceError(
             f"the vehicle's statistical linearization did not converge in {max_iter} Newton "
             f"steps (relative residual {float(np.max(np.abs(f))):.3g})"
         )
-    ex = np.exp(x).reshape(-1, 2)
-    var, _ = _responses(vehicle, road, ex[:, 0], ex[:, 1], points=True)
-    from scipy.special import ndtr
-
+    ex = np.exp(x).reshape(-1, 2)[axle_of]
+    var, _ = _responses(vehicle, road, ex[:, 0], ex[:, 1], points=True, grid=grid)
     rms = {key: math.sqrt(v) for key, v in var.items()}
+    names = vehicle.wheel_names
     return VehicleLinearizationResult(
         vehicle=vehicle,
         road=road,
@@ -296,4 +356,15 @@ def linearize_vehicle(vehicle: Vehicle, road: ISO8608Road | None = None, spring:
             n: float(ndtr(-1.0 / rms[f"{n}.relative_dynamic_load"])) for n in names
         },
         iterations=iterations,
+        mean_pose=dict(zip(("heave", "pitch", "roll"), map(float, pose))),
     )
+
+
+def _axle_mean(strut, axle_of):
+    """Each wheel's (σz², σv²) replaced by its axle's mean (mirror wheels: equal up to
+    rounding; the mean keeps the left/right symmetry exact)."""
+    arr = np.array(strut)
+    out = np.empty_like(arr)
+    for i in np.unique(axle_of):
+        out[axle_of == i] = arr[axle_of == i].mean(axis=0)
+    return [tuple(r) for r in out]

@@ -1,14 +1,16 @@
-"""Whole vehicles on one road track: a rigid body on axles, a strut and a tire at each wheel.
+"""Whole vehicles: a rigid body on axles, a strut and a tire at each wheel, on one or two tracks.
 
-The body: mass M, pitch inertia Iy about the centre of gravity (CG); heave z (m, up) and pitch θ
-(rad, positive when the front goes up). A body point at x (m, forward of the CG) moves
-z + x θ. Axle i at x_i carries one wheel (one track: the half car, the bicycle model) with
-unsprung mass m_u, a linear tire kt (w_i − z_u) and a :class:`~.strut.Strut` whose deflection is
-z2 = z_u − (z + x_i θ) (compression positive), charged for its static load W_i.
+The body: mass M, pitch inertia Iy and (two tracks) roll inertia Ix about the centre of gravity
+(CG); heave z (m, up), pitch θ (rad, positive when the front goes up), roll φ (rad, positive when
+the left side goes up). A body point at (x, y) — x forward of the CG, y to the left, m — moves
+z + x θ + y φ. Axle i at x_i carries one wheel at y = 0 (one track: the half car, the bicycle
+model) or, with a track width B_i, two wheels at y = ±B_i/2. Each wheel has the axle's unsprung
+mass m_u, a linear tire kt (w − z_u) and the axle's :class:`~.strut.Strut`, whose deflection is
+z2 = z_u − (z + x θ + y φ) (compression positive), charged for the wheel's static load W.
 
 Static loads: two axles share M g by the lever rule (front M g b/(a+b), rear M g a/(a+b)); with
-more axles the vehicle is statically indeterminate and the loads are given (they must sum to
-M g and have no moment about the CG).
+more axles the vehicle is statically indeterminate and the axle loads are given (they must sum to
+M g and have no moment about the CG). Two wheels of an axle share its load equally.
 """
 
 from __future__ import annotations
@@ -21,7 +23,7 @@ from ..errors import ParameterError, check_positive
 from .strut import Strut
 from .suspension import STANDARD_GRAVITY
 
-__all__ = ["Axle", "Vehicle"]
+__all__ = ["Axle", "Vehicle", "Wheel"]
 
 
 @dataclass(frozen=True)
@@ -39,7 +41,8 @@ class Axle:
     strut : Strut
         The strut between body and wheel.
     track_width : float, optional
-        Two wheels at ±B/2 (not implemented yet: one track only).
+        B, m: two wheels at y = ±B/2 (left and right tracks), each with this axle's unsprung
+        mass, tire stiffness and strut. Without it, one wheel at y = 0.
     """
 
     position: float
@@ -58,31 +61,49 @@ class Axle:
         if not isinstance(self.strut, Strut):
             raise ParameterError(f"strut must be a Strut, got {type(self.strut).__name__}")
         if self.track_width is not None:
-            raise ParameterError(
-                "track_width: two tracks (left and right wheels) are not implemented yet; give "
-                "one wheel per axle (track_width=None)"
+            object.__setattr__(
+                self, "track_width", check_positive("track_width", self.track_width, "m")
             )
 
 
-def _points(points):
-    """{name: x} from {name: x or (x, y)}; one track: y must be 0."""
+@dataclass(frozen=True)
+class Wheel:
+    """One wheel of a :class:`Vehicle`: where it is, what it carries and what it is made of.
+
+    ``side`` is ``"left"`` (y > 0), ``"right"`` or ``None`` (one track); ``axle`` the index of
+    its axle from the front; ``static_load`` W, N (the strut is charged for it).
+    """
+
+    name: str
+    axle: int
+    x: float
+    y: float
+    side: str | None
+    static_load: float
+    unsprung_mass: float
+    tire_stiffness: float
+    strut: Strut
+
+
+def _points(points, two_tracks):
+    """{name: (x, y)} from {name: x or (x, y)}; one track: y must be 0."""
     out = {}
     for name, where in (points or {}).items():
         xy = (where, 0.0) if isinstance(where, (int, float)) else tuple(where)
         if len(xy) != 2 or not all(isinstance(c, (int, float)) and math.isfinite(c) for c in xy):
             raise ParameterError(f"points[{name!r}] must be x or (x, y) in m, got {where!r}")
-        if xy[1] != 0.0:
+        if xy[1] != 0.0 and not two_tracks:
             raise ParameterError(
                 f"points[{name!r}]: y = {xy[1]!r} m, but a vehicle on one track has no roll; "
-                "give y = 0 (two tracks are not implemented yet)"
+                "give y = 0, or give the axles a track_width"
             )
-        out[str(name)] = float(xy[0])
+        out[str(name)] = (float(xy[0]), float(xy[1]))
     return out
 
 
 @dataclass(frozen=True)
 class Vehicle:
-    """A rigid body on axles (one track), each wheel with its strut and tire.
+    """A rigid body on axles, each wheel with its strut and tire, on one or two tracks.
 
     Parameters
     ----------
@@ -91,11 +112,14 @@ class Vehicle:
     pitch_inertia : float
         Iy about the CG, kg·m².
     axles : sequence of Axle
-        From the front; at least two, at distinct positions.
+        From the front; at least two, at distinct positions; all with a track width (two
+        tracks) or none (one track).
+    roll_inertia : float, optional
+        Ix about the CG, kg·m²; needed with two tracks.
     axle_loads : sequence of float, optional
-        Static load of each axle's strut, N (needed with three or more axles).
+        Static load of each axle, N (needed with three or more axles); two wheels share it.
     points : dict, optional
-        Named body points whose vertical acceleration is an output, ``{"driver": (2.5, 0.0)}``
+        Named body points whose vertical acceleration is an output, ``{"driver": (2.5, 0.6)}``
         (x, y in m from the CG; one track: y = 0), or x alone.
     gravity : float, optional
         g, m/s².
@@ -107,15 +131,22 @@ class Vehicle:
     ...                                  Axle(-2.2, 650.0, 7.8e5, strut)])
     >>> [round(w) for w in truck.static_loads]  # N, by the lever rule
     [35059, 28684]
+    >>> car = Vehicle(1200.0, 1800.0, [Axle(1.2, 40.0, 2e5, strut, track_width=1.5),
+    ...                                Axle(-1.4, 40.0, 2e5, strut, track_width=1.5)],
+    ...               roll_inertia=450.0)
+    >>> car.wheel_names
+    ('front_left', 'front_right', 'rear_left', 'rear_right')
     """
 
     body_mass: float
     pitch_inertia: float
     axles: tuple
+    roll_inertia: float | None = None
     axle_loads: tuple | None = None
     points: dict | None = None
     gravity: float = STANDARD_GRAVITY
     static_loads: tuple = field(init=False, repr=False, compare=False)
+    wheels: tuple = field(init=False, repr=False, compare=False)
 
     def __post_init__(self):
         object.__setattr__(self, "body_mass", check_positive("body_mass", self.body_mass, "kg"))
@@ -130,9 +161,46 @@ class Vehicle:
             raise ParameterError(
                 f"axles must be given from the front (positions decreasing), got {xs}"
             )
+        widths = [a.track_width for a in axles]
+        if any(w is None for w in widths) and any(w is not None for w in widths):
+            raise ParameterError(
+                f"track_width: give every axle a track width (two tracks) or none (one "
+                f"track), got {widths}"
+            )
+        two = widths[0] is not None
+        if two:
+            if self.roll_inertia is None:
+                raise ParameterError("roll_inertia: needed with two tracks (kg·m² about the CG)")
+            ix = check_positive("roll_inertia", self.roll_inertia, "kg·m²")
+            object.__setattr__(self, "roll_inertia", ix)
+        elif self.roll_inertia is not None:
+            raise ParameterError(
+                f"roll_inertia = {self.roll_inertia!r}: a vehicle on one track has no roll; "
+                "give the axles a track_width or leave roll_inertia out"
+            )
         object.__setattr__(self, "axles", axles)
         object.__setattr__(self, "static_loads", self._loads(xs))
-        object.__setattr__(self, "points", _points(self.points))
+        object.__setattr__(self, "points", _points(self.points, two))
+        object.__setattr__(self, "wheels", self._wheels())
+
+    @property
+    def two_tracks(self) -> bool:
+        """True when the axles carry left and right wheels (the body rolls)."""
+        return self.axles[0].track_width is not None
+
+    def _wheels(self):
+        n = len(self.axles)
+        stems = ("front", "rear") if n == 2 else tuple(f"axle{i + 1}" for i in range(n))
+        out = []
+        for i, (axle, stem, load) in enumerate(zip(self.axles, stems, self.static_loads)):
+            common = (axle.unsprung_mass, axle.tire_stiffness, axle.strut)
+            if axle.track_width is None:
+                out.append(Wheel(stem, i, axle.position, 0.0, None, load, *common))
+                continue
+            half = 0.5 * axle.track_width
+            for side, y in (("left", half), ("right", -half)):
+                out.append(Wheel(f"{stem}_{side}", i, axle.position, y, side, 0.5 * load, *common))
+        return tuple(out)
 
     def _loads(self, xs):
         weight = self.body_mass * self.gravity
@@ -164,7 +232,6 @@ class Vehicle:
 
     @property
     def wheel_names(self) -> tuple:
-        """``front``, ``rear`` for two axles; ``axle1`` … ``axleN`` from the front for more."""
-        if len(self.axles) == 2:
-            return ("front", "rear")
-        return tuple(f"axle{i + 1}" for i in range(len(self.axles)))
+        """``front``, ``rear`` for two axles; ``axle1`` … ``axleN`` from the front for more; with
+        two tracks each with ``_left`` and ``_right`` (``front_left``, …)."""
+        return tuple(w.name for w in self.wheels)

@@ -5,6 +5,7 @@
     [body]
     mass = 6500.0            # kg
     pitch_inertia = 2.0e4    # kg m^2 about the CG
+    # roll_inertia = 4.0e3   # kg m^2 about the CG, needed with two tracks
     # axle_loads = [...]     # N, needed with three or more axles
 
     [points]
@@ -14,6 +15,7 @@
     position = 1.8           # m forward of the CG
     unsprung_mass = 650.0    # kg
     tire_stiffness = 7.8e5   # N/m
+    # track_width = 2.0      # m: two wheels at y = +-1.0 (every axle or none)
     [axle.strut]             # the fields of suspension_tf.Strut, SI units
     piston_area = 0.0123
     gas_volume = 0.002
@@ -32,7 +34,7 @@ from .vehicle import Axle, Vehicle
 
 __all__ = ["read_vehicle"]
 
-_BODY = {"mass", "pitch_inertia", "axle_loads", "gravity"}
+_BODY = {"mass", "pitch_inertia", "roll_inertia", "axle_loads", "gravity"}
 _AXLE = {"position", "unsprung_mass", "tire_stiffness", "strut", "track_width"}
 
 
@@ -122,7 +124,7 @@ def read_vehicle(path) -> Vehicle:
         axles.append(_build(where, Axle, strut=strut, **fields))
     points = data.get("points", {})
     loads = body.get("axle_loads")
-    extra = {"gravity": body["gravity"]} if "gravity" in body else {}
+    extra = {key: body[key] for key in ("gravity", "roll_inertia") if key in body}
     return _build("body", Vehicle, body_mass=body["mass"], pitch_inertia=body["pitch_inertia"],
                   axles=axles, axle_loads=None if loads is None else tuple(loads),
                   points=points, **extra)  # fmt: skip

@@ -30,6 +30,7 @@ import control
 import numpy as np
 
 from ..errors import ParameterError, check_positive
+from .coherence import Coherence, coherence_model
 
 __all__ = [
     "REFERENCE_SPATIAL_FREQUENCY",
@@ -77,6 +78,11 @@ class ISO8608Road:
     convention : {"iso", "paper"}, optional
         ``"iso"``: ISO 8608's one-sided PSD. ``"paper"``: twice the ISO level, as the paper's
         Eq. 31 effectively uses.
+    coherence : str or tuple, optional
+        How alike the left and right tracks are (a vehicle on two tracks; see
+        :mod:`~suspension_tf.road.coherence`): ``"loehe-zehelein"`` (default: the class's
+        preset, uncorrelated for F–H), ``"identical"``, ``"uncorrelated"`` or the parameters
+        ``(omega_p, p, a[, w])``. The coherence is the normalised cross-spectrum, not its square.
 
     Examples
     --------
@@ -93,6 +99,7 @@ class ISO8608Road:
     model: str = "filtered"
     cutoff: float = 0.011
     convention: str = "iso"
+    coherence: object = "loehe-zehelein"
 
     def __post_init__(self):
         if self.road_class is not None and self.roughness is not None:
@@ -119,6 +126,22 @@ class ISO8608Road:
             raise ParameterError(
                 f"convention must be one of {_CONVENTIONS}, got {self.convention!r}"
             )
+        if isinstance(self.coherence, list):
+            object.__setattr__(self, "coherence", tuple(self.coherence))
+        coherence_model(self.coherence, self.nearest_class)  # checks it
+
+    @property
+    def nearest_class(self) -> str:
+        """The ISO 8608 class of the road (the nearest geometric mean for a given roughness)."""
+        if self.roughness is None:
+            return self.road_class
+        g = self.roughness
+        return min(ROAD_CLASSES, key=lambda c: abs(math.log(g / ROAD_CLASSES[c])))
+
+    @property
+    def track_coherence(self) -> Coherence:
+        """The left/right :class:`~suspension_tf.road.coherence.Coherence` of this road."""
+        return coherence_model(self.coherence, self.nearest_class)
 
     # --- levels --------------------------------------------------------------------------------
     @property

@@ -1,0 +1,150 @@
+"""Covariances of an equivalent linear vehicle on its road, the wheelbase delay exact.
+
+Every wheel i reads its track at its own place: w_i(t) = ξ_t(t − τ_i), τ_i = (x_1 − x_i)/v,
+with ξ_t the filtered ISO 8608 road (Eq. 34) of track t. By superposition the car's state is
+x = Σ_g x_g, x_g the response to the wheels of one delay group g (an axle), and
+x_g(t) = x_g'(t − τ_g) with x_g' the response to the undelayed road. With
+z̄ = (ξ, x_1', …, x_G') stationary (Ā z̄ + B̄ n), P̄ from its Lyapunov equation and
+E[z̄(t + d) z̄(t)ᵀ] = e^{Ād} P̄ (d ≥ 0), every delayed cross term is a block of one matrix
+exponential times P̄ (Van Loan): no Padé, no quadrature.
+
+Two tracks: ``"identical"`` is one source for every wheel, ``"uncorrelated"`` one source per
+track. A partial coherence (a cross-spectrum coh(Ω) S(Ω) that is no rational function) is the
+uncorrelated covariance plus the cross-track terms
+``∫₀^∞ 2 Re[Y_i(ω) Y_j(ω)* e^{−jω(τ_i − τ_j)}] coh(ω/v) G(ω) dω`` (i left, j right), integrated
+by Gauss–Legendre panels placed on the car's resonances, on the oscillation of the delay and
+on a logarithmic grid out to 10³ times the fastest mode.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import scipy.linalg
+
+from ..errors import UnstableSystemError
+from ..linear.weighting import weighting_matrices
+
+__all__ = ["coherence_correction", "frequency_grid", "state_covariance"]
+
+
+def _source_covariance(a, b, wheels, delays, pole, intensity, n_w):
+    """Covariance of u = (w_1 … w_N, x) due to one road source feeding ``wheels``."""
+    n = a.shape[0]
+    groups = {}
+    for i in wheels:
+        groups.setdefault(delays[i], []).append(i)
+    size = 1 + len(groups) * n
+    big = np.zeros((size, size))
+    big[0, 0] = -pole
+    pieces = [(slice(0, 1), delays[i], slice(i, i + 1)) for i in wheels]
+    x_part = slice(n_w, n_w + n)
+    for g, (tau, idx) in enumerate(groups.items()):
+        s = slice(1 + g * n, 1 + (g + 1) * n)
+        big[s, s] = a
+        big[s, 0] = b[:, idx].sum(axis=1)
+        pieces.append((s, tau, x_part))
+    noise = np.zeros((size, size))
+    noise[0, 0] = intensity
+    p = scipy.linalg.solve_continuous_lyapunov(big, -noise)
+    cache = {}
+
+    def lagged(d):  # E[z̄(t + d) z̄(t)ᵀ], d ≥ 0
+        if d not in cache:
+            cache[d] = scipy.linalg.expm(big * d) @ p if d > 0.0 else p
+        return cache[d]
+
+    cov = np.zeros((n_w + n, n_w + n))
+    for bp, tp, up in pieces:
+        for bq, tq, uq in pieces:
+            d = tq - tp  # E[z̄_p(t − τ_p) z̄_q(t − τ_q)ᵀ] = R(τ_q − τ_p)
+            cov[up, uq] += lagged(d)[bp, bq] if d >= 0.0 else lagged(-d)[bq, bp].T
+    return cov
+
+
+def state_covariance(a, b, delays, road, sources):
+    """Covariance of u = (w_1 … w_N, x) of ``ẋ = a x + b w`` with the delayed road inputs.
+
+    ``sources`` lists, per independent road track, the wheel indices it feeds.
+    """
+    if np.max(np.linalg.eigvals(a).real) >= 0.0:
+        raise UnstableSystemError("the equivalent linear vehicle is not asymptotically stable")
+    n_w = b.shape[1]
+    pole, intensity = road.cutoff_angular_frequency, road.velocity_intensity
+    return sum(_source_covariance(a, b, s, delays, pole, intensity, n_w) for s in sources)
+
+
+def frequency_grid(a, delays, road, order=8, per_decade=32, reach=1e3):
+    """Gauss–Legendre nodes and weights on [0, ∞) (rad/s) for the coherence integral.
+
+    Panel edges: a log grid (``per_decade``) from 10⁻³ of the slowest pole (or the road's
+    cut-off) to ``reach`` times the fastest, each mode's ω ± (0, 1, 2, 4)·damping, and below
+    3× the fastest mode a uniform grid of a quarter period of the longest delay.
+    """
+    poles = np.linalg.eigvals(a)
+    mags = np.abs(poles)
+    lo = 1e-3 * min(mags.min(), road.cutoff_angular_frequency or mags.min())
+    hi = reach * mags.max()
+    decades = math.log10(hi / lo)
+    edges = [0.0, *np.geomspace(lo, hi, int(decades * per_decade) + 1)]
+    for pole in poles[poles.imag > 0.0]:
+        edges += [pole.imag + c * abs(pole.real) for c in (-4, -2, -1, 0, 1, 2, 4)]
+    spread = max(delays) - min(delays)
+    if spread > 0.0:
+        top = 3.0 * mags.max()
+        edges += list(np.arange(0.0, top, 0.5 * math.pi / spread))
+    edges = np.unique(np.clip(edges, 0.0, hi))
+    x, w = np.polynomial.legendre.leggauss(order)
+    left, width = edges[:-1], np.diff(edges)
+    nodes = (left[:, None] + 0.5 * width[:, None] * (x[None, :] + 1.0)).ravel()
+    weights = (0.5 * width[:, None] * w[None, :]).ravel()
+    return nodes, weights
+
+
+def _weighting_response(omega):
+    aw, bw, cw, dw = weighting_matrices("k")
+    s = 1j * omega
+    h = np.linalg.solve(
+        s[:, None, None] * np.eye(aw.shape[0]) - aw, np.broadcast_to(bw, (s.size, *bw.shape))
+    )
+    return (cw @ h)[:, 0, 0] + dw[0, 0]
+
+
+def _output_transfer(a, b, c, s):
+    """C (sI − A)⁻¹ B at every s, (frequencies, outputs, inputs): by the modes of A when they
+    are well conditioned (a diagonal resolvent: no solve per frequency), else by solves."""
+    poles, v = np.linalg.eig(a)
+    if np.linalg.cond(v) < 1e8:
+        left, right = c @ v, np.linalg.solve(v, b)
+        resolvent = 1.0 / (s[:, None] - poles[None, :])
+        return (resolvent[:, None, :] * left[None]) @ right
+    n = a.shape[0]
+    eye = np.eye(n)
+    transfer = np.linalg.solve(
+        s[:, None, None] * eye - a, np.broadcast_to(b, (s.size, n, b.shape[1]))
+    )
+    return np.einsum("ok,fki->foi", c, transfer)
+
+
+def coherence_correction(a, b, delays, road, rows, weighted, pairs, grid):
+    """The cross-track part of each output's variance under a partial coherence.
+
+    ``rows`` (outputs × (N + n)) map u = (w, x) to the outputs; ``weighted`` marks the outputs
+    that pass the ISO 2631-1 Wk filter; ``pairs`` lists (i, j, B_ij): a left wheel, a right
+    wheel and the distance between their tracks, m. Returns the variance to add, per output.
+    """
+    omega, weight = grid
+    n_w = b.shape[1]
+    s = 1j * omega
+    y = rows[None, :, :n_w] + _output_transfer(a, b, rows[:, n_w:], s)
+    if np.any(weighted):
+        y[:, weighted, :] *= _weighting_response(omega)[:, None, None]
+    y *= np.exp(-s[:, None] * np.asarray(delays))[:, None, :]
+    level = road.temporal_psd_angular(omega) * weight
+    coherence = road.track_coherence
+    out = np.zeros(rows.shape[0])
+    for i, j, width in pairs:
+        g = 2.0 * level * coherence(omega / road.speed, width)
+        out += np.einsum("f,fo->o", g, (y[:, :, i] * y[:, :, j].conj()).real)
+    return out
