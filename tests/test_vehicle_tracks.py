@@ -66,7 +66,7 @@ def _brute_force(vehicle, rd, lam, k, row):
     n, n_w = a.shape[0], b.shape[1]
     taus = np.array([(vehicle.axles[0].position - w.x) / rd.speed for w in vehicle.wheels])
     sides = [w.side for w in vehicle.wheels]
-    ys = np.array([w.y for w in vehicle.wheels])
+    width = np.mean([a.track_width for a in vehicle.axles])
     omega = np.concatenate(
         [np.linspace(0.0, 400.0, 400_001)[:-1], np.geomspace(400.0, 4e5, 40_001)]
     )
@@ -83,8 +83,8 @@ def _brute_force(vehicle, rd, lam, k, row):
                     coh = 1.0
                 elif rd.coherence == "uncorrelated":
                     coh = 0.0
-                else:  # (1 + (Ω B / 3.0)^2)^-1.3, class C
-                    coh = (1.0 + (big_omega * abs(ys[i] - ys[j]) / 3.0) ** 2) ** -1.3
+                else:  # (1 + (Ω B / 3.0)^2)^-1.3, class C, B the mean track width
+                    coh = (1.0 + (big_omega * width / 3.0) ** 2) ** -1.3
                 acc += (y[:, i] * y[:, j].conj()).real * coh
         total[lo : lo + 20_000] = acc
     g = rd.temporal_psd_angular(omega)

@@ -129,7 +129,10 @@ def _tracks(vehicle, road):
     right = [i for i, w in enumerate(wheels) if w.side == "right"]
     if kind == "uncorrelated":
         return [left, right], []
-    pairs = [(i, j, wheels[i].y - wheels[j].y) for i in left for j in right]
+    # the road's two tracks lie the mean track width apart; every left wheel reads the left
+    # one (axles of different track widths: their wheels read the same two lines)
+    width = sum(a.track_width for a in vehicle.axles) / len(vehicle.axles)
+    pairs = [(i, j, width) for i in left for j in right]
     return [left, right], pairs
 
 
