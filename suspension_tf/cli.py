@@ -449,20 +449,44 @@ def _analyze(args) -> int:
     return 0
 
 
-def _analyze_vehicle(args) -> int:
-    from .linearization.vehicle import linearize_vehicle
+def _vehicle_of(args):
+    """The --vehicle file's Vehicle, refusing the quarter car's flags beside it."""
     from .model.vehicle_file import read_vehicle
-    from .report import vehicle_json, vehicle_text
 
     given = [flag for flag, field, _, _ in _SUSPENSION_FLAGS if getattr(args, field) is not None]
     given += [f"--{n.replace('_', '-')}" for n in ("hydraulic_damping", "orifice_area",
               "friction", "stroke", "plots") if getattr(args, n, None) is not None]  # fmt: skip
+    if getattr(args, "loop_profile", False):
+        given.append("--loop-profile")
     if given or args.closure != "gaussian" or args.road_profile is not None:
         extra = given[0] if given else ("--closure" if args.closure != "gaussian" else
                                         "--road-profile")  # fmt: skip
         raise _UsageError(f"{extra} does not apply to --vehicle (the file gives the vehicle; "
                           "the Gaussian closure on an ISO 8608 road)")  # fmt: skip
-    vehicle = read_vehicle(args.vehicle)
+    return read_vehicle(args.vehicle)
+
+
+def _simulate_vehicle(args) -> int:
+    from .report import vehicle_simulation_text
+    from .simulation.vehicle import simulate_vehicle
+
+    vehicle = _vehicle_of(args)
+    res = simulate_vehicle(vehicle, _road(args), duration=args.duration, dt=args.dt,
+                           runs=args.runs, seed=args.seed, transient=args.transient,
+                           spring=args.spring, prediction=args.prediction or "taylor",
+                           max_steps=args.max_steps)  # fmt: skip
+    if args.json:
+        print(json.dumps({"vehicle": str(args.vehicle), **res.as_dict()}, indent=2))
+    else:
+        print(vehicle_simulation_text(res, args.vehicle, _version()))
+    return 0
+
+
+def _analyze_vehicle(args) -> int:
+    from .linearization.vehicle import linearize_vehicle
+    from .report import vehicle_json, vehicle_text
+
+    vehicle = _vehicle_of(args)
     road = _road(args)
     res = linearize_vehicle(vehicle, road, spring=args.spring or "taylor")
     if args.json:
@@ -484,6 +508,8 @@ def _simulate(args) -> int:
     from .report import simulate_json, simulate_text
     from .simulation.monte_carlo import simulate
 
+    if args.vehicle is not None:
+        return _simulate_vehicle(args)
     _check_plot_folder(args.plots)
     susp, road = _suspension(args), _road(args)
     res = simulate(
@@ -809,6 +835,13 @@ def _add_simulate(sub):
         help="print one JSON object (SI units): rms, rms_stderr, inputs, units, ...",
     )
     s.add_argument("--plots", metavar="DIR", help="write monte_carlo.png and time_history.png")
+    s.add_argument(
+        "--vehicle",
+        metavar="FILE.toml",
+        default=None,
+        help="Monte Carlo of a whole vehicle (half car, full car, multi-axle truck) from a TOML "
+        "file, each run on its own road tracks in space (default: the quarter car of the flags)",
+    )
     s.set_defaults(func=_simulate)
 
 

@@ -600,3 +600,28 @@ def vehicle_text(res, source="", version="") -> str:
     for line in lines:
         out += _wrap(line, "") if len(line) > 100 else [line]
     return "\n".join(out)
+
+
+def vehicle_simulation_text(res, source="", version="") -> str:
+    """The report of ``suspension-tf simulate --vehicle``: Monte Carlo beside the linearization."""
+    lines = [f"suspension_tf {version} - Monte Carlo of the whole vehicle {source}".rstrip(), "",
+             f"{res.runs} runs x {res.duration:g} s (after {res.transient:g} s), dt "
+             f"{res.dt:g} s, {res.spring} gas spring; {res.elapsed:.3g} s wall time", "",
+             f"{'output':36s} {'Monte Carlo':>12s} {'+- SE':>9s} {'linearized':>12s} "
+             f"{'error':>8s}"]  # fmt: skip
+    for key, value in res.rms.items():
+        pred = None if res.prediction is None else res.prediction[key]
+        err = "" if pred is None or value == 0.0 else f"{pred / value - 1.0:+8.2%}"
+        lines.append(f"{key:36s} {value:12.5g} {res.rms_stderr[key]:9.2g} "
+                     f"{'' if pred is None else format(pred, '12.5g'):>12s} {err:>8s}")  # fmt: skip
+    lines += ["", "mean strut deflection (m): Monte Carlo, linearized"]
+    for wheel in res.prediction_mean_deflection or {}:
+        key = f"{wheel}.suspension_deflection"
+        lines.append(f"  {wheel:14s} {res.mean[key]:11.4g} +- {res.mean_stderr[key]:.2g}  "
+                     f"{res.prediction_mean_deflection[wheel]:11.4g}")  # fmt: skip
+    for key, value in res.events.items():
+        lines.append(f"{key:36s} {value:12.4g} +- {res.events_stderr[key]:.2g}")
+    lines += ["", "RMS about the mean: accelerations m/s^2 (pitch and roll rad/s^2), "
+              "deflections m, velocities m/s, relative dynamic load 1. " + res.prediction_note
+              + "."]  # fmt: skip
+    return "\n".join(lines)

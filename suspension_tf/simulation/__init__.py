@@ -1,4 +1,5 @@
-"""The nonlinear model in time: Monte Carlo of the quarter car (the compiled kernel inside).
+"""The nonlinear model in time: Monte Carlo of the quarter car and of whole vehicles (compiled
+kernels inside).
 
 Needs the ``[simulation]`` extra (numba) to run; importing it does not.
 """
@@ -13,14 +14,17 @@ from .monte_carlo import (
     simulate,
     time_history,
 )
+from .vehicle import VehicleMonteCarloResult, simulate_vehicle
 
 __all__ = [
     "MonteCarloResult",
     "SimulationError",
     "TimeHistory",
     "TimeStepCheck",
+    "VehicleMonteCarloResult",
     "check_time_step",
     "max_time_step",
     "simulate",
+    "simulate_vehicle",
     "time_history",
 ]

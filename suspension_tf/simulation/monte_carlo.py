@@ -620,8 +620,10 @@ def simulate(
 
     Parameters
     ----------
-    system : HydropneumaticSuspension or QuarterCar
-        The nonlinear suspension, or a linear car (to check the simulator against Lyapunov).
+    system : HydropneumaticSuspension, QuarterCar or Vehicle
+        The nonlinear suspension, or a linear car (to check the simulator against Lyapunov),
+        or a whole vehicle (then :func:`~suspension_tf.simulation.vehicle.simulate_vehicle`
+        with these options, and a :class:`~.vehicle.VehicleMonteCarloResult`).
     road : ISO8608Road or MeasuredRoad, optional
         Defaults to ``ISO8608Road("C", speed=20.0)``. A :class:`~suspension_tf.MeasuredRoad`
         is replayed: its profile under the wheel at its speed (linear between samples), run i
@@ -677,6 +679,13 @@ def simulate(
     >>> sorted(mc.rms) == sorted(mc.prediction)
     True
     """
+    from ..model.vehicle import Vehicle
+
+    if isinstance(system, Vehicle):
+        return _simulate_vehicle(system, road, duration=duration, dt=dt, runs=runs, seed=seed,
+                                 transient=transient, spring=spring, prediction=prediction,
+                                 executor=executor, chunk_size=chunk_size, max_steps=max_steps,
+                                 stroke=stroke, closure=closure, loop=loop)  # fmt: skip
     road, duration, dt, transient, runs, prediction, stroke = _checked(
         road, duration, dt, transient, runs, prediction, stroke, max_steps, closure
     )
@@ -691,6 +700,20 @@ def simulate(
     return _result(system, road, spec, acc, spring=spring, prediction=prediction,
                    closure=closure, stroke=stroke, runs=runs, duration=duration, dt=dt,
                    transient=transient, seed=seed, elapsed=elapsed)  # fmt: skip
+
+
+def _simulate_vehicle(vehicle, road, *, stroke, closure, loop, prediction, **options):
+    """A whole vehicle: :func:`~.vehicle.simulate_vehicle`, refusing the quarter car's options."""
+    from .vehicle import simulate_vehicle
+
+    for name, value, default in (("stroke", stroke, None), ("closure", closure, "gaussian"),
+                                 ("loop", loop, False)):  # fmt: skip
+        if value != default:
+            raise ParameterError(
+                f"{name} = {value!r} does not apply to a Vehicle (the Gaussian closure on an "
+                "ISO 8608 road; bump stops are fields of each Strut)"
+            )
+    return simulate_vehicle(vehicle, road, prediction=prediction or "taylor", **options)
 
 
 def _checked(road, duration, dt, transient, runs, prediction, stroke, max_steps, closure):

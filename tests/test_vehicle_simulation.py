@@ -1,0 +1,158 @@
+"""Monte Carlo of whole vehicles: the road tracks it realises, its dynamics, its determinism."""
+
+import math
+
+import numpy as np
+import pytest
+import scipy.signal
+
+import suspension_tf as st
+from suspension_tf import Axle, ParameterError, Strut, Vehicle
+from suspension_tf.road.tracks import track_profiles
+from suspension_tf.simulation import simulate
+from suspension_tf.simulation.vehicle import _geometry, simulate_vehicle
+
+pytest.importorskip("numba")
+
+
+@pytest.mark.parametrize("cls", ["B", "D"])
+def test_a_realisation_has_the_coherence_and_the_spectrum_of_the_model(cls):
+    """Welch estimates (1024-sample segments) over 8 independent pairs of 4 km tracks 1.6 m
+    apart: the normalised cross-spectrum Re S_LR / sqrt(S_LL S_RR) of the pooled spectra, and
+    each track's PSD, within 4.5 standard errors (the spread over the 8 pairs) of the
+    Löhe-Zehelein model and of Gd(n), in every bin of 0.05–2 cycles/m."""
+    road = st.ISO8608Road(cls, speed=20.0)
+    h, width = 0.1, 1.6
+    spectra = []
+    for seed in range(8):
+        left, right = track_profiles(road, 4000.0, h, 2, width, rng=seed)
+        f, pll = scipy.signal.welch(left, fs=1.0 / h, nperseg=1024)
+        _, prr = scipy.signal.welch(right, fs=1.0 / h, nperseg=1024)
+        _, plr = scipy.signal.csd(left, right, fs=1.0 / h, nperseg=1024)
+        spectra.append((pll, prr, plr.real))
+    p = np.array(spectra)
+    band = (f > 0.05) & (f < 2.0)
+    pooled = p[:, 2].mean(0) / np.sqrt(p[:, 0].mean(0) * p[:, 1].mean(0))
+    each = p[:, 2] / np.sqrt(p[:, 0] * p[:, 1])
+    se = each.std(0, ddof=1) / math.sqrt(len(p))
+    model = road.track_coherence(2.0 * math.pi * f, width)
+    assert np.all(np.abs(pooled - model)[band] < 4.5 * se[band])
+    assert model[band].min() < 0.2 and model[band].max() > 0.8  # coherent to incoherent
+    level = p[:, 0].mean(0)
+    level_se = p[:, 0].std(0, ddof=1) / math.sqrt(len(p))
+    assert np.all(np.abs(level - road.spatial_psd(f))[band] < 4.5 * level_se[band])
+
+
+def test_identical_tracks_are_one_profile_and_the_rear_reads_the_front_delayed():
+    road = st.ISO8608Road("C", speed=20.0, coherence="identical")
+    left, right = track_profiles(road, 500.0, 0.02, 2, 1.5, rng=3)
+    assert np.array_equal(left, right)
+    strut = Strut.paper()
+    for xs in ((1.8, -2.2), (1.8, -2.2137), (2.4, -0.6, -1.9)):
+        loads = None
+        if len(xs) == 3:  # loads with no moment about the CG: 2.4 L1 = 0.6 L2 + 1.9 L3
+            l1, l2 = 2.5e4, 3.0e4
+            loads = (l1, l2, (2.4 * l1 - 0.6 * l2) / 1.9)
+        mass = 6500.0 if loads is None else sum(loads) / st.STANDARD_GRAVITY
+        car = Vehicle(mass, 2e4, [Axle(x, 650.0, 7.8e5, strut) for x in xs], axle_loads=loads)
+        for dt in (1e-3, 7e-4):
+            _, base, frac, _ = _geometry(car, road, dt)
+            lag = (xs[0] - np.array(xs)) / (road.speed * dt)
+            # wheel i at step k reads sample k + base_i - frac_i: the front's sample lag_i earlier
+            assert (base[0] - frac[0]) - (base - frac) == pytest.approx(lag, abs=1e-9)
+            assert np.all((frac >= 0.0) & (frac < 1.0))
+
+
+def _linear_strut(c, volume=0.05):
+    """A nearly linear strut: a large gas volume, a linear damper table, no orifice."""
+    table = st.DamperTable(velocity=[-2.0, 0.0, 2.0], force=[-2.0 * c, 0.0, 2.0 * c])
+    return Strut(piston_area=0.0123, gas_volume=volume, hydraulic_damping=0.0, damper_table=table)
+
+
+def test_a_nearly_linear_full_car_matches_its_linearization_on_correlated_tracks():
+    """Gas volume 50 L (spring nonlinearity 1e-3), a linear damper: the linearization is exact
+    to 1e-5, so the Monte Carlo of the full car — roads realised by FFT in space, the delay by
+    reading one profile, the coherence by the symmetric/antisymmetric split — must agree with
+    its quadrature and matrix exponentials within 3.5 standard errors, every output."""
+    car = Vehicle(6500.0, 1.2e4, [Axle(1.8, 650.0, 7.8e5, _linear_strut(1.2e4), track_width=2.0),
+                                  Axle(-2.2, 600.0, 7.0e5, _linear_strut(1.0e4), track_width=2.0)],
+                  roll_inertia=3.5e3, points={"cab": (2.6, 0.7)})  # fmt: skip
+    road = st.ISO8608Road("D", speed=15.0)
+    mc = simulate_vehicle(car, road, duration=60.0, transient=5.0, runs=16, dt=1e-3, seed=5)
+    assert mc.prediction is not None
+    for key, value in mc.rms.items():
+        assert abs(mc.prediction[key] - value) < 3.5 * mc.rms_stderr[key], key
+
+
+def test_a_decoupled_half_car_simulates_as_two_quarter_cars():
+    """Iy = M a b: the Monte Carlo of the half car's front and rear against the quarter car's
+    (a different road generator: an exact first-order recursion in time), within 3 combined
+    standard errors, the nonlinear gas spring and orifice included."""
+    m, a, b = 6500.0, 1.8, 2.2
+    strut = Strut.paper(friction_force=200.0)
+    car = Vehicle(m, m * a * b, [Axle(a, 650.0, 7.8e5, strut), Axle(-b, 600.0, 7.0e5, strut)])
+    road = st.ISO8608Road("C", speed=20.0)
+    mc = simulate_vehicle(car, road, duration=60.0, transient=5.0, runs=64, seed=1)
+    for wheel, m2, m1, kt in (("front", m * b / (a + b), 650.0, 7.8e5),
+                              ("rear", m * a / (a + b), 600.0, 7.0e5)):  # fmt: skip
+        q = st.HydropneumaticSuspension.from_strut(strut, sprung_mass=m2, unsprung_mass=m1,
+                                                   tire_stiffness=kt)  # fmt: skip
+        ref = simulate(q, road, duration=60.0, transient=5.0, runs=64, seed=2)
+        for out in ("suspension_deflection", "suspension_velocity", "tire_deflection",
+                    "relative_dynamic_load"):  # fmt: skip
+            mine, se = mc.rms[f"{wheel}.{out}"], mc.rms_stderr[f"{wheel}.{out}"]
+            theirs, se2 = ref.rms[out], ref.rms_stderr[out]
+            assert abs(mine - theirs) < 3.0 * math.hypot(se, se2), (wheel, out)
+        key = f"{wheel}.suspension_deflection"
+        assert abs(mc.mean[key] - ref.mean["suspension_deflection"]) < 3.0 * math.hypot(
+            mc.mean_stderr[key], ref.mean_stderr["suspension_deflection"]
+        )
+
+
+def test_the_runs_do_not_depend_on_the_chunking():
+    car = Vehicle(1300.0, 2000.0, [Axle(1.1, 38.0, 2e5, Strut.paper(piston_area=9.6e-4,
+                  gas_volume=4e-4, hydraulic_damping=6e3), track_width=1.5),
+                  Axle(-1.5, 35.0, 2e5, Strut.paper(piston_area=9.6e-4, gas_volume=4.5e-4,
+                  hydraulic_damping=5.5e3), track_width=1.5)], roll_inertia=480.0)  # fmt: skip
+    one = simulate_vehicle(car, duration=3.0, transient=0.5, runs=5, seed=9)
+    many = simulate_vehicle(car, duration=3.0, transient=0.5, runs=5, seed=9, chunk_size=2)
+    assert one.rms == many.rms and one.mean == many.mean
+    other = simulate_vehicle(car, duration=3.0, transient=0.5, runs=5, seed=10)
+    assert other.rms != one.rms
+
+
+def test_vehicle_simulation_errors_name_the_input():
+    car = Vehicle(6500.0, 2e4, [Axle(1.8, 650.0, 7.8e5, Strut.paper()),
+                                Axle(-2.2, 650.0, 7.8e5, Strut.paper())])  # fmt: skip
+    with pytest.raises(ParameterError, match=r"dt = 0\.01 s is too large"):
+        simulate_vehicle(car, dt=0.01, duration=2.0, runs=2)
+    with pytest.raises(ParameterError, match="model='filtered'"):
+        simulate_vehicle(car, st.ISO8608Road("C", model="white"), duration=2.0, runs=2)
+    with pytest.raises(ParameterError, match=r"stroke = 0\.1 does not apply to a Vehicle"):
+        simulate(car, stroke=0.1)
+    with pytest.raises(ParameterError, match="runs must be"):
+        simulate_vehicle(car, runs=1)
+
+
+def test_simulate_vehicle_on_the_command_line(capsys):
+    import json
+    import pathlib
+
+    from suspension_tf.cli import main
+
+    path = pathlib.Path(__file__).resolve().parents[1] / "examples" / "truck_2axle.toml"
+    args = ["simulate", "--vehicle", str(path), "--duration", "3", "--transient", "0.5",
+            "--runs", "3", "--seed", "4"]  # fmt: skip
+    assert main([*args, "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    from suspension_tf.model.vehicle_file import read_vehicle
+
+    ref = simulate_vehicle(read_vehicle(path), duration=3.0, transient=0.5, runs=3, seed=4)
+    assert out["rms"] == ref.rms and out["prediction"] == ref.prediction
+    assert "rear.lift_off_fraction" in out["events"]
+    assert main(args) == 0
+    text = capsys.readouterr().out
+    assert "driver.acceleration" in text and "Monte Carlo" in text
+    assert main([*args, "--stroke", "0.1"]) == 2
+    err = capsys.readouterr().err
+    assert "--stroke does not apply to --vehicle" in err and err.count("\n") == 1
