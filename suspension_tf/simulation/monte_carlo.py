@@ -37,9 +37,7 @@ from ..errors import (
     LinearizationError,
     MissingDependencyError,
     ParameterError,
-    SuspensionTFError,
     SuspensionTFWarning,
-    check_nonnegative,
     check_positive,
 )
 from ..linear.quarter_car import RESPONSES, QuarterCar
@@ -53,6 +51,16 @@ from ..road.iso8608 import ISO8608Road
 from ..road.measured import MeasuredRoad
 from ..road.realisation import road_step_parameters
 from . import _kernels
+from ._checks import (
+    _MIN_EPS,
+    DEFAULT_MAX_STEPS,
+    MAX_HISTORY_SAMPLES,
+    SIM_SPRINGS,
+    SimulationError,
+    _check_int,
+    _check_step_count,
+    _validate,
+)
 
 __all__ = [
     "MonteCarloResult",
@@ -65,13 +73,7 @@ __all__ = [
     "time_history",
 ]
 
-SIM_SPRINGS = ("exact", "taylor")
 _BLOCK = 1 << 14  # steps per kernel call (progress granularity); does not change any number
-_MIN_EPS = 1e-4  # m/s
-
-
-class SimulationError(SuspensionTFError, ArithmeticError):
-    """A time-domain run failed (non-finite state)."""
 
 
 # --- set-up -----------------------------------------------------------------------------------
@@ -88,12 +90,6 @@ class _Spec:
     table_velocity: tuple = (0.0, 1.0)
     table_force: tuple = (0.0, 0.0)
     road_input: np.ndarray | None = None  # a replayed road, zr (m) at every step
-
-
-def _check_int(name, value, low):
-    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < low:
-        raise ParameterError(f"{name} must be an int >= {low}, got {value!r}")
-    return int(value)
 
 
 def _masses(system):
@@ -567,34 +563,6 @@ def _prediction(system, road, prediction, stroke=None, closure="gaussian"):
                       stroke_exceedance_probability=res.stroke_exceedance_probability)  # fmt: skip
     note = f"statistical linearization, {prediction} spring, {closure} closure{stroke_note}"
     return pred, res.mean_deflection, note, events
-
-
-DEFAULT_MAX_STEPS = 2e11
-MAX_HISTORY_SAMPLES = 2e7
-_STEP_RATE = 3e7  # trajectory-steps/s on two cores (benchmarks/bench_simulation.py)
-
-
-def _check_step_count(runs, duration, transient, dt, max_steps):
-    """Refuse a run whose step count is absurd before allocating or starting anything."""
-    if isinstance(max_steps, bool) or not (isinstance(max_steps, (int, float)) and max_steps > 0):
-        raise ParameterError(f"max_steps must be a number > 0, got {max_steps!r}")
-    steps = runs * (duration + transient) / dt
-    if steps > max_steps:
-        hours = steps / _STEP_RATE / 3600.0
-        raise ParameterError(
-            f"{runs} runs x ({duration:g} s + {transient:g} s transient) / dt {dt:g} s is "
-            f"{steps:.3g} trajectory-steps, above max_steps = {max_steps:.3g} (about "
-            f"{hours:.3g} h at {_STEP_RATE:.0e} steps/s); shorten the run or raise max_steps"
-        )
-
-
-def _validate(duration, dt, transient, runs):
-    duration = check_positive("duration", duration, "s")
-    dt = check_positive("dt", dt, "s")
-    transient = check_nonnegative("transient", transient, "s")
-    if duration < 2 * dt:
-        raise ParameterError(f"duration {duration} s must span at least 2 steps of dt = {dt} s")
-    return duration, dt, transient, _check_int("runs", runs, 2)
 
 
 def simulate(

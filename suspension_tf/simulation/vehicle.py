@@ -24,7 +24,7 @@ from ..model.vehicle import Vehicle
 from ..road.iso8608 import ISO8608Road
 from ..road.tracks import track_profiles
 from . import _kernels, _vehicle_kernel
-from .monte_carlo import (
+from ._checks import (
     _MIN_EPS,
     SIM_SPRINGS,
     SimulationError,
