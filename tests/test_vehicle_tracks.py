@@ -205,3 +205,39 @@ def test_the_four_corner_car_file_and_the_command_line(tmp_path, capsys):
     assert "roll_inertia: needed with two tracks" in err and err.count("\n") == 1
     assert main(["analyze", "--vehicle", str(path), "--coherence", "1,2"]) == 2
     assert "3 or 4 positive numbers" in capsys.readouterr().err
+
+
+def test_every_output_psd_integrates_to_its_variance():
+    """∫ psd df (its own route: a solve per frequency, every wheel pair with its delay and
+    coherence) against the RMS (Lyapunov, matrix exponentials and the panel quadrature):
+    1e-6 on a full car with a partial coherence, Wk-weighted points included."""
+    res = st.linearize(full_car(points={"driver": (0.4, 0.37)}), road("loehe-zehelein", "D"))
+    f = np.concatenate([np.linspace(0.0, 30.0, 30_001)[:-1], np.geomspace(30.0, 3e4, 6_001)])
+    for key, rms in res.rms.items():
+        psd = res.psd(key, f)
+        # beyond 30 kHz the slowest output (the tire deflection) falls as the road, f^-2
+        total = np.trapezoid(psd, f) + psd[-1] * f[-1]
+        assert total == pytest.approx(rms**2, rel=1e-6), key
+    with pytest.raises(ParameterError, match="output must be one of"):
+        res.psd("body_acceleration", [1.0])
+
+
+def test_the_system_is_the_equivalent_vehicle_with_named_signals():
+    """python-control's frequency response of ``system``, delayed per wheel, gives the PSD."""
+    import control
+
+    truck = Vehicle(6500.0, 1.5e4, [Axle(1.8, 650.0, 7.8e5, Strut.paper()),
+                                    Axle(-2.2, 600.0, 7.0e5, Strut.paper())],
+                    points={"driver": (2.6, 0.0)})  # fmt: skip
+    res = st.linearize(truck)
+    sys = res.system
+    assert sys.input_labels == ["road_front", "road_rear"]
+    assert "driver_acceleration" in sys.output_labels and sys.nstates == 8
+    f = np.array([0.3, 1.1, 2.5, 9.0])
+    w = 2.0 * np.pi * f
+    h = control.frequency_response(sys, w).complex  # (outputs, inputs, frequencies)
+    out = sys.output_labels.index("rear_suspension_deflection")
+    tau = 4.0 / res.road.speed
+    y = h[out, 0] + h[out, 1] * np.exp(-1j * w * tau)
+    expected = 2.0 * np.pi * res.road.temporal_psd_angular(w) * np.abs(y) ** 2
+    assert res.psd("rear.suspension_deflection", f) == pytest.approx(expected, rel=1e-10)

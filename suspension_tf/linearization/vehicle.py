@@ -63,6 +63,38 @@ class VehicleLinearizationResult:
     iterations: int
     mean_pose: dict
 
+    def _vectors(self):
+        names = self.vehicle.wheel_names
+        return (np.array([self.equivalent_damping[n] for n in names]),
+                np.array([self.equivalent_stiffness[n] for n in names]))  # fmt: skip
+
+    @property
+    def system(self):
+        """The equivalent linear vehicle as a ``control.StateSpace``: inputs ``road_<wheel>``
+        (the road under each wheel, m; the delays and the coherence relate them), the
+        unweighted outputs of ``rms`` by name, dots as underscores
+        (``front_suspension_deflection``)."""
+        from .vehicle_spectra import equivalent_system
+
+        return equivalent_system(self.vehicle, *self._vectors())
+
+    def psd(self, output, frequency):
+        """One-sided PSD per Hz of an output of ``rms`` at ``frequency`` (Hz), in its unit²/Hz,
+        with the wheelbase delay and the left/right coherence exact.
+
+        Examples
+        --------
+        >>> from suspension_tf import Axle, Strut, Vehicle, linearize
+        >>> truck = Vehicle(6500.0, 2.0e4, [Axle(1.8, 650.0, 7.8e5, Strut.paper()),
+        ...                                  Axle(-2.2, 650.0, 7.8e5, Strut.paper())])
+        >>> res = linearize(truck)
+        >>> res.psd("heave_acceleration", [1.0, 2.0]).shape
+        (2,)
+        """
+        from .vehicle_spectra import output_psd
+
+        return output_psd(self.vehicle, self.road, *self._vectors(), output, frequency)
+
 
 def _matrices(vehicle, lam, k):
     """(A, input columns B_i, strut rows J, inverse mass matrix) of the equivalent vehicle.
