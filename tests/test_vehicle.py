@@ -143,3 +143,38 @@ def test_vehicle_files_and_the_command_line(tmp_path, capsys):
         assert needle in err and err.count("\n") == 1, (needle, err)
     assert main(["analyze", "--vehicle", str(root / "truck_2axle.toml"), "--gas-volume", "1"]) == 2
     assert "does not apply to --vehicle" in capsys.readouterr().err
+
+
+def test_the_exact_delay_against_pade_and_against_no_delay():
+    """Padé cascades of rising order converge on the exact delay (order 12 within 1e-5 at
+    20 m/s); with every delay zero the exact route equals a plain Lyapunov equation of the
+    road filter and the car (python-control's lyap, independent of our block assembly)."""
+    import control
+
+    from suspension_tf.linearization.vehicle_covariance import state_covariance
+
+    v = half_car(pitch_inertia=1.5e4, points={"driver": (2.6, 0.0)})
+    exact = st.linearize(v, ROAD)
+    errors = [st.linearize(v, ROAD, method="pade", pade_order=n).pade_error for n in (4, 8, 12)]
+    assert errors[0] > errors[1] > errors[2] and errors[2] < 1e-5
+    pade = st.linearize(v, ROAD, method="pade", pade_order=12)
+    for key, value in exact.rms.items():
+        assert pade.rms[key] == pytest.approx(value, rel=1e-5), key
+    lam, k = np.array([3.2e4, 2.7e4]), np.array([2.9e5, 2.4e5])
+    a, b, _, _ = _matrices(v, lam, k)
+    cov = state_covariance(a, b, [0.0, 0.0], ROAD, [[0, 1]])
+    n = a.shape[0]
+    big = np.zeros((n + 1, n + 1))
+    big[0, 0] = -ROAD.cutoff_angular_frequency
+    big[1:, 1:], big[1:, 0] = a, b.sum(axis=1)
+    q = np.zeros((n + 1, n + 1))
+    q[0, 0] = ROAD.velocity_intensity
+    ref = control.lyap(big, q)
+    assert cov[2:, 2:] == pytest.approx(ref[1:, 1:], rel=1e-10, abs=1e-12 * abs(ref).max())
+    assert cov[0, 2:] == pytest.approx(ref[0, 1:], rel=1e-10, abs=1e-12 * abs(ref).max())
+    with pytest.raises(ParameterError, match="pade_order must be an int in 1–40"):
+        st.linearize(v, ROAD, method="pade", pade_order=0)
+    with pytest.raises(ParameterError, match="method must be 'exact' or 'pade'"):
+        st.linearize(v, ROAD, method="taylor")
+    with pytest.raises(ParameterError, match="no wheelbase delay"):
+        st.linearize(st.HydropneumaticSuspension.paper(), ROAD, method="pade")

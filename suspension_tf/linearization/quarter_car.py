@@ -234,8 +234,14 @@ def linearize(
     quadrature_nodes: int = 20,
     stroke: float | None = None,
     closure: str = "gaussian",
+    method: str = "exact",
+    pade_order: int = 10,
 ) -> LinearizationResult:
     """Equivalent linear suspension of ``suspension`` on ``road`` (the paper's method).
+
+    A :class:`~suspension_tf.Vehicle` is linearized strut by strut at once
+    (:func:`~suspension_tf.linearization.vehicle.linearize_vehicle`, its wheelbase delay by
+    ``method`` = ``"exact"`` or ``"pade"`` of ``pade_order``).
 
     Parameters
     ----------
@@ -291,8 +297,20 @@ def linearize(
     if isinstance(suspension, Vehicle):  # every strut of a vehicle at once
         from .vehicle import linearize_vehicle
 
+        for name, value, default in (("stroke", stroke, None), ("closure", closure, "gaussian")):
+            if value != default:
+                raise ParameterError(
+                    f"{name} = {value!r} does not apply to a Vehicle (the Gaussian closure; "
+                    "bump stops are fields of each Strut)"
+                )
         return linearize_vehicle(suspension, road, spring or "taylor", tol=tol,
-                                 max_iter=max_iter, quadrature_nodes=quadrature_nodes)  # fmt: skip
+                                 max_iter=max_iter, quadrature_nodes=quadrature_nodes,
+                                 method=method, pade_order=pade_order)  # fmt: skip
+    if method != "exact":
+        raise ParameterError(
+            f"method = {method!r}: a quarter car has no wheelbase delay; method applies to a "
+            "Vehicle"
+        )
     road, spring, stroke = _checked(suspension, road, spring, tol, max_iter, quadrature_nodes,
                                     stroke, closure)  # fmt: skip
     s = suspension

@@ -25,7 +25,12 @@ from ..linear.weighting import weighting_matrices
 from ..model.vehicle import Vehicle
 from ..road.iso8608 import ISO8608Road
 from .elements import force_elements
-from .vehicle_covariance import coherence_correction, frequency_grid, state_covariance
+from .vehicle_covariance import (
+    coherence_correction,
+    frequency_grid,
+    pade_covariance,
+    state_covariance,
+)
 
 __all__ = ["VehicleLinearizationResult", "linearize_vehicle"]
 
@@ -51,6 +56,11 @@ class VehicleLinearizationResult:
     mean_pose : dict
         The body's mean ``heave`` (m), ``pitch`` and (two tracks) ``roll`` (rad) on the road,
         relative to its static pose.
+    method : str
+        ``"exact"`` or ``"pade"``: how the wheelbase delay was taken.
+    pade_error : float or None
+        With ``"pade"``: the largest relative error of the RMS outputs against the exact delay
+        at the same equivalent vehicle.
     """
 
     vehicle: Vehicle
@@ -62,6 +72,8 @@ class VehicleLinearizationResult:
     lift_off_probability: dict
     iterations: int
     mean_pose: dict
+    method: str = "exact"
+    pade_error: float | None = None
 
     def _vectors(self):
         names = self.vehicle.wheel_names
@@ -194,7 +206,7 @@ def _outputs(vehicle, a, jac, points):
     return out
 
 
-def _responses(vehicle, road, lam, k, points=False, grid=None):
+def _responses(vehicle, road, lam, k, points=False, grid=None, pade_order=None):
     """Variances of the outputs (dict) and each strut's (σz², σv²), per wheel.
 
     Without ``points`` only the struts' (what the fixed point needs); with it, every output.
@@ -206,7 +218,10 @@ def _responses(vehicle, road, lam, k, points=False, grid=None):
     big_a, big_b = _with_weighting(a, b, weighted)
     delays = _delays(vehicle, road)
     sources, pairs = _tracks(vehicle, road)
-    cov = state_covariance(big_a, big_b, delays, road, sources)
+    if pade_order is None:
+        cov = state_covariance(big_a, big_b, delays, road, sources)
+    else:
+        cov = pade_covariance(big_a, big_b, delays, road, sources, pade_order)
     extra = big_a.shape[0] - a.shape[0]
     _, _, cw, dw = weighting_matrices("k")
     nw = cw.shape[1]
@@ -301,19 +316,28 @@ def _equivalents(vehicle, strut_variances, spring, nodes):
 
 
 def linearize_vehicle(vehicle: Vehicle, road: ISO8608Road | None = None, spring: str = "taylor",
-                      *, tol: float = 1e-10, max_iter: int = 50,
-                      quadrature_nodes: int = 20) -> VehicleLinearizationResult:  # fmt: skip
+                      *, tol: float = 1e-10, max_iter: int = 50, quadrature_nodes: int = 20,
+                      method: str = "exact",
+                      pade_order: int = 10) -> VehicleLinearizationResult:  # fmt: skip
     """Equivalent linear vehicle: every strut linearized at once, the wheelbase delay exact.
 
     Parameters
     ----------
     vehicle : Vehicle
-        One track (a half car, a multi-axle truck on its centre line).
+        One track (a half car, a multi-axle truck on its centre line) or two (a full car).
     road : ISO8608Road, optional
         Filtered model (its road displacement is stationary); class C at 20 m/s by default.
+        Its ``coherence`` relates the left and right tracks.
     spring : {"taylor", "gaussian"}, optional
     tol, max_iter, quadrature_nodes
         As for :func:`~suspension_tf.linearize`.
+    method : {"exact", "pade"}, optional
+        The wheelbase delay: exact (matrix exponentials), or each delay replaced by its
+        [N/N] Padé approximant in one Lyapunov equation (then ``pade_error`` reports the
+        responses' largest relative error against exact at the same equivalents). A partial
+        coherence's cross-track terms are always integrated with the exact delay.
+    pade_order : int, optional
+        N, for ``method="pade"`` (1–40).
 
     Returns
     -------
@@ -337,6 +361,11 @@ def linearize_vehicle(vehicle: Vehicle, road: ISO8608Road | None = None, spring:
             "the vehicle needs an ISO8608Road with model='filtered' (a stationary road "
             "displacement: its axles read it at different places)"
         )
+    if method not in ("exact", "pade"):
+        raise ParameterError(f"method must be 'exact' or 'pade', got {method!r}")
+    if isinstance(pade_order, bool) or not isinstance(pade_order, int) or not 1 <= pade_order <= 40:
+        raise ParameterError(f"pade_order must be an int in 1–40, got {pade_order!r}")
+    order = pade_order if method == "pade" else None
     wheels = vehicle.wheels
     # mirror wheels share their equivalents: the vehicle and the road's statistics are
     # symmetric left/right, so one unknown pair (log λ, log k) per axle
@@ -353,7 +382,7 @@ def linearize_vehicle(vehicle: Vehicle, road: ISO8608Road | None = None, spring:
 
     def residual(xv):
         ex = np.exp(xv).reshape(-1, 2)[axle_of]
-        _, strut = _responses(vehicle, road, ex[:, 0], ex[:, 1], grid=grid)
+        _, strut = _responses(vehicle, road, ex[:, 0], ex[:, 1], grid=grid, pade_order=order)
         eq, pose = _equivalents(vehicle, _axle_mean(strut, axle_of), spring, quadrature_nodes)
         new = np.log(np.array([eq[i][:2] for i in first]).ravel())
         return new - xv, (eq, pose)
@@ -377,8 +406,13 @@ def linearize_vehicle(vehicle: Vehicle, road: ISO8608Road | None = None, spring:
             f"steps (relative residual {float(np.max(np.abs(f))):.3g})"
         )
     ex = np.exp(x).reshape(-1, 2)[axle_of]
-    var, _ = _responses(vehicle, road, ex[:, 0], ex[:, 1], points=True, grid=grid)
+    var, _ = _responses(vehicle, road, ex[:, 0], ex[:, 1], points=True, grid=grid,
+                        pade_order=order)  # fmt: skip
     rms = {key: math.sqrt(v) for key, v in var.items()}
+    pade_error = None
+    if order is not None:
+        exact, _ = _responses(vehicle, road, ex[:, 0], ex[:, 1], points=True, grid=grid)
+        pade_error = max(abs(rms[key] / math.sqrt(v) - 1.0) for key, v in exact.items() if v > 0)
     names = vehicle.wheel_names
     return VehicleLinearizationResult(
         vehicle=vehicle,
@@ -392,6 +426,8 @@ def linearize_vehicle(vehicle: Vehicle, road: ISO8608Road | None = None, spring:
         },
         iterations=iterations,
         mean_pose=dict(zip(("heave", "pitch", "roll"), map(float, pose))),
+        method=method,
+        pade_error=pade_error,
     )
 
 

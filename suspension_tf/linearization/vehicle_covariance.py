@@ -148,3 +148,71 @@ def coherence_correction(a, b, delays, road, rows, weighted, pairs, grid):
         g = 2.0 * level * coherence(omega / road.speed, width)
         out += np.einsum("f,fo->o", g, (y[:, :, i] * y[:, :, j].conj()).real)
     return out
+
+
+def pade_sections(tau, order):
+    """(A, B, C, D) of the [N/N] Padé approximant of e^{−sτ}, as a cascade of all-pass sections.
+
+    The approximant is Q(−s)/Q(s), Q(s) = Σ_k (2N − k)! N! / ((2N)! k! (N − k)!) (sτ)^k; with
+    its poles p (the roots of Q) it is the product of −(s + p)/(s − p) over real p and of
+    (s² + 2σ s + r²)/(s² − 2σ s + r²) over pairs σ ± jω (r = |p|). Each section is realised
+    with entries of the size of its pole, so the cascade stays well conditioned at high orders
+    where the companion form of Q loses every digit.
+    """
+    if tau == 0.0:
+        return np.zeros((0, 0)), np.zeros((0, 1)), np.zeros((1, 0)), np.ones((1, 1))
+    n = int(order)
+    coeff = [math.factorial(2 * n - k) * math.factorial(n)
+             / (math.factorial(2 * n) * math.factorial(k) * math.factorial(n - k))
+             for k in range(n + 1)]  # fmt: skip
+    roots = np.roots(coeff[::-1]) / tau  # poles in s
+    sections = []
+    for p in roots:
+        if abs(p.imag) <= 1e-12 * abs(p):
+            sections.append((np.array([[p.real]]), np.array([[1.0]]),
+                             np.array([[-2.0 * p.real]]), np.array([[-1.0]])))  # fmt: skip
+        elif p.imag > 0.0:
+            sigma, r = p.real, abs(p)
+            sections.append((np.array([[0.0, r], [-r, 2.0 * sigma]]), np.array([[0.0], [1.0]]),
+                             np.array([[0.0, 4.0 * sigma]]), np.array([[1.0]])))  # fmt: skip
+    a, b, c, d = np.zeros((0, 0)), np.zeros((0, 1)), np.zeros((1, 0)), np.ones((1, 1))
+    for a2, b2, c2, d2 in sections:  # series: the previous output drives the next section
+        n1 = a.shape[0]
+        a = np.block([[a, np.zeros((n1, a2.shape[0]))], [b2 @ c, a2]])
+        b = np.vstack([b, b2 @ d])
+        c = np.hstack([d2 @ c, c2])
+        d = d2 @ d
+    return a, b, c, d
+
+
+def pade_covariance(a, b, delays, road, sources, order):
+    """As :func:`state_covariance`, each delay replaced by its [N/N] Padé cascade."""
+    if np.max(np.linalg.eigvals(a).real) >= 0.0:
+        raise UnstableSystemError("the equivalent linear vehicle is not asymptotically stable")
+    n, n_w = a.shape[0], b.shape[1]
+    cov = np.zeros((n_w + n, n_w + n))
+    for wheels in sources:
+        taus = sorted({delays[i] for i in wheels})
+        blocks = [pade_sections(t, order) for t in taus]
+        n_d = sum(blk[0].shape[0] for blk in blocks)
+        size = 1 + n_d + n
+        big = np.zeros((size, size))
+        big[0, 0] = -road.cutoff_angular_frequency
+        out = np.zeros((n_w, size))  # w_i over the augmented state
+        start = 1
+        for tau, (ad, bd, cd, dd) in zip(taus, blocks):
+            s = slice(start, start + ad.shape[0])
+            big[s, s], big[s, 0] = ad, bd[:, 0]
+            for i in wheels:
+                if delays[i] == tau:
+                    out[i, s], out[i, 0] = cd[0], dd[0, 0]
+            start = s.stop
+        car = slice(1 + n_d, size)
+        big[car, car] = a
+        big[car, :] += b @ out
+        noise = np.zeros((size, size))
+        noise[0, 0] = road.velocity_intensity
+        p = scipy.linalg.solve_continuous_lyapunov(big, -noise)
+        to_u = np.vstack([out, np.hstack([np.zeros((n, 1 + n_d)), np.eye(n)])])
+        cov += to_u @ p @ to_u.T
+    return cov
