@@ -433,6 +433,9 @@ def _analyze(args) -> int:
 
     if args.vehicle is not None:
         return _analyze_vehicle(args)
+    if args.delay_method != "exact" or args.pade_order != 10:
+        raise _UsageError("--delay-method and --pade-order apply to --vehicle (a quarter car has "
+                          "no wheelbase delay)")  # fmt: skip
     _check_plot_folder(args.plots)
     susp, road = _suspension(args), _road(args)
     res = linearize(susp, road, spring=args.spring, stroke=args.stroke, closure=args.closure)
@@ -488,7 +491,8 @@ def _analyze_vehicle(args) -> int:
 
     vehicle = _vehicle_of(args)
     road = _road(args)
-    res = linearize_vehicle(vehicle, road, spring=args.spring or "taylor")
+    res = linearize_vehicle(vehicle, road, spring=args.spring or "taylor",
+                            method=args.delay_method, pade_order=args.pade_order)  # fmt: skip
     if args.json:
         print(json.dumps(vehicle_json(res, args.vehicle), indent=2))
     else:
@@ -768,6 +772,19 @@ def _add_analyze(sub):
         help="a whole vehicle (half car, full car, multi-axle truck) from a TOML "
         "file, every strut linearized at once with the wheelbase delay exact "
         "(default: the quarter car of the flags)",
+    )
+    a.add_argument(
+        "--delay-method",
+        choices=["exact", "pade"],
+        default="exact",
+        help="with --vehicle: the wheelbase delay exact (matrix exponentials), or by a Pade "
+        "approximant of --pade-order, reporting its error against exact (default exact)",
+    )
+    a.add_argument(
+        "--pade-order",
+        type=int,
+        default=10,
+        help="order N of the [N/N] Pade delay, 1-40 (default 10)",
     )
     a.set_defaults(func=_analyze)
 

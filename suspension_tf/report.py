@@ -530,6 +530,8 @@ def vehicle_json(res, source="") -> dict:
         "mean_pose": res.mean_pose,
         "rms": res.rms,
         "lift_off_probability": res.lift_off_probability,
+        "method": res.method,
+        "pade_error": res.pade_error,
         "road": {
             "roughness": res.road.roughness_coefficient,
             "speed": res.road.speed,
@@ -592,8 +594,11 @@ def vehicle_text(res, source="", version="") -> str:
         tracks = (f"left/right coherence {c.kind}" if c.kind != "parametric" else
                   f"left/right coherence (1 + (Omega B^{c.a:g} / {c.omega_p:g})^{c.w:g})"
                   f"^-{c.p:g}, its cross-track terms by quadrature") + "; "  # fmt: skip
-    lines += ["", f"Newton converged in {res.iterations} iterations; the wheelbase delay exact "
-                  "(matrix exponentials of the augmented Lyapunov system); " + tracks +
+    delay = ("the wheelbase delay exact (matrix exponentials of the augmented Lyapunov "
+             "system); ") if res.method == "exact" else (
+             f"the wheelbase delay by Pade approximants (largest RMS error against exact "
+             f"{res.pade_error:.2g}); ")  # fmt: skip
+    lines += ["", f"Newton converged in {res.iterations} iterations; " + delay + tracks +
                   "RMS values about the mean; the relative dynamic load is the dynamic tire "
                   "force over the wheel's static load."]  # fmt: skip
     out = []

@@ -178,3 +178,22 @@ def test_the_exact_delay_against_pade_and_against_no_delay():
         st.linearize(v, ROAD, method="taylor")
     with pytest.raises(ParameterError, match="no wheelbase delay"):
         st.linearize(st.HydropneumaticSuspension.paper(), ROAD, method="pade")
+
+
+def test_the_delay_method_on_the_command_line(capsys):
+    import json
+    import pathlib
+
+    from suspension_tf.cli import main
+    from suspension_tf.model.vehicle_file import read_vehicle
+
+    path = pathlib.Path(__file__).resolve().parents[1] / "examples" / "truck_2axle.toml"
+    args = ["analyze", "--vehicle", str(path), "--json", "--delay-method", "pade"]
+    assert main([*args, "--pade-order", "6"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    ref = st.linearize(read_vehicle(path), ROAD, method="pade", pade_order=6)
+    assert out["method"] == "pade" and out["pade_error"] == ref.pade_error > 0.0
+    assert main([*args, "--pade-order", "0"]) == 2
+    assert "pade_order must be an int in 1–40" in capsys.readouterr().err
+    assert main(["analyze", "--delay-method", "pade"]) == 2
+    assert "apply to --vehicle" in capsys.readouterr().err
