@@ -1,13 +1,17 @@
-"""Benchmark: the exact-delay linearization of a half car, against python-control.
+"""Benchmark: the exact-delay linearization of whole vehicles, and their Monte Carlo.
 
 Run by hand:  python benchmarks/bench_vehicle.py
-The baseline runs the same Newton iteration (``linearization.vehicle``) but computes each
-strut's deflection and velocity variance as the frequency-domain integral
-∫ |Σ_i H_i(j2πf) e^(−j2πf τ_i)|² G(f) df, with H from ``control.frequency_response`` of
-the equivalent vehicle (one call per evaluation) on a grid fine enough to follow the delay's
-oscillation (period 1/τ in f), and the trapezoidal rule. Both run in the same process; the
-printed figure is baseline time / our time (> 1: we are faster), and the baseline's accuracy
-against ours.
+1. Linearization. The baseline runs the same fixed-point iteration (``linearization.vehicle``)
+   but computes each strut's deflection and velocity variance as the frequency-domain integral
+   ``∫ Σ_ij Y_i Y_j* e^(−j2πf(τ_i − τ_j)) S_ij(f) df`` (S_ij the road's PSD on one track, the
+   coherence times it across), with Y from ``control.frequency_response`` of the equivalent
+   vehicle (one call per evaluation) on a grid fine enough to follow the delay's oscillation
+   (period 1/τ in f), and the trapezoidal rule. A half car (one track) and a full car (two
+   tracks, the Löhe–Zehelein coherence of class C). Printed: our time, the baseline's, their
+   ratio (> 1: we are faster) and the baseline's λ, k against ours.
+2. Monte Carlo. Trajectory-steps per second of the half car and the full car against the
+   quarter car's kernel in the same run, per degree of freedom (quarter car 2, half car 4,
+   full car 7).
 """
 
 from __future__ import annotations
@@ -20,6 +24,8 @@ import numpy as np
 
 import suspension_tf as st
 from suspension_tf.linearization import vehicle as vehicle_lin
+from suspension_tf.simulation import simulate
+from suspension_tf.simulation.vehicle import simulate_vehicle
 
 ROAD = st.ISO8608Road("C", speed=20.0)
 _exact = vehicle_lin._responses
@@ -27,22 +33,26 @@ _exact = vehicle_lin._responses
 _F = np.concatenate([np.linspace(1e-4, 20.0, 20_001)[:-1], np.geomspace(20.0, 2000.0, 2_001)])
 
 
-def _responses_control(vehicle, road, lam, k, points=False):
+def _responses_control(vehicle, road, lam, k, points=False, grid=None, pade_order=None):
     if points:  # the final report only: not part of the iteration being compared
-        return _exact(vehicle, road, lam, k, points)
+        return _exact(vehicle, road, lam, k, points, grid, pade_order)
     a, b, jac, _ = vehicle_lin._matrices(vehicle, lam, k)
     c = np.vstack([np.hstack([jac, np.zeros_like(jac)]), np.hstack([np.zeros_like(jac), jac])])
-    sys = control.ss(a, b, c, 0)
-    resp = control.frequency_response(sys, 2.0 * np.pi * _F)
+    resp = control.frequency_response(control.ss(a, b, c, 0), 2.0 * np.pi * _F)
     h = np.asarray(resp.complex)  # (outputs, inputs, frequencies)
-    taus = np.array(
-        [(vehicle.axles[0].position - ax.position) / road.speed for ax in vehicle.axles]
-    )
-    delayed = (h * np.exp(-2j * np.pi * _F[None, None, :] * taus[None, :, None])).sum(axis=1)
-    g = road.temporal_psd(_F)
-    var = np.trapezoid(np.abs(delayed) ** 2 * g[None, :], _F, axis=1)
-    n_ax = len(vehicle.axles)
-    return {}, [(float(var[i]), float(var[n_ax + i])) for i in range(n_ax)]
+    taus = np.array(vehicle_lin._delays(vehicle, road))
+    y = h * np.exp(-2j * np.pi * _F[None, None, :] * taus[None, :, None])
+    sides = [w.side for w in vehicle.wheels]
+    width = np.mean([a.track_width or 0.0 for a in vehicle.axles])
+    cross = road.track_coherence(2.0 * np.pi * _F / road.speed, width)
+    total = np.zeros((h.shape[0], _F.size))
+    for i in range(len(sides)):
+        for j in range(len(sides)):
+            factor = 1.0 if sides[i] == sides[j] else cross
+            total += factor * (y[:, i] * y[:, j].conj()).real
+    var = np.trapezoid(total * road.temporal_psd(_F)[None, :], _F, axis=1)
+    n = len(sides)
+    return {}, [(float(var[i]), float(var[n + i])) for i in range(n)]
 
 
 def half_car():
@@ -51,30 +61,58 @@ def half_car():
                                        st.Axle(-2.2, 600.0, 7.0e5, strut)])  # fmt: skip
 
 
+def full_car():
+    strut = st.Strut.paper()
+    return st.Vehicle(6500.0, 1.5e4, [st.Axle(1.8, 650.0, 7.8e5, strut, track_width=2.0),
+                                       st.Axle(-2.2, 600.0, 7.0e5, strut, track_width=2.0)],
+                      roll_inertia=3.5e3)  # fmt: skip
+
+
 def _best(fn, number=3, repeat=5):
     return min(timeit.repeat(fn, number=number, repeat=repeat)) / number
 
 
-def main():
-    warnings.simplefilter("ignore")
-    car = half_car()
+def _linearization(name, car, aim):
     ours = st.linearize(car, ROAD)
     t_ours = _best(lambda: st.linearize(car, ROAD))
     vehicle_lin._responses = _responses_control
     try:
         theirs = st.linearize(car, ROAD)
-        t_theirs = _best(lambda: st.linearize(car, ROAD), number=1, repeat=3)
+        t_theirs = _best(lambda: st.linearize(car, ROAD), number=1, repeat=2)
     finally:
         vehicle_lin._responses = _exact
     err = max(abs(theirs.equivalent_stiffness[n] / ours.equivalent_stiffness[n] - 1.0)
               for n in car.wheel_names)  # fmt: skip
     err = max(err, *(abs(theirs.equivalent_damping[n] / ours.equivalent_damping[n] - 1.0)
                      for n in car.wheel_names))  # fmt: skip
-    print(f"half car, exact delay:       {t_ours * 1e3:8.2f} ms  (aim ≤ 20 ms)")
-    print(f"python-control freq. loop:   {t_theirs * 1e3:8.2f} ms  "
-          f"({_F.size} frequencies, λ and k within {err:.1e} of ours)")  # fmt: skip
-    print(f"ratio baseline / ours:       {t_theirs / t_ours:8.1f}")
-    print(f"Newton steps: {ours.iterations}")
+    print(f"{name}, exact delay:   {t_ours * 1e3:8.2f} ms  (aim ≤ {aim} ms; "
+          f"{ours.iterations} iterations)")  # fmt: skip
+    print(f"  python-control freq. loop: {t_theirs * 1e3:8.1f} ms  ({_F.size} frequencies, "
+          f"λ and k within {err:.1e} of ours)")  # fmt: skip
+    print(f"  ratio baseline / ours:     {t_theirs / t_ours:8.1f}")
+
+
+def _monte_carlo():
+    warm = dict(duration=1.0, transient=0.1, runs=2)
+    settings = dict(duration=60.0, transient=5.0, runs=16, seed=0)
+    quarter = st.HydropneumaticSuspension.paper()
+    simulate(quarter, ROAD, **warm)
+    simulate_vehicle(half_car(), ROAD, **warm)
+    simulate_vehicle(full_car(), ROAD, **warm)
+    rate_q = max(simulate(quarter, ROAD, **settings).steps_per_second for _ in range(3))
+    print(f"Monte Carlo, quarter car:    {rate_q:.3g} steps/s, {2 * rate_q:.3g} DOF-steps/s")
+    for name, car, dof in (("half car", half_car(), 4), ("full car", full_car(), 7)):
+        rate = max(simulate_vehicle(car, ROAD, **settings).steps_per_second for _ in range(3))
+        share = dof * rate / (2 * rate_q)
+        print(f"Monte Carlo, {name}:      {rate:.3g} steps/s, {dof * rate:.3g} DOF-steps/s: "
+              f"{share:.2f} of the quarter car's per DOF (aim ≥ 0.5)")  # fmt: skip
+
+
+def main():
+    warnings.simplefilter("ignore")
+    _linearization("half car (one track)", half_car(), 20)
+    _linearization("full car (Löhe–Zehelein C)", full_car(), 100)
+    _monte_carlo()
 
 
 if __name__ == "__main__":

@@ -36,8 +36,9 @@ def test_a_symmetric_full_car_on_identical_tracks_is_the_lumped_half_car():
     half = Vehicle(M, IY, [Axle(A, 2.0 * MU, 2.0 * KT, lumped_strut),
                            Axle(-B, 2.2 * MU, 2.0 * KT, lumped_strut)], points=pts)  # fmt: skip
     ref = st.linearize(half, road("identical"))
-    # roll's variance is a rounding residue of the Lyapunov solution (1e-16 of heave's)
-    assert full.rms["roll_acceleration"] < 1e-7 * full.rms["heave_acceleration"]
+    # roll's variance is a rounding residue of the Lyapunov solution (its backward error,
+    # condition number times 1e-16 of heave's variance)
+    assert full.rms["roll_acceleration"] ** 2 < 1e-12 * full.rms["heave_acceleration"] ** 2
     for axle in ("front", "rear"):
         for side in ("left", "right"):
             wheel = f"{axle}_{side}"
@@ -128,7 +129,7 @@ def test_roll_grows_as_the_tracks_decorrelate():
     v = full_car(points={"driver": (1.0, 0.5)})
     roll = [st.linearize(v, road(c)).rms["roll_acceleration"]
             for c in ("identical", (3.0, 0.4, 1.0), "loehe-zehelein", "uncorrelated")]  # fmt: skip
-    assert roll[0] < 1e-7 * roll[3] and roll[1] < roll[2] < roll[3]
+    assert roll[0] ** 2 < 1e-12 * roll[3] ** 2 and roll[1] < roll[2] < roll[3]
 
 
 def test_three_axles_share_a_mean_force_imbalance_by_their_compliance():

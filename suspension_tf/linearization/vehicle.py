@@ -14,6 +14,7 @@ solved by Newton's method on (log λ, log k) per axle (mirror wheels are alike).
 
 from __future__ import annotations
 
+import contextlib
 import math
 from dataclasses import dataclass
 
@@ -160,24 +161,23 @@ def _delays(vehicle, road):
 
 
 def _tracks(vehicle, road):
-    """(sources, pairs): the wheels each independent road source feeds, and the left/right
-    wheel pairs (i, j, B_ij) whose cross-spectrum a partial coherence adds by quadrature."""
+    """(sources, tracks): the wheels each independent road source feeds, and for a partial
+    coherence (left wheels, right wheels, B) whose cross-spectrum is added by quadrature."""
     wheels = vehicle.wheels
     everyone = [list(range(len(wheels)))]
     if not vehicle.two_tracks:
-        return everyone, []
+        return everyone, None
     kind = road.track_coherence.kind
     if kind == "identical":
-        return everyone, []
+        return everyone, None
     left = [i for i, w in enumerate(wheels) if w.side == "left"]
     right = [i for i, w in enumerate(wheels) if w.side == "right"]
     if kind == "uncorrelated":
-        return [left, right], []
+        return [left, right], None
     # the road's two tracks lie the mean track width apart; every left wheel reads the left
     # one (axles of different track widths: their wheels read the same two lines)
     width = sum(a.track_width for a in vehicle.axles) / len(vehicle.axles)
-    pairs = [(i, j, width) for i in left for j in right]
-    return [left, right], pairs
+    return [left, right], (left, right, width)
 
 
 def _outputs(vehicle, a, jac, points):
@@ -217,7 +217,7 @@ def _responses(vehicle, road, lam, k, points=False, grid=None, pade_order=None):
     weighted = [row[n_w:] for _, row, wt in outs if wt]
     big_a, big_b = _with_weighting(a, b, weighted)
     delays = _delays(vehicle, road)
-    sources, pairs = _tracks(vehicle, road)
+    sources, tracks = _tracks(vehicle, road)
     if pade_order is None:
         cov = state_covariance(big_a, big_b, delays, road, sources)
     else:
@@ -238,11 +238,11 @@ def _responses(vehicle, road, lam, k, points=False, grid=None, pade_order=None):
         var[name] = (
             max(value, 0.0) if value > -1e-12 * float(abs(full) @ abs(cov) @ abs(full)) else value
         )
-    if pairs:
+    if tracks is not None:
         rows = np.array([row for _, row, _ in outs])
         mask = np.array([wt for _, _, wt in outs])
         grid = frequency_grid(a, delays, road) if grid is None else grid
-        extra_var = coherence_correction(a, b, delays, road, rows, mask, pairs, grid)
+        extra_var = coherence_correction(a, b, delays, road, rows, mask, tracks, grid)
         for (name, _, _), dv in zip(outs, extra_var):
             var[name] += float(dv)
     g = vehicle.gravity
@@ -378,7 +378,11 @@ def linearize_vehicle(vehicle: Vehicle, road: ISO8608Road | None = None, spring:
         start.append((2.0 * 0.3 * math.sqrt(k1 * w.static_load / vehicle.gravity), k1))
     x = np.log(np.array(start).ravel())
     a0 = _matrices(vehicle, *np.exp(x).reshape(-1, 2)[axle_of].T)[0]
-    grid = frequency_grid(a0, _delays(vehicle, road), road) if _tracks(vehicle, road)[1] else None
+    grid = (
+        frequency_grid(a0, _delays(vehicle, road), road)
+        if _tracks(vehicle, road)[1] is not None
+        else None
+    )
 
     def residual(xv):
         ex = np.exp(xv).reshape(-1, 2)[axle_of]
@@ -387,24 +391,8 @@ def linearize_vehicle(vehicle: Vehicle, road: ISO8608Road | None = None, spring:
         new = np.log(np.array([eq[i][:2] for i in first]).ravel())
         return new - xv, (eq, pose)
 
-    f, (eq, pose) = residual(x)
-    iterations = 0
-    for _ in range(max_iter):
-        if np.max(np.abs(f)) < tol:
-            break
-        iterations += 1
-        jac = np.empty((x.size, x.size))
-        for j in range(x.size):
-            step = np.zeros(x.size)
-            step[j] = 1e-7
-            jac[:, j] = (residual(x + step)[0] - f) / 1e-7
-        x = x - np.linalg.solve(jac, f)
-        f, (eq, pose) = residual(x)
-    if np.max(np.abs(f)) >= tol:
-        raise ConvergenceError(
-            f"the vehicle's statistical linearization did not converge in {max_iter} Newton "
-            f"steps (relative residual {float(np.max(np.abs(f))):.3g})"
-        )
+    with _one_blas_thread():
+        x, (eq, pose), iterations = _solve(residual, x, tol, max_iter)
     ex = np.exp(x).reshape(-1, 2)[axle_of]
     var, _ = _responses(vehicle, road, ex[:, 0], ex[:, 1], points=True, grid=grid,
                         pade_order=order)  # fmt: skip
@@ -428,6 +416,52 @@ def linearize_vehicle(vehicle: Vehicle, road: ISO8608Road | None = None, spring:
         mean_pose=dict(zip(("heave", "pitch", "roll"), map(float, pose))),
         method=method,
         pade_error=pade_error,
+    )
+
+
+def _one_blas_thread():
+    """BLAS on one thread: the iteration's matrices are small (tens of states), and OpenBLAS's
+    idle threads spinning after each call slowed it 2–3× on two cores (threadpoolctl)."""
+    try:
+        from threadpoolctl import threadpool_limits
+    except ImportError:  # pragma: no cover - a dependency; without it, only slower
+        return contextlib.nullcontext()
+    return threadpool_limits(1, user_api="blas")
+
+
+def _jacobian(residual, x, f):
+    jac = np.empty((x.size, x.size))
+    for j in range(x.size):
+        step = np.zeros(x.size)
+        step[j] = 1e-7
+        jac[:, j] = (residual(x + step)[0] - f) / 1e-7
+    return jac
+
+
+def _solve(residual, x, tol, max_iter):
+    """Newton's method on ``residual`` with a finite-difference Jacobian, refreshed by Broyden's
+    rank-one updates while they keep the residual falling (each update costs one evaluation
+    instead of one per unknown), rebuilt when they stop doing so."""
+    f, extra = residual(x)
+    jac = None
+    for iterations in range(max_iter + 1):
+        size = np.max(np.abs(f))
+        if size < tol:
+            return x, extra, iterations
+        if iterations == max_iter:
+            break
+        if jac is None:
+            jac = _jacobian(residual, x, f)
+        step = -np.linalg.solve(jac, f)
+        f_new, extra_new = residual(x + step)
+        if not np.max(np.abs(f_new)) < 0.5 * size:  # NaN too
+            jac = None  # the update has drifted: rebuild the Jacobian at the next step
+        else:
+            jac = jac + np.outer(f_new - f - jac @ step, step) / (step @ step)
+        x, f, extra = x + step, f_new, extra_new
+    raise ConvergenceError(
+        f"the vehicle's statistical linearization did not converge in {max_iter} Newton "
+        f"steps (relative residual {float(np.max(np.abs(f))):.3g})"
     )
 
 

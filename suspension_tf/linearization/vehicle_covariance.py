@@ -118,7 +118,9 @@ def _output_transfer(a, b, c, s):
     if np.linalg.cond(v) < 1e8:
         left, right = c @ v, np.linalg.solve(v, b)
         resolvent = 1.0 / (s[:, None] - poles[None, :])
-        return (resolvent[:, None, :] * left[None]) @ right
+        modal = (left[:, :, None] * right[None, :, :]).transpose(1, 0, 2)  # (modes, out, in)
+        out = resolvent @ np.ascontiguousarray(modal.reshape(poles.size, -1))
+        return out.reshape(s.size, c.shape[0], b.shape[1])
     n = a.shape[0]
     eye = np.eye(n)
     transfer = np.linalg.solve(
@@ -127,12 +129,14 @@ def _output_transfer(a, b, c, s):
     return np.einsum("ok,fki->foi", c, transfer)
 
 
-def coherence_correction(a, b, delays, road, rows, weighted, pairs, grid):
+def coherence_correction(a, b, delays, road, rows, weighted, tracks, grid):
     """The cross-track part of each output's variance under a partial coherence.
 
     ``rows`` (outputs × (N + n)) map u = (w, x) to the outputs; ``weighted`` marks the outputs
-    that pass the ISO 2631-1 Wk filter; ``pairs`` lists (i, j, B_ij): a left wheel, a right
-    wheel and the distance between their tracks, m. Returns the variance to add, per output.
+    that pass the ISO 2631-1 Wk filter; ``tracks`` is (left wheels, right wheels, B): the
+    wheel indices on each track and the distance between the tracks, m. Every left/right
+    pair shares coh(Ω; B), so their sum is ``2 Re[Y_L Y_R*]`` with Y_L, Y_R the delayed
+    responses summed over each track. Returns the variance to add, per output.
     """
     omega, weight = grid
     n_w = b.shape[1]
@@ -141,13 +145,11 @@ def coherence_correction(a, b, delays, road, rows, weighted, pairs, grid):
     if np.any(weighted):
         y[:, weighted, :] *= _weighting_response(omega)[:, None, None]
     y *= np.exp(-s[:, None] * np.asarray(delays))[:, None, :]
+    left, right, width = tracks
+    y_left, y_right = y[:, :, left].sum(axis=2), y[:, :, right].sum(axis=2)
     level = road.temporal_psd_angular(omega) * weight
-    coherence = road.track_coherence
-    out = np.zeros(rows.shape[0])
-    for i, j, width in pairs:
-        g = 2.0 * level * coherence(omega / road.speed, width)
-        out += np.einsum("f,fo->o", g, (y[:, :, i] * y[:, :, j].conj()).real)
-    return out
+    g = 2.0 * level * road.track_coherence(omega / road.speed, width)
+    return g @ (y_left.real * y_right.real + y_left.imag * y_right.imag)
 
 
 def pade_sections(tau, order):
