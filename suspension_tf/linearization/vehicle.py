@@ -32,6 +32,7 @@ from .vehicle_covariance import (
     pade_covariance,
     state_covariance,
 )
+from .vehicle_system import _delays, _matrices, _outputs, _tracks, _with_weighting
 
 __all__ = ["VehicleLinearizationResult", "linearize_vehicle"]
 
@@ -107,103 +108,6 @@ class VehicleLinearizationResult:
         from .vehicle_spectra import output_psd
 
         return output_psd(self.vehicle, self.road, *self._vectors(), output, frequency)
-
-
-def _matrices(vehicle, lam, k):
-    """(A, input columns B_i, strut rows J, inverse mass matrix) of the equivalent vehicle.
-
-    q = (z, θ[, φ], z_u per wheel); strut i: z2_i = J_i q, J_i = (−1, −x_i[, −y_i], e_i).
-    """
-    wheels = vehicle.wheels
-    body = [vehicle.body_mass, vehicle.pitch_inertia]
-    if vehicle.two_tracks:
-        body.append(vehicle.roll_inertia)
-    n_b, n_w = len(body), len(wheels)
-    n_q = n_b + n_w
-    mass = np.array(body + [w.unsprung_mass for w in wheels])
-    jac = np.zeros((n_w, n_q))
-    inputs = np.zeros((n_q, n_w))
-    tire = np.zeros(n_q)
-    for i, wheel in enumerate(wheels):
-        jac[i, :n_b] = (-1.0, -wheel.x, -wheel.y)[:n_b]
-        jac[i, n_b + i] = 1.0
-        tire[n_b + i] = wheel.tire_stiffness
-        inputs[n_b + i, i] = wheel.tire_stiffness
-    stiff = jac.T @ (np.asarray(k)[:, None] * jac) + np.diag(tire)
-    damp = jac.T @ (np.asarray(lam)[:, None] * jac)
-    inv = 1.0 / mass
-    a = np.block(
-        [[np.zeros((n_q, n_q)), np.eye(n_q)], [-inv[:, None] * stiff, -inv[:, None] * damp]]
-    )
-    b = np.vstack([np.zeros((n_q, n_w)), inv[:, None] * inputs])
-    return a, b, jac, np.diag(inv)
-
-
-def _with_weighting(a, b, rows):
-    """The car's state extended by an ISO 2631-1 Wk filter for each acceleration row (the
-    filter is linear and time-invariant, so each partial response gets its own copy)."""
-    if not rows:
-        return a, b
-    aw, bw, _, _ = weighting_matrices("k")
-    n, nw = a.shape[0], aw.shape[0]
-    big_a = np.zeros((n + nw * len(rows), n + nw * len(rows)))
-    big_a[:n, :n] = a
-    for r, row in enumerate(rows):
-        s = slice(n + r * nw, n + (r + 1) * nw)
-        big_a[s, :n] = bw @ row[None, :]
-        big_a[s, s] = aw
-    return big_a, np.vstack([b, np.zeros((nw * len(rows), b.shape[1]))])
-
-
-def _delays(vehicle, road):
-    x0 = vehicle.axles[0].position
-    return [(x0 - w.x) / road.speed for w in vehicle.wheels]
-
-
-def _tracks(vehicle, road):
-    """(sources, tracks): the wheels each independent road source feeds, and for a partial
-    coherence (left wheels, right wheels, B) whose cross-spectrum is added by quadrature."""
-    wheels = vehicle.wheels
-    everyone = [list(range(len(wheels)))]
-    if not vehicle.two_tracks:
-        return everyone, None
-    kind = road.track_coherence.kind
-    if kind == "identical":
-        return everyone, None
-    left = [i for i, w in enumerate(wheels) if w.side == "left"]
-    right = [i for i, w in enumerate(wheels) if w.side == "right"]
-    if kind == "uncorrelated":
-        return [left, right], None
-    # the road's two tracks lie the mean track width apart; every left wheel reads the left
-    # one (axles of different track widths: their wheels read the same two lines)
-    width = sum(a.track_width for a in vehicle.axles) / len(vehicle.axles)
-    return [left, right], (left, right, width)
-
-
-def _outputs(vehicle, a, jac, points):
-    """(name, row over u = (w, x), Wk-weighted?) for the struts, and with ``points`` every
-    output of the result."""
-    n_w, n_q = jac.shape
-    zeros_q, zeros_w = np.zeros(n_q), np.zeros(n_w)
-    out = []
-    for i, wheel in enumerate(vehicle.wheels):
-        out.append((f"{wheel.name}.suspension_deflection", np.r_[zeros_w, jac[i], zeros_q], False))
-        out.append((f"{wheel.name}.suspension_velocity", np.r_[zeros_w, zeros_q, jac[i]], False))
-    if not points:
-        return out
-    n_b = n_q - n_w
-    for i, wheel in enumerate(vehicle.wheels):
-        tire = np.zeros(n_w + 2 * n_q)
-        tire[i], tire[n_w + n_b + i] = 1.0, -1.0
-        out.append((f"{wheel.name}.tire_deflection", tire, False))
-    acc = np.hstack([np.zeros((n_b, n_w)), a[n_q : n_q + n_b]])  # body rows of q̈ = A[n_q:] x
-    names = ["heave_acceleration", "pitch_acceleration", "roll_acceleration"][:n_b]
-    out += [(name, acc[r], False) for r, name in enumerate(names)]
-    for name, (x, y) in vehicle.points.items():
-        row = acc[0] + x * acc[1] + (y * acc[2] if n_b == 3 else 0.0)
-        out.append((f"{name}.acceleration", row, False))
-        out.append((f"{name}.weighted_acceleration", row, True))
-    return out
 
 
 def _responses(vehicle, road, lam, k, points=False, grid=None, pade_order=None):

@@ -15,13 +15,12 @@ import numpy as np
 
 from ..errors import ParameterError
 from ..linear.weighting import weighting_matrices
+from .vehicle_system import _delays, _matrices, _outputs
 
 __all__ = ["equivalent_system", "output_psd"]
 
 
 def _rows(vehicle, lam, k):
-    from .vehicle import _matrices, _outputs
-
     a, b, jac, _ = _matrices(vehicle, lam, k)
     outs = _outputs(vehicle, a, jac, points=True)
     g = vehicle.gravity
@@ -53,8 +52,6 @@ def output_psd(vehicle, road, lam, k, output, frequency):
     """One-sided temporal PSD per Hz of ``output`` at ``frequency`` (Hz), delays and coherence
     exact: ``2π Σ_ij Y_i Y_j* e^{−jω(τ_i − τ_j)} S_ij(ω)``, S_ij = G(ω) on one track and
     coh(ω/v) G(ω) across, G the road's one-sided PSD per rad/s."""
-    from .vehicle import _delays
-
     a, b, outs = _rows(vehicle, lam, k)
     names = [name for name, _, _ in outs]
     if output not in names:
