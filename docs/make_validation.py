@@ -214,6 +214,9 @@ def main():
     print("\nThe closures tried on the way to the shipped one, and what each achieved: "
           "[closure-candidates.md](closure-candidates.md).")  # fmt: skip
     struts()
+    from vehicle_tables import vehicles
+
+    vehicles()
 
 
 STRUTS = pathlib.Path(__file__).with_name("strut_validation.json")

@@ -1,0 +1,175 @@
+"""The "Whole vehicles" section of docs/validation.md (printed by docs/make_validation.py).
+
+Reads docs/vehicle_validation.json (docs/make_vehicle_validation.py: the Monte Carlo of twelve
+vehicles) and linearizes the same vehicles here; then the Padé delay's error against the
+exact one on two vehicles over speed.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import pathlib
+import warnings
+
+import suspension_tf as st
+
+DATA = pathlib.Path(__file__).with_name("vehicle_validation.json")
+KINDS = {
+    "body": ("heave_acceleration", "pitch_acceleration", "roll_acceleration"),
+    "points": (".acceleration",),
+    "susp. defl.": (".suspension_deflection",),
+    "susp. vel.": (".suspension_velocity",),
+    "tire defl.": (".tire_deflection",),
+}
+SPEEDS = (2.5, 5.0, 10.0, 20.0, 30.0)
+LEVELS = (1e-3, 1e-4)
+
+
+def _kind(key):
+    for kind, ends in KINDS.items():
+        if key in ends or any(key.endswith(e) for e in ends if e.startswith(".")):
+            return kind
+    return None  # the relative dynamic load: the tire deflection scaled
+
+
+def _road(v):
+    coherence = v["coherence"]
+    return st.ISO8608Road(v["road_class"], speed=v["speed"],
+                          coherence=tuple(coherence) if isinstance(coherence, list)
+                          else coherence)  # fmt: skip
+
+
+def _coherence_label(vehicle, road):
+    if not vehicle.two_tracks:
+        return "one track"
+    c = road.track_coherence
+    return c.kind if c.kind != "parametric" else f"Löhe–Zehelein {road.road_class}"
+
+
+def _rows(vehicles, data):
+    out = []
+    for (name, vehicle, _), v in zip(vehicles, data["vehicles"]):
+        road = _road(v)
+        lin = st.linearize(vehicle, road)
+        errors = {}
+        for key, mc in v["rms"].items():
+            se = v["rms_stderr"][key]
+            if mc <= 1e-10 * v["rms"]["heave_acceleration"]:
+                continue  # zero by symmetry (roll on identical tracks): rounding in both
+            errors[key] = (100.0 * (lin.rms[key] / mc - 1.0), 100.0 * se / mc,
+                           (lin.rms[key] - mc) / se if se > 0 else math.inf)  # fmt: skip
+        means = {}
+        for wheel, m in lin.mean_deflection.items():
+            key = f"{wheel}.suspension_deflection"
+            means[wheel] = (1e3 * v["mean"][key], 1e3 * v["mean_stderr"][key], 1e3 * m)
+        out.append((name, vehicle, road, lin, errors, means, v))
+    return out
+
+
+def _worst(errors, kind):
+    picked = [(abs(e), e, z) for key, (e, _, z) in errors.items() if _kind(key) == kind]
+    return max(picked) if picked else None
+
+
+def _pade_table():
+    from make_vehicle_validation import _truck
+
+    car = st.Vehicle(1300.0, 2000.0, [
+        st.Axle(1.1, 38.0, 2.0e5, st.Strut.paper(piston_area=9.6e-4, gas_volume=4.0e-4,
+                hydraulic_damping=6.0e3, friction_force=40.0)),
+        st.Axle(-1.5, 35.0, 2.0e5, st.Strut.paper(piston_area=9.6e-4, gas_volume=4.5e-4,
+                hydraulic_damping=5.5e3, friction_force=40.0))])  # fmt: skip
+    cases = (("truck, wheelbase 4.0 m", _truck()), ("car, wheelbase 2.6 m", car))
+    print("\n### The Padé delay against the exact one\n")
+    print("`linearize(vehicle, road, method=\"pade\", pade_order=N)` replaces each wheelbase "
+          "delay by its [N/N] Padé approximant (a cascade of all-pass sections) in one Lyapunov "
+          "equation. The smallest N whose largest RMS error against the exact delay "
+          "(`pade_error`, every output at the Padé fixed point) is below 0.1 % and 0.01 %, "
+          "class C; τ = wheelbase / speed:\n")  # fmt: skip
+    print("| vehicle | speed (m/s) | τ (s) | N for 0.1 % | N for 0.01 % | error at N = 4 |")
+    print("|---|---|---|---|---|---|")
+    for name, vehicle in cases:
+        base = vehicle.axles[0].position - vehicle.axles[-1].position
+        for speed in SPEEDS:
+            road = st.ISO8608Road("C", speed=speed)
+            errors = {}
+            for n in range(1, 41):
+                errors[n] = st.linearize(vehicle, road, method="pade", pade_order=n).pade_error
+                if errors[n] < LEVELS[-1] and n >= 4:
+                    break
+            need = [min((n for n, e in errors.items() if e < lev), default=None) for lev in LEVELS]
+            cells = ["> 40" if n is None else str(n) for n in need]
+            print(f"| {name} | {speed:g} | {base / speed:.3g} | {cells[0]} | {cells[1]} | "
+                  f"{100 * errors[4]:.2g} % |")  # fmt: skip
+    print("\nThe order needed grows as the delay grows against the car's time scales (low "
+          "speed, long wheelbase): the low-order Padé filters of half-car papers (N = 1–4) "
+          "are off by percents at town speeds.")  # fmt: skip
+
+
+def vehicles():
+    """Print the section."""
+    from make_vehicle_validation import vehicles as grid
+
+    warnings.simplefilter("ignore", st.SuspensionTFWarning)
+    from make_vehicle_validation import nearly_linear_full_car
+
+    data = json.loads(DATA.read_text(encoding="utf-8"))
+    rows = _rows(grid(), {"vehicles": data["vehicles"][: len(grid())]})
+    check = _rows([nearly_linear_full_car()], {"vehicles": data["vehicles"][len(grid()) :]})[0]
+    check_worst = max(abs(e) for e, _, _ in check[4].values())
+    check_z = max(abs(z) for _, _, z in check[4].values())
+    print("\n## Whole vehicles\n")
+    print(f"Made from `docs/vehicle_validation.json` (`python docs/make_vehicle_validation.py`, "
+          f"suspension_tf {data['suspension_tf']}): {len(rows)} vehicles — half cars, full cars "
+          "on identical, uncorrelated and Löhe–Zehelein-correlated tracks, three-axle trucks on "
+          f"one and two tracks — {data['runs']} runs × {data['duration']:g} s each of the "
+          "nonlinear vehicle (exact gas law, every axle reading the same road profile, left "
+          "and right drawn with the coherence), against the Gaussian linearization of every "
+          "strut at once (Taylor spring, the delay exact). Entries: the worst linearized / "
+          "Monte Carlo − 1 in % over the outputs of each kind (body: heave, pitch, roll "
+          "accelerations; points: the named body points' vertical acceleration; then every "
+          "wheel's strut and tire), with its distance from the Monte Carlo in standard errors "
+          "(z). The relative dynamic load is the tire deflection scaled (the same error).\n")  # fmt: skip
+    print(
+        "| # | vehicle | road | tracks | "
+        + " | ".join(KINDS)
+        + " | mean defl., worst (mm: MC ± SE / lin.) |"
+    )
+    print("|---|---|---|---|" + "---|" * (len(KINDS) + 1))
+    worst_kind = {k: 0.0 for k in KINDS}
+    for i, (name, vehicle, road, _, errors, means, _) in enumerate(rows, start=1):
+        cells = []
+        for kind in KINDS:
+            w = _worst(errors, kind)
+            cells.append("–" if w is None else f"{w[1]:+.2f} (z {w[2]:+.1f})")
+            if w is not None:
+                worst_kind[kind] = max(worst_kind[kind], w[0])
+        wheel = max(means, key=lambda k: abs(means[k][2] - means[k][0]))
+        mc, se, lin = means[wheel]
+        print(f"| {i} | {name} | {road.road_class}, {road.speed:g} m/s | "
+              f"{_coherence_label(vehicle, road)} | " + " | ".join(cells)
+              + f" | {wheel}: {mc:.3f} ± {se:.3f} / {lin:.3f} |")  # fmt: skip
+    signed = {k: [e for r in rows for key, (e, _, _) in r[4].items() if _kind(key) == k]
+              for k in KINDS}  # fmt: skip
+    ranges = ", ".join(f"{k} {min(v):+.1f} to {max(v):+.1f} %" for k, v in signed.items())
+    print("\nWorst over the grid: " + ", ".join(f"{k} {v:.2f} %" for k, v in worst_kind.items())
+          + f". Every output over the grid: {ranges}. The pattern is the quarter car's under "
+          "the Gaussian closure (the sections above): the struts' deflection and velocity "
+          "low, the body and the tire within a few percent, the mean deflection (jacking) "
+          "understated. The Monte Carlo is many standard errors from the linearization, so "
+          "these are the closure's errors, not noise; the vehicle's own machinery is checked "
+          "apart from them: a decoupled half car equals two quarter cars (to 1e-10 linearized, "
+          "within 3 standard errors simulated) and a nearly linear full car (50 L of gas, a "
+          f"linear damper) is within {check_worst:.2f} % (at most {check_z:.1f} standard errors) "
+          f"of its linearization on Löhe–Zehelein tracks, class D at 15 m/s, every output, in "
+          f"the same runs (`tests/test_vehicle.py`, `tests/test_vehicle_simulation.py` assert "
+          "both). A dash: zero by symmetry (roll on identical tracks).")  # fmt: skip
+    print("\n<details><summary>Every output of every vehicle</summary>\n\n")
+    print("| # | output | Monte Carlo RMS | SE (%) | linearized − MC (%) | z |")
+    print("|---|---|---|---|---|---|")
+    for i, (_, _, _, _, errors, _, v) in enumerate(rows, start=1):
+        for key, (e, se, z) in errors.items():
+            print(f"| {i} | {key} | {v['rms'][key]:.4g} | {se:.2f} | {e:+.2f} | {z:+.1f} |")
+    print("\n</details>")
+    _pade_table()
