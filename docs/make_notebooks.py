@@ -526,6 +526,162 @@ assert all(abs(v) < 0.002 for v in c.relative_difference.values())
 ]
 
 
+NOTEBOOKS["07_whole_vehicle"] = [
+    md("""
+# A whole vehicle: pitch and bounce of a two-axle truck
+
+The paper linearizes one strut. A truck has a strut at every wheel, and what its engineer must
+know — how the body pitches and bounces, what the driver feels in the cab far ahead of the
+centre of gravity, the load on each strut — depends on the wheelbase delay: the rear wheels
+meet the front wheels' road (a + b)/v later. Here every strut of a two-axle truck on one track
+(a half car) is linearized at once, the delay exact (matrix exponentials, no Padé), and checked
+against Monte Carlo of the nonlinear truck. SI units throughout; PSDs are one-sided, per Hz.
+"""),
+    code(
+        SETUP
+        + """
+import os
+import matplotlib.pyplot as plt
+from suspension_tf import Axle, Strut, Vehicle
+from suspension_tf.simulation.vehicle import simulate_vehicle
+FULL = os.environ.get("SUSPENSION_TF_FULL") == "1"
+road = st.ISO8608Road("C", speed=20.0)
+front = Strut.paper()
+rear = Strut.paper(gas_volume=0.0025, hydraulic_damping=1.5e5, friction_force=300.0)
+truck = Vehicle(6500.0, 2.2e4, [Axle(1.8, 650.0, 7.8e5, front), Axle(-2.2, 650.0, 7.8e5, rear)],
+                points={"driver": (2.6, 0.0)})
+print([f"{w.name}: W = {w.static_load:.0f} N" for w in truck.wheels])
+"""
+    ),
+    md("""
+## Wheelbase filtering
+
+The body's heave is driven by the mean of the two wheels' roads and its pitch by their
+difference. With the rear input the front's delayed by τ = L/v, the heave input
+(1 + e^(−jωτ))/2 vanishes at f = (2k + 1) v/(2L) and the pitch input (1 − e^(−jωτ))/L at
+f = k v/L. On a truck symmetric about its centre of gravity (a = b, equal axles) heave and pitch
+decouple, and the notches show in the responses themselves:
+"""),
+    code("""
+L = 4.0
+sym = Vehicle(6500.0, 2.2e4, [Axle(L / 2, 650.0, 7.8e5, front), Axle(-L / 2, 650.0, 7.8e5, front)])
+res_sym = st.linearize(sym, road)
+f = np.linspace(0.2, 16.0, 4000)
+heave = res_sym.psd("heave_acceleration", f)
+pitch = res_sym.psd("pitch_acceleration", f)
+heave_zeros = [(2 * k + 1) * road.speed / (2 * L) for k in range(3)]
+pitch_zeros = [k * road.speed / L for k in range(1, 4)]
+fig, ax = plt.subplots(figsize=(8, 4))
+ax.semilogy(f, heave, label="heave acceleration, (m/s²)²/Hz")
+ax.semilogy(f, pitch, label="pitch acceleration, (rad/s²)²/Hz")
+for z in heave_zeros:
+    ax.axvline(z, color="C0", ls=":")
+for z in pitch_zeros:
+    ax.axvline(z, color="C1", ls=":")
+ax.set_xlabel("frequency f, Hz")
+ax.set_ylabel("one-sided PSD per Hz")
+ax.set_title(f"wheelbase filtering at {road.speed:g} m/s, L = {L:g} m (dotted: predicted zeros)")
+ax.legend()
+plt.show()
+"""),
+    md("""
+The dips are deep but not exact zeros: even on the symmetric truck the rear strut is not the
+front strut's mirror image statistically — the front meets each bump first, the rear meets it
+with the body already pitching (a causal system is not time-reversible) — so the rear strut
+moves more, linearizes with other equivalents, and heave and pitch stay slightly coupled:
+"""),
+    code("""
+for n in ("front", "rear"):
+    print(f"{n}: k = {res_sym.equivalent_stiffness[n]:.5g} N/m, lambda = "
+          f"{res_sym.equivalent_damping[n]:.5g} N s/m, deflection "
+          f"{1e3 * res_sym.rms[n + '.suspension_deflection']:.3f} mm RMS")
+"""),
+    md("""
+## The driver's comfort against his position
+
+Body points are outputs: their vertical acceleration z̈ + x θ̈ and its ISO 2631-1 Wk-weighted RMS
+(the weighting filter in series with each partial response, so the delay stays exact). One
+linearization gives them all:
+"""),
+    code("""
+xs = np.arange(-3.0, 3.51, 0.25)
+seats = Vehicle(truck.body_mass, truck.pitch_inertia, truck.axles,
+                points={f"x={x:+.2f}": (float(x), 0.0) for x in xs})
+res_seats = st.linearize(seats, road)
+comfort = np.array([res_seats.rms[f"x={x:+.2f}.weighted_acceleration"] for x in xs])
+best = xs[np.argmin(comfort)]
+res = st.linearize(truck, road)
+fig, ax = plt.subplots(figsize=(7, 3.5))
+ax.plot(xs, comfort, "o-")
+ax.axvline(2.6, color="k", ls="--", label="the cab, x = 2.6 m")
+ax.set_xlabel("position x forward of the centre of gravity, m")
+ax.set_ylabel("Wk-weighted acceleration, m/s² RMS")
+ax.legend()
+plt.show()
+print(f"smoothest seat at x = {best:+.2f} m: {comfort.min():.3f} m/s²; the cab: "
+      f"{res.rms['driver.weighted_acceleration']:.3f} m/s² (ISO 2631-1 Wk)")
+"""),
+    md("""
+## The struts front and rear
+
+Each strut is charged for its own static load (the lever rule), and linearized at its own
+deflection and velocity: the equivalent stiffness and damping differ front and rear, and so do
+the dynamic tire loads.
+"""),
+    code("""
+print(f"{'wheel':6s} {'W (N)':>8s} {'k (N/m)':>10s} {'lambda (N s/m)':>15s} {'dyn. tire load (N RMS)':>23s} {'P(lift-off)':>12s}")
+for w in truck.wheels:
+    n = w.name
+    force = res.rms[f"{n}.relative_dynamic_load"] * (w.static_load + w.unsprung_mass * truck.gravity)
+    print(f"{n:6s} {w.static_load:8.0f} {res.equivalent_stiffness[n]:10.4g} "
+          f"{res.equivalent_damping[n]:15.4g} {force:23.4g} {res.lift_off_probability[n]:12.3g}")
+"""),
+    md("""
+## Linearization against Monte Carlo
+
+The nonlinear truck in time: each run draws its own road in space, the rear axle reading exactly
+the profile the front read τ earlier. The runs are short unless `SUSPENSION_TF_FULL=1`;
+docs/validation.md has twelve vehicles at full length.
+"""),
+    code("""
+runs, duration = (128, 120.0) if FULL else (32, 60.0)
+mc = simulate_vehicle(truck, road, duration=duration, runs=runs, seed=3)
+keys = list(mc.rms)
+err = np.array([100 * (mc.prediction[k] / mc.rms[k] - 1) for k in keys])
+se = np.array([100 * mc.rms_stderr[k] / mc.rms[k] for k in keys])
+fig, ax = plt.subplots(figsize=(8, 4))
+ax.barh(keys, err, xerr=3 * se, color="C2")
+ax.axvline(0, color="k", lw=0.8)
+ax.set_xlabel("linearized / Monte Carlo − 1, % (bars: ±3 standard errors)")
+plt.tight_layout()
+plt.show()
+for k, e, s in zip(keys, err, se):
+    print(f"{k:32s} {e:+6.2f} % ± {s:.2f} %")
+"""),
+    md("""
+The errors are the Gaussian closure's, strut by strut: the deflection and its velocity low by
+about 5 %, the accelerations and the tire within about 2 % — the quarter car's documented
+accuracy.
+"""),
+    code("""
+from suspension_tf.linearization.validity import DOCUMENTED_ACCURACY
+acc = DOCUMENTED_ACCURACY["gaussian"]
+half = road.speed / (2 * L)  # from a zero of one input to the next zero of the other
+for z in heave_zeros:  # each PSD dips at its predicted zeros, against its level between
+    assert res_sym.psd("heave_acceleration", [z])[0] < 1e-2 * res_sym.psd("heave_acceleration", [z + half])[0]
+for z in pitch_zeros:
+    assert res_sym.psd("pitch_acceleration", [z])[0] < 1e-2 * res_sym.psd("pitch_acceleration", [z - half])[0]
+assert res_sym.equivalent_damping["front"] < res_sym.equivalent_damping["rear"]
+assert -3.0 < best < 3.5 and res.rms["driver.weighted_acceleration"] > 1.1 * comfort.min()
+assert res.equivalent_stiffness["front"] != res.equivalent_stiffness["rear"]
+for k, e, s in zip(keys, err, se):
+    kind = k.split(".")[-1]
+    tol = 100 * acc.get(kind, acc["body_acceleration"]) + 3 * s
+    assert abs(e) < tol, (k, e, tol)
+"""),
+]
+
+
 NOTEBOOKS["08_measured_roads"] = [
     md("""
 # Measured roads: class, IRI, spectrum, and the suspension's response on that very road
