@@ -242,3 +242,26 @@ def test_the_system_is_the_equivalent_vehicle_with_named_signals():
     y = h[out, 0] + h[out, 1] * np.exp(-1j * w * tau)
     expected = 2.0 * np.pi * res.road.temporal_psd_angular(w) * np.abs(y) ** 2
     assert res.psd("rear.suspension_deflection", f) == pytest.approx(expected, rel=1e-10)
+
+
+def test_the_readme_vehicle_example_runs(tmp_path):
+    import pathlib
+    import re
+    import subprocess
+    import sys
+
+    root = pathlib.Path(__file__).resolve().parents[1]
+    readme = (root / "README.md").read_text(encoding="utf-8")
+    section = readme[readme.index("## Whole vehicles") :]
+    block = re.search(r"```python\n(.*?)```", section, re.S).group(1)
+    script = tmp_path / "vehicle_block.py"
+    script.write_text(block, encoding="utf-8")
+    run = subprocess.run([sys.executable, str(script)], capture_output=True, text=True)
+    assert run.returncode == 0, run.stderr[-3000:]
+    assert "m/s^2 Wk-weighted" in run.stdout and "Monte Carlo: front left strut" in run.stdout
+    commands = re.search(r"```bash\n(suspension-tf analyze --vehicle.*?)```", section, re.S)
+    for line in commands.group(1).strip().splitlines():
+        args = line.split()[1:]
+        out = subprocess.run([sys.executable, "-m", "suspension_tf.cli", *args],
+                             capture_output=True, text=True, cwd=root)  # fmt: skip
+        assert out.returncode == 0, (line, out.stderr[-2000:])
