@@ -109,7 +109,7 @@ def test_a_decoupled_half_car_simulates_as_two_quarter_cars():
         )
 
 
-def test_the_runs_do_not_depend_on_the_chunking():
+def test_the_runs_do_not_depend_on_the_chunking_or_the_executor():
     car = Vehicle(1300.0, 2000.0, [Axle(1.1, 38.0, 2e5, Strut.paper(piston_area=9.6e-4,
                   gas_volume=4e-4, hydraulic_damping=6e3), track_width=1.5),
                   Axle(-1.5, 35.0, 2e5, Strut.paper(piston_area=9.6e-4, gas_volume=4.5e-4,
@@ -117,6 +117,12 @@ def test_the_runs_do_not_depend_on_the_chunking():
     one = simulate_vehicle(car, duration=3.0, transient=0.5, runs=5, seed=9)
     many = simulate_vehicle(car, duration=3.0, transient=0.5, runs=5, seed=9, chunk_size=2)
     assert one.rms == many.rms and one.mean == many.mean
+    import concurrent.futures
+
+    with concurrent.futures.ThreadPoolExecutor(2) as pool:
+        spread = simulate_vehicle(car, duration=3.0, transient=0.5, runs=5, seed=9,
+                                  executor=pool, chunk_size=1)  # fmt: skip
+    assert spread.rms == one.rms and spread.mean == one.mean
     other = simulate_vehicle(car, duration=3.0, transient=0.5, runs=5, seed=10)
     assert other.rms != one.rms
 
