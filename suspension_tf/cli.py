@@ -174,6 +174,15 @@ def _add_suspension_arguments(p, sweep=False):
         metavar=metavar,
         help=f"gravity g, m/s^2 (default {STANDARD_GRAVITY:g})",
     )
+    if not sweep:
+        g.add_argument(
+            "--tire-contact",
+            choices=["bilateral", "unilateral"],
+            default="bilateral",
+            help="bilateral: the paper's tire, which also pulls the wheel down; unilateral: a "
+            "tire that only pushes (its force kt z1 + (m1 + m2) g never below 0 N), so the "
+            "wheel leaves the road (default bilateral)",
+        )
     _add_strut_arguments(p, conv, metavar)
 
 
@@ -318,6 +327,7 @@ def _suspension(args) -> HydropneumaticSuspension:
     }
     common["friction_force"] = _PAPER.friction_force if args.friction is None else args.friction
     common["gravity"] = STANDARD_GRAVITY if args.gravity is None else args.gravity
+    common["tire_contact"] = getattr(args, "tire_contact", "bilateral")
     if args.orifice_area is not None:
         rho = 880.0 if args.oil_density is None else args.oil_density
         return HydropneumaticSuspension.from_orifice(

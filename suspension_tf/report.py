@@ -93,6 +93,7 @@ def inputs_of(suspension, road, **extra) -> dict:
             cutoff=road.cutoff if road.model == "filtered" else None,
             convention=road.convention,
         )
+    out["tire_contact"] = getattr(s, "tire_contact", "bilateral")
     out.update(extra)
     return out
 
@@ -286,6 +287,11 @@ def analyze_text(res, version: str = "") -> str:
             extra = f"  ISO 2631-1 Annex C: {comfort_reaction(res.rms[name])}"
         lines.append(f"  {label:34s}{res.rms[name] * scale:12.5g} {unit}{extra}")
     lines.append(f"  tire lift-off probability P(load < -1)  {res.lift_off_probability:.3g}")
+    if res.lift_off_fraction is not None:
+        lines.append(f"  unilateral tire: off the road {100 * res.lift_off_fraction:.3g} % of the "
+                     f"time, equivalent stiffness {res.equivalent_tire_stiffness:.5g} N/m, mean "
+                     f"deflection {1e3 * res.tire_mean_deflection:+.4g} mm (the wheel rides "
+                     "higher); the dynamic load is the force the tire transmits")  # fmt: skip
     if res.damper_mean_force is not None:
         lines.append(f"  mean damper force E[F_d] {res.damper_mean_force:.5g} N: shifts the mean "
                      f"deflection by {res.asymmetry_mean_shift * 1e3:+.4g} mm")  # fmt: skip
@@ -324,6 +330,10 @@ def _units_of(obj, key_units):
 
 
 _EXTRA_UNITS = {
+    "lift_off_fraction": "1",
+    "equivalent_tire_stiffness": "N/m",
+    "tire_mean_deflection": "m",
+    "tire_contact": "",
     "modes": "Hz, 1",
     "comfort_reaction": "",
     "warnings": "",
@@ -373,6 +383,10 @@ def analyze_json(res, **extra_inputs) -> dict:
         "gas_limit_deflection": s.gas_limit_deflection,
         "taylor_limit_deflection": k1 / (2 * k2),
     }
+    if res.lift_off_fraction is not None:  # a unilateral tire
+        out.update(lift_off_fraction=res.lift_off_fraction,
+                   equivalent_tire_stiffness=res.equivalent_tire_stiffness,
+                   tire_mean_deflection=res.tire_mean_deflection)  # fmt: skip
     out["inputs"] = inputs_of(s, res.road, spring=res.spring, closure=res.closure, **extra_inputs)
     units = _units_of(out, _EXTRA_UNITS)
     units["modes"] = {"frequency": "Hz", "damping_ratio": "1", "name": ""}

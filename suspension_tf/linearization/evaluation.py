@@ -19,6 +19,7 @@ from ..linear.metrics import RMS_NAMES, lift_off_probability, response_rms, stro
 from ..linear.quadrature import tabulated_rms
 from ..road.iso8608 import road_arrays
 from .fixed_point import build_problem, solve
+from .tire import unilateral_tire
 from .validity import check, damper_asymmetry, statics, table_outside
 
 __all__ = ["STRUT_FIELDS", "SUSPENSION_FIELDS", "evaluate", "strut_flat"]
@@ -85,9 +86,46 @@ def evaluate(flat, classes, spring, model, convention, cutoff, tol, max_iter, no
     With ``spectrum`` (a measured road's quadrature grid: f in Hz, weights in Hz, G in m²/Hz)
     every variance is an integral over that grid instead of a closed form.
     """
+
+    def run(columns):
+        return _evaluate(columns, classes, spring, model, convention, cutoff, tol, max_iter,
+                         nodes, history, closure, table, spectrum)  # fmt: skip
+
     with np.errstate(all="ignore"):  # overflow shows as a failed design, not as a warning
-        return _evaluate(flat, classes, spring, model, convention, cutoff, tol, max_iter, nodes,
-                         history, closure, table, spectrum)  # fmt: skip
+        if "unilateral" not in flat:
+            return run(flat)
+        return _unilateral(flat, run, tol)
+
+
+def _unilateral(flat, run, tol):
+    """Designs some of whose tires only push (``flat["unilateral"]``): the engine's fixed point
+    inside an outer one on the tire's equivalent stiffness kt Φ(α) (:mod:`.tire`), each row on
+    its own; then the tire's columns: the force it transmits, its mean deflection, the time
+    off the road. Rows with a bilateral tire come out as without this wrapper."""
+    uni = flat["unilateral"]
+    base = {k: v for k, v in flat.items() if k != "unilateral"}
+    kt = base["tire_stiffness"]
+    load = (base["unsprung_mass"] + base["sprung_mass"]) * base["gravity"]
+    ratio = np.ones(kt.size)
+    for _ in range(200):
+        cols, sol, errors = run({**base, "tire_stiffness": kt * ratio})
+        tire = unilateral_tire(kt, load, cols["tire_deflection"])
+        new = np.where(uni, tire["equivalent_stiffness"] / kt, 1.0)
+        moving = np.abs(new - ratio) > 0.1 * tol * ratio  # NaN (a failed row): stops
+        ratio = np.where(np.isfinite(new), new, ratio)
+        if not moving.any():
+            break
+    cols["tire_stiffness"] = kt.copy()
+    cols["equivalent_tire_stiffness"] = np.where(cols["converged"], kt * ratio, np.nan)
+    cols["tire_mean_deflection"] = np.where(uni, tire["mean_deflection"], 0.0)
+    cols["relative_dynamic_load"] = np.where(uni, tire["force_std"] / load,
+                                             cols["relative_dynamic_load"])  # fmt: skip
+    cols["lift_off_probability"] = np.where(uni, tire["lift_off"], cols["lift_off_probability"])
+    cols["lift_off_fraction"] = cols["lift_off_probability"].copy()
+    for i in np.flatnonzero(uni):  # lift-off is modelled here, not a model's limit
+        codes = [c for c in cols["warnings"][i].split(";") if c and c != "tire-lift-off"]
+        cols["warnings"][i] = ";".join(codes)
+    return cols, sol, errors
 
 
 def _closure_solve(flat, problem, sol, tol, max_iter, history):

@@ -115,6 +115,12 @@ class LinearizationResult:
         (Gaussian deflection); None without stops.
     bump_stop_mean_force : float or None
         Expected bump-stop force, N; None without stops.
+    lift_off_fraction, equivalent_tire_stiffness, tire_mean_deflection : float or None
+        With ``tire_contact="unilateral"``: the Gaussian fraction of time off the road, the
+        tire's equivalent stiffness kt Φ(α) (N/m) and its mean deflection (m, negative: the
+        wheel rides higher); ``tire_deflection`` is then the RMS of the geometric deflection
+        w − z1 about its mean and ``relative_dynamic_load`` that of the force the tire
+        transmits. None with the paper's bilateral tire.
     """
 
     suspension: HydropneumaticSuspension
@@ -146,6 +152,9 @@ class LinearizationResult:
     compression_stop_fraction: float | None = None
     extension_stop_fraction: float | None = None
     bump_stop_mean_force: float | None = None
+    lift_off_fraction: float | None = None
+    equivalent_tire_stiffness: float | None = None
+    tire_mean_deflection: float | None = None
 
     @property
     def system(self):
@@ -369,6 +378,8 @@ def _design_columns(s, road, stroke):
     flat["speed"] = np.array([road.speed])
     if stroke is not None:
         flat["stroke"] = np.array([stroke])
+    if s.tire_contact == "unilateral":
+        flat["unilateral"] = np.array([True])
     return flat
 
 
@@ -390,12 +401,14 @@ def _result(s, road, spring, closure, stroke, row, history, found):
     lam, k = row["equivalent_damping"], row["equivalent_stiffness"]
     m, sz = row["mean_deflection"], row["deflection_std"]
     car = QuarterCar(sprung_mass=s.sprung_mass, unsprung_mass=s.unsprung_mass,
-                     tire_stiffness=s.tire_stiffness, stiffness=k, damping=lam,
+                     tire_stiffness=row.get("equivalent_tire_stiffness", s.tire_stiffness),
+                     stiffness=k, damping=lam,
                      gravity=s.gravity, tire_damping=s.tire_damping)  # fmt: skip
     tail = 0.5 * math.erfc(min((s.gas_limit_deflection - m) / (sz * math.sqrt(2.0)), 1e300))
     optional = ("bump_stop_rate", "stroke_exceedance_probability", "damper_mean_force",
                 "asymmetry_mean_shift", "bump_stop_contact_fraction", "compression_stop_fraction",
-                "extension_stop_fraction", "bump_stop_mean_force")  # fmt: skip
+                "extension_stop_fraction", "bump_stop_mean_force", "lift_off_fraction",
+                "equivalent_tire_stiffness", "tire_mean_deflection")  # fmt: skip
     return LinearizationResult(
         suspension=s,
         road=road,

@@ -8,6 +8,9 @@ from ..errors import ParameterError, check_nonnegative, check_positive
 from .damper_table import DamperTable
 from .strut import Strut, orifice_coefficient
 
+TIRE_CONTACTS = ("bilateral", "unilateral")
+"""The tire models: one that pulls the wheel down as well as pushing, one that only pushes."""
+
 __all__ = ["PAPER_GAS_PRESSURE", "STANDARD_GRAVITY", "HydropneumaticSuspension"]
 
 _STRUT_FIELDS = (
@@ -68,6 +71,10 @@ class HydropneumaticSuspension:
     tire_damping : float, optional
         Tire damping ct, N·s/m (0, the default: the paper's tire): the tire force is
         ``kt z1 + ct ż1``. The relative dynamic load stays the elastic part ``kt z1``.
+    tire_contact : {"bilateral", "unilateral"}, optional
+        ``"bilateral"`` (the paper's tire, the default) pulls the wheel down when the road
+        falls away; ``"unilateral"`` can only push: the tire force kt z1 + (m1 + m2) g never
+        goes below zero, and the wheel leaves the road (needs ``tire_damping=0``).
 
     Examples
     --------
@@ -92,6 +99,7 @@ class HydropneumaticSuspension:
     bump_stop_extension: float | None = None
     bump_stop_stiffness: float = 0.0
     tire_damping: float = 0.0
+    tire_contact: str = "bilateral"
 
     strut: Strut = field(init=False, repr=False, compare=False)
     """The strut alone, built from this car's strut fields (its static load is ``m2 g``)."""
@@ -106,6 +114,15 @@ class HydropneumaticSuspension:
         object.__setattr__(
             self, "tire_damping", check_nonnegative("tire_damping", self.tire_damping, "N·s/m")
         )
+        if self.tire_contact not in TIRE_CONTACTS:
+            raise ParameterError(
+                f"tire_contact must be one of {', '.join(TIRE_CONTACTS)}, got {self.tire_contact!r}"
+            )
+        if self.tire_contact == "unilateral" and self.tire_damping > 0.0:
+            raise ParameterError(
+                f"tire_contact='unilateral' with tire_damping = {self.tire_damping:g} N·s/m: a "
+                "unilateral tire is modelled undamped; give tire_damping=0"
+            )
         strut = Strut(**{f: getattr(self, f) for f in _STRUT_FIELDS})
         object.__setattr__(self, "gravity", check_positive("gravity", self.gravity, "m/s²"))
         for f in _STRUT_FIELDS:  # the strut's validated values (floats) stand for the inputs
@@ -114,7 +131,8 @@ class HydropneumaticSuspension:
 
     @classmethod
     def from_strut(cls, strut: Strut, *, sprung_mass: float, unsprung_mass: float,
-                   tire_stiffness: float, gravity: float = STANDARD_GRAVITY):  # fmt: skip
+                   tire_stiffness: float, gravity: float = STANDARD_GRAVITY,
+                   tire_contact: str = "bilateral"):  # fmt: skip
         """The quarter car of ``strut`` under a sprung mass m2 (kg), on a wheel m1 (kg), kt (N/m).
 
         Examples
@@ -127,7 +145,7 @@ class HydropneumaticSuspension:
         if not isinstance(strut, Strut):
             raise ParameterError(f"strut must be a Strut, got {type(strut).__name__}")
         return cls(sprung_mass=sprung_mass, unsprung_mass=unsprung_mass,
-                   tire_stiffness=tire_stiffness, gravity=gravity,
+                   tire_stiffness=tire_stiffness, gravity=gravity, tire_contact=tire_contact,
                    **{f: getattr(strut, f) for f in _STRUT_FIELDS})  # fmt: skip
 
     @property

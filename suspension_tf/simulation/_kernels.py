@@ -36,7 +36,8 @@ HAVE_NUMBA = numba is not None
 N_P = 16
 SPRING_LINEAR, SPRING_TAYLOR, SPRING_GAS = 0.0, 1.0, 2.0
 # Layout of q: m1, m2, kt, phi, road step std, dt, load normaliser kt/((m1+m2) g), stroke S,
-# tire damping ct
+# tire damping ct, and the floor of the relative dynamic tire load (-inf: a bilateral tire; -1:
+# a unilateral one, whose force kt (zr - zu) + (m1 + m2) g never goes below zero)
 N_OUT = 5  # body_acceleration, suspension_deflection, suspension_velocity, tire_deflection, load
 # Layout of acc: sums (5), sums of squares (5), count, then event counts of the recorded
 # samples: up-crossings of +S, down-crossings of -S, samples beyond ±S, samples with the
@@ -156,18 +157,19 @@ if HAVE_NUMBA:
 
     @njit(inline="always")
     def _accumulate(acc, y0, af, z2, v2, y3, load, z2_prev, crossing, stroke, stop_c, stop_e, p,
-                    tv, tf):  # fmt: skip
+                    tv, tf, floor):  # fmt: skip
         """Add one recorded sample to a run's sums (the layout of ``acc`` above)."""
+        ld = max(load * y3, floor)  # the load the tire transmits
         acc[0] += y0
         acc[1] += z2
         acc[2] += v2
         acc[3] += y3
-        acc[4] += load * y3
+        acc[4] += ld
         acc[5] += y0 * y0
         acc[6] += z2 * z2
         acc[7] += v2 * v2
         acc[8] += y3 * y3
-        acc[9] += load * load * y3 * y3
+        acc[9] += ld * ld
         acc[10] += 1.0
         if crossing:  # a crossing counts when both of its samples are recorded
             if z2_prev < stroke <= z2:
@@ -213,28 +215,29 @@ if HAVE_NUMBA:
             fhist[int(b)] += 1.0
 
     @njit(inline="always")
-    def _history(row, t, y0, z2, v2, y3, load, zr, zu, zs, road_velocity):
+    def _history(row, t, y0, z2, v2, y3, load, zr, zu, zs, road_velocity, floor):
         """One row of run 0's time history."""
         row[0] = t
         row[1] = y0
         row[2] = z2
         row[3] = v2
         row[4] = y3
-        row[5] = load * y3
+        row[5] = max(load * y3, floor)
         row[6] = zr
         row[7] = zu
         row[8] = zs
         row[9] = road_velocity
 
     @njit(inline="always")
-    def _heun(zr, zr1, zu, zs, vu, vs, f1, m1, m2, kt, ct, dt, p, tv, tf):
+    def _heun(zr, zr1, zu, zs, vu, vs, f1, m1, m2, kt, ct, dt, p, tv, tf, tire_floor):
         """One Heun step of the wheel and body: (zu, zs, vu, vs, the force at the predictor).
 
         A damped tire adds ct (żr - żu), with żr = (zr1 - zr)/dt over the step: the step's
-        impulse ct Δzr is then exact for any road, white road velocity included.
+        impulse ct Δzr is then exact for any road, white road velocity included. The tire's
+        dynamic force never goes below ``tire_floor`` (N; -inf for a bilateral tire).
         """
         vr = (zr1 - zr) / dt
-        a1u = (kt * (zr - zu) + ct * (vr - vu) - f1) / m1
+        a1u = (max(kt * (zr - zu) + ct * (vr - vu), tire_floor) - f1) / m1
         a1s = f1 / m2
         zu2 = zu + dt * vu
         zs2 = zs + dt * vs
@@ -243,7 +246,7 @@ if HAVE_NUMBA:
         f2 = _force(zu2 - zs2, vu2 - vs2, p, tv, tf)
         if f2 == np.inf:
             return zu, zs, vu, vs, f2
-        a2u = (kt * (zr1 - zu2) + ct * (vr - vu2) - f2) / m1
+        a2u = (max(kt * (zr1 - zu2) + ct * (vr - vu2), tire_floor) - f2) / m1
         a2s = f2 / m2
         zu += 0.5 * dt * (vu + vu2)
         zs += 0.5 * dt * (vs + vs2)
@@ -269,7 +272,8 @@ if HAVE_NUMBA:
         """
         n_runs = x.shape[0]
         m1, m2, kt, phi, road_std, dt, load = q[0], q[1], q[2], q[3], q[4], q[5], q[6]
-        stroke, ct = q[7], q[8]
+        stroke, ct, floor = q[7], q[8], q[9]
+        tire_floor = floor * kt / load  # N: -(m1 + m2) g for a unilateral tire
         n_sub = weights.shape[0]
         n_hist = hist.shape[0]
         bin_width = p[P_FORCE_BIN]
@@ -302,16 +306,16 @@ if HAVE_NUMBA:
                     y3 = zr - zu
                     af = abs(f1)
                     _accumulate(acc[i], y0, af, z2, v2, y3, load, z2_prev, gk > record_from,
-                                stroke, stop_c, stop_e, p, tv, tf)  # fmt: skip
+                                stroke, stop_c, stop_e, p, tv, tf, floor)  # fmt: skip
                     if bin_width > 0.0:
                         _bin_force(fhist[i], af, bin_width)
                     h = gk - record_from
                     if i == 0 and h < n_hist:
                         _history(hist[h], gk * dt, y0, z2, v2, y3, load, zr, zu, zs,
-                                 (zr1 - zr) / dt)  # fmt: skip
+                                 (zr1 - zr) / dt, floor)  # fmt: skip
                 z2_prev = z2
                 zu, zs, vu, vs, f2 = _heun(zr, zr1, zu, zs, vu, vs, f1, m1, m2, kt, ct, dt, p, tv,
-                                           tf)  # fmt: skip
+                                           tf, tire_floor)  # fmt: skip
                 if f2 == np.inf:
                     status[i, 0] = STATUS_GAS_LIMIT
                     status[i, 1] = start + k

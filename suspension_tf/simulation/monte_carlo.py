@@ -200,8 +200,10 @@ def _spec(system, road, spring, dt, duration, transient, substeps=1, stroke=None
                 f"cannot resolve the car's motion on top of that; use a cutoff of at least "
                 f"{road.cutoff * (initial / _MAX_ROAD_STD) ** 2:.3g} cycles/m, or the white model"
             )
+    unilateral = getattr(system, "tire_contact", "bilateral") == "unilateral"
+    floor = -1.0 if unilateral else -math.inf  # of the relative dynamic tire load
     q = (m1, m2, kt, phi, s, dt, kt / ((m1 + m2) * g), math.inf if stroke is None else stroke,
-         float(getattr(system, "tire_damping", 0.0)))  # fmt: skip
+         float(getattr(system, "tire_damping", 0.0)), floor)  # fmt: skip
     tv, tf = (0.0, 1.0), (0.0, 0.0)
     if isinstance(system, HydropneumaticSuspension) and system.damper_table is not None:
         tv, tf = system.damper_table.velocity, system.damper_table.force
@@ -479,7 +481,12 @@ def _events(acc, dt, speed, stroke, stops=False):
     """Per-run event fractions and rates: (means, standard errors over runs)."""
     k = _kernels
     n = acc[:, k.A_COUNT]
-    per_run = {"lift_off_probability": acc[:, k.A_LIFT] / n}
+    # the samples with kt (zr - zu) below -(m1 + m2) g: the time a unilateral tire is off
+    # the road (a bilateral one would pull the wheel down then)
+    per_run = {
+        "lift_off_probability": acc[:, k.A_LIFT] / n,
+        "lift_off_fraction": acc[:, k.A_LIFT] / n,
+    }
     if stops:
         per_run["compression_stop_fraction"] = acc[:, k.A_STOP_C] / n
         per_run["extension_stop_fraction"] = acc[:, k.A_STOP_E] / n
@@ -535,8 +542,8 @@ def _prediction(system, road, prediction, stroke=None, closure="gaussian"):
         from ..linear.metrics import lift_off_probability, stroke_metrics
 
         pred = rms_lyapunov(system, road)
-        events = {"lift_off_probability": float(lift_off_probability(
-            pred["relative_dynamic_load"]))}  # fmt: skip
+        lift = float(lift_off_probability(pred["relative_dynamic_load"]))
+        events = {"lift_off_probability": lift, "lift_off_fraction": lift}
         if stroke is not None:
             rate, exceed = stroke_metrics(stroke, 0.0, pred["suspension_deflection"],
                                           pred["suspension_velocity"], road.speed)  # fmt: skip
@@ -553,7 +560,8 @@ def _prediction(system, road, prediction, stroke=None, closure="gaussian"):
         stroke_note = ""
     # the five responses the simulator measures (the Wk-weighted one is not filtered in time)
     pred = {name: res.rms[name] for name in RESPONSES}
-    events = {"lift_off_probability": res.lift_off_probability}
+    events = {"lift_off_probability": res.lift_off_probability,
+              "lift_off_fraction": res.lift_off_probability}  # fmt: skip
     if res.bump_stop_contact_fraction is not None:
         events.update(compression_stop_fraction=res.compression_stop_fraction,
                       extension_stop_fraction=res.extension_stop_fraction,
