@@ -173,3 +173,64 @@ def vehicles():
             print(f"| {i} | {key} | {v['rms'][key]:.4g} | {se:.2f} | {e:+.2f} | {z:+.1f} |")
     print("\n</details>")
     _pade_table()
+
+
+TIRES = pathlib.Path(__file__).with_name("tire_validation.json")
+
+
+def tires():
+    """Print the section on the unilateral tire (docs/tire_validation.json)."""
+    from suspension_tf.linear.quarter_car import RESPONSES
+
+    data = json.loads(TIRES.read_text(encoding="utf-8"))
+    short = {"body_acceleration": "body acc.", "suspension_deflection": "susp. defl.",
+             "suspension_velocity": "susp. vel.", "tire_deflection": "tire defl.",
+             "relative_dynamic_load": "dyn. load"}  # fmt: skip
+    print("\n## A tire that only pushes\n")
+    print(f"Made from `docs/tire_validation.json` (`python docs/make_tire_validation.py`, "
+          f"suspension_tf {data['suspension_tf']}): the paper's car on classes D and E, "
+          f"{data['runs']} runs × {data['duration']:g} s of the nonlinear model for each tire "
+          "on the same roads. *bilateral*: the paper's tire, which pulls the wheel down when "
+          "the road falls away; *unilateral*: `tire_contact=\"unilateral\"`, whose force never "
+          "goes below zero (the wheel leaves the road). Entries: linearized / Monte Carlo − 1 "
+          "in % of each tire's own Monte Carlo; with the unilateral tire the tire deflection is "
+          "the geometric w − z1 and the dynamic load the force the tire transmits. Last "
+          "columns: the time off the road (Monte Carlo, and the Gaussian prediction), and "
+          "the tire's effect, unilateral / bilateral − 1 of the body acceleration and the "
+          "dynamic load, Monte Carlo / linearized.\n")  # fmt: skip
+    print("| road | tire | " + " | ".join(short.values())
+          + " | off the road (MC / lin.) | tire effect: body, load (MC / lin.) |")  # fmt: skip
+    print("|---|---|" + "---|" * (len(RESPONSES) + 2))
+    by = {(d["road_class"], d["speed"], d["tire_contact"]): d for d in data["designs"]}
+    worst = {"bilateral": 0.0, "unilateral": 0.0}
+    off_error = 0.0  # the unilateral tire's time off the road, where above 1 %
+    for d in data["designs"]:
+        road = st.ISO8608Road(d["road_class"], speed=d["speed"])
+        car = st.HydropneumaticSuspension.paper(tire_contact=d["tire_contact"])
+        lin = st.linearize(car, road)
+        cells = []
+        for name in RESPONSES:
+            e = 100.0 * (lin.rms[name] / d["rms"][name] - 1.0)
+            worst[d["tire_contact"]] = max(worst[d["tire_contact"]], abs(e))
+            cells.append(f"{e:+.2f}")
+        pred = lin.lift_off_probability
+        if d["tire_contact"] == "unilateral" and d["lift_off_fraction"] > 0.01:
+            off_error = max(off_error, abs(pred / d["lift_off_fraction"] - 1.0))
+        effect = ""
+        if d["tire_contact"] == "unilateral":
+            bi = by[(d["road_class"], d["speed"], "bilateral")]
+            lin_bi = st.linearize(st.HydropneumaticSuspension.paper(), road)
+            effect = ", ".join(f"{100 * (d['rms'][k] / bi['rms'][k] - 1):+.1f} / "
+                               f"{100 * (lin.rms[k] / lin_bi.rms[k] - 1):+.1f} %"
+                               for k in ("body_acceleration", "relative_dynamic_load"))  # fmt: skip
+        print(f"| {d['road_class']}, {d['speed']:g} m/s | {d['tire_contact']} | "
+              + " | ".join(cells)
+              + f" | {100 * d['lift_off_fraction']:.3g} % / {100 * pred:.3g} % | {effect} |")  # fmt: skip
+    print(f"\nWorst |error| over these roads: {worst['bilateral']:.1f} % with the paper's tire, "
+          f"{worst['unilateral']:.1f} % with the unilateral one (the Gaussian closure of the "
+          "strut and of the tire together: the deflection and, where the wheel is off the "
+          "road for tens of percent of the time, the tire's own outputs). The tire's Gaussian "
+          "equivalent (its stiffness kt Φ(α), `suspension_tf/linearization/tire.py`) "
+          "predicts the direction and most of the size of the tire's effect on the body and "
+          f"the load, and the time off the road within {100 * off_error:.0f} % of its value "
+          "where the wheel is off for more than 1 % of the time.")  # fmt: skip
