@@ -471,6 +471,8 @@ def _vehicle_of(args):
               "friction", "stroke", "plots") if getattr(args, n, None) is not None]  # fmt: skip
     if getattr(args, "loop_profile", False):
         given.append("--loop-profile")
+    if getattr(args, "tire_contact", "bilateral") != "bilateral":
+        given.append("--tire-contact (give each [[axle]] a tire_contact)")
     if given or args.closure != "gaussian" or args.road_profile is not None:
         extra = given[0] if given else ("--closure" if args.closure != "gaussian" else
                                         "--road-profile")  # fmt: skip

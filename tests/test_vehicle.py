@@ -40,14 +40,31 @@ def test_static_loads_follow_the_lever_rule_or_are_given():
         )
 
 
-def test_a_half_car_with_iy_m_a_b_is_two_quarter_cars():
+ROUGH = st.ISO8608Road("E", speed=20.0)
+
+
+@pytest.mark.parametrize("tire_contact, road", [("bilateral", ROAD), ("unilateral", ROUGH)])
+def test_a_half_car_with_iy_m_a_b_is_two_quarter_cars(tire_contact, road):
     """Iy = M a b: the body's front and rear move independently, each a quarter car of mass
-    M b/(a+b) and M a/(a+b), charged for its load: the same fixed point, to 1e-10."""
-    res = st.linearize(half_car(points={"front": A, "rear": (-B, 0.0)}), ROAD)
+    M b/(a+b) and M a/(a+b), charged for its load: the same fixed point, to 1e-10 — also with
+    tires that only push, on a class E road where the wheels leave it 7–10 % of the time."""
+    strut = Strut.paper()
+    v = Vehicle(M, M * A * B, [Axle(A, 650.0, 7.8e5, strut, tire_contact=tire_contact),
+                               Axle(-B, 600.0, 7.0e5, strut, tire_contact=tire_contact)],
+                points={"front": A, "rear": (-B, 0.0)})  # fmt: skip
+    res = st.linearize(v, road)
     for name, m2, m1, kt in (("front", M * B / (A + B), 650.0, 7.8e5),
                              ("rear", M * A / (A + B), 600.0, 7.0e5)):  # fmt: skip
         q = st.linearize(st.HydropneumaticSuspension.from_strut(
-            Strut.paper(), sprung_mass=m2, unsprung_mass=m1, tire_stiffness=kt), ROAD)  # fmt: skip
+            Strut.paper(), sprung_mass=m2, unsprung_mass=m1, tire_stiffness=kt,
+            tire_contact=tire_contact), road)  # fmt: skip
+        if tire_contact == "unilateral":
+            assert 0.05 < q.lift_off_fraction < 0.15
+            assert res.equivalent_tire_stiffness[name] == pytest.approx(
+                q.equivalent_tire_stiffness, rel=1e-10
+            )
+            assert res.tire_mean_deflection[name] == pytest.approx(q.tire_mean_deflection,
+                                                                    rel=1e-9)  # fmt: skip
         assert res.equivalent_damping[name] == pytest.approx(q.equivalent_damping, rel=1e-10)
         assert res.equivalent_stiffness[name] == pytest.approx(q.equivalent_stiffness, rel=1e-10)
         assert res.mean_deflection[name] == pytest.approx(q.mean_deflection, rel=1e-10)

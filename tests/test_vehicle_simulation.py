@@ -162,3 +162,22 @@ def test_simulate_vehicle_on_the_command_line(capsys):
     assert main([*args, "--stroke", "0.1"]) == 2
     err = capsys.readouterr().err
     assert "--stroke does not apply to --vehicle" in err and err.count("\n") == 1
+
+
+def test_a_truck_with_tires_that_only_push_leaves_the_road():
+    """Class E at 20 m/s: the Monte Carlo's time off the road per wheel within 15 % of the
+    linearization's, and the transmitted load lower than the paper's tire's on the same roads."""
+    road = st.ISO8608Road("E", speed=20.0)
+    out = {}
+    for contact in ("bilateral", "unilateral"):
+        axles = [Axle(1.8, 650.0, 7.8e5, Strut.paper(), tire_contact=contact),
+                 Axle(-2.2, 600.0, 7.0e5, Strut.paper(), tire_contact=contact)]  # fmt: skip
+        car = Vehicle(6500.0, 1.5e4, axles)
+        out[contact] = simulate_vehicle(car, road, duration=60.0, runs=32, seed=6)
+    uni, bi = out["unilateral"], out["bilateral"]
+    for wheel in ("front", "rear"):
+        off = uni.events[f"{wheel}.lift_off_fraction"]
+        pred = uni.linearization.lift_off_probability[wheel]
+        assert 0.03 < off < 0.2 and abs(pred / off - 1.0) < 0.15, wheel
+        key = f"{wheel}.relative_dynamic_load"
+        assert uni.rms[key] < 0.97 * bi.rms[key]

@@ -151,7 +151,7 @@ def test_three_axles_share_a_mean_force_imbalance_by_their_compliance():
     lam = np.array(list(res.equivalent_damping.values()))
     k = np.array(list(res.equivalent_stiffness.values()))
     _, strut = _responses(truck, res.road, lam, k)
-    eq, pose = _equivalents(truck, strut, "taylor", 20)
+    eq, pose, _ = _equivalents(truck, strut, "taylor", 20)
     m = np.array([e[2] for e in eq])
     # F̄ from the compatibility, then the equilibria
     force = -(m + pose[0] + np.array(xs) * pose[1]) * 7e5

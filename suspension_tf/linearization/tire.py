@@ -50,8 +50,11 @@ def _alpha(ratio):
     return alpha
 
 
-def unilateral_tire(tire_stiffness, static_load, deflection_std):
+def unilateral_tire(tire_stiffness, static_load, deflection_std, mean_force=0.0):
     """Gaussian equivalents of a unilateral tire (see the module docstring).
+
+    With a mean dynamic force F̄ (a statically indeterminate vehicle's wheels need not carry
+    their static share on average) the mean condition is E[F] = F̄: σ ψ(α) = c + F̄/kt.
 
     Parameters
     ----------
@@ -61,12 +64,15 @@ def unilateral_tire(tire_stiffness, static_load, deflection_std):
         L = (m1 + m2) g, N.
     deflection_std : array_like
         σ of the tire deflection y, m.
+    mean_force : array_like, optional
+        F̄, N (> −L): the mean dynamic tire force the wheel's balance asks for.
 
     Returns
     -------
     dict
         ``equivalent_stiffness`` kt Φ(α) (N/m), ``mean_deflection`` m (m), ``lift_off``
-        Φ(−α), ``force_std`` the transmitted dynamic force's RMS (N), ``alpha`` α.
+        Φ(−α), ``force_std`` the transmitted dynamic force's RMS about its mean (N),
+        ``alpha`` α.
 
     Examples
     --------
@@ -77,10 +83,12 @@ def unilateral_tire(tire_stiffness, static_load, deflection_std):
     kt = np.asarray(tire_stiffness, dtype=float)
     c = np.asarray(static_load, dtype=float) / kt
     s = np.asarray(deflection_std, dtype=float)
-    alpha = _alpha(c / s)
+    mean = np.asarray(mean_force, dtype=float) / kt
+    alpha = _alpha((c + mean) / s)
     cdf, tail, pdf = ndtr(alpha), ndtr(-alpha), _pdf(alpha)
     m = s * alpha - c
     second = m * m * cdf + 2.0 * m * s * pdf + s * s * (cdf - alpha * pdf) + c * c * tail
+    second = second - mean * mean  # about the mean F̄
     return {
         "equivalent_stiffness": kt * cdf,
         "mean_deflection": m,

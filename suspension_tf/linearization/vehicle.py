@@ -26,6 +26,7 @@ from ..linear.weighting import weighting_matrices
 from ..model.vehicle import Vehicle
 from ..road.iso8608 import ISO8608Road
 from .elements import force_elements
+from .tire import unilateral_tire
 from .vehicle_covariance import (
     coherence_correction,
     frequency_grid,
@@ -63,6 +64,12 @@ class VehicleLinearizationResult:
     pade_error : float or None
         With ``"pade"``: the largest relative error of the RMS outputs against the exact delay
         at the same equivalent vehicle.
+    equivalent_tire_stiffness, tire_mean_deflection : dict
+        Per wheel: the tire's (equivalent) stiffness, N/m (kt Φ(α) for a unilateral tire,
+        else kt) and its mean deflection, m. With a unilateral tire the wheel's
+        ``tire_deflection`` is the geometric w − z_u about its mean, its
+        ``relative_dynamic_load`` the force the tire transmits and ``lift_off_probability``
+        the Gaussian time off the road.
     """
 
     vehicle: Vehicle
@@ -76,11 +83,15 @@ class VehicleLinearizationResult:
     mean_pose: dict
     method: str = "exact"
     pade_error: float | None = None
+    equivalent_tire_stiffness: dict | None = None
+    tire_mean_deflection: dict | None = None
 
     def _vectors(self):
         names = self.vehicle.wheel_names
+        tire = self.equivalent_tire_stiffness
         return (np.array([self.equivalent_damping[n] for n in names]),
-                np.array([self.equivalent_stiffness[n] for n in names]))  # fmt: skip
+                np.array([self.equivalent_stiffness[n] for n in names]),
+                None if tire is None else np.array([tire[n] for n in names]))  # fmt: skip
 
     @property
     def system(self):
@@ -110,12 +121,13 @@ class VehicleLinearizationResult:
         return output_psd(self.vehicle, self.road, *self._vectors(), output, frequency)
 
 
-def _responses(vehicle, road, lam, k, points=False, grid=None, pade_order=None):
+def _responses(vehicle, road, lam, k, points=False, grid=None, pade_order=None, tire=None):
     """Variances of the outputs (dict) and each strut's (σz², σv²), per wheel.
 
     Without ``points`` only the struts' (what the fixed point needs); with it, every output.
+    ``tire``: the wheels' (equivalent) tire stiffnesses, N/m.
     """
-    a, b, jac, _ = _matrices(vehicle, lam, k)
+    a, b, jac, _ = _matrices(vehicle, lam, k, tire)
     n_w = b.shape[1]
     outs = _outputs(vehicle, a, jac, points)
     weighted = [row[n_w:] for _, row, wt in outs if wt]
@@ -174,14 +186,17 @@ def _damping(wheel, spring, nodes, sv):
 _IDX = np.array([0])
 
 
-def _equivalents(vehicle, strut_variances, spring, nodes):
-    """Each strut's (λ, k, m) at its deflection and velocity std, and the mean pose.
+def _equivalents(vehicle, strut_variances, spring, nodes, tire_std=None):
+    """Each strut's (λ, k, m) at its deflection and velocity std, the mean pose and the mean
+    dynamic strut (and tire) forces F̄.
 
     The mean strut forces F̄ need not vanish (three axles, four wheels: statically
     indeterminate); with the tires' compliance they and the mean pose (z̄, θ̄[, φ̄]) solve
     the body's equilibria Σ P_i F̄_i = 0 and each wheel's compatibility
-    m_i(F̄_i) + F̄_i/kt_i + P_i·pose = 0, P_i = (1, x_i[, y_i]), by Newton's method
-    (dm_i/dF̄_i = 1/k_i). With two axles on one track that gives F̄ = 0 at once.
+    m_i(F̄_i) + y_i(F̄_i) + P_i·pose = 0, P_i = (1, x_i[, y_i]), y_i the mean tire deflection
+    (F̄_i/kt_i; a unilateral tire's from :mod:`.tire` at its deflection std ``tire_std[i]``),
+    by Newton's method (dm_i/dF̄_i = 1/k_i, dy_i/dF̄_i = 1/kt_eq). With two axles on one
+    track that gives F̄ = 0 at once.
     """
     wheels = vehicle.wheels
     n_b = 3 if vehicle.two_tracks else 2
@@ -193,6 +208,7 @@ def _equivalents(vehicle, strut_variances, spring, nodes):
     compliance = np.array([1.0 / w.tire_stiffness for w in wheels])
     force = np.zeros(len(wheels))
     scale = max(w.static_load for w in wheels)
+    g = vehicle.gravity
 
     def springs(f):
         m, kk = np.empty(f.size), np.empty(f.size)
@@ -203,20 +219,30 @@ def _equivalents(vehicle, strut_variances, spring, nodes):
             m[i], kk[i] = float(mi[0]), float(ki[0])
         return m, kk
 
+    def tires(f):
+        mean, slope = f * compliance, compliance.copy()
+        for i, sigma in (tire_std or {}).items():
+            w = wheels[i]
+            t = unilateral_tire(w.tire_stiffness, w.static_load + w.unsprung_mass * g, sigma,
+                                f[i])  # fmt: skip
+            mean[i], slope[i] = float(t["mean_deflection"]), 1.0 / float(t["equivalent_stiffness"])
+        return mean, slope
+
     n_w = len(wheels)
     kkt = np.zeros((n_w + n_b, n_w + n_b))
     kkt[:n_w, n_w:], kkt[n_w:, :n_w] = pose_rows, pose_rows.T
     pose = np.zeros(n_b)
     for _ in range(60):
         m, kk = springs(force)
-        rhs = -np.r_[m + force * compliance + pose_rows @ pose, pose_rows.T @ force]
-        kkt[:n_w, :n_w] = np.diag(1.0 / kk + compliance)
+        tire_mean, tire_slope = tires(force)
+        rhs = -np.r_[m + tire_mean + pose_rows @ pose, pose_rows.T @ force]
+        kkt[:n_w, :n_w] = np.diag(1.0 / kk + tire_slope)
         step = np.linalg.solve(kkt, rhs)
         force, pose = force + step[:n_w], pose + step[n_w:]
         if np.max(np.abs(step[:n_w])) <= 1e-13 * scale:
             break
     m, kk = springs(force)
-    return [(d[0], float(kk[i]), float(m[i])) for i, d in enumerate(damp)], pose
+    return [(d[0], float(kk[i]), float(m[i])) for i, d in enumerate(damp)], pose, force
 
 
 def linearize_vehicle(vehicle: Vehicle, road: ISO8608Road | None = None, spring: str = "taylor",
@@ -288,24 +314,56 @@ def linearize_vehicle(vehicle: Vehicle, road: ISO8608Road | None = None, spring:
         else None
     )
 
+    uni = [i for i, w in enumerate(wheels) if w.tire_contact == "unilateral"]
+    kt = np.array([w.tire_stiffness for w in wheels])
+    state = {"tire": kt.copy(), "tire_std": None}
+
     def residual(xv):
         ex = np.exp(xv).reshape(-1, 2)[axle_of]
-        _, strut = _responses(vehicle, road, ex[:, 0], ex[:, 1], grid=grid, pade_order=order)
-        eq, pose = _equivalents(vehicle, _axle_mean(strut, axle_of), spring, quadrature_nodes)
+        _, strut = _responses(vehicle, road, ex[:, 0], ex[:, 1], grid=grid, pade_order=order,
+                              tire=state["tire"])  # fmt: skip
+        eq, pose, force = _equivalents(vehicle, _axle_mean(strut, axle_of), spring,
+                                       quadrature_nodes, state["tire_std"])  # fmt: skip
         new = np.log(np.array([eq[i][:2] for i in first]).ravel())
-        return new - xv, (eq, pose)
+        return new - xv, (eq, pose, force)
 
     with _one_blas_thread():
-        x, (eq, pose), iterations = _solve(residual, x, tol, max_iter)
+        x, (eq, pose, force), iterations = _solve(residual, x, tol, max_iter)
+        # a unilateral tire: an outer fixed point on its equivalent stiffness kt Φ(α)
+        for _ in range(200 if uni else 0):
+            ex = np.exp(x).reshape(-1, 2)[axle_of]
+            var, _ = _responses(vehicle, road, ex[:, 0], ex[:, 1], points=True, grid=grid,
+                                pade_order=order, tire=state["tire"])  # fmt: skip
+            tire = _tires(vehicle, uni, var, force)
+            new = kt.copy()
+            new[uni] = [float(tire[i]["equivalent_stiffness"]) for i in uni]
+            moving = np.max(np.abs(new / state["tire"] - 1.0)) > 0.1 * tol
+            state["tire"] = new
+            state["tire_std"] = {i: math.sqrt(var[f"{wheels[i].name}.tire_deflection"])
+                                 for i in uni}  # fmt: skip
+            if not moving:
+                break
+            x, (eq, pose, force), more = _solve(residual, x, tol, max_iter)
+            iterations += more
     ex = np.exp(x).reshape(-1, 2)[axle_of]
     var, _ = _responses(vehicle, road, ex[:, 0], ex[:, 1], points=True, grid=grid,
-                        pade_order=order)  # fmt: skip
+                        pade_order=order, tire=state["tire"])  # fmt: skip
+    tire = _tires(vehicle, uni, var, force)
+    for i, t in tire.items():  # the force the tire transmits
+        w = wheels[i]
+        var[f"{w.name}.relative_dynamic_load"] = (
+            float(t["force_std"]) / (w.static_load + w.unsprung_mass * vehicle.gravity)
+        ) ** 2
     rms = {key: math.sqrt(v) for key, v in var.items()}
     pade_error = None
     if order is not None:
-        exact, _ = _responses(vehicle, road, ex[:, 0], ex[:, 1], points=True, grid=grid)
-        pade_error = max(abs(rms[key] / math.sqrt(v) - 1.0) for key, v in exact.items() if v > 0)
+        exact, _ = _responses(vehicle, road, ex[:, 0], ex[:, 1], points=True, grid=grid,
+                              tire=state["tire"])  # fmt: skip
+        pade_error = max(abs(rms[key] / math.sqrt(v) - 1.0) for key, v in exact.items()
+                         if v > 0 and not key.endswith("relative_dynamic_load"))  # fmt: skip
     names = vehicle.wheel_names
+    lift = {n: float(ndtr(-1.0 / rms[f"{n}.relative_dynamic_load"])) for n in names}
+    lift.update({names[i]: float(t["lift_off"]) for i, t in tire.items()})
     return VehicleLinearizationResult(
         vehicle=vehicle,
         road=road,
@@ -313,14 +371,30 @@ def linearize_vehicle(vehicle: Vehicle, road: ISO8608Road | None = None, spring:
         equivalent_stiffness={n: float(ex[i, 1]) for i, n in enumerate(names)},
         mean_deflection={n: eq[i][2] for i, n in enumerate(names)},
         rms=rms,
-        lift_off_probability={
-            n: float(ndtr(-1.0 / rms[f"{n}.relative_dynamic_load"])) for n in names
-        },
+        lift_off_probability=lift,
         iterations=iterations,
         mean_pose=dict(zip(("heave", "pitch", "roll"), map(float, pose))),
         method=method,
         pade_error=pade_error,
+        equivalent_tire_stiffness=dict(zip(names, map(float, state["tire"]))),
+        tire_mean_deflection={
+            n: float(tire[i]["mean_deflection"])
+            if i in tire
+            else float(force[i]) / wheels[i].tire_stiffness
+            for i, n in enumerate(names)
+        },
     )
+
+
+def _tires(vehicle, uni, var, force):
+    """The unilateral wheels' tire equivalents (:func:`.tire.unilateral_tire`), by index."""
+    out = {}
+    for i in uni:
+        w = vehicle.wheels[i]
+        load = w.static_load + w.unsprung_mass * vehicle.gravity
+        sigma = math.sqrt(var[f"{w.name}.tire_deflection"])
+        out[i] = unilateral_tire(w.tire_stiffness, load, sigma, force[i])
+    return out
 
 
 def _one_blas_thread():

@@ -20,8 +20,8 @@ from .vehicle_system import _delays, _matrices, _outputs
 __all__ = ["equivalent_system", "output_psd"]
 
 
-def _rows(vehicle, lam, k):
-    a, b, jac, _ = _matrices(vehicle, lam, k)
+def _rows(vehicle, lam, k, tire=None):
+    a, b, jac, _ = _matrices(vehicle, lam, k, tire)
     outs = _outputs(vehicle, a, jac, points=True)
     g = vehicle.gravity
     for w in vehicle.wheels:
@@ -31,11 +31,11 @@ def _rows(vehicle, lam, k):
     return a, b, outs
 
 
-def equivalent_system(vehicle, lam, k) -> control.StateSpace:
+def equivalent_system(vehicle, lam, k, tire=None) -> control.StateSpace:
     """The equivalent linear vehicle: inputs ``road_<wheel>`` (m), the unweighted outputs of
     the result's ``rms`` with their dots as underscores (python-control's signal names
     allow no dots): ``front_suspension_deflection``, ``driver_acceleration``, …"""
-    a, b, outs = _rows(vehicle, lam, k)
+    a, b, outs = _rows(vehicle, lam, k, tire)
     outs = [(name, row) for name, row, weighted in outs if not weighted]
     n_w = b.shape[1]
     c = np.array([row[n_w:] for _, row in outs])
@@ -48,11 +48,11 @@ def equivalent_system(vehicle, lam, k) -> control.StateSpace:
                       name="equivalent_vehicle")  # fmt: skip
 
 
-def output_psd(vehicle, road, lam, k, output, frequency):
+def output_psd(vehicle, road, lam, k, tire, output, frequency):
     """One-sided temporal PSD per Hz of ``output`` at ``frequency`` (Hz), delays and coherence
     exact: ``2π Σ_ij Y_i Y_j* e^{−jω(τ_i − τ_j)} S_ij(ω)``, S_ij = G(ω) on one track and
     coh(ω/v) G(ω) across, G the road's one-sided PSD per rad/s."""
-    a, b, outs = _rows(vehicle, lam, k)
+    a, b, outs = _rows(vehicle, lam, k, tire)
     names = [name for name, _, _ in outs]
     if output not in names:
         raise ParameterError(f"output must be one of {', '.join(names)}, got {output!r}")

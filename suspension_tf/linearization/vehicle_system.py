@@ -12,12 +12,14 @@ import numpy as np
 from ..linear.weighting import weighting_matrices
 
 
-def _matrices(vehicle, lam, k):
+def _matrices(vehicle, lam, k, tire=None):
     """(A, input columns B_i, strut rows J, inverse mass matrix) of the equivalent vehicle.
 
     q = (z, θ[, φ], z_u per wheel); strut i: z2_i = J_i q, J_i = (−1, −x_i[, −y_i], e_i).
+    ``tire``: each wheel's (equivalent) tire stiffness, N/m (default: the wheels' kt).
     """
     wheels = vehicle.wheels
+    tires = tire
     body = [vehicle.body_mass, vehicle.pitch_inertia]
     if vehicle.two_tracks:
         body.append(vehicle.roll_inertia)
@@ -30,8 +32,9 @@ def _matrices(vehicle, lam, k):
     for i, wheel in enumerate(wheels):
         jac[i, :n_b] = (-1.0, -wheel.x, -wheel.y)[:n_b]
         jac[i, n_b + i] = 1.0
-        tire[n_b + i] = wheel.tire_stiffness
-        inputs[n_b + i, i] = wheel.tire_stiffness
+        kt = wheel.tire_stiffness if tires is None else tires[i]
+        tire[n_b + i] = kt
+        inputs[n_b + i, i] = kt
     stiff = jac.T @ (np.asarray(k)[:, None] * jac) + np.diag(tire)
     damp = jac.T @ (np.asarray(lam)[:, None] * jac)
     inv = 1.0 / mass

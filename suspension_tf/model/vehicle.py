@@ -21,7 +21,7 @@ from dataclasses import dataclass, field
 
 from ..errors import ParameterError, check_positive
 from .strut import Strut
-from .suspension import STANDARD_GRAVITY
+from .suspension import STANDARD_GRAVITY, TIRE_CONTACTS
 
 __all__ = ["Axle", "Vehicle", "Wheel"]
 
@@ -43,6 +43,9 @@ class Axle:
     track_width : float, optional
         B, m: two wheels at y = ±B/2 (left and right tracks), each with this axle's unsprung
         mass, tire stiffness and strut. Without it, one wheel at y = 0.
+    tire_contact : {"bilateral", "unilateral"}, optional
+        ``"unilateral"``: the tires only push (their force kt (w − z_u) + W + m_u g never
+        below zero), so the wheels leave the road; ``"bilateral"`` (default), the paper's.
     """
 
     position: float
@@ -50,6 +53,7 @@ class Axle:
     tire_stiffness: float
     strut: Strut
     track_width: float | None = None
+    tire_contact: str = "bilateral"
 
     def __post_init__(self):
         x = float(self.position)
@@ -64,6 +68,10 @@ class Axle:
             object.__setattr__(
                 self, "track_width", check_positive("track_width", self.track_width, "m")
             )
+        if self.tire_contact not in TIRE_CONTACTS:
+            raise ParameterError(
+                f"tire_contact must be one of {', '.join(TIRE_CONTACTS)}, got {self.tire_contact!r}"
+            )
 
 
 @dataclass(frozen=True)
@@ -71,7 +79,8 @@ class Wheel:
     """One wheel of a :class:`Vehicle`: where it is, what it carries and what it is made of.
 
     ``side`` is ``"left"`` (y > 0), ``"right"`` or ``None`` (one track); ``axle`` the index of
-    its axle from the front; ``static_load`` W, N (the strut is charged for it).
+    its axle from the front; ``static_load`` W, N (the strut is charged for it; the tire
+    carries W + m_u g).
     """
 
     name: str
@@ -83,6 +92,7 @@ class Wheel:
     unsprung_mass: float
     tire_stiffness: float
     strut: Strut
+    tire_contact: str = "bilateral"
 
 
 def _points(points, two_tracks):
@@ -193,7 +203,7 @@ class Vehicle:
         stems = ("front", "rear") if n == 2 else tuple(f"axle{i + 1}" for i in range(n))
         out = []
         for i, (axle, stem, load) in enumerate(zip(self.axles, stems, self.static_loads)):
-            common = (axle.unsprung_mass, axle.tire_stiffness, axle.strut)
+            common = (axle.unsprung_mass, axle.tire_stiffness, axle.strut, axle.tire_contact)
             if axle.track_width is None:
                 out.append(Wheel(stem, i, axle.position, 0.0, None, load, *common))
                 continue

@@ -16,6 +16,7 @@
     unsprung_mass = 650.0    # kg
     tire_stiffness = 7.8e5   # N/m
     # track_width = 2.0      # m: two wheels at y = +-1.0 (every axle or none)
+    # tire_contact = "unilateral"   # tires that only push (default "bilateral")
     [axle.strut]             # the fields of suspension_tf.Strut, SI units
     piston_area = 0.0123
     gas_volume = 0.002
@@ -35,7 +36,7 @@ from .vehicle import Axle, Vehicle
 __all__ = ["read_vehicle"]
 
 _BODY = {"mass", "pitch_inertia", "roll_inertia", "axle_loads", "gravity"}
-_AXLE = {"position", "unsprung_mass", "tire_stiffness", "strut", "track_width"}
+_AXLE = {"position", "unsprung_mass", "tire_stiffness", "strut", "track_width", "tire_contact"}
 
 
 def _load(path):

@@ -3,7 +3,8 @@
 State per run: q = (z, θ, φ, z_u per wheel) and q̇. Each wheel's strut force is the quarter
 car's (:func:`._kernels._force`, its parameter row charged for the wheel's static load), on
 z2_i = z_ui − (z + x_i θ + y_i φ). M z̈ = Σ F, Iy θ̈ = Σ x F, Ix φ̈ = Σ y F (one track: 1/Ix = 0),
-m_u z̈_ui = kt (w_i − z_ui) − F_i. Heun's method, the road linear in time over a step.
+m_u z̈_ui = kt (w_i − z_ui) − F_i (a unilateral tire: its force never below −(W + m_u g)).
+Heun's method, the road linear in time over a step.
 
 Wheel i reads its track's piecewise-linear profile (spacing h = v dt) at the sample index
 ``k + base_i − frac_i`` at step k: the rear axles read exactly the profile the front read,
@@ -32,8 +33,9 @@ if _kernels.HAVE_NUMBA:
         return (1.0 - frac) * profile[tr, i] + frac * profile[tr, i - 1]
 
     @njit(inline="always")
-    def _accelerations(q, v, w, f, acc, wx, wy, inv_body, inv_mu, kt, p, tv, tf, tlen):
-        """Strut forces into f and q̈ into acc; False if a gas spring bottomed out."""
+    def _accelerations(q, v, w, f, acc, wx, wy, inv_body, inv_mu, kt, p, tv, tf, tlen, floor):
+        """Strut forces into f and q̈ into acc; False if a gas spring bottomed out. A tire's
+        dynamic force never goes below ``floor`` (N; −inf: a bilateral tire)."""
         n_w = wx.shape[0]
         fz, fx, fy = 0.0, 0.0, 0.0
         for i in range(n_w):
@@ -46,14 +48,14 @@ if _kernels.HAVE_NUMBA:
             fz += fi
             fx += wx[i] * fi
             fy += wy[i] * fi
-            acc[3 + i] = (kt[i] * (w[i] - q[3 + i]) - fi) * inv_mu[i]
+            acc[3 + i] = (max(kt[i] * (w[i] - q[3 + i]), floor[i]) - fi) * inv_mu[i]
         acc[0] = fz * inv_body[0]
         acc[1] = fx * inv_body[1]
         acc[2] = fy * inv_body[2]
         return True
 
     @njit(inline="always")
-    def _record(a, q, v, w, acc, wx, wy, load_norm, points, stop_c, stop_e):
+    def _record(a, q, v, w, acc, wx, wy, load_norm, points, stop_c, stop_e, load_floor):
         """Add one sample: body accelerations, points, each wheel's four outputs and events."""
         n_w, n_p = wx.shape[0], points.shape[0]
         n_out = 3 + n_p + 4 * n_w
@@ -72,12 +74,12 @@ if _kernels.HAVE_NUMBA:
             z2 = q[3 + i] - (q[0] + wx[i] * q[1] + wy[i] * q[2])
             v2 = v[3 + i] - (v[0] + wx[i] * v[1] + wy[i] * v[2])
             y3 = w[i] - q[3 + i]
-            ld = load_norm[i] * y3
+            ld = max(load_norm[i] * y3, load_floor[i])  # the load the tire transmits
             for val in (z2, v2, y3, ld):
                 a[j] += val
                 a[n_out + j] += val * val
                 j += 1
-            if ld < -1.0:
+            if load_norm[i] * y3 < -1.0:  # the tire off the road (or pulling)
                 a[ev + 3 * i] += 1.0
             if z2 > stop_c[i]:
                 a[ev + 3 * i + 1] += 1.0
@@ -88,7 +90,7 @@ if _kernels.HAVE_NUMBA:
     @njit(parallel=True, cache=True)
     def advance_vehicle(x, n_steps, start, record_from, dt, inv_body, wx, wy, inv_mu, kt,
                         load_norm, p, tv, tf, tlen, profile, track, base, frac, points, acc,
-                        status):  # fmt: skip
+                        status, load_floor):  # fmt: skip
         """Advance every run by ``n_steps`` steps of ``dt`` s (see the module docstring).
 
         x (R, 2 (3 + N)) state; profile (R, tracks, samples) per run; acc (R, 2 O + 1 + 3 N):
@@ -100,6 +102,7 @@ if _kernels.HAVE_NUMBA:
         n = 3 + n_w
         stop_c = p[:, _kernels.P_STOP_C]
         stop_e = p[:, _kernels.P_STOP_E]
+        floor = load_floor * kt / load_norm  # N: −(W + m_u g) for a unilateral tire
         for r in prange(n_runs):
             if status[r, 0] != STATUS_OK:
                 continue
@@ -113,16 +116,17 @@ if _kernels.HAVE_NUMBA:
                     w0[i] = _road(prof, track[i], base[i], frac[i], gk)
                     w1[i] = _road(prof, track[i], base[i], frac[i], gk + 1)
                 if not _accelerations(q, v, w0, f, a1, wx, wy, inv_body, inv_mu, kt, p, tv,
-                                      tf, tlen):  # fmt: skip
+                                      tf, tlen, floor):  # fmt: skip
                     status[r, 0], status[r, 1] = STATUS_GAS_LIMIT, gk
                     break
                 if gk >= record_from:
-                    _record(acc[r], q, v, w0, a1, wx, wy, load_norm, points, stop_c, stop_e)
+                    _record(acc[r], q, v, w0, a1, wx, wy, load_norm, points, stop_c, stop_e,
+                            load_floor)  # fmt: skip
                 for j in range(n):
                     q2[j] = q[j] + dt * v[j]
                     v2[j] = v[j] + dt * a1[j]
                 if not _accelerations(q2, v2, w1, f, a2, wx, wy, inv_body, inv_mu, kt, p, tv,
-                                      tf, tlen):  # fmt: skip
+                                      tf, tlen, floor):  # fmt: skip
                     status[r, 0], status[r, 1] = STATUS_GAS_LIMIT, gk
                     break
                 finite = True

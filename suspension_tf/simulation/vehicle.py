@@ -51,9 +51,9 @@ class VehicleMonteCarloResult:
         ``.tire_deflection`` (m), ``.relative_dynamic_load`` (1). RMS about the mean; standard
         errors over runs (jackknife for the RMS).
     events, events_stderr : dict
-        Per wheel ``<wheel>.lift_off_fraction`` (samples with the relative dynamic load below
-        −1) and, with bump stops, ``<wheel>.compression_stop_fraction`` and
-        ``<wheel>.extension_stop_fraction``.
+        Per wheel ``<wheel>.lift_off_fraction`` (samples with kt (w − z_u) below −(W + m_u g):
+        a unilateral tire off the road, a bilateral one pulling) and, with bump stops,
+        ``<wheel>.compression_stop_fraction`` and ``<wheel>.extension_stop_fraction``.
     prediction : dict or None
         The linearization's RMS of the same outputs (``None`` if it has no solution).
     prediction_mean_deflection : dict or None
@@ -238,11 +238,12 @@ def _run_chunk(spec: _VehicleSpec, seeds):
     kt = np.array([w.tire_stiffness for w in v.wheels])
     load_norm = kt / np.array([w.static_load + w.unsprung_mass * g for w in v.wheels])
     points = np.array(list(v.points.values()), dtype=float).reshape(-1, 2)
+    load_floor = np.array([-1.0 if w.tire_contact == "unilateral" else -np.inf for w in v.wheels])
     for start in range(0, total, _BLOCK):
         _vehicle_kernel.advance_vehicle(
             x, min(_BLOCK, total - start), start, spec.n_transient, spec.dt, _body_inverse(v),
             wx, wy, inv_mu, kt, load_norm, spec.rows, tv, tf, tlen, profile, track, base, frac,
-            points, acc, status,
+            points, acc, status, load_floor,
         )  # fmt: skip
     return acc, status
 
