@@ -18,6 +18,7 @@ DATA = pathlib.Path(__file__).with_name("vehicle_validation.json")
 KINDS = {
     "body": ("heave_acceleration", "pitch_acceleration", "roll_acceleration"),
     "points": (".acceleration",),
+    "points, Wk": (".weighted_acceleration",),
     "susp. defl.": (".suspension_deflection",),
     "susp. vel.": (".suspension_velocity",),
     "tire defl.": (".tire_deflection",),
@@ -128,7 +129,8 @@ def vehicles():
           "and right drawn with the coherence), against the Gaussian linearization of every "
           "strut at once (Taylor spring, the delay exact). Entries: the worst linearized / "
           "Monte Carlo − 1 in % over the outputs of each kind (body: heave, pitch, roll "
-          "accelerations; points: the named body points' vertical acceleration; then every "
+          "accelerations; points: the named body points' vertical acceleration, and Wk-weighted "
+          "(ISO 2631-1; in time, the filter on the sampled acceleration); then every "
           "wheel's strut and tire), with its distance from the Monte Carlo in standard errors "
           "(z). The relative dynamic load is the tire deflection scaled (the same error).\n")  # fmt: skip
     print(

@@ -55,10 +55,12 @@ if _kernels.HAVE_NUMBA:
         return True
 
     @njit(inline="always")
-    def _record(a, q, v, w, acc, wx, wy, load_norm, points, stop_c, stop_e, load_floor):
-        """Add one sample: body accelerations, points, each wheel's four outputs and events."""
+    def _record(a, q, v, w, acc, wx, wy, load_norm, points, stop_c, stop_e, load_floor,
+                weighted):  # fmt: skip
+        """Add one sample: body accelerations, points (and their Wk-weighted accelerations),
+        each wheel's four outputs and events."""
         n_w, n_p = wx.shape[0], points.shape[0]
-        n_out = 3 + n_p + 4 * n_w
+        n_out = 3 + 2 * n_p + 4 * n_w
         j = 0
         for r in range(3):
             a[j] += acc[r]
@@ -66,6 +68,11 @@ if _kernels.HAVE_NUMBA:
             j += 1
         for r in range(n_p):
             y = acc[0] + points[r, 0] * acc[1] + points[r, 1] * acc[2]
+            a[j] += y
+            a[n_out + j] += y * y
+            j += 1
+        for r in range(n_p):
+            y = weighted[r]
             a[j] += y
             a[n_out + j] += y * y
             j += 1
@@ -90,10 +97,13 @@ if _kernels.HAVE_NUMBA:
     @njit(parallel=True, cache=True)
     def advance_vehicle(x, n_steps, start, record_from, dt, inv_body, wx, wy, inv_mu, kt,
                         load_norm, p, tv, tf, tlen, profile, track, base, frac, points, acc,
-                        status, load_floor):  # fmt: skip
+                        status, load_floor, wk_phi, wk_g0, wk_g1, wk_c):  # fmt: skip
         """Advance every run by ``n_steps`` steps of ``dt`` s (see the module docstring).
 
-        x (R, 2 (3 + N)) state; profile (R, tracks, samples) per run; acc (R, 2 O + 1 + 3 N):
+        x (R, 2 (3 + N) + P (S + 1)) state: q, q̇, then per body point the S states of its
+        ISO 2631-1 Wk filter (discretized for an input linear between samples: x' = Φ x +
+        Γ0 u_k + Γ1 (u_(k+1) − u_k), ``wk_*``) and its last input;
+        profile (R, tracks, samples) per run; acc (R, 2 O + 1 + 3 N):
         sums and sums of squares of the O outputs, the sample count, then per wheel the
         samples with the relative dynamic load below −1, on the compression stop and on the
         extension stop. status (R, 2): code and global step of a failure.
@@ -106,7 +116,10 @@ if _kernels.HAVE_NUMBA:
         for r in prange(n_runs):
             if status[r, 0] != STATUS_OK:
                 continue
-            q, v = x[r, :n].copy(), x[r, n:].copy()
+            q, v = x[r, :n].copy(), x[r, n : 2 * n].copy()
+            n_p, n_f = points.shape[0], wk_phi.shape[0]
+            xw = x[r, 2 * n :].copy().reshape(n_p, n_f + 1)  # filter states, last input
+            yw = np.zeros(n_p)
             q2, v2, a1, a2 = np.empty(n), np.empty(n), np.empty(n), np.empty(n)
             w0, w1, f = np.empty(n_w), np.empty(n_w), np.empty(n_w)
             prof = profile[r]
@@ -119,9 +132,17 @@ if _kernels.HAVE_NUMBA:
                                       tf, tlen, floor):  # fmt: skip
                     status[r, 0], status[r, 1] = STATUS_GAS_LIMIT, gk
                     break
+                for ip in range(n_p):
+                    u = a1[0] + points[ip, 0] * a1[1] + points[ip, 1] * a1[2]
+                    if gk > 0:
+                        last = xw[ip, n_f]
+                        new = wk_phi @ xw[ip, :n_f] + wk_g0 * last + wk_g1 * (u - last)
+                        xw[ip, :n_f] = new
+                    xw[ip, n_f] = u
+                    yw[ip] = wk_c @ xw[ip, :n_f]
                 if gk >= record_from:
                     _record(acc[r], q, v, w0, a1, wx, wy, load_norm, points, stop_c, stop_e,
-                            load_floor)  # fmt: skip
+                            load_floor, yw)  # fmt: skip
                 for j in range(n):
                     q2[j] = q[j] + dt * v[j]
                     v2[j] = v[j] + dt * a1[j]
@@ -138,7 +159,8 @@ if _kernels.HAVE_NUMBA:
                     status[r, 0], status[r, 1] = STATUS_NONFINITE, gk
                     break
             x[r, :n] = q
-            x[r, n:] = v
+            x[r, n : 2 * n] = v
+            x[r, 2 * n :] = xw.ravel()
 
 else:  # pragma: no cover
 

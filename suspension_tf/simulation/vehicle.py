@@ -46,7 +46,8 @@ class VehicleMonteCarloResult:
     ----------
     rms, rms_stderr, mean, mean_stderr : dict
         Keyed ``heave_acceleration`` (m/s²), ``pitch_acceleration``, ``roll_acceleration``
-        (rad/s²; two tracks), ``<point>.acceleration`` (m/s²) and per wheel
+        (rad/s²; two tracks), ``<point>.acceleration`` and ``<point>.weighted_acceleration``
+        (m/s², ISO 2631-1 Wk: the filter in time on the sampled acceleration) and per wheel
         ``<wheel>.suspension_deflection`` (m), ``.suspension_velocity`` (m/s),
         ``.tire_deflection`` (m), ``.relative_dynamic_load`` (1). RMS about the mean; standard
         errors over runs (jackknife for the RMS).
@@ -122,6 +123,7 @@ def output_names(vehicle: Vehicle) -> list:
     """The outputs the simulator measures, in the kernel's order."""
     names = ["heave_acceleration", "pitch_acceleration", "roll_acceleration"]
     names += [f"{p}.acceleration" for p in vehicle.points]
+    names += [f"{p}.weighted_acceleration" for p in vehicle.points]
     outs = ("suspension_deflection", "suspension_velocity", "tire_deflection",
             "relative_dynamic_load")  # fmt: skip
     for w in vehicle.wheels:
@@ -217,7 +219,8 @@ def _run_chunk(spec: _VehicleSpec, seeds):
         rng = np.random.default_rng(child)
         profile[r] = track_profiles(spec.road, samples * h, h, tracks, width, rng)[:, :samples]
     n = 3 + n_w
-    x = np.zeros((n_runs, 2 * n))
+    phi, g0, g1, cw = _weighting_steps(spec.dt)
+    x = np.zeros((n_runs, 2 * n + len(v.points) * (phi.shape[0] + 1)))
     pose_rows = np.array([(1.0, w.x, w.y) for w in v.wheels])
     w0 = profile[np.arange(n_runs)[:, None], track[None, :], base[None, :]]  # frac ignored: rest
     x[:, 3:n] = w0
@@ -243,9 +246,24 @@ def _run_chunk(spec: _VehicleSpec, seeds):
         _vehicle_kernel.advance_vehicle(
             x, min(_BLOCK, total - start), start, spec.n_transient, spec.dt, _body_inverse(v),
             wx, wy, inv_mu, kt, load_norm, spec.rows, tv, tf, tlen, profile, track, base, frac,
-            points, acc, status, load_floor,
+            points, acc, status, load_floor, phi, g0, g1, cw,
         )  # fmt: skip
     return acc, status
+
+
+def _weighting_steps(dt):
+    """ISO 2631-1 Wk for an input linear between samples dt apart (first-order hold, exact):
+    (Φ, Γ0, Γ1, C) from the matrix exponential of [[A, B, 0], [0, 0, 1/dt], [0, 0, 0]] dt."""
+    import scipy.linalg
+
+    from ..linear.weighting import weighting_matrices
+
+    a, b, c, _ = weighting_matrices("k")
+    n = a.shape[0]
+    big = np.zeros((n + 2, n + 2))
+    big[:n, :n], big[:n, n], big[n, n + 1] = a, b[:, 0], 1.0 / dt
+    e = scipy.linalg.expm(big * dt)
+    return e[:n, :n].copy(), e[:n, n].copy(), e[:n, n + 1].copy(), c[0].copy()
 
 
 def _statistics(acc, n_out):
