@@ -284,6 +284,15 @@ def linearize_vehicle(vehicle: Vehicle, road: ISO8608Road | None = None, spring:
     ['front', 'rear']
     """
     road = ISO8608Road("C", speed=20.0) if road is None else road
+    _check_inputs(vehicle, road, method, pade_order)
+    fp = _FixedPoint(vehicle, road, spring, quadrature_nodes,
+                     pade_order if method == "pade" else None)  # fmt: skip
+    with _one_blas_thread():
+        x, (eq, pose, force), iterations = fp.solve(tol, max_iter)
+    return fp.result(x, eq, pose, force, iterations, method)
+
+
+def _check_inputs(vehicle, road, method, pade_order):
     if not isinstance(vehicle, Vehicle):
         raise ParameterError(f"vehicle must be a Vehicle, got {type(vehicle).__name__}")
     if not isinstance(road, ISO8608Road) or road.model != "filtered":
@@ -295,95 +304,102 @@ def linearize_vehicle(vehicle: Vehicle, road: ISO8608Road | None = None, spring:
         raise ParameterError(f"method must be 'exact' or 'pade', got {method!r}")
     if isinstance(pade_order, bool) or not isinstance(pade_order, int) or not 1 <= pade_order <= 40:
         raise ParameterError(f"pade_order must be an int in 1–40, got {pade_order!r}")
-    order = pade_order if method == "pade" else None
-    wheels = vehicle.wheels
-    # mirror wheels share their equivalents: the vehicle and the road's statistics are
-    # symmetric left/right, so one unknown pair (log λ, log k) per axle
-    axle_of = np.array([w.axle for w in wheels])
-    first = [int(np.flatnonzero(axle_of == i)[0]) for i in range(len(vehicle.axles))]
-    start = []
-    for i in first:
-        w = wheels[i]
-        k1 = w.strut.linear_stiffness(w.static_load)
-        start.append((2.0 * 0.3 * math.sqrt(k1 * w.static_load / vehicle.gravity), k1))
-    x = np.log(np.array(start).ravel())
-    a0 = _matrices(vehicle, *np.exp(x).reshape(-1, 2)[axle_of].T)[0]
-    grid = (
-        frequency_grid(a0, _delays(vehicle, road), road)
-        if _tracks(vehicle, road)[1] is not None
-        else None
-    )
 
-    uni = [i for i, w in enumerate(wheels) if w.tire_contact == "unilateral"]
-    kt = np.array([w.tire_stiffness for w in wheels])
-    state = {"tire": kt.copy(), "tire_std": None}
 
-    def residual(xv):
-        ex = np.exp(xv).reshape(-1, 2)[axle_of]
-        _, strut = _responses(vehicle, road, ex[:, 0], ex[:, 1], grid=grid, pade_order=order,
-                              tire=state["tire"])  # fmt: skip
-        eq, pose, force = _equivalents(vehicle, _axle_mean(strut, axle_of), spring,
-                                       quadrature_nodes, state["tire_std"])  # fmt: skip
-        new = np.log(np.array([eq[i][:2] for i in first]).ravel())
-        return new - xv, (eq, pose, force)
+class _FixedPoint:
+    """The vehicle's fixed point: one (log λ, log k) pair per axle (mirror wheels share their
+    equivalents: the vehicle and the road's statistics are symmetric left/right), and for
+    unilateral tires an outer fixed point on their equivalent stiffness kt Φ(α)."""
 
-    with _one_blas_thread():
-        x, (eq, pose, force), iterations = _solve(residual, x, tol, max_iter)
-        # a unilateral tire: an outer fixed point on its equivalent stiffness kt Φ(α)
-        for _ in range(200 if uni else 0):
-            ex = np.exp(x).reshape(-1, 2)[axle_of]
-            var, _ = _responses(vehicle, road, ex[:, 0], ex[:, 1], points=True, grid=grid,
-                                pade_order=order, tire=state["tire"])  # fmt: skip
-            tire = _tires(vehicle, uni, var, force)
-            new = kt.copy()
-            new[uni] = [float(tire[i]["equivalent_stiffness"]) for i in uni]
-            moving = np.max(np.abs(new / state["tire"] - 1.0)) > 0.1 * tol
-            state["tire"] = new
-            state["tire_std"] = {i: math.sqrt(var[f"{wheels[i].name}.tire_deflection"])
-                                 for i in uni}  # fmt: skip
+    def __init__(self, vehicle, road, spring, nodes, order):
+        self.vehicle, self.road, self.spring, self.nodes, self.order = (
+            vehicle, road, spring, nodes, order)  # fmt: skip
+        wheels = vehicle.wheels
+        self.axle_of = np.array([w.axle for w in wheels])
+        self.first = [int(np.flatnonzero(self.axle_of == i)[0]) for i in range(len(vehicle.axles))]
+        start = []
+        for i in self.first:
+            w = wheels[i]
+            k1 = w.strut.linear_stiffness(w.static_load)
+            start.append((2.0 * 0.3 * math.sqrt(k1 * w.static_load / vehicle.gravity), k1))
+        self.x0 = np.log(np.array(start).ravel())
+        a0 = _matrices(vehicle, *self.equivalents(self.x0).T)[0]
+        coherent = _tracks(vehicle, road)[1] is not None
+        self.grid = frequency_grid(a0, _delays(vehicle, road), road) if coherent else None
+        self.uni = [i for i, w in enumerate(wheels) if w.tire_contact == "unilateral"]
+        self.kt = np.array([w.tire_stiffness for w in wheels])
+        self.tire, self.tire_std = self.kt.copy(), None
+
+    def equivalents(self, x):
+        """(λ, k) per wheel from the unknowns."""
+        return np.exp(x).reshape(-1, 2)[self.axle_of]
+
+    def responses(self, x, points=False, order="same"):
+        ex = self.equivalents(x)
+        order = self.order if order == "same" else order
+        return _responses(self.vehicle, self.road, ex[:, 0], ex[:, 1], points=points,
+                          grid=self.grid, pade_order=order, tire=self.tire)  # fmt: skip
+
+    def residual(self, x):
+        _, strut = self.responses(x)
+        eq, pose, force = _equivalents(self.vehicle, _axle_mean(strut, self.axle_of),
+                                       self.spring, self.nodes, self.tire_std)  # fmt: skip
+        new = np.log(np.array([eq[i][:2] for i in self.first]).ravel())
+        return new - x, (eq, pose, force)
+
+    def solve(self, tol, max_iter):
+        x, extra, iterations = _solve(self.residual, self.x0, tol, max_iter)
+        for _ in range(200 if self.uni else 0):
+            var, _ = self.responses(x, points=True)
+            tire = _tires(self.vehicle, self.uni, var, extra[2])
+            new = self.kt.copy()
+            new[self.uni] = [float(tire[i]["equivalent_stiffness"]) for i in self.uni]
+            moving = np.max(np.abs(new / self.tire - 1.0)) > 0.1 * tol
+            self.tire = new
+            self.tire_std = {i: math.sqrt(var[f"{self.vehicle.wheels[i].name}.tire_deflection"])
+                             for i in self.uni}  # fmt: skip
             if not moving:
                 break
-            x, (eq, pose, force), more = _solve(residual, x, tol, max_iter)
+            x, extra, more = _solve(self.residual, x, tol, max_iter)
             iterations += more
-    ex = np.exp(x).reshape(-1, 2)[axle_of]
-    var, _ = _responses(vehicle, road, ex[:, 0], ex[:, 1], points=True, grid=grid,
-                        pade_order=order, tire=state["tire"])  # fmt: skip
-    tire = _tires(vehicle, uni, var, force)
-    for i, t in tire.items():  # the force the tire transmits
-        w = wheels[i]
-        var[f"{w.name}.relative_dynamic_load"] = (
-            float(t["force_std"]) / (w.static_load + w.unsprung_mass * vehicle.gravity)
-        ) ** 2
-    rms = {key: math.sqrt(v) for key, v in var.items()}
-    pade_error = None
-    if order is not None:
-        exact, _ = _responses(vehicle, road, ex[:, 0], ex[:, 1], points=True, grid=grid,
-                              tire=state["tire"])  # fmt: skip
-        pade_error = max(abs(rms[key] / math.sqrt(v) - 1.0) for key, v in exact.items()
-                         if v > 0 and not key.endswith("relative_dynamic_load"))  # fmt: skip
-    names = vehicle.wheel_names
-    lift = {n: float(ndtr(-1.0 / rms[f"{n}.relative_dynamic_load"])) for n in names}
-    lift.update({names[i]: float(t["lift_off"]) for i, t in tire.items()})
-    return VehicleLinearizationResult(
-        vehicle=vehicle,
-        road=road,
-        equivalent_damping={n: float(ex[i, 0]) for i, n in enumerate(names)},
-        equivalent_stiffness={n: float(ex[i, 1]) for i, n in enumerate(names)},
-        mean_deflection={n: eq[i][2] for i, n in enumerate(names)},
-        rms=rms,
-        lift_off_probability=lift,
-        iterations=iterations,
-        mean_pose=dict(zip(("heave", "pitch", "roll"), map(float, pose))),
-        method=method,
-        pade_error=pade_error,
-        equivalent_tire_stiffness=dict(zip(names, map(float, state["tire"]))),
-        tire_mean_deflection={
-            n: float(tire[i]["mean_deflection"])
-            if i in tire
-            else float(force[i]) / wheels[i].tire_stiffness
-            for i, n in enumerate(names)
-        },
-    )
+        return x, extra, iterations
+
+    def result(self, x, eq, pose, force, iterations, method):
+        vehicle, wheels = self.vehicle, self.vehicle.wheels
+        var, _ = self.responses(x, points=True)
+        tire = _tires(vehicle, self.uni, var, force)
+        for i, t in tire.items():  # the force the tire transmits
+            w = wheels[i]
+            load = w.static_load + w.unsprung_mass * vehicle.gravity
+            var[f"{w.name}.relative_dynamic_load"] = (float(t["force_std"]) / load) ** 2
+        rms = {key: math.sqrt(v) for key, v in var.items()}
+        pade_error = None
+        if self.order is not None:
+            exact, _ = self.responses(x, points=True, order=None)
+            pade_error = max(abs(rms[key] / math.sqrt(v) - 1.0) for key, v in exact.items()
+                             if v > 0 and not key.endswith("relative_dynamic_load"))  # fmt: skip
+        names = vehicle.wheel_names
+        lift = {n: float(ndtr(-1.0 / rms[f"{n}.relative_dynamic_load"])) for n in names}
+        lift.update({names[i]: float(t["lift_off"]) for i, t in tire.items()})
+        ex = self.equivalents(x)
+        tire_mean = [float(tire[i]["mean_deflection"]) if i in tire
+                     else float(force[i]) / wheels[i].tire_stiffness
+                     for i in range(len(wheels))]  # fmt: skip
+        return VehicleLinearizationResult(
+            vehicle=vehicle,
+            road=self.road,
+            equivalent_damping={n: float(ex[i, 0]) for i, n in enumerate(names)},
+            equivalent_stiffness={n: float(ex[i, 1]) for i, n in enumerate(names)},
+            mean_deflection={n: eq[i][2] for i, n in enumerate(names)},
+            rms=rms,
+            lift_off_probability=lift,
+            iterations=iterations,
+            mean_pose=dict(zip(("heave", "pitch", "roll"), map(float, pose))),
+            method=method,
+            pade_error=pade_error,
+            equivalent_tire_stiffness=dict(zip(names, map(float, self.tire))),
+            tire_mean_deflection=dict(zip(names, tire_mean)),
+        )
 
 
 def _tires(vehicle, uni, var, force):
