@@ -135,3 +135,27 @@ def test_tire_contact_on_the_command_line(capsys):
     assert "--tire-contact" in err and err.count("\n") == 1
     assert main(["analyze", "--tire-contact", "unilateral", "--tire-damping", "300"]) == 2
     assert "undamped" in capsys.readouterr().err
+
+
+def test_a_batch_of_unilateral_tires_is_the_scalar_call_bit_for_bit():
+    """Each row leaves the tire's outer fixed point on its own: rows equal linearize exactly."""
+    import warnings
+
+    import suspension_tf as st
+
+    roads = [("C", 20.0, 3250.0), ("D", 20.0, 3250.0), ("E", 20.0, 3250.0), ("E", 30.0, 2500.0)]
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", st.SuspensionTFWarning)
+        res = st.linearize_batch({"road_class": [r[0] for r in roads],
+                                  "speed": [r[1] for r in roads],
+                                  "sprung_mass": [r[2] for r in roads]},
+                                 tire_contact="unilateral")  # fmt: skip
+        for i, (cls, speed, m2) in enumerate(roads):
+            q = st.linearize(st.HydropneumaticSuspension.paper(sprung_mass=m2,
+                             tire_contact="unilateral"), st.ISO8608Road(cls, speed=speed))  # fmt: skip
+            assert res["lift_off_fraction"][i] == q.lift_off_fraction
+            assert res["equivalent_tire_stiffness"][i] == q.equivalent_tire_stiffness
+            for key, value in q.rms.items():
+                assert res[key][i] == value, key
+    with pytest.raises(st.ParameterError, match="tire_contact must be one of"):
+        st.linearize_batch({}, tire_contact="glued")

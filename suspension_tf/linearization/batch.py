@@ -20,7 +20,7 @@ from ..errors import MissingDependencyError, ParameterError
 from ..linear.metrics import METRIC_UNITS, RMS_NAMES
 from ..model.damper_table import DamperTable
 from ..model.strut import orifice_coefficient
-from ..model.suspension import HydropneumaticSuspension
+from ..model.suspension import TIRE_CONTACTS, HydropneumaticSuspension
 from ..progress import _Silent as _SilentBar
 from ..progress import progress_bar
 from ..road.iso8608 import _CONVENTIONS, _MODELS, ROAD_CLASSES
@@ -444,6 +444,7 @@ def linearize_batch(
     quadrature_nodes: int = 20,
     closure: str = "gaussian",
     damper_table: DamperTable | None = None,
+    tire_contact: str = "bilateral",
 ) -> BatchResult:
     """Statistical linearization of many designs, one row each.
 
@@ -480,6 +481,10 @@ def linearize_batch(
         As for :func:`~suspension_tf.linearize`.
     damper_table : DamperTable, optional
         A tabulated damper added to every design's orifice.
+    tire_contact : {"bilateral", "unilateral"}, optional
+        Every design's tire, as for :class:`~suspension_tf.HydropneumaticSuspension`; with
+        ``"unilateral"`` the result adds ``lift_off_fraction``, ``equivalent_tire_stiffness``
+        (N/m) and ``tire_mean_deflection`` (m).
 
     Returns
     -------
@@ -500,10 +505,19 @@ def linearize_batch(
         raise ParameterError(
             f"damper_table must be a DamperTable, got {type(damper_table).__name__}"
         )
+    if tire_contact not in TIRE_CONTACTS:
+        raise ParameterError(
+            f"tire_contact must be one of {', '.join(TIRE_CONTACTS)}, got {tire_contact!r}"
+        )
     flat, shape, classes = prepare(params, stroke=stroke, table=damper_table)
     n = int(np.prod(shape, dtype=np.int64))
+    if tire_contact == "unilateral":
+        if np.any(flat["tire_damping"] > 0.0):
+            raise ParameterError("tire_contact='unilateral' needs tire_damping = 0 (an undamped "
+                                 "unilateral tire)")  # fmt: skip
+        flat["unilateral"] = np.ones(n, dtype=bool)
     opts = dict(spring=spring, model=model, convention=convention, cutoff=float(cutoff),
-                closure=closure, damper_table=damper_table)  # fmt: skip
+                closure=closure, damper_table=damper_table, tire_contact=tire_contact)  # fmt: skip
     bounds = [(i, min(i + chunk_size, n)) for i in range(0, n, chunk_size)] or [(0, 0)]
     args = (spring, model, convention, float(cutoff), tol, max_iter, quadrature_nodes)
 

@@ -111,10 +111,12 @@ def _unilateral(flat, run, tol):
         cols, sol, errors = run({**base, "tire_stiffness": kt * ratio})
         tire = unilateral_tire(kt, load, cols["tire_deflection"])
         new = np.where(uni, tire["equivalent_stiffness"] / kt, 1.0)
-        moving = np.abs(new - ratio) > 0.1 * tol * ratio  # NaN (a failed row): stops
-        ratio = np.where(np.isfinite(new), new, ratio)
+        # a row stops moving on its own (so that a batch row is the scalar call bit for bit);
+        # NaN (a failed row) stops too
+        moving = np.abs(new - ratio) > 0.1 * tol * ratio
         if not moving.any():
             break
+        ratio = np.where(moving, new, ratio)
     cols["tire_stiffness"] = kt.copy()
     cols["equivalent_tire_stiffness"] = np.where(cols["converged"], kt * ratio, np.nan)
     cols["tire_mean_deflection"] = np.where(uni, tire["mean_deflection"], 0.0)
