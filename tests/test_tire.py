@@ -151,8 +151,8 @@ def test_a_batch_of_unilateral_tires_is_the_scalar_call_bit_for_bit():
                                   "sprung_mass": [r[2] for r in roads]},
                                  tire_contact="unilateral")  # fmt: skip
         for i, (cls, speed, m2) in enumerate(roads):
-            q = st.linearize(st.HydropneumaticSuspension.paper(sprung_mass=m2,
-                             tire_contact="unilateral"), st.ISO8608Road(cls, speed=speed))  # fmt: skip
+            car = st.HydropneumaticSuspension.paper(sprung_mass=m2, tire_contact="unilateral")
+            q = st.linearize(car, st.ISO8608Road(cls, speed=speed))
             assert res["lift_off_fraction"][i] == q.lift_off_fraction
             assert res["equivalent_tire_stiffness"][i] == q.equivalent_tire_stiffness
             for key, value in q.rms.items():
