@@ -214,3 +214,15 @@ def test_the_delay_method_on_the_command_line(capsys):
     assert "pade_order must be an int in 1–40" in capsys.readouterr().err
     assert main(["analyze", "--delay-method", "pade"]) == 2
     assert "apply to --vehicle" in capsys.readouterr().err
+
+
+def test_half_car_and_full_car_conveniences_build_the_same_vehicles():
+    strut, rear = Strut.paper(), Strut.paper(gas_volume=0.0025)
+    by_hand = Vehicle(M, 1.5e4, [Axle(A, 650.0, 7.8e5, strut), Axle(-B, 600.0, 7.0e5, rear)])
+    quick = Vehicle.half_car(M, 1.5e4, A, B, strut, 650.0, 7.8e5, rear_strut=rear,
+                             rear_unsprung_mass=600.0, rear_tire_stiffness=7.0e5)  # fmt: skip
+    assert quick == by_hand
+    full = Vehicle.full_car(M, 1.5e4, 4e3, A, B, 2.0, strut, 650.0, 7.8e5, rear_track_width=1.8,
+                            tire_contact="unilateral")  # fmt: skip
+    assert [a.track_width for a in full.axles] == [2.0, 1.8] and full.roll_inertia == 4e3
+    assert {w.tire_contact for w in full.wheels} == {"unilateral"}

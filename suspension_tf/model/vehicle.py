@@ -111,6 +111,16 @@ def _points(points, two_tracks):
     return out
 
 
+def _two_axles(a, b, strut, mu, kt, rear_strut, rear_mu, rear_kt, widths, tire_contact):
+    front_w, rear_w = widths or (None, None)
+    return [
+        Axle(a, mu, kt, strut, track_width=front_w, tire_contact=tire_contact),
+        Axle(-b, mu if rear_mu is None else rear_mu, kt if rear_kt is None else rear_kt,
+             strut if rear_strut is None else rear_strut, track_width=rear_w,
+             tire_contact=tire_contact),
+    ]  # fmt: skip
+
+
 @dataclass(frozen=True)
 class Vehicle:
     """A rigid body on axles, each wheel with its strut and tire, on one or two tracks.
@@ -192,6 +202,48 @@ class Vehicle:
         object.__setattr__(self, "static_loads", self._loads(xs))
         object.__setattr__(self, "points", _points(self.points, two))
         object.__setattr__(self, "wheels", self._wheels())
+
+    @classmethod
+    def half_car(cls, body_mass, pitch_inertia, a, b, strut, unsprung_mass, tire_stiffness, *,
+                 rear_strut=None, rear_unsprung_mass=None, rear_tire_stiffness=None,
+                 points=None, tire_contact="bilateral",
+                 gravity=STANDARD_GRAVITY) -> Vehicle:  # fmt: skip
+        """Two axles on one track: the front ``a`` m ahead of the CG, the rear ``b`` m behind.
+
+        The rear takes the front's strut, unsprung mass (kg) and tire stiffness (N/m) unless
+        given its own.
+
+        Examples
+        --------
+        >>> truck = Vehicle.half_car(6500.0, 2.2e4, 1.8, 2.2, Strut.paper(), 650.0, 7.8e5)
+        >>> [a.position for a in truck.axles]
+        [1.8, -2.2]
+        """
+        return cls(body_mass, pitch_inertia,
+                   _two_axles(a, b, strut, unsprung_mass, tire_stiffness, rear_strut,
+                              rear_unsprung_mass, rear_tire_stiffness, None, tire_contact),
+                   points=points, gravity=gravity)  # fmt: skip
+
+    @classmethod
+    def full_car(cls, body_mass, pitch_inertia, roll_inertia, a, b, track_width, strut,
+                 unsprung_mass, tire_stiffness, *, rear_strut=None, rear_unsprung_mass=None,
+                 rear_tire_stiffness=None, rear_track_width=None, points=None,
+                 tire_contact="bilateral", gravity=STANDARD_GRAVITY) -> Vehicle:  # fmt: skip
+        """Two axles on two tracks (four corners): as :meth:`half_car`, with the roll inertia
+        (kg·m²) and the track width (m; the rear's own if given).
+
+        Examples
+        --------
+        >>> car = Vehicle.full_car(1300.0, 2000.0, 480.0, 1.1, 1.5, 1.5, Strut.paper(), 38.0,
+        ...                        2.0e5)
+        >>> car.wheel_names[:2]
+        ('front_left', 'front_right')
+        """
+        return cls(body_mass, pitch_inertia,
+                   _two_axles(a, b, strut, unsprung_mass, tire_stiffness, rear_strut,
+                              rear_unsprung_mass, rear_tire_stiffness,
+                              (track_width, rear_track_width or track_width), tire_contact),
+                   roll_inertia=roll_inertia, points=points, gravity=gravity)  # fmt: skip
 
     @property
     def two_tracks(self) -> bool:
