@@ -214,8 +214,9 @@ def main():
     print("\nThe closures tried on the way to the shipped one, and what each achieved: "
           "[closure-candidates.md](closure-candidates.md).")  # fmt: skip
     struts()
-    from vehicle_tables import tires, vehicles
+    from vehicle_tables import test_grid, tires, vehicles
 
+    test_grid()
     tires()
     vehicles()
 

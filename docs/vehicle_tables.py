@@ -236,3 +236,95 @@ def tires():
           "predicts the direction and most of the size of the tire's effect on the body and "
           f"the load, and the time off the road within {100 * off_error:.0f} % of its value "
           "where the wheel is off for more than 1 % of the time.")  # fmt: skip
+
+
+TEST_GRID = pathlib.Path(__file__).with_name("test_grid.json")
+
+
+def _test_prediction(d, closure):
+    """(RMS dict, mean deflection) of a closure on a test design, or the reason it has none."""
+    from make_test_grid import road_of, suspension_of
+
+    try:
+        res = st.linearize(suspension_of(d), road_of(d), closure=closure)
+    except (st.LinearizationError, st.ParameterError) as exc:
+        return f"{type(exc).__name__}"
+    return res.rms, res.mean_deflection
+
+
+def test_grid():
+    """Print the section on docs/test_grid.json: both closures on designs never used."""
+    from suspension_tf.linear.quarter_car import RESPONSES
+
+    data = json.loads(TEST_GRID.read_text(encoding="utf-8"))
+    rows = data["designs"]
+    print("\n## The test grid: designs never used to choose anything\n")
+    print(f"Made from `docs/test_grid.json` (`python docs/make_test_grid.py`, suspension_tf "
+          f"{data['suspension_tf']}, seed {data['seed']}): {len(rows)} designs drawn once — "
+          "passenger-car corners, light and heavy trucks; gas volumes 0.5–3× and orifice "
+          "coefficients 0.5–5× a base matched to the corner, friction up to 3 % of the load, "
+          "a third with an asymmetric orifice (Rr/Rc ≤ 4), a quarter with bump stops at "
+          "1.5–4 σz; classes B–E at 10–30 m/s; every tire unilateral — "
+          f"{data['runs']} runs × {data['duration']:g} s each. The development grid above "
+          "chose the fitted closure's structure; this one only measures. Entries: "
+          "linearized / Monte Carlo − 1 in %; a star marks an error beyond both 2 % (RMS; "
+          "5 % for the mean deflection) and 3 standard errors, the issue's bar.\n")  # fmt: skip
+    closures = ("gaussian", "non-gaussian")
+    head = " | ".join(SHORT_TEST.values())
+    print(f"| # | design | road | off the road | closure | {head} | mean defl. |")
+    print("|---|---|---|---|---|" + "---|" * (len(RESPONSES) + 1))
+    passed = {c: 0 for c in closures}
+    applies = {c: 0 for c in closures}
+    worst = {c: {n: 0.0 for n in (*RESPONSES, "mean")} for c in closures}
+    for i, d in enumerate(rows, start=1):
+        strut = ("Rr/Rc {:.1f}".format(d["rebound_damping"] / d["compression_damping"])
+                 if "rebound_damping" in d else
+                 f"stops at {d['clearance_sigmas']:.1f} σz" if "clearance_sigmas" in d
+                 else "symmetric orifice")  # fmt: skip
+        label = f"{d['kind']}, m2 {d['sprung_mass']:.0f} kg, {strut}"
+        for closure in closures:
+            got = _test_prediction(d, closure)
+            if isinstance(got, str):
+                print(f"| {i} | {label} | {d['road_class']}, {d['speed']:.0f} m/s | "
+                      f"{100 * d['lift_off_fraction']:.2g} % | {closure} | refuses: {got} |")  # fmt: skip
+                continue
+            rms, mean = got
+            applies[closure] += 1
+            cells, ok = [], True
+            for n in RESPONSES:
+                e = rms[n] / d["rms"][n] - 1.0
+                bad = abs(e) > 0.02 and abs(rms[n] - d["rms"][n]) > 3.0 * d["rms_stderr"][n]
+                ok &= not bad
+                worst[closure][n] = max(worst[closure][n], abs(e))
+                cells.append(f"{100 * e:+.1f}{'*' if bad else ''}")
+            mc_mean, se = d["mean_deflection"], d["mean_deflection_stderr"]
+            e = mean / mc_mean - 1.0 if mc_mean else math.inf
+            bad = abs(e) > 0.05 and abs(mean - mc_mean) > 3.0 * se
+            ok &= not bad
+            worst[closure]["mean"] = max(worst[closure]["mean"], abs(e))
+            passed[closure] += ok
+            cells.append(f"{100 * e:+.0f}{'*' if bad else ''}")
+            print(f"| {i} | {label} | {d['road_class']}, {d['speed']:.0f} m/s | "
+                  f"{100 * d['lift_off_fraction']:.2g} % | {closure} | " + " | ".join(cells) + " |")  # fmt: skip
+    print()
+    for closure in closures:
+        w = worst[closure]
+        print(f"- *{closure}*: applies to {applies[closure]} of {len(rows)} designs; "
+              f"{passed[closure]} of them meet the bar on every output. Worst |error|: "
+              + ", ".join(f"{SHORT_TEST.get(n, 'mean defl.')} {100 * v:.1f} %"
+                          for n, v in w.items()) + ".")  # fmt: skip
+    worst_dt = max(abs(v) for c in data["dt_checks"] for v in c["relative_difference"].values())
+    print("\nThe fitted closure refuses real struts (it was fitted to the paper's strut). "
+          "Neither closure meets the bar across this grid; a closure derived from the moment "
+          "equations, not fitted, is the work it is kept for. Integrator: on the three designs "
+          "whose time step is nearest its limit, halving dt changes no RMS by more than "
+          f"{100 * worst_dt:.2f} %.")  # fmt: skip
+
+
+SHORT_TEST = {
+    "body_acceleration": "body acc.",
+    "suspension_deflection": "susp. defl.",
+    "suspension_velocity": "susp. vel.",
+    "tire_deflection": "tire defl.",
+    "relative_dynamic_load": "dyn. load",
+}
