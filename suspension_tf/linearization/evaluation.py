@@ -18,6 +18,7 @@ from ..linear.damped_tire import damped_tire_variances
 from ..linear.metrics import RMS_NAMES, lift_off_probability, response_rms, stroke_metrics
 from ..linear.quadrature import tabulated_rms
 from ..road.iso8608 import road_arrays
+from .domain import domain_features, outside_domain
 from .fixed_point import build_problem, solve
 from .tire import unilateral_tire
 from .validity import check, damper_asymmetry, statics, table_outside
@@ -292,6 +293,7 @@ def _evaluate(flat, classes, spring, model, convention, cutoff, tol, max_iter, n
     if strut or table is not None:
         cols["damping_asymmetry"] = np.where(ok, _asymmetry(flat, sol, table), np.nan)
     flags = _validity_flags(flat, sol, cols, spring, strut, table)
+    flags["outside-validated-domain"] = outside_domain(_features(flat, sol, cols))
     if outside is not None:
         flags["closure-extrapolated"] = outside
     warn = np.full(ok.size, "", dtype=object)
@@ -304,6 +306,15 @@ def _evaluate(flat, classes, spring, model, convention, cutoff, tol, max_iter, n
             if name in cols:
                 cols[name] = np.where(undamped, 0.0, cols[name])
     return _close(flat, cols, sol, ok, intensity, undamped)
+
+
+def _features(flat, sol, cols):
+    """The dimensionless features of :mod:`.domain` of every design."""
+    return domain_features(cols["mass_ratio"], cols["frequency_ratio"], cols["damping_ratio"],
+                           cols["hydraulic_equivalent_damping"],
+                           cols["friction_equivalent_damping"], sol.mean_deflection,
+                           sol.deflection_std, flat["gas_volume"] / flat["piston_area"],
+                           cols["relative_dynamic_load"])  # fmt: skip
 
 
 def _undamped(flat, table):

@@ -21,6 +21,10 @@ Each check has a code, a threshold and a reason (``docs/validity.md`` gives them
 ``body-acceleration``
     RMS body acceleration > 10 m/s² (about 1 g): beyond what a body on a road can sustain
     while the tire stays on the road.
+``outside-validated-domain``
+    a dimensionless feature of the design (mass and frequency ratios, damping ratio, the
+    friction's share, the gas volume's use, the tire load) lies outside the box of the
+    development grid on which the documented accuracy was measured (:mod:`.domain`).
 ``closure-extrapolated``
     (``closure="non-gaussian"``) a feature of the design lies more than 5 % of its range
     outside the box of the designs the closure was fitted to.
@@ -281,6 +285,21 @@ def _implausible_speed(v):
     )
 
 
+def _outside_validated_domain(v):
+    from .domain import describe_outside, domain_features
+
+    gas_limit = v["gas_limit"]
+    feats = domain_features(v["mass_ratio"], v["frequency_ratio"], v["damping_ratio"],
+                            v["hydraulic_equivalent_damping"], v["friction_equivalent_damping"],
+                            v["mean_deflection"], v["deflection_std"], gas_limit,
+                            v["relative_dynamic_load"])  # fmt: skip
+    return (
+        f"the design lies outside the box of the development grid on which the accuracy of "
+        f"docs/validation.md was measured: {describe_outside(feats)}; see the test grid there "
+        f"for how far the errors grow"
+    )
+
+
 def _body_acceleration(v):
     return (
         f"the RMS body acceleration {v['body_acceleration']:.4g} m/s^2 is beyond "
@@ -304,6 +323,7 @@ _TEXTS = {
     "implausible-gas-pressure": _implausible_gas_pressure,
     "implausible-speed": _implausible_speed,
     "body-acceleration": _body_acceleration,
+    "outside-validated-domain": _outside_validated_domain,
 }
 """The sentence of each validity code, from the design's values (SI units)."""
 
