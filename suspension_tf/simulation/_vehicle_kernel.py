@@ -41,7 +41,10 @@ if _kernels.HAVE_NUMBA:
         for i in range(n_w):
             z2 = q[3 + i] - (q[0] + wx[i] * q[1] + wy[i] * q[2])
             v2 = v[3 + i] - (v[0] + wx[i] * v[1] + wy[i] * v[2])
-            fi = _force(z2, v2, p[i], tv[i, : tlen[i]], tf[i, : tlen[i]])
+            if p[i, _kernels.P_TABLE] > 0.0:
+                fi = _force(z2, v2, p[i], tv[i, : tlen[i]], tf[i, : tlen[i]])
+            else:  # no table: no slices to build
+                fi = _force(z2, v2, p[i], tv[i], tf[i])
             if fi == np.inf:
                 return False
             f[i] = fi
@@ -123,10 +126,12 @@ if _kernels.HAVE_NUMBA:
             q2, v2, a1, a2 = np.empty(n), np.empty(n), np.empty(n), np.empty(n)
             w0, w1, f = np.empty(n_w), np.empty(n_w), np.empty(n_w)
             prof = profile[r]
+            for i in range(n_w):
+                w1[i] = _road(prof, track[i], base[i], frac[i], start)
             for k in range(n_steps):
                 gk = start + k
-                for i in range(n_w):
-                    w0[i] = _road(prof, track[i], base[i], frac[i], gk)
+                for i in range(n_w):  # the road at the step's start is the last step's end
+                    w0[i] = w1[i]
                     w1[i] = _road(prof, track[i], base[i], frac[i], gk + 1)
                 if not _accelerations(q, v, w0, f, a1, wx, wy, inv_body, inv_mu, kt, p, tv,
                                       tf, tlen, floor):  # fmt: skip
