@@ -505,17 +505,9 @@ def linearize_batch(
         raise ParameterError(
             f"damper_table must be a DamperTable, got {type(damper_table).__name__}"
         )
-    if tire_contact not in TIRE_CONTACTS:
-        raise ParameterError(
-            f"tire_contact must be one of {', '.join(TIRE_CONTACTS)}, got {tire_contact!r}"
-        )
     flat, shape, classes = prepare(params, stroke=stroke, table=damper_table)
     n = int(np.prod(shape, dtype=np.int64))
-    if tire_contact == "unilateral":
-        if np.any(flat["tire_damping"] > 0.0):
-            raise ParameterError("tire_contact='unilateral' needs tire_damping = 0 (an undamped "
-                                 "unilateral tire)")  # fmt: skip
-        flat["unilateral"] = np.ones(n, dtype=bool)
+    _tire_contact(flat, n, tire_contact)
     opts = dict(spring=spring, model=model, convention=convention, cutoff=float(cutoff),
                 closure=closure, damper_table=damper_table, tire_contact=tire_contact)  # fmt: skip
     bounds = [(i, min(i + chunk_size, n)) for i in range(0, n, chunk_size)] or [(0, 0)]
@@ -531,6 +523,19 @@ def linearize_batch(
 
     cols = _map_chunks(chunk, bounds, executor, progress, unit="design")
     return BatchResult(cols, tuple(shape), opts)
+
+
+def _tire_contact(flat, n, tire_contact):
+    """Mark every design's tire unilateral (``flat["unilateral"]``), or check the name."""
+    if tire_contact not in TIRE_CONTACTS:
+        raise ParameterError(
+            f"tire_contact must be one of {', '.join(TIRE_CONTACTS)}, got {tire_contact!r}"
+        )
+    if tire_contact == "unilateral":
+        if np.any(flat["tire_damping"] > 0.0):
+            raise ParameterError("tire_contact='unilateral' needs tire_damping = 0 (an undamped "
+                                 "unilateral tire)")  # fmt: skip
+        flat["unilateral"] = np.ones(n, dtype=bool)
 
 
 def _check_chunk(chunk_size):

@@ -304,17 +304,8 @@ def linearize(
     0.94
     """
     if isinstance(suspension, Vehicle):  # every strut of a vehicle at once
-        from .vehicle import linearize_vehicle
-
-        for name, value, default in (("stroke", stroke, None), ("closure", closure, "gaussian")):
-            if value != default:
-                raise ParameterError(
-                    f"{name} = {value!r} does not apply to a Vehicle (the Gaussian closure; "
-                    "bump stops are fields of each Strut)"
-                )
-        return linearize_vehicle(suspension, road, spring or "taylor", tol=tol,
-                                 max_iter=max_iter, quadrature_nodes=quadrature_nodes,
-                                 method=method, pade_order=pade_order)  # fmt: skip
+        return _vehicle(suspension, road, spring, tol, max_iter, quadrature_nodes, stroke,
+                        closure, method, pade_order)  # fmt: skip
     if method != "exact":
         raise ParameterError(
             f"method = {method!r}: a quarter car has no wheelbase delay; method applies to a "
@@ -342,6 +333,21 @@ def linearize(
     for w in found:
         warnings.warn(SuspensionTFWarning(str(w)), stacklevel=2)
     return _result(s, road, spring, closure, stroke, row, tuple(sol.history[0]), found)
+
+
+def _vehicle(vehicle, road, spring, tol, max_iter, nodes, stroke, closure, method, pade_order):
+    """:func:`~.vehicle.linearize_vehicle`, refusing the quarter car's own options."""
+    from .vehicle import linearize_vehicle
+
+    for name, value, default in (("stroke", stroke, None), ("closure", closure, "gaussian")):
+        if value != default:
+            raise ParameterError(
+                f"{name} = {value!r} does not apply to a Vehicle (the Gaussian closure; "
+                "bump stops are fields of each Strut)"
+            )
+    options = dict(tol=tol, max_iter=max_iter, quadrature_nodes=nodes, method=method,
+                   pade_order=pade_order)  # fmt: skip
+    return linearize_vehicle(vehicle, road, spring or "taylor", **options)
 
 
 def _checked(suspension, road, spring, tol, max_iter, quadrature_nodes, stroke, closure):
