@@ -159,3 +159,15 @@ def test_a_batch_of_unilateral_tires_is_the_scalar_call_bit_for_bit():
                 assert res[key][i] == value, key
     with pytest.raises(st.ParameterError, match="tire_contact must be one of"):
         st.linearize_batch({}, tire_contact="glued")
+
+
+def test_an_unsettled_tire_fixed_point_raises_its_own_error(monkeypatch):
+    import suspension_tf as st
+    from suspension_tf.linearization import evaluation
+
+    monkeypatch.setattr(evaluation, "_TIRE_ITERATIONS", 2)
+    car = st.HydropneumaticSuspension.paper(tire_contact="unilateral")
+    with pytest.raises(st.ConvergenceError, match="did not settle in 2 outer iterations"):
+        st.linearize(car, st.ISO8608Road("E", speed=20.0))
+    res = st.linearize_batch({"road_class": ["C", "E"]}, tire_contact="unilateral")
+    assert list(res["converged"]) == [True, False] and "did not settle" in res["error"][1]

@@ -13,7 +13,7 @@ import math
 
 import numpy as np
 
-from ..errors import ParameterError, UnstableSystemError
+from ..errors import ConvergenceError, ParameterError, UnstableSystemError
 from ..linear.damped_tire import damped_tire_variances
 from ..linear.metrics import RMS_NAMES, lift_off_probability, response_rms, stroke_metrics
 from ..linear.quadrature import tabulated_rms
@@ -98,6 +98,9 @@ def evaluate(flat, classes, spring, model, convention, cutoff, tol, max_iter, no
         return _unilateral(flat, run, tol)
 
 
+_TIRE_ITERATIONS = 200
+
+
 def _unilateral(flat, run, tol):
     """Designs some of whose tires only push (``flat["unilateral"]``): the engine's fixed point
     inside an outer one on the tire's equivalent stiffness kt Φ(α) (:mod:`.tire`), each row on
@@ -108,16 +111,27 @@ def _unilateral(flat, run, tol):
     kt = base["tire_stiffness"]
     load = (base["unsprung_mass"] + base["sprung_mass"]) * base["gravity"]
     ratio = np.ones(kt.size)
-    for _ in range(200):
+    for _ in range(_TIRE_ITERATIONS):
         cols, sol, errors = run({**base, "tire_stiffness": kt * ratio})
         tire = unilateral_tire(kt, load, cols["tire_deflection"])
         new = np.where(uni, tire["equivalent_stiffness"] / kt, 1.0)
         # a row stops moving on its own (so that a batch row is the scalar call bit for bit);
         # NaN (a failed row) stops too
-        moving = np.abs(new - ratio) > 0.1 * tol * ratio
+        change = np.abs(new / ratio - 1.0)
+        moving = change > 0.1 * tol
         if not moving.any():
             break
         ratio = np.where(moving, new, ratio)
+    for i in np.flatnonzero(moving):  # still moving: a failure of its own, not a result
+        cols["converged"][i] = False
+        cols["error"][i] = (
+            f"ConvergenceError: the unilateral tire's equivalent stiffness kt Phi(alpha) did not "
+            f"settle in {_TIRE_ITERATIONS} outer iterations (last change "
+            f"{change[i]:.3g})"
+        )
+        errors[i] = ConvergenceError
+        for name in RMS_NAMES:
+            cols[name][i] = np.nan
     cols["tire_stiffness"] = kt.copy()
     cols["equivalent_tire_stiffness"] = np.where(cols["converged"], kt * ratio, np.nan)
     cols["tire_mean_deflection"] = np.where(uni, tire["mean_deflection"], 0.0)
