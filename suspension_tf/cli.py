@@ -491,7 +491,13 @@ def _simulate_vehicle(args) -> int:
                            spring=args.spring, prediction=args.prediction or "taylor",
                            max_steps=args.max_steps)  # fmt: skip
     if args.json:
-        print(json.dumps({"vehicle": str(args.vehicle), **res.as_dict()}, indent=2))
+        units = {"rms": "heave and point accelerations m/s^2, pitch and roll rad/s^2, "
+                 "deflections m, velocities m/s, relative dynamic load 1 (the same for "
+                 "rms_stderr, mean, mean_stderr, prediction)",
+                 "events": "fractions of the samples, 1", "prediction_mean_deflection": "m",
+                 "duration": "s", "dt": "s", "transient": "s", "elapsed": "s"}  # fmt: skip
+        print(json.dumps({"vehicle": str(args.vehicle), **res.as_dict(), "units": units},
+                         indent=2))  # fmt: skip
     else:
         print(vehicle_simulation_text(res, args.vehicle, _version()))
     return 0

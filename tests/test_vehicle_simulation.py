@@ -155,7 +155,7 @@ def test_simulate_vehicle_on_the_command_line(capsys):
 
     ref = simulate_vehicle(read_vehicle(path), duration=3.0, transient=0.5, runs=3, seed=4)
     assert out["rms"] == ref.rms and out["prediction"] == ref.prediction
-    assert "rear.lift_off_fraction" in out["events"]
+    assert "rear.lift_off_fraction" in out["events"] and "m/s^2" in out["units"]["rms"]
     assert main(args) == 0
     text = capsys.readouterr().out
     assert "driver.acceleration" in text and "Monte Carlo" in text
