@@ -9,6 +9,7 @@ Run by hand:  python benchmarks/bench_vehicle.py
    (period 1/τ in f), and the trapezoidal rule. A half car (one track) and a full car (two
    tracks, the Löhe–Zehelein coherence of class C). Printed: our time, the baseline's, their
    ratio (> 1: we are faster) and the baseline's λ, k against ours.
+   Then the full car with BLAS threads free (no threadpoolctl limit) against one thread.
 2. Monte Carlo. Trajectory-steps per second of the half car and the full car against the
    quarter car's kernel in the same run, per degree of freedom (quarter car 2, half car 4,
    full car 7).
@@ -108,10 +109,27 @@ def _monte_carlo():
               f"{share:.2f} of the quarter car's per DOF (aim ≥ 0.5)")  # fmt: skip
 
 
+def _blas_threads():
+    """The full car with OpenBLAS's threads left as they are (what threadpoolctl avoids)."""
+    import contextlib
+
+    car = full_car()
+    limited = _best(lambda: st.linearize(car, ROAD))
+    original = vehicle_lin._one_blas_thread
+    vehicle_lin._one_blas_thread = contextlib.nullcontext
+    try:
+        free = _best(lambda: st.linearize(car, ROAD))
+    finally:
+        vehicle_lin._one_blas_thread = original
+    print(f"full car, BLAS on one thread: {limited * 1e3:7.1f} ms; threads left free: "
+          f"{free * 1e3:7.1f} ms (ratio {free / limited:.2f})")  # fmt: skip
+
+
 def main():
     warnings.simplefilter("ignore")
     _linearization("half car (one track)", half_car(), 20)
     _linearization("full car (Löhe–Zehelein C)", full_car(), 100)
+    _blas_threads()
     _monte_carlo()
 
 
