@@ -415,7 +415,8 @@ def _tires(vehicle, uni, var, force):
 
 def _one_blas_thread():
     """BLAS on one thread: the iteration's matrices are small (tens of states), and OpenBLAS's
-    idle threads spinning after each call slowed it 2–3× on two cores (threadpoolctl)."""
+    idle threads spinning after each call slowed it 1.7–1.9× on two cores (threadpoolctl;
+    benchmarks/bench_vehicle.py measures both)."""
     try:
         from threadpoolctl import threadpool_limits
     except ImportError:  # pragma: no cover - a dependency; without it, only slower
