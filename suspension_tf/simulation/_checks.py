@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from ..errors import ParameterError, SuspensionTFError, check_nonnegative, check_positive
@@ -48,3 +50,9 @@ def _validate(duration, dt, transient, runs):
     if duration < 2 * dt:
         raise ParameterError(f"duration {duration} s must span at least 2 steps of dt = {dt} s")
     return duration, dt, transient, _check_int("runs", runs, 2)
+
+
+def step_rate(runs, duration, transient, dt, elapsed):
+    """Trajectory-steps per second of wall time (transient included) of a Monte Carlo."""
+    steps = runs * round((duration + transient) / dt)
+    return steps / elapsed if elapsed > 0 else math.inf

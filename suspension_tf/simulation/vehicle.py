@@ -31,6 +31,7 @@ from ._checks import (
     _check_int,
     _check_step_count,
     _validate,
+    step_rate,
 )
 
 __all__ = ["VehicleMonteCarloResult", "simulate_vehicle", "vehicle_time_step_limit"]
@@ -86,8 +87,7 @@ class VehicleMonteCarloResult:
     @property
     def steps_per_second(self) -> float:
         """Trajectory-steps per second of wall time (transient included)."""
-        steps = self.runs * round((self.duration + self.transient) / self.dt)
-        return steps / self.elapsed if self.elapsed > 0 else math.inf
+        return step_rate(self.runs, self.duration, self.transient, self.dt, self.elapsed)
 
     @property
     def relative_error(self) -> dict:
