@@ -56,6 +56,34 @@ def leave_one_out(mat, y):
     return float(np.sqrt(np.mean((resid / (1.0 - np.diag(hat))) ** 2)))
 
 
+def _same_module(committed, made, rtol=1e-9):
+    """The same names, forms and integers, and floats equal to ``rtol``: a least-squares fit's
+    last bits differ between CPUs and BLAS builds, its meaning does not."""
+    a, b = {}, {}
+    exec(committed, a)  # our own generated module
+    exec(made, b)
+    names = [k for k in b if not k.startswith("__")]
+    if sorted(names) != sorted(k for k in a if not k.startswith("__")):
+        return False
+    for k in names:
+        x, y = a[k], b[k]
+        if isinstance(y, dict):
+            if x.keys() != y.keys():
+                return False
+            for key in y:
+                if isinstance(y[key], tuple):
+                    ok = len(x[key]) == len(y[key]) and np.allclose(
+                        x[key], y[key], rtol=rtol, atol=0
+                    )
+                else:
+                    ok = x[key] == y[key]
+                if not ok:
+                    return False
+        elif x != y:
+            return False
+    return True
+
+
 def main():
     warnings.simplefilter("ignore", st.SuspensionTFWarning)
     _, feats, targets, ok, total = training_set()
@@ -92,7 +120,7 @@ def main():
     lines += ["}", ""]
     text = "\n".join(lines)
     if "--check" in sys.argv:
-        if MODULE.read_text(encoding="utf-8") != text:
+        if not _same_module(MODULE.read_text(encoding="utf-8"), text):
             sys.exit(f"{MODULE.relative_to(ROOT)} is stale: run python docs/make_closure_fit.py")
         print(f"{MODULE.relative_to(ROOT)} is current")
         return

@@ -45,7 +45,9 @@ def main():
           "30-120 rad/s, A 2e-3-3e-2 m², V0 5e-4-1e-2 m³, n 1.05-1.67, R 1e3-1e6 N·s²/m², "
           "Ff up to 5 % of m2 g, ISO 8608 classes A-E at 3-35 m/s (log-uniform where the range "
           "spans decades). Newton's method on (log λ, log k), tolerance 1e-10.\n")  # fmt: skip
-    print("| road model | spring | solved | iterations (most) | failed, by error |")
+    print(
+        "| road model | spring | solved | iterations: most (share of designs) | failed, by error |"
+    )
     print("|---|---|---|---|---|")
     seen = collections.Counter()
     for model in ("filtered", "white"):
@@ -55,7 +57,9 @@ def main():
             its = collections.Counter(res["iterations"][ok].tolist())
             errors = collections.Counter(e.split(":")[0] for e in res["error"][~ok])
             seen.update(errors)
-            dist = ", ".join(f"{k}: {v}" for k, v in sorted(its.items()))
+            # shares, not counts: a design whose residual lands next to the tolerance takes one
+            # iteration more or less with another CPU's or BLAS's last bits
+            dist = ", ".join(f"{k}: {100 * v / N:.2g} %" for k, v in sorted(its.items()))
             fails = ", ".join(f"{k} {v}" for k, v in errors.most_common()) or "none"
             worst = float(np.nanmax(res["residual"]))
             print(
