@@ -11,12 +11,14 @@ Run by hand:  python benchmarks/bench_vehicle.py
    ratio (> 1: we are faster) and the baseline's λ, k against ours.
    Then the full car with BLAS threads free (no threadpoolctl limit) against one thread.
 2. Monte Carlo. Trajectory-steps per second of the half car and the full car against the
-   quarter car's kernel in the same run, per degree of freedom (quarter car 2, half car 4,
-   full car 7).
+   quarter car's in the same rounds, per degree of freedom (quarter car 2, half car 4, full car
+   7): the median and the range over interleaved rounds. Then the same with OpenBLAS's threads
+   left free, which ``one_blas_thread`` avoids.
 """
 
 from __future__ import annotations
 
+import contextlib
 import timeit
 import warnings
 
@@ -34,10 +36,11 @@ _exact = vehicle_lin._responses
 _F = np.concatenate([np.linspace(1e-4, 20.0, 20_001)[:-1], np.geomspace(20.0, 2000.0, 2_001)])
 
 
-def _responses_control(vehicle, road, lam, k, points=False, grid=None, pade_order=None):
+def _responses_control(vehicle, road, lam, k, points=False, grid=None, pade_order=None,
+                       tire=None):  # fmt: skip
     if points:  # the final report only: not part of the iteration being compared
-        return _exact(vehicle, road, lam, k, points, grid, pade_order)
-    a, b, jac, _ = vehicle_lin._matrices(vehicle, lam, k)
+        return _exact(vehicle, road, lam, k, points, grid, pade_order, tire)
+    a, b, jac, _ = vehicle_lin._matrices(vehicle, lam, k, tire)
     c = np.vstack([np.hstack([jac, np.zeros_like(jac)]), np.hstack([np.zeros_like(jac), jac])])
     resp = control.frequency_response(control.ss(a, b, c, 0), 2.0 * np.pi * _F)
     h = np.asarray(resp.complex)  # (outputs, inputs, frequencies)
@@ -93,34 +96,62 @@ def _linearization(name, car, aim):
     print(f"  ratio baseline / ours:     {t_theirs / t_ours:8.1f}")
 
 
+def _mc_rounds(rounds=5):
+    """Per-DOF speed of the half and the full car over the quarter car's, in interleaved rounds
+    (quarter, half, full, quarter: the quarter car's mean rate of the round is the baseline),
+    so that the machine's slow phases fall on both sides of each ratio."""
+    settings = dict(duration=30.0, transient=5.0, runs=16, seed=0)
+    quarter, cars = st.HydropneumaticSuspension.paper(), (half_car(), full_car())
+    shares, rates = [], []
+    for _ in range(rounds):
+        q0 = simulate(quarter, ROAD, **settings).steps_per_second
+        v = [simulate_vehicle(car, ROAD, **settings).steps_per_second for car in cars]
+        q = 0.5 * (q0 + simulate(quarter, ROAD, **settings).steps_per_second)
+        rates.append((q, *v))
+        shares.append((4 * v[0] / (2 * q), 7 * v[1] / (2 * q)))
+    return np.array(rates), np.array(shares)
+
+
 def _monte_carlo():
     warm = dict(duration=1.0, transient=0.1, runs=2)
-    settings = dict(duration=60.0, transient=5.0, runs=16, seed=0)
-    quarter = st.HydropneumaticSuspension.paper()
-    simulate(quarter, ROAD, **warm)
+    simulate(st.HydropneumaticSuspension.paper(), ROAD, **warm)
     simulate_vehicle(half_car(), ROAD, **warm)
     simulate_vehicle(full_car(), ROAD, **warm)
-    rate_q = max(simulate(quarter, ROAD, **settings).steps_per_second for _ in range(3))
-    print(f"Monte Carlo, quarter car:    {rate_q:.3g} steps/s, {2 * rate_q:.3g} DOF-steps/s")
-    for name, car, dof in (("half car", half_car(), 4), ("full car", full_car(), 7)):
-        rate = max(simulate_vehicle(car, ROAD, **settings).steps_per_second for _ in range(3))
-        share = dof * rate / (2 * rate_q)
-        print(f"Monte Carlo, {name}:      {rate:.3g} steps/s, {dof * rate:.3g} DOF-steps/s: "
-              f"{share:.2f} of the quarter car's per DOF (aim ≥ 0.5)")  # fmt: skip
+    from suspension_tf.simulation import monte_carlo, vehicle
+
+    for label, free in (("BLAS on one thread (as shipped)", False),
+                        ("BLAS threads left free", True)):  # fmt: skip
+        saved = monte_carlo.one_blas_thread, vehicle.one_blas_thread
+        if free:  # what one_blas_thread avoids: OpenBLAS's idle threads take the cores
+            monte_carlo.one_blas_thread = vehicle.one_blas_thread = contextlib.nullcontext
+        try:
+            rates, shares = _mc_rounds()
+        finally:
+            monte_carlo.one_blas_thread, vehicle.one_blas_thread = saved
+        med = np.median(rates, axis=0)
+        print(f"Monte Carlo, {label}: median of {len(rates)} interleaved rounds")
+        print(
+            f"  quarter car {med[0]:.3g}, half car {med[1]:.3g}, full car {med[2]:.3g} "
+            "trajectory-steps/s"
+        )
+        for j, name in enumerate(("half car", "full car")):
+            lo, mid, hi = np.min(shares[:, j]), np.median(shares[:, j]), np.max(shares[:, j])
+            print(
+                f"  {name}: {mid:.2f} of the quarter car's speed per DOF "
+                f"(rounds {lo:.2f}–{hi:.2f}; aim ≥ 0.5)"
+            )
 
 
 def _blas_threads():
     """The full car with OpenBLAS's threads left as they are (what threadpoolctl avoids)."""
-    import contextlib
-
     car = full_car()
     limited = _best(lambda: st.linearize(car, ROAD))
-    original = vehicle_lin._one_blas_thread
-    vehicle_lin._one_blas_thread = contextlib.nullcontext
+    original = vehicle_lin.one_blas_thread
+    vehicle_lin.one_blas_thread = contextlib.nullcontext
     try:
         free = _best(lambda: st.linearize(car, ROAD))
     finally:
-        vehicle_lin._one_blas_thread = original
+        vehicle_lin.one_blas_thread = original
     print(f"full car, BLAS on one thread: {limited * 1e3:7.1f} ms; threads left free: "
           f"{free * 1e3:7.1f} ms (ratio {free / limited:.2f})")  # fmt: skip
 

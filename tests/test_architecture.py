@@ -13,7 +13,7 @@ PACKAGE = ROOT / "suspension_tf"
 
 # the layers, bottom up (docs/architecture.md); a module may import its own layer and below
 LAYERS = {
-    "errors": 0, "progress": 0,
+    "errors": 0, "progress": 0, "_threads": 0,
     "model": 1, "road": 2, "linear": 3, "linearization": 4, "simulation": 5, "design": 6,
     "report": 7, "plots": 7, "cli": 7, "__main__": 7,
 }  # fmt: skip

@@ -14,13 +14,13 @@ solved by Newton's method on (log λ, log k) per axle (mirror wheels are alike).
 
 from __future__ import annotations
 
-import contextlib
 import math
 from dataclasses import dataclass
 
 import numpy as np
 from scipy.special import ndtr
 
+from .._threads import one_blas_thread
 from ..errors import ConvergenceError, ParameterError
 from ..linear.weighting import weighting_matrices
 from ..model.vehicle import Vehicle
@@ -287,7 +287,7 @@ def linearize_vehicle(vehicle: Vehicle, road: ISO8608Road | None = None, spring:
     _check_inputs(vehicle, road, method, pade_order)
     fp = _FixedPoint(vehicle, road, spring, quadrature_nodes,
                      pade_order if method == "pade" else None)  # fmt: skip
-    with _one_blas_thread():
+    with one_blas_thread():
         x, (eq, pose, force), iterations = fp.solve(tol, max_iter)
     return fp.result(x, eq, pose, force, iterations, method)
 
@@ -411,17 +411,6 @@ def _tires(vehicle, uni, var, force):
         sigma = math.sqrt(var[f"{w.name}.tire_deflection"])
         out[i] = unilateral_tire(w.tire_stiffness, load, sigma, force[i])
     return out
-
-
-def _one_blas_thread():
-    """BLAS on one thread: the iteration's matrices are small (tens of states), and OpenBLAS's
-    idle threads spinning after each call slowed it 1.7–1.9× on two cores (threadpoolctl;
-    benchmarks/bench_vehicle.py measures both)."""
-    try:
-        from threadpoolctl import threadpool_limits
-    except ImportError:  # pragma: no cover - a dependency; without it, only slower
-        return contextlib.nullcontext()
-    return threadpool_limits(1, user_api="blas")
 
 
 def _jacobian(residual, x, f):

@@ -32,6 +32,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from .._threads import one_blas_thread
 from ..errors import (
     GasVolumeExhaustedError,
     LinearizationError,
@@ -662,20 +663,21 @@ def simulate(
                                  transient=transient, spring=spring, prediction=prediction,
                                  executor=executor, chunk_size=chunk_size, max_steps=max_steps,
                                  stroke=stroke, closure=closure, loop=loop)  # fmt: skip
-    road, duration, dt, transient, runs, prediction, stroke = _checked(
-        road, duration, dt, transient, runs, prediction, stroke, max_steps, closure
-    )
-    spec = _spec(system, road, spring, dt, duration, transient, stroke=stroke, runs=runs,
-                 loop=bool(loop))  # fmt: skip
-    # the |F| histogram's bins, now that the inputs are known to be valid
-    spec = dataclasses.replace(spec, p=(*spec.p[:-1], _force_bin(system, road)))
-    t0 = time.perf_counter()
-    acc, status = _run_ensemble(spec, _seed_states(seed, runs), executor, chunk_size, progress)
-    elapsed = time.perf_counter() - t0
-    _raise_failures(status, dt)
-    return _result(system, road, spec, acc, spring=spring, prediction=prediction,
-                   closure=closure, stroke=stroke, runs=runs, duration=duration, dt=dt,
-                   transient=transient, seed=seed, elapsed=elapsed)  # fmt: skip
+    with one_blas_thread():  # BLAS's idle threads would take the cores from the kernel's
+        road, duration, dt, transient, runs, prediction, stroke = _checked(
+            road, duration, dt, transient, runs, prediction, stroke, max_steps, closure
+        )
+        spec = _spec(system, road, spring, dt, duration, transient, stroke=stroke, runs=runs,
+                     loop=bool(loop))  # fmt: skip
+        # the |F| histogram's bins, now that the inputs are known to be valid
+        spec = dataclasses.replace(spec, p=(*spec.p[:-1], _force_bin(system, road)))
+        t0 = time.perf_counter()
+        acc, status = _run_ensemble(spec, _seed_states(seed, runs), executor, chunk_size, progress)
+        elapsed = time.perf_counter() - t0
+        _raise_failures(status, dt)
+        return _result(system, road, spec, acc, spring=spring, prediction=prediction,
+                       closure=closure, stroke=stroke, runs=runs, duration=duration, dt=dt,
+                       transient=transient, seed=seed, elapsed=elapsed)  # fmt: skip
 
 
 def _simulate_vehicle(vehicle, road, *, stroke, closure, loop, prediction, **options):

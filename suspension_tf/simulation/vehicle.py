@@ -18,11 +18,12 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from .._threads import one_blas_thread
 from ..errors import LinearizationError, MissingDependencyError, ParameterError
 from ..linearization.vehicle import linearize_vehicle
 from ..model.vehicle import Vehicle
 from ..road.iso8608 import ISO8608Road
-from ..road.tracks import track_profiles
+from ..road.tracks import track_ensemble
 from . import _kernels, _vehicle_kernel
 from ._checks import (
     _MIN_EPS,
@@ -214,10 +215,7 @@ def _run_chunk(spec: _VehicleSpec, seeds):
     widths = [a.track_width for a in v.axles]
     width = None if not v.two_tracks else float(np.mean(widths))
     n_runs, n_w = len(seeds), len(v.wheels)
-    profile = np.empty((n_runs, tracks, samples))
-    for r, child in enumerate(seeds):
-        rng = np.random.default_rng(child)
-        profile[r] = track_profiles(spec.road, samples * h, h, tracks, width, rng)[:, :samples]
+    profile = track_ensemble(spec.road, samples * h, h, list(seeds), tracks, width, samples)
     n = 3 + n_w
     phi, g0, g1, cw = _weighting_steps(spec.dt)
     x = np.zeros((n_runs, 2 * n + len(v.points) * (phi.shape[0] + 1)))
@@ -332,23 +330,24 @@ def simulate_vehicle(vehicle: Vehicle, road: ISO8608Road | None = None, *, durat
         raise ParameterError(f"prediction must be 'taylor' or 'gaussian', got {prediction!r}")
     duration, dt, transient, runs = _validate(duration, dt, transient, runs)
     _check_step_count(runs, duration, transient, dt, max_steps)
-    lin, note = _linearization(vehicle, road, prediction)
-    scale = [
-        4.0 * (lin.rms[f"{w.name}.suspension_velocity"] if lin else 1.0) for w in vehicle.wheels
-    ]
-    limit = vehicle_time_step_limit(vehicle, scale)
-    if dt > limit:
-        raise ParameterError(
-            f"dt = {dt:g} s is too large for this vehicle: its stiffest wheel mode or damping "
-            f"rate needs dt <= {limit:.4g} s"
-        )
-    rows, tables = _wheel_rows(vehicle, spring, dt)
-    spec = _VehicleSpec(vehicle, road, dt, round(transient / dt), round(duration / dt), rows,
-                        tuple(tables), spring)  # fmt: skip
-    children = np.random.SeedSequence(_check_int("seed", seed, 0)).spawn(runs)
-    t0 = time.perf_counter()
-    acc, status = _ensemble(spec, children, executor, chunk_size)
-    elapsed = time.perf_counter() - t0
+    with one_blas_thread():  # its idle threads would take the cores from the kernel's
+        lin, note = _linearization(vehicle, road, prediction)
+        scale = [
+            4.0 * (lin.rms[f"{w.name}.suspension_velocity"] if lin else 1.0) for w in vehicle.wheels
+        ]
+        limit = vehicle_time_step_limit(vehicle, scale)
+        if dt > limit:
+            raise ParameterError(
+                f"dt = {dt:g} s is too large for this vehicle: its stiffest wheel mode or damping "
+                f"rate needs dt <= {limit:.4g} s"
+            )
+        rows, tables = _wheel_rows(vehicle, spring, dt)
+        spec = _VehicleSpec(vehicle, road, dt, round(transient / dt), round(duration / dt), rows,
+                            tuple(tables), spring)  # fmt: skip
+        children = np.random.SeedSequence(_check_int("seed", seed, 0)).spawn(runs)
+        t0 = time.perf_counter()
+        acc, status = _ensemble(spec, children, executor, chunk_size)
+        elapsed = time.perf_counter() - t0
     bad = np.flatnonzero(status[:, 0])
     if bad.size:
         i = int(bad[0])
