@@ -75,6 +75,7 @@ def test_nothing_points_outside_the_repository():
         ("make_validation.py", "validation.md"),
         ("make_closure_candidates.py", "closure-candidates.md"),
         ("make_road_profiles.py", "road-profiles.md"),
+        ("make_moment_closure.py", "moment-closure.md"),
     ],
 )
 def test_generated_docs_are_current(script, target):
