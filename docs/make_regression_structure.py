@@ -78,8 +78,12 @@ def main():
     print("| design | force regressed on | suspension deflection | suspension velocity "
           "| tire deflection | body acceleration |")  # fmt: skip
     print("|---|---|---|---|---|---|")
+    shapes = []
     for name, s, road in CASES:
         x, f = samples(s, road)
+        q = x @ H.T
+        u = (q - q.mean(0)) / q.std(0)
+        shapes.append((name, *np.mean(u**3, axis=0), *np.mean(u**4, axis=0)))
         xc, fc = x - x.mean(0), f - f.mean()
         p = xc.T @ xc / len(f)
         cross = xc.T @ fc / len(f)
@@ -97,6 +101,12 @@ def main():
         for j, (label, vals) in enumerate(rows):
             cells = " | ".join(f"{100.0 * (v / m - 1.0):+.2f} %" for v, m in zip(vals, mc))
             print(f"| {name if j == 0 else ''} | {label} | {cells} |")
+    print("\nThe shape of the strut's deflection and velocity in the same runs (a Gaussian: "
+          "skewness 0, kurtosis 3):\n")  # fmt: skip
+    print("| design | z2 skewness | ż2 skewness | z2 kurtosis | ż2 kurtosis |")
+    print("|---|---|---|---|---|")
+    for name, sz, sv, kz, kv in shapes:
+        print(f"| {name} | {sz:+.2f} | {sv:+.2f} | {kz:.2f} | {kv:.2f} |")
 
 
 if __name__ == "__main__":
