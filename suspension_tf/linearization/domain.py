@@ -12,13 +12,18 @@ to the grid's (``tests/test_domain.py``). The features:
 * ``friction_share`` λ3/λ, the friction's part of the equivalent damping;
 * ``gas_use`` (|m_z2| + 3 σ_z2) / (V0/A), how far the strokes reach into the gas volume;
 * ``tire_load`` the RMS relative dynamic tire load.
+
+The same grid in the vehicle's own inputs is ``VALIDATED_INPUTS``: heavy trucks with the
+paper's piston, tire and gas (fields the grid did not vary have one value). The warning is
+raised by the dimensionless box (a scaled design is the same problem) and names the inputs
+that lie outside the grid's as well, so that the user sees how far from a truck the design is.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["VALIDATED_DOMAIN", "domain_features", "outside_domain"]
+__all__ = ["VALIDATED_DOMAIN", "VALIDATED_INPUTS", "domain_features", "outside_domain"]
 
 VALIDATED_DOMAIN = {
     "mass_ratio": (3.1321, 7.9627),
@@ -30,7 +35,26 @@ VALIDATED_DOMAIN = {
 }
 """(low, high) of each feature over the development grid (5 significant digits)."""
 
+VALIDATED_INPUTS = {
+    "sprung_mass": (2315.0, 4185.3),
+    "unsprung_mass": (461.11, 842.18),
+    "tire_stiffness": (7.8e5, 7.8e5),
+    "piston_area": (0.0123, 0.0123),
+    "gas_volume": (0.0012089, 0.0029675),
+    "polytropic_index": (1.4, 1.4),
+    "hydraulic_damping": (85778.0, 3.331e5),
+    "friction_force": (0.0, 988.87),
+    "speed": (10.06, 29.562),
+}
+"""(low, high) of each input over the development grid, SI units (5 significant digits)."""
+
+VALIDATED_ROAD_CLASSES = ("B", "C", "D", "E")
+"""The ISO 8608 classes of the development grid."""
+
 _MARGIN = 0.05  # of each feature's span: the grid's own edge designs are inside
+_UNITS = {"sprung_mass": "kg", "unsprung_mass": "kg", "tire_stiffness": "N/m",
+          "piston_area": "m²", "gas_volume": "m³", "polytropic_index": "",
+          "hydraulic_damping": "N·s²/m²", "friction_force": "N", "speed": "m/s"}  # fmt: skip
 
 
 def domain_features(mass_ratio, frequency_ratio, damping_ratio, hydraulic_damping,
@@ -69,4 +93,28 @@ def describe_outside(features: dict) -> str:
         span = hi - lo
         if x < lo - _MARGIN * span or x > hi + _MARGIN * span:
             parts.append(f"{name} = {x:.3g} (validated {lo:.3g}–{hi:.3g})")
+    return "; ".join(parts)
+
+
+def describe_inputs_outside(values: dict) -> str:
+    """The inputs of one design (scalars, SI) outside the development grid's, with its range.
+
+    Examples
+    --------
+    >>> describe_inputs_outside({"sprung_mass": 400.0, "speed": 20.0})
+    'sprung_mass = 400 kg (grid 2.32e+03–4.19e+03 kg)'
+    """
+    parts = []
+    for name, (lo, hi) in VALIDATED_INPUTS.items():
+        if name not in values:
+            continue
+        x = float(values[name])
+        tol = 5e-5 * max(abs(lo), abs(hi))  # the box's own 5 digits
+        if x < lo - tol or x > hi + tol:
+            unit = f" {_UNITS[name]}" if _UNITS[name] else ""
+            grid = f"{lo:.3g}{unit} only" if lo == hi else f"{lo:.3g}–{hi:.3g}{unit}"
+            parts.append(f"{name} = {x:.3g}{unit} (grid {grid})")
+    cls = values.get("road_class")
+    if isinstance(cls, str) and cls not in VALIDATED_ROAD_CLASSES:
+        parts.append(f"road_class = {cls} (grid {', '.join(VALIDATED_ROAD_CLASSES)})")
     return "; ".join(parts)

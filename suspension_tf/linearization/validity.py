@@ -286,17 +286,19 @@ def _implausible_speed(v):
 
 
 def _outside_validated_domain(v):
-    from .domain import describe_outside, domain_features
+    from .domain import describe_inputs_outside, describe_outside, domain_features
 
     gas_limit = v["gas_limit"]
     feats = domain_features(v["mass_ratio"], v["frequency_ratio"], v["damping_ratio"],
                             v["hydraulic_equivalent_damping"], v["friction_equivalent_damping"],
                             v["mean_deflection"], v["deflection_std"], gas_limit,
                             v["relative_dynamic_load"])  # fmt: skip
+    inputs = describe_inputs_outside(v)
     return (
         f"the design lies outside the box of the development grid on which the accuracy of "
-        f"docs/validation.md was measured: {describe_outside(feats)}; see the test grid there "
-        f"for how far the errors grow"
+        f"docs/validation.md was measured: {describe_outside(feats)}"
+        + (f"; in its inputs: {inputs}" if inputs else "")
+        + "; see the test grid there for how far the errors grow"
     )
 
 
