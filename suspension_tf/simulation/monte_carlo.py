@@ -663,6 +663,17 @@ def simulate(
                                  transient=transient, spring=spring, prediction=prediction,
                                  executor=executor, chunk_size=chunk_size, max_steps=max_steps,
                                  stroke=stroke, closure=closure, loop=loop)  # fmt: skip
+    return _simulate_quarter_car(
+        system, road, duration=duration, dt=dt, runs=runs, seed=seed, transient=transient,
+        spring=spring, prediction=prediction, executor=executor, chunk_size=chunk_size,
+        progress=progress, max_steps=max_steps, stroke=stroke, closure=closure, loop=loop,
+    )  # fmt: skip
+
+
+def _simulate_quarter_car(system, road, *, duration, dt, runs, seed, transient, spring,
+                          prediction, executor, chunk_size, progress, max_steps, stroke, closure,
+                          loop):  # fmt: skip
+    """:func:`simulate` of a quarter car, its arguments as given."""
     with one_blas_thread():  # BLAS's idle threads would take the cores from the kernel's
         road, duration, dt, transient, runs, prediction, stroke = _checked(
             road, duration, dt, transient, runs, prediction, stroke, max_steps, closure
