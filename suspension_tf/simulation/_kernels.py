@@ -96,68 +96,71 @@ if HAVE_NUMBA:
         return rad * np.cos(ang)
 
     @njit(inline="always")
-    def _table(v2, tv, tf):
-        # piecewise linear, the end segments continued (binary search for the segment)
-        n = tv.shape[0]
+    def _table(v2, tv, tf, row, n):
+        # piecewise linear, the end segments continued (binary search for the segment); the
+        # table is the first n entries of row ``row`` of tv and tf
         lo, hi = 0, n - 1
-        if v2 <= tv[1]:
+        if v2 <= tv[row, 1]:
             lo = 0
-        elif v2 >= tv[n - 2]:
+        elif v2 >= tv[row, n - 2]:
             lo = n - 2
         else:
             while hi - lo > 1:
                 mid = (lo + hi) // 2
-                if tv[mid] <= v2:
+                if tv[row, mid] <= v2:
                     lo = mid
                 else:
                     hi = mid
-        return tf[lo] + (tf[lo + 1] - tf[lo]) / (tv[lo + 1] - tv[lo]) * (v2 - tv[lo])
+        slope = (tf[row, lo + 1] - tf[row, lo]) / (tv[row, lo + 1] - tv[row, lo])
+        return tf[row, lo] + slope * (v2 - tv[row, lo])
 
     @njit(inline="always")
-    def _damper(v2, p, tv, tf):
-        sat = v2 / p[P_EPS]
+    def _damper(v2, p, row, tv, tf, n):
+        sat = v2 / p[row, P_EPS]
         if sat > 1.0:
             sat = 1.0
         elif sat < -1.0:
             sat = -1.0
-        quad = p[P_QUADRATIC] if v2 >= 0.0 else p[P_REBOUND]
-        fd = p[P_VISCOUS] * v2 + quad * v2 * abs(v2) + p[P_FRICTION] * sat
-        if p[P_TABLE] > 0.0:
-            fd += _table(v2, tv, tf)
+        quad = p[row, P_QUADRATIC] if v2 >= 0.0 else p[row, P_REBOUND]
+        fd = p[row, P_VISCOUS] * v2 + quad * v2 * abs(v2) + p[row, P_FRICTION] * sat
+        if p[row, P_TABLE] > 0.0:
+            fd += _table(v2, tv, tf, row, n)
         return fd
 
     @njit(inline="always")
-    def _force(z2, v2, p, tv, tf):
-        kind = p[P_KIND]
+    def _force(z2, v2, p, row, tv, tf, n):
+        # p (struts, N_P) and tv, tf (struts, L): strut ``row`` with its table n long. Rows of
+        # 2D arrays, not views: a view per call costs its reference count, shared by threads
+        kind = p[row, P_KIND]
         if kind == SPRING_LINEAR:
-            fs = p[P_K1] * z2
+            fs = p[row, P_K1] * z2
         elif kind == SPRING_TAYLOR:
-            fs = p[P_K1] * z2 + p[P_K2] * z2 * z2
+            fs = p[row, P_K1] * z2 + p[row, P_K2] * z2 * z2
         else:
-            r = 1.0 - z2 / p[P_LIMIT]
+            r = 1.0 - z2 / p[row, P_LIMIT]
             if r <= 0.0:
                 return np.inf
-            fs = p[P_WEIGHT] * (r ** (-p[P_INDEX]) - 1.0)
-        if p[P_STOP_K] > 0.0:
-            if z2 > p[P_STOP_C]:
-                fs += p[P_STOP_K] * (z2 - p[P_STOP_C])
-            elif z2 < -p[P_STOP_E]:
-                fs += p[P_STOP_K] * (z2 + p[P_STOP_E])
-        sat = v2 / p[P_EPS]
+            fs = p[row, P_WEIGHT] * (r ** (-p[row, P_INDEX]) - 1.0)
+        if p[row, P_STOP_K] > 0.0:
+            if z2 > p[row, P_STOP_C]:
+                fs += p[row, P_STOP_K] * (z2 - p[row, P_STOP_C])
+            elif z2 < -p[row, P_STOP_E]:
+                fs += p[row, P_STOP_K] * (z2 + p[row, P_STOP_E])
+        sat = v2 / p[row, P_EPS]
         if sat > 1.0:
             sat = 1.0
         elif sat < -1.0:
             sat = -1.0
-        quad = p[P_QUADRATIC] if v2 >= 0.0 else p[P_REBOUND]
+        quad = p[row, P_QUADRATIC] if v2 >= 0.0 else p[row, P_REBOUND]
         # summed in the order of the paper's strut, so that its runs keep their last bits
-        f = fs + p[P_VISCOUS] * v2 + quad * v2 * abs(v2) + p[P_FRICTION] * sat
-        if p[P_TABLE] > 0.0:
-            f += _table(v2, tv, tf)
+        f = fs + p[row, P_VISCOUS] * v2 + quad * v2 * abs(v2) + p[row, P_FRICTION] * sat
+        if p[row, P_TABLE] > 0.0:
+            f += _table(v2, tv, tf, row, n)
         return f
 
     @njit(inline="always")
     def _accumulate(acc, y0, af, z2, v2, y3, load, z2_prev, crossing, stroke, stop_c, stop_e, p,
-                    tv, tf, floor):  # fmt: skip
+                    tv, tf, n_table, floor):  # fmt: skip
         """Add one recorded sample to a run's sums (the layout of ``acc`` above)."""
         ld = max(load * y3, floor)  # the load the tire transmits
         acc[0] += y0
@@ -188,12 +191,12 @@ if HAVE_NUMBA:
         acc[17] += v2sq * v2sq
         acc[18] += z2sq * z2
         acc[19] += z2sq * z2sq
-        sat = v2 / p[P_EPS]
+        sat = v2 / p[0, P_EPS]
         if sat > 1.0:
             sat = 1.0
         elif sat < -1.0:
             sat = -1.0
-        fd = _damper(v2, p, tv, tf)
+        fd = _damper(v2, p, 0, tv, tf, n_table)
         acc[20] += v2 * av
         acc[21] += sat
         acc[22] += fd * fd
@@ -229,7 +232,7 @@ if HAVE_NUMBA:
         row[9] = road_velocity
 
     @njit(inline="always")
-    def _heun(zr, zr1, zu, zs, vu, vs, f1, m1, m2, kt, ct, dt, p, tv, tf, tire_floor):
+    def _heun(zr, zr1, zu, zs, vu, vs, f1, m1, m2, kt, ct, dt, p, tv, tf, n_table, tire_floor):
         """One Heun step of the wheel and body: (zu, zs, vu, vs, the force at the predictor).
 
         A damped tire adds ct (żr - żu), with żr = (zr1 - zr)/dt over the step: the step's
@@ -243,7 +246,7 @@ if HAVE_NUMBA:
         zs2 = zs + dt * vs
         vu2 = vu + dt * a1u
         vs2 = vs + dt * a1s
-        f2 = _force(zu2 - zs2, vu2 - vs2, p, tv, tf)
+        f2 = _force(zu2 - zs2, vu2 - vs2, p, 0, tv, tf, n_table)
         if f2 == np.inf:
             return zu, zs, vu, vs, f2
         a2u = (max(kt * (zr1 - zu2) + ct * (vr - vu2), tire_floor) - f2) / m1
@@ -278,6 +281,8 @@ if HAVE_NUMBA:
         n_hist = hist.shape[0]
         bin_width = p[P_FORCE_BIN]
         stop_c, stop_e = p[P_STOP_C], p[P_STOP_E]
+        n_table = tv.shape[0]
+        p, tv, tf = p.reshape((1, p.size)), tv.reshape((1, n_table)), tf.reshape((1, n_table))
         replay = road_input.shape[0] > 0
         for i in prange(n_runs):
             if status[i, 0] != STATUS_OK:
@@ -295,7 +300,7 @@ if HAVE_NUMBA:
                     zr1 = phi * zr + road_std * g
                 z2 = zu - zs
                 v2 = vu - vs
-                f1 = _force(z2, v2, p, tv, tf)
+                f1 = _force(z2, v2, p, 0, tv, tf, n_table)
                 if not np.isfinite(f1):
                     status[i, 0] = STATUS_GAS_LIMIT if f1 == np.inf else STATUS_NONFINITE
                     status[i, 1] = start + k
@@ -306,7 +311,7 @@ if HAVE_NUMBA:
                     y3 = zr - zu
                     af = abs(f1)
                     _accumulate(acc[i], y0, af, z2, v2, y3, load, z2_prev, gk > record_from,
-                                stroke, stop_c, stop_e, p, tv, tf, floor)  # fmt: skip
+                                stroke, stop_c, stop_e, p, tv, tf, n_table, floor)  # fmt: skip
                     if bin_width > 0.0:
                         _bin_force(fhist[i], af, bin_width)
                     h = gk - record_from
@@ -315,7 +320,7 @@ if HAVE_NUMBA:
                                  (zr1 - zr) / dt, floor)  # fmt: skip
                 z2_prev = z2
                 zu, zs, vu, vs, f2 = _heun(zr, zr1, zu, zs, vu, vs, f1, m1, m2, kt, ct, dt, p, tv,
-                                           tf, tire_floor)  # fmt: skip
+                                           tf, n_table, tire_floor)  # fmt: skip
                 if f2 == np.inf:
                     status[i, 0] = STATUS_GAS_LIMIT
                     status[i, 1] = start + k

@@ -41,10 +41,7 @@ if _kernels.HAVE_NUMBA:
         for i in range(n_w):
             z2 = q[3 + i] - (q[0] + wx[i] * q[1] + wy[i] * q[2])
             v2 = v[3 + i] - (v[0] + wx[i] * v[1] + wy[i] * v[2])
-            if p[i, _kernels.P_TABLE] > 0.0:
-                fi = _force(z2, v2, p[i], tv[i, : tlen[i]], tf[i, : tlen[i]])
-            else:  # no table: no slices to build
-                fi = _force(z2, v2, p[i], tv[i], tf[i])
+            fi = _force(z2, v2, p, i, tv, tf, tlen[i])
             if fi == np.inf:
                 return False
             f[i] = fi
