@@ -173,6 +173,13 @@ def test_bad_input_names_the_parameter():
         maximum_entropy_closure(a, b, lambda x: 1.0 / (x - x), g)
     with pytest.raises(ParameterError, match="drift_matrix must be finite"):
         maximum_entropy_closure([[np.nan]], b, lambda x: 0 * x, g)
+    with pytest.raises(ParameterError, match="nodes must be an integer >= 11"):
+        maximum_entropy_closure(a, b, lambda x: 0 * x, g, nodes=5)
+    with pytest.raises(ParameterError, match="width must be >= 4"):
+        maximum_entropy_closure(a, b, lambda x: 0 * x, g, width=2.0)
+    with pytest.raises(ParameterError, match="positive definite"):
+        maximum_entropy_closure(-np.eye(2), np.zeros((2, 1)), lambda x: x[:, :1],
+                                np.array([[1.0], [0.0]]))  # fmt: skip
 
 
 def test_no_confined_solution_raises_its_own_error():

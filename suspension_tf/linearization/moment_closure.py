@@ -164,6 +164,36 @@ def maximum_entropy_closure(
     >>> r.moment_residual < 1e-10
     True
     """
+    a, b, g, nodes = _checked(drift_matrix, force_matrix, diffusion, order, nodes, width)
+    if reference is None:
+        if order == 2:
+            reference = _lyapunov_reference(a, g)
+        else:
+            gauss = maximum_entropy_closure(a, b, force, g, order=2, nodes=nodes, width=width,
+                                            tol=tol, max_iter=max_iter)  # fmt: skip
+            reference = (gauss.mean, gauss.covariance)
+    origin, cov = (np.asarray(v, dtype=float) for v in reference)
+    try:
+        scale = np.linalg.cholesky(cov)
+    except np.linalg.LinAlgError:
+        raise ParameterError(
+            "reference: the covariance must be positive definite (every state random); a state "
+            "that no noise reaches has no stationary density to close"
+        ) from None
+    grid = _Grid(a, b, force, g, order, origin, scale, nodes, width)
+    lam, iterations, residual = grid.solve(tol, max_iter)
+    w = grid.weights(lam)
+    edge = grid.edge_mass(lam)
+    if edge > 1e-12:
+        raise ConvergenceError(
+            f"the closed density reaches the edge of its grid (relative density {edge:.1e} at "
+            f"{width:g} reference standard deviations): no confined solution of order {order}"
+        )
+    return _result(grid, lam, w, iterations, residual, edge)
+
+
+def _checked(drift_matrix, force_matrix, diffusion, order, nodes, width):
+    """The arrays A, B, G and the node count, or a ParameterError that names the input."""
     a = _matrix("drift_matrix", drift_matrix)
     d = a.shape[0]
     if a.shape != (d, d):
@@ -178,26 +208,14 @@ def maximum_entropy_closure(
                              f"{b.shape[0]} and {g.shape[0]}")  # fmt: skip
     if not (isinstance(order, int) and order >= 2 and order % 2 == 0):
         raise ParameterError(f"order must be an even integer >= 2, got {order!r}")
-    if reference is None:
-        if order == 2:
-            reference = _lyapunov_reference(a, g)
-        else:
-            gauss = maximum_entropy_closure(a, b, force, g, order=2, nodes=nodes, width=width,
-                                            tol=tol, max_iter=max_iter)  # fmt: skip
-            reference = (gauss.mean, gauss.covariance)
-    origin, cov = (np.asarray(v, dtype=float) for v in reference)
-    scale = np.linalg.cholesky(cov + 1e-300 * np.eye(d))
-    nodes = (161 if d <= 2 else 41) if nodes is None else int(nodes)
-    grid = _Grid(a, b, force, g, order, origin, scale, nodes, width)
-    lam, iterations, residual = grid.solve(tol, max_iter)
-    w = grid.weights(lam)
-    edge = grid.edge_mass(lam)
-    if edge > 1e-12:
-        raise ConvergenceError(
-            f"the closed density reaches the edge of its grid (relative density {edge:.1e} at "
-            f"{width:g} reference standard deviations): no confined solution of order {order}"
+    nodes = (161 if d <= 2 else 41) if nodes is None else nodes
+    if not (isinstance(nodes, int) and nodes >= 11):
+        raise ParameterError(
+            f"nodes must be an integer >= 11 (grid points per state), got {nodes!r}"
         )
-    return _result(grid, lam, w, iterations, residual, edge)
+    if not (np.isfinite(width) and width >= 4.0):
+        raise ParameterError(f"width must be >= 4 (reference standard deviations), got {width!r}")
+    return a, b, g, nodes
 
 
 def _matrix(name, value):
