@@ -2,7 +2,7 @@
 
 OpenBLAS's worker threads spin for a while after each threaded call. Inside a vehicle's
 linearization (tens of states) that spinning slowed it 1.7–1.9× on two cores; right before a
-compiled Monte Carlo it took the cores from numba's threads and halved the kernel's speed
+compiled Monte Carlo it took the cores from numba's threads and slowed the kernel 2.3–2.6×
 (``benchmarks/bench_vehicle.py`` measures both). Limiting BLAS to one thread (threadpoolctl)
 keeps its threads asleep.
 """
