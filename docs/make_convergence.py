@@ -35,6 +35,10 @@ def designs(rng, n):
     }
 
 
+def _share(percent):
+    return f"{percent:.0f} %" if percent >= 1.0 else "< 1 %"
+
+
 def main():
     warnings.simplefilter("ignore", st.SuspensionTFWarning)
     rng = np.random.default_rng(SEED)
@@ -58,8 +62,9 @@ def main():
             errors = collections.Counter(e.split(":")[0] for e in res["error"][~ok])
             seen.update(errors)
             # shares, not counts: a design whose residual lands next to the tolerance takes one
-            # iteration more or less with another CPU's or BLAS's last bits
-            dist = ", ".join(f"{k}: {100 * v / N:.2g} %" for k, v in sorted(its.items()))
+            # iteration more or less with another CPU's or BLAS's last bits (whole percent: a
+            # few of 3000 designs moved the share from 2.7 to 2.8 % between two machines)
+            dist = ", ".join(f"{k}: {_share(100 * v / N)}" for k, v in sorted(its.items()))
             fails = ", ".join(f"{k} {v}" for k, v in errors.most_common()) or "none"
             worst = float(np.nanmax(res["residual"]))
             print(
