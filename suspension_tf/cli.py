@@ -301,11 +301,11 @@ def _add_road_arguments(p, sweep=False):
 def _add_closure(p, what="the linearization"):
     p.add_argument(
         "--closure",
-        choices=["gaussian", "non-gaussian"],
+        choices=["gaussian", "non-gaussian", "fitted"],
         default="gaussian",
         help=f"closure of {what}: gaussian = the paper's (Gaussian deflection velocity); "
-        "non-gaussian = for the velocity's actual distribution, semi-empirical "
-        "(docs/validation.md) (default gaussian)",
+        "fitted = for the velocity's actual distribution, semi-empirical "
+        "(docs/validation.md); non-gaussian = for now the same as fitted (default gaussian)",
     )
 
 

@@ -235,7 +235,7 @@ def analyze_text(res, version: str = "") -> str:
     spring += (
         "; Gaussian closure (the paper's)"
         if res.closure == "gaussian"
-        else "; non-Gaussian closure (semi-empirical, docs/validation.md)"
+        else f"; {res.closure} closure (fitted, semi-empirical, docs/validation.md)"
     )
     modes = res.car.modes()
     lines = [

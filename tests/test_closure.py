@@ -23,6 +23,7 @@ from suspension_tf.linearization.closure import (
     check_closure,
     default_spring,
     design_matrix,
+    is_fitted,
     shape_factors,
 )
 from suspension_tf.linearization.elements import GaussianGasSpring, TaylorGasSpring
@@ -56,9 +57,10 @@ def test_unknown_closure_is_named(bad):
 
 
 def test_each_closure_takes_its_default_spring():
-    assert CLOSURES == ("gaussian", "non-gaussian")
+    assert CLOSURES == ("gaussian", "non-gaussian", "fitted")
     assert default_spring(None, "gaussian") == "taylor"
     assert default_spring(None, "non-gaussian") == "gaussian"
+    assert default_spring(None, "fitted") == "gaussian"
     assert default_spring("taylor", "non-gaussian") == "taylor"
     assert st.linearize(PAPER).spring == "taylor"
     assert st.linearize(PAPER, closure="non-gaussian").spring == "gaussian"
@@ -236,7 +238,41 @@ def test_closure_failures_say_so():
     assert errors and all("GasVolumeExhaustedError" in e or "gas volume" in e for e in errors)
 
 
+def test_fitted_names_the_same_closure_as_non_gaussian():
+    # "fitted" is the closure's lasting name; "non-gaussian" stays the same closure for now
+    assert is_fitted("fitted") and is_fitted("non-gaussian") and not is_fitted("gaussian")
+    road = st.ISO8608Road("D", speed=20.0)
+    a = st.linearize(PAPER, road, closure="fitted")
+    b = st.linearize(PAPER, road, closure="non-gaussian")
+    g = st.linearize(PAPER, road, closure="gaussian", spring="gaussian")
+    assert a.closure == "fitted" and b.closure == "non-gaussian"
+    assert a.rms == b.rms and a.mean_deflection == b.mean_deflection
+    assert a.rms["suspension_deflection"] > 1.03 * g.rms["suspension_deflection"]
+    grid = {"friction_force": [0.0, 400.0], "speed": [15.0, 25.0]}
+    ra = st.linearize_batch(grid, closure="fitted").columns
+    rb = st.linearize_batch(grid, closure="non-gaussian").columns
+    for name in RESPONSES:
+        np.testing.assert_array_equal(ra[name], rb[name])
+
+
+def test_fitted_refuses_a_real_strut_by_its_own_name():
+    s = st.HydropneumaticSuspension.paper(rebound_damping=3e5)
+    with pytest.raises(st.ParameterError, match="closure='fitted' is fitted to the paper's strut"):
+        st.linearize(s, closure="fitted")
+
+
 # --- the command line ----------------------------------------------------------------------------
+@pytest.mark.parametrize("closure", ["fitted", "non-gaussian"])
+def test_cli_fitted_closure_flag(capsys, closure):
+    assert main(["analyze", "--closure", closure, "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["inputs"]["closure"] == closure
+    ref = st.linearize(PAPER, closure="fitted")
+    assert out["rms"]["suspension_deflection"] == pytest.approx(
+        ref.rms["suspension_deflection"], rel=1e-12
+    )
+
+
 def test_cli_closure_flag(capsys):
     assert main(["analyze", "--closure", "non-gaussian", "--json"]) == 0
     out = json.loads(capsys.readouterr().out)

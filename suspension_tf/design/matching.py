@@ -68,7 +68,7 @@ def match(
         :func:`~suspension_tf.linearize` with this closure).
     quadrature_nodes : int, optional
         Gauss–Hermite nodes of the Gaussian spring.
-    closure : {"gaussian", "non-gaussian"}, optional
+    closure : {"gaussian", "fitted", "non-gaussian"}, optional
         The closure of the linearization that must hit the target. The Gaussian closure is
         inverted in closed form; for the non-Gaussian one that design is the start of Newton's
         method on (log R, log V0), each step a linearization with that closure.

@@ -3,8 +3,8 @@
 ``closure="gaussian"`` (the paper): the deflection velocity ż2 is taken Gaussian, so
 ``λ2 = sqrt(8/π) R σ`` and ``λ3 = sqrt(2/π) Ff/σ``.
 
-``closure="non-gaussian"``: the least-squares (equivalently, equal-dissipated-power)
-coefficients for the *actual* distribution of ż2,
+``closure="fitted"`` (also, for now, ``closure="non-gaussian"``): the least-squares
+(equivalently, equal-dissipated-power) coefficients for the *actual* distribution of ż2,
 
 * ``λ2 = c3 R σ`` with c3 = E|ż2|³/σ³, and ``λ3 = c1 Ff/σ`` with c1 = E|ż2|/σ;
 * a mean damper force ``R a_v σ² + Ff a_f`` (a_v = E[ż2|ż2|]/σ², a_f = E[sign ż2]): the
@@ -55,6 +55,7 @@ from .elements import Failure
 __all__ = [
     "CLOSURES",
     "FEATURES",
+    "FITTED_CLOSURES",
     "FORMS",
     "TARGETS",
     "ShapedCoulombFriction",
@@ -65,10 +66,16 @@ __all__ = [
     "design_matrix",
     "features",
     "features_of",
+    "is_fitted",
     "shape_factors",
 ]
 
-CLOSURES = ("gaussian", "non-gaussian")
+CLOSURES = ("gaussian", "non-gaussian", "fitted")
+FITTED_CLOSURES = ("non-gaussian", "fitted")
+"""The names of the semi-empirical closure of this module. ``"fitted"`` names it for what it is
+and will keep naming it; ``"non-gaussian"`` is, for now, the same closure, and is meant to become
+a closure derived from the moment equations (docs/theory.md, section 9) once one meets the
+accuracy bar on the test grid."""
 FEATURES = ("log_kappa", "friction_share", "spring_asymmetry")
 TARGETS = {
     "abs_cube": "velocity_abs_cube",
@@ -86,6 +93,17 @@ def check_closure(closure):
     if not isinstance(closure, str) or closure not in CLOSURES:
         raise ParameterError(f"closure must be one of {CLOSURES}, got {closure!r}")
     return closure
+
+
+def is_fitted(closure) -> bool:
+    """Whether ``closure`` names this module's fitted closure (after :func:`check_closure`).
+
+    Examples
+    --------
+    >>> is_fitted("fitted"), is_fitted("non-gaussian"), is_fitted("gaussian")
+    (True, True, False)
+    """
+    return check_closure(closure) in FITTED_CLOSURES
 
 
 def default_spring(spring, closure):

@@ -18,6 +18,7 @@ from ..linear.damped_tire import damped_tire_variances
 from ..linear.metrics import RMS_NAMES, lift_off_probability, response_rms, stroke_metrics
 from ..linear.quadrature import tabulated_rms
 from ..road.iso8608 import road_arrays
+from .closure import is_fitted
 from .domain import domain_features, outside_domain
 from .fixed_point import build_problem, solve
 from .tire import unilateral_tire
@@ -256,7 +257,7 @@ def _add_residual(rms, ok, shape, flat, lam, k, sigma_v, intensity, a, filtered)
     rms["relative_dynamic_load"][sel] *= ratio
 
 
-def _check_closure_strut(flat, table):
+def _check_closure_strut(flat, table, closure="fitted"):
     strut = "compression_damping" in flat and (
         np.any(flat["compression_damping"] != flat["rebound_damping"])
         or np.any(flat["bump_stop_stiffness"] > 0)
@@ -264,12 +265,12 @@ def _check_closure_strut(flat, table):
     )
     if table is not None or strut:
         raise ParameterError(
-            "closure='non-gaussian' is fitted to the paper's strut (one orifice coefficient, "
+            f"closure={closure!r} is fitted to the paper's strut (one orifice coefficient, "
             "Coulomb friction, no table, no bump stops); use closure='gaussian' for this strut"
         )
     if "tire_damping" in flat and np.any(flat["tire_damping"] > 0.0):
         raise ParameterError(
-            "closure='non-gaussian' is for the paper's undamped tire; with tire_damping > 0 "
+            f"closure={closure!r} is for the paper's undamped tire; with tire_damping > 0 "
             "use closure='gaussian'"
         )
 
@@ -277,8 +278,8 @@ def _check_closure_strut(flat, table):
 def _evaluate(flat, classes, spring, model, convention, cutoff, tol, max_iter, nodes, history,
               closure="gaussian", table=None, spectrum=None):  # fmt: skip
     intensity, a = road_arrays(flat, model, convention, cutoff)
-    if closure == "non-gaussian":
-        _check_closure_strut(flat, table)
+    if is_fitted(closure):
+        _check_closure_strut(flat, table, closure)
     undamped = _undamped(flat, table)
     if undamped is not None:  # solved with a stand-in orifice, then marked failed
         flat = dict(flat)
@@ -288,7 +289,7 @@ def _evaluate(flat, classes, spring, model, convention, cutoff, tol, max_iter, n
     problem = build_problem(flat, intensity, a, spring, nodes, table=table, spectrum=spectrum)
     sol = solve(problem, tol=tol, max_iter=max_iter, history=history)
     shape = outside = None
-    if closure == "non-gaussian":
+    if is_fitted(closure):
         sol, shape, outside = _closure_solve(flat, problem, sol, tol, max_iter, history)
     ok = sol.converged.copy()
     strut = "compression_damping" in flat

@@ -262,7 +262,7 @@ def linearize(
     spring : {"taylor", "gaussian"}, optional
         Two-term Taylor gas spring (the paper) or the full gas law linearized in the Gaussian
         sense. Default: ``"taylor"`` for ``closure="gaussian"`` (the paper's method),
-        ``"gaussian"`` (the gas law) for ``closure="non-gaussian"``.
+        ``"gaussian"`` (the gas law) for ``closure="fitted"`` or ``"non-gaussian"``.
     tol : float, optional
         Relative tolerance on λ and k (the returned point satisfies its equations to it).
     max_iter : int, optional
@@ -273,11 +273,13 @@ def linearize(
         Available stroke from the static position in both directions, m: adds the bump-stop
         contact rate (per km) and the stroke-exceedance probability. Must exceed the
         magnitude of the mean deflection.
-    closure : {"gaussian", "non-gaussian"}, optional
+    closure : {"gaussian", "fitted", "non-gaussian"}, optional
         ``"gaussian"``: the paper's method (the deflection velocity taken Gaussian).
-        ``"non-gaussian"``: coefficients for the velocity's actual, flatter distribution, a
+        ``"fitted"``: coefficients for the velocity's actual, flatter distribution, a
         mean damper force, and the damper force's residual in the body acceleration
         (:mod:`suspension_tf.closure`; semi-empirical, see docs/validation.md).
+        ``"non-gaussian"``: for now the same closure as ``"fitted"``; the name is kept for a
+        closure derived from the moment equations (docs/theory.md, section 9).
 
     Returns
     -------

@@ -362,7 +362,7 @@ by more than 3 standard errors."""
 
 def monte_carlo_warnings(relative_error, rms, rms_stderr, closure="gaussian"):
     """``prediction-disagrees`` warnings of a Monte Carlo result (empty if all agree)."""
-    accuracy = DOCUMENTED_ACCURACY[closure]
+    accuracy = DOCUMENTED_ACCURACY["non-gaussian" if closure == "fitted" else closure]
     out = []
     for name, err in relative_error.items():
         se = rms_stderr[name] / rms[name]

@@ -634,7 +634,7 @@ def simulate(
     stroke : float, optional
         Available stroke S from the static position, m: count stop contacts and the time
         beyond ±S (``events``), beside the linearization's Rice prediction.
-    closure : {"gaussian", "non-gaussian"}, optional
+    closure : {"gaussian", "fitted", "non-gaussian"}, optional
         Closure of the linearization reported beside the Monte Carlo values.
     max_steps : float, optional
         Largest number of trajectory-steps (runs × steps per run, transient included) that
