@@ -188,3 +188,66 @@ def test_no_confined_solution_raises_its_own_error():
     with pytest.raises(ConvergenceError):
         maximum_entropy_closure(np.array([[-1.0]]), np.array([[1.0]]), lambda x: x**3,
                                 np.array([[1.0]]), order=4)  # fmt: skip
+
+
+# --- mixed quadrature: a grid for the nonlinear states, Gauss–Hermite for the others ----------
+def _quarter_car_linear(k=2.0e5, c=8.0e3, kt=7.8e5, m1=650.0, m2=3250.0, pole=0.5):
+    """A linear quarter car with its road filter, states (z2, ż2, zt, żs, zr); its strut force
+    k z2 + c ż2 enters as the force f (so that the closure has a force law to integrate)."""
+    a = np.zeros((5, 5))
+    a[0, 1], a[1, 2], a[2, 1], a[2, 3], a[2, 4], a[4, 4] = 1.0, kt / m1, -1.0, -1.0, -pole, -pole
+    b = np.zeros((5, 1))
+    b[1, 0], b[3, 0] = -(1.0 / m1 + 1.0 / m2), 1.0 / m2
+    g = np.zeros((5, 1))
+    g[2, 0] = g[4, 0] = 0.05
+    return a, b, (lambda x: k * x[:, :1] + c * x[:, 1:2]), g, np.array([[k, c, 0.0, 0.0, 0.0]])
+
+
+def test_mixed_quadrature_closes_a_linear_five_state_car_to_lyapunov():
+    a, b, f, g, c = _quarter_car_linear()
+    p = scipy.linalg.solve_continuous_lyapunov(a + b @ c, -g @ g.T)
+    # a reference 30 % too wide with a shifted mean: Newton has to find the Gaussian itself (the
+    # moment equations of a linear system fix every moment of degree <= 4, so any solution on
+    # the nodes has the exact ones; with 4 or 5 Hermite nodes per state the lattice is too
+    # coarse for the family to reach them from this far)
+    scale = np.sqrt(np.diag(p))
+    ref = (0.2 * scale, 1.69 * p)
+    res = maximum_entropy_closure(a, b, f, g, order=4, grid_states=2, nodes=31, hermite_nodes=6,
+                                  reference=ref)  # fmt: skip
+    assert np.allclose(res.covariance, p, rtol=0, atol=1e-9 * np.abs(np.diag(p)).max())
+    assert np.allclose(res.mean, 0.0, atol=1e-9 * scale.max())
+    # (Hermite nodes integrate a Gaussian other than the reference only approximately, so the
+    # solution's exponent carries small higher terms that make the moments on the nodes exact:
+    # the moments are asserted, not the exponent)
+    assert res.moment_residual < 1e-10
+    np.testing.assert_allclose(res.force_regression[:, 0], c[0], rtol=1e-7, atol=1e-6)
+
+
+def test_duffing_beside_an_independent_filter_on_hermite_nodes():
+    """Duffing (x, v) on the grid and an Ornstein–Uhlenbeck state on Gauss–Hermite nodes: the
+    oscillator's variance stays the exact density's, the filter's stays g²/2a."""
+    c, k, eps, g = 0.4, 1.0, 1.0, 1.0
+    a = np.array([[0.0, 1.0, 0.0], [-k, -c, 0.0], [0.0, 0.0, -0.7]])
+    b = np.array([[0.0], [-k * eps], [0.0]])
+    gg = np.array([[0.0, 0.0], [g, 0.0], [0.0, 0.9]])
+    res = maximum_entropy_closure(a, b, lambda x: x[:, :1] ** 3, gg, order=4, grid_states=2,
+                                  nodes=81, hermite_nodes=6)  # fmt: skip
+    assert res.covariance[0, 0] == pytest.approx(_duffing_exact(c, k, eps, g), rel=1e-7)
+    assert res.covariance[2, 2] == pytest.approx(0.81 / 1.4, rel=1e-9)
+    assert abs(res.covariance[0, 2]) < 1e-9
+
+
+def test_exponents_and_grid_states_are_checked_by_name():
+    a, b, f, g, _ = _quarter_car_linear()
+    with pytest.raises(ParameterError, match="1 to 3 states, got 5"):
+        maximum_entropy_closure(a, b, f, g)
+    with pytest.raises(ParameterError, match="grid_states must be an integer from 1 to 3"):
+        maximum_entropy_closure(a, b, f, g, grid_states=4)
+    with pytest.raises(ParameterError, match="hermite_nodes must be an integer from 2 to 12"):
+        maximum_entropy_closure(a, b, f, g, grid_states=2, hermite_nodes=1)
+    with pytest.raises(ParameterError, match="quadrature points"):
+        maximum_entropy_closure(a, b, f, g, grid_states=3, nodes=201, hermite_nodes=12)
+    with pytest.raises(ParameterError, match="every monomial of degree <= 2"):
+        maximum_entropy_closure(a, b, f, g, grid_states=2, nodes=21, exponents=[(1, 0, 0, 0, 0)])
+    with pytest.raises(ParameterError, match="exponents must be monomials"):
+        maximum_entropy_closure(a, b, f, g, grid_states=2, nodes=21, exponents=[(5, 0, 0, 0, 0)])
