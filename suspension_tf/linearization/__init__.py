@@ -2,13 +2,15 @@
 
 One engine (:mod:`.evaluation` over :mod:`.fixed_point`) serves the scalar :func:`linearize`
 and :func:`linearize_batch`: a scalar call is a batch of one, bit for bit.
-:func:`maximum_entropy_closure` is the derived moment closure of docs/theory.md, section 9,
-for small systems (not yet what the car's ``closure="non-gaussian"`` runs).
+:func:`maximum_entropy_closure` is the derived moment closure of docs/theory.md, section 9;
+:func:`derived_closure` applies it to the whole state of the nonlinear quarter car (not yet what
+``closure="non-gaussian"`` runs: see docs/derived-closure.md for where it stands).
 """
 
 from .batch import BatchResult, linearize_batch, sweep
 from .moment_closure import MomentClosureResult, maximum_entropy_closure
 from .quarter_car import SPRINGS, LinearizationResult, linearize
+from .quarter_car_closure import DerivedClosureResult, derived_closure
 from .validity import DOCUMENTED_ACCURACY, THRESHOLDS, ValidityWarning
 
 __all__ = [
@@ -16,9 +18,11 @@ __all__ = [
     "SPRINGS",
     "THRESHOLDS",
     "BatchResult",
+    "DerivedClosureResult",
     "LinearizationResult",
     "MomentClosureResult",
     "ValidityWarning",
+    "derived_closure",
     "linearize",
     "linearize_batch",
     "maximum_entropy_closure",

@@ -1,0 +1,298 @@
+"""The quarter car closed by maximum entropy over its whole state: a closure derived, not fitted.
+
+The nonlinear quarter car on an ISO 8608 road is the Itô diffusion (states in this order)
+
+    x = (z2, ż2, zt, żs, zr)      z2 = zu − zs, zt = zr − zu the tire deflection, zr the road
+    ż2 = (kt zt + f_t(zt) − F(z2, ż2)) / m1 − F(z2, ż2) / m2
+    żt = −a zr − żs − ż2 + σ ξ,   z̈s = F(z2, ż2) / m2,   żr = −a zr + σ ξ
+
+with F the whole strut force beyond the static load (gas law, stops, orifice, table,
+friction), f_t the unilateral tire's clip max(kt zt, −(m1 + m2) g) − kt zt (zero for the
+bilateral tire), a = 2π n0 v and σ² the road's velocity intensity (on the white road model the
+road state drops out, a = 0).
+:func:`~suspension_tf.linearization.moment_closure.maximum_entropy_closure` closes it with
+the density ∝ exp(−Σ λ_α x^α) over every monomial of degree ≤ 4 in all five states, its λ set
+by the moment equations E[𝓛 x^α] = 0 of the same monomials: nothing fitted (docs/theory.md,
+section 9). The strut's states go on a trapezoid grid, the others by Gauss–Hermite quadrature
+(and the tire deflection on the grid too when the tire can lift off).
+
+The outputs are the density's own: the RMS of z2, ż2 and zt, the body acceleration from the
+exact identity m2 z̈s = F (its variance E[F²] − E[F]², not a linear part plus a residual), the
+transmitted tire force and the time off the road. The Wk-weighted body acceleration needs a
+spectrum, which a stationary density does not give: it is the equivalent linear car's (the
+force regressed on every state, A + B Cᵀ, whose Lyapunov covariance is the density's), with
+the residual force's variance spread like the linear part's (docs/theory.md, section 9).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.linalg
+
+from ..errors import ConvergenceError, ParameterError
+from ..linear.weighting import weighting_matrices
+from ..road.iso8608 import ISO8608Road
+from .moment_closure import MomentClosureResult, maximum_entropy_closure
+
+__all__ = ["DerivedClosureResult", "derived_closure"]
+
+EDGE_TOLERANCE = 1e-3
+"""Largest density at the grid's edge (7 reference standard deviations), relative to the peak,
+that the car's closure accepts: its solutions can have heavier tails than a Gaussian in the
+grid's directions, and their moments do not move when the grid is widened."""
+
+STATES = ("suspension_deflection", "suspension_velocity", "tire_deflection",
+          "sprung_velocity", "road_displacement")  # fmt: skip
+
+
+@dataclass(frozen=True)
+class DerivedClosureResult:
+    """Stationary statistics of the nonlinear quarter car by the derived closure.
+
+    Attributes
+    ----------
+    rms : dict
+        ``body_acceleration`` (m/s²), ``suspension_deflection`` (m), ``suspension_velocity``
+        (m/s), ``tire_deflection`` (m), ``relative_dynamic_load`` (dimensionless) and
+        ``weighted_body_acceleration`` (m/s², ISO 2631-1 Wk): standard deviations about the
+        means.
+    mean_deflection : float
+        E[z2], m (positive in compression).
+    lift_off_fraction : float
+        Share of the time the tire force is zero (0 for the bilateral tire).
+    regression : ndarray (5,) or (4,)
+        The strut force's least-squares regression on the states (:data:`STATES`), N per unit.
+    family : str
+        The exponent's family that solved: ``"full"`` (every monomial of degree ≤ 4),
+        ``"hermite-2"`` (degree ≤ 2 in the Gauss–Hermite states: Gaussian given the grid's),
+        or ``"gaussian"`` (order 2).
+    moments : MomentClosureResult
+        The closure itself (its density, residual and iterations).
+    """
+
+    rms: dict
+    mean_deflection: float
+    lift_off_fraction: float
+    regression: np.ndarray
+    family: str
+    moments: MomentClosureResult
+
+
+def derived_closure(suspension, road, *, order: int = 4, nodes: int | None = None,
+                    hermite_nodes: int = 5, width: float = 7.0, tol: float = 1e-10,
+                    max_iter: int = 60, family: str = "auto") -> DerivedClosureResult:  # fmt: skip
+    """Close the nonlinear quarter car on an ISO 8608 road by maximum entropy over its state.
+
+    Parameters
+    ----------
+    suspension : HydropneumaticSuspension
+        Any strut (gas law, asymmetric orifice, damper table, friction, bump stops) and either
+        ``tire_contact``; ``tire_damping`` must be 0.
+    road : ISO8608Road
+        The road, filtered or white model (one-sided ISO 8608 displacement PSD).
+    order : int, optional
+        Degree of the density's exponent, 2 (Gaussian closure, gas law) or 4.
+    nodes : int, optional
+        Trapezoid nodes per grid state.
+    hermite_nodes : int, optional
+        Gauss–Hermite nodes per other state.
+    width : float, optional
+        Half-width of the grid in standard deviations of the Gaussian closure.
+    tol, max_iter : float, int, optional
+        Newton's tolerance on the moment residual and its iteration limit.
+
+    Returns
+    -------
+    DerivedClosureResult
+
+    Raises
+    ------
+    ParameterError
+        A damped tire, or a road without a rational spectrum.
+    GasVolumeExhaustedError
+        The Gaussian linearization (the closure's reference) finds the gas volume exhausted.
+    ConvergenceError
+        The moment equations have no confined solution of this order, or Newton stalled (with
+        the wheel off the road, the message says how often: the order-4 closure has not been
+        found to converge there; ``order=2`` gives the Gaussian closure).
+
+    Examples
+    --------
+    >>> import suspension_tf as st
+    >>> r = derived_closure(st.HydropneumaticSuspension.paper(), st.ISO8608Road("C", speed=20.0))
+    >>> round(r.rms["suspension_deflection"] * 1e3, 1)  # mm; Monte Carlo: 8.5 ± 0.01
+    8.5
+    """
+    s = suspension
+    if getattr(s, "tire_damping", 0.0) > 0.0:
+        raise ParameterError(
+            f"tire_damping = {s.tire_damping:g} N*s/m: the derived closure is for an undamped "
+            "tire (0); use closure='gaussian' for a damped one"
+        )
+    if not isinstance(road, ISO8608Road):
+        raise ParameterError(
+            f"the derived closure needs an ISO8608Road (a rational spectrum), got "
+            f"{type(road).__name__}"
+        )
+    unilateral = s.tire_contact == "unilateral"
+    system = _system(s, road, unilateral)
+    a, b, force, g = system
+    k = 3 if unilateral else 2
+    nodes = (27 if unilateral else 41) if nodes is None else nodes
+    gauss = maximum_entropy_closure(a, b, force, g, order=2, nodes=nodes, width=width, tol=tol,
+                                    max_iter=max_iter, grid_states=k, hermite_nodes=hermite_nodes,
+                                    reference=_reference(s, road, a, b, g))  # fmt: skip
+    res, used = gauss, "gaussian"
+    tried = ("full", "hermite-2") if family == "auto" else (family,)
+    for j, fam in enumerate(tried if order > 2 else ()):
+        try:
+            res = maximum_entropy_closure(a, b, force, g, order=order, nodes=nodes, width=width,
+                                          tol=tol, max_iter=max_iter, grid_states=k,
+                                          hermite_nodes=hermite_nodes,
+                                          reference=_exact_identities(gauss),
+                                          exponents=_family(fam, a.shape[0], k, order),
+                                          edge_tolerance=EDGE_TOLERANCE)  # fmt: skip
+        except ConvergenceError as err:
+            if j < len(tried) - 1:
+                continue
+            if unilateral and _lift_off(s, gauss) > 1e-6:
+                raise ConvergenceError(
+                    f"{err} - with the wheel off the road ({_lift_off(s, gauss):.2g} of the time "
+                    "by the Gaussian closure) the order-4 closure has not been found to converge "
+                    "(docs/theory.md, section 9); order=2 gives the Gaussian closure"
+                ) from None
+            raise
+        used = fam
+        break
+    return _outputs(s, road, system, res, unilateral, used)
+
+
+def _exact_identities(gauss):
+    """The Gaussian closure's mean and covariance with E[ż2] = 0 and E[z2 ż2] = 0 made exact
+    (both hold in any stationary state): the grid then has a line of nodes on ż2 = 0 exactly,
+    where the friction's sign(ż2) jumps and takes its midpoint 0, so that the trapezoid rule
+    stays second-order across the jump instead of adding a line of ±Ff to E[F] by the last
+    bit of a 1e-13 mean."""
+    mean, cov = gauss.mean.copy(), gauss.covariance.copy()
+    mean[1] = 0.0
+    cov[0, 1] = cov[1, 0] = 0.0
+    return mean, cov
+
+
+def _lift_off(s, res):
+    """Share of the closed density's mass where the tire would pull (kt zt < −(m1 + m2) g)."""
+    weight = (s.unsprung_mass + s.sprung_mass) * s.gravity
+    return float(res.expect(lambda x: (s.tire_stiffness * x[:, 2] < -weight).astype(float)))
+
+
+def _family(family, d, k, order):
+    from .moment_closure import monomials
+
+    if family == "full":
+        return None
+    if family == "hermite-2":  # degree ≤ 2 in the Hermite states: Gaussian given the grid's
+        return [al for al in monomials(d, order) if sum(al[k:]) <= 2]
+    raise ParameterError(f"family must be one of ('auto', 'full', 'hermite-2'), got {family!r}")
+
+
+def _reference(s, road, a, b, g):
+    """The Gaussian that standardizes the first grid: the paper's statistical linearization
+    (gas law), k z2 + λ ż2 about its mean deflection, as a linear car's Lyapunov solution."""
+    from .quarter_car import linearize
+
+    lin = linearize(s, road, spring="gaussian")
+    c = np.zeros(a.shape[0])
+    c[0], c[1] = lin.equivalent_stiffness, lin.equivalent_damping
+    a_eq = a + np.outer(b[:, 0], c)
+    p = scipy.linalg.solve_continuous_lyapunov(a_eq, -g @ g.T)
+    mean = np.zeros(a.shape[0])
+    mean[0] = lin.mean_deflection
+    return mean, 0.5 * (p + p.T)
+
+
+def _system(s, road, unilateral):
+    """(A, B, force, G) of the quarter car in the states of :data:`STATES`."""
+    m1, m2, kt = s.unsprung_mass, s.sprung_mass, s.tire_stiffness
+    weight = (m1 + m2) * s.gravity
+    static = m2 * s.gravity
+    sigma = math.sqrt(road.velocity_intensity)
+    filtered = road.model == "filtered"
+    pole = road.cutoff_angular_frequency if filtered else 0.0
+    n = 5 if filtered else 4
+    a = np.zeros((n, n))
+    a[0, 1] = 1.0
+    a[1, 2] = kt / m1
+    a[2, 1] = a[2, 3] = -1.0
+    if filtered:
+        a[2, 4] = -pole
+        a[4, 4] = -pole
+    b = np.zeros((n, 2))
+    b[1, 0], b[3, 0] = -(1.0 / m1 + 1.0 / m2), 1.0 / m2
+    b[1, 1] = 1.0 / m1
+    cap = 0.999 * s.gas_limit_deflection
+    g = np.zeros((n, 1))
+    g[2, 0] = sigma
+    if filtered:
+        g[4, 0] = sigma
+
+    def force(x):
+        # nodes beyond the gas limit (weightless where the density lives inside it; the
+        # Gaussian linearization of the reference already refuses an exhausted volume) take
+        # the force at 99.9 % of V0/A: large and finite, so that weight × drift stays zero
+        strut = s.strut.force(np.minimum(x[:, 0], cap), x[:, 1], static)
+        tire = kt * x[:, 2]
+        clip = np.maximum(tire, -weight) - tire if unilateral else np.zeros_like(tire)
+        return np.column_stack([strut, clip])
+
+    return a, b, force, g
+
+
+def _outputs(s, road, system, res, unilateral, family):
+    m1, m2, kt = s.unsprung_mass, s.sprung_mass, s.tire_stiffness
+    weight = (m1 + m2) * s.gravity
+    a, b, _, g = system
+    cov, fm = res.covariance, res.force_mean
+    force_var = res.force_second_moment[0, 0] - fm[0] ** 2
+    if unilateral:
+
+        def transmitted(x):
+            return np.maximum(kt * x[:, 2], -weight)
+
+        tm = float(res.expect(transmitted))
+        load_var = float(res.expect(lambda x: (transmitted(x) - tm) ** 2))
+        lift = _lift_off(s, res)
+    else:
+        load_var, lift = kt**2 * cov[2, 2], 0.0
+    c = res.force_regression  # (n, 2): the strut's and the clip's regressions
+    a_eq = a + b @ c.T
+    weighted = _weighted_acceleration(a_eq, g, c[:, 0] / m2, force_var / m2**2, cov)
+    rms = {
+        "body_acceleration": math.sqrt(force_var) / m2,
+        "suspension_deflection": math.sqrt(cov[0, 0]),
+        "suspension_velocity": math.sqrt(cov[1, 1]),
+        "tire_deflection": math.sqrt(cov[2, 2]),
+        "relative_dynamic_load": math.sqrt(load_var) / weight,
+        "weighted_body_acceleration": weighted,
+    }
+    if not all(np.isfinite(v) for v in rms.values()):
+        raise ConvergenceError("the derived closure's moments are not finite")
+    return DerivedClosureResult(rms=rms, mean_deflection=float(res.mean[0]),
+                                lift_off_fraction=lift, regression=c[:, 0].copy(),
+                                family=family, moments=res)  # fmt: skip
+
+
+def _weighted_acceleration(a_eq, g, out, acc_var, cov):
+    """Wk-weighted RMS of the body acceleration: the equivalent linear car's weighted variance,
+    scaled by the ratio of the exact acceleration variance to the linear part's."""
+    aw, bw, cw, dw = weighting_matrices("k")
+    n, m = a_eq.shape[0], aw.shape[0]
+    big = np.block([[a_eq, np.zeros((n, m))], [bw @ out[None, :], aw]])
+    gg = np.vstack([g, np.zeros((m, g.shape[1]))])
+    p = scipy.linalg.solve_continuous_lyapunov(big, -gg @ gg.T)
+    row = np.hstack([dw[0, 0] * out, cw[0]])
+    weighted_lin = row @ p @ row
+    linear = out @ cov @ out
+    return math.sqrt(weighted_lin * acc_var / linear)

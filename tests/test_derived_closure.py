@@ -1,0 +1,105 @@
+"""linearization.derived_closure: the quarter car closed by maximum entropy over its state.
+
+References are independent of the closure: the Monte Carlo of the nonlinear model stored in
+docs/validation_grid.json (128 runs of the exact gas law per design, made by
+docs/make_validation_grid.py), and the paper's Gaussian statistical linearization, which the
+closure of order 2 must reproduce (the moment equations of degree 2 are its Eq. 24 with the
+Gaussian expectations of the forces).
+"""
+
+import dataclasses
+import json
+import pathlib
+
+import numpy as np
+import pytest
+
+import suspension_tf as st
+from suspension_tf.linearization.quarter_car_closure import derived_closure
+from suspension_tf.road import synthetic_profile
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+GRID = json.loads((ROOT / "docs" / "validation_grid.json").read_text(encoding="utf-8"))
+RMS = ("body_acceleration", "suspension_deflection", "suspension_velocity", "tire_deflection",
+       "relative_dynamic_load")  # fmt: skip
+
+
+def _design(i):
+    d = GRID["designs"][i]
+    inp = d["inputs"]
+    s = st.HydropneumaticSuspension.paper(
+        **{k: v for k, v in inp.items() if k not in ("road_class", "speed")}
+    )
+    return s, st.ISO8608Road(inp["road_class"], speed=inp["speed"]), d
+
+
+@pytest.mark.parametrize("index", [0, 4])  # the paper's truck; Ff = 861 N on a 1.46 L strut
+def test_every_rms_within_two_percent_of_monte_carlo(index):
+    s, road, mc = _design(index)
+    res = derived_closure(s, road)
+    gauss = st.linearize(s, road, spring="gaussian")
+    for name in RMS:
+        err = res.rms[name] / mc["rms"][name] - 1.0
+        assert abs(err) < 0.02, (name, err)
+    # where the paper's closure misses the deflection and its velocity by 3-6 %, this one
+    # is at least three times closer
+    for name in ("suspension_deflection", "suspension_velocity"):
+        ours = abs(res.rms[name] / mc["rms"][name] - 1.0)
+        paper = abs(gauss.rms[name] / mc["rms"][name] - 1.0)
+        assert ours < paper / 3.0, (name, ours, paper)
+    mean_err = abs(res.mean_deflection / mc["mean_deflection"] - 1.0)
+    paper_mean = abs(gauss.mean_deflection / mc["mean_deflection"] - 1.0)
+    assert mean_err < paper_mean / 1.5
+    assert res.family == "full" and res.moments.moment_residual < 1e-10
+
+
+def test_order_two_is_the_papers_gaussian_linearization_with_the_gas_law():
+    """Equal up to the grid's quadrature, whose error falls as h⁴ (the orifice's |ż2| kink on
+    a line of nodes): doubling the nodes cuts it by more than 8."""
+    s, road = st.HydropneumaticSuspension.paper(), st.ISO8608Road("D", speed=15.0)
+    lin = st.linearize(s, road, spring="gaussian", quadrature_nodes=40)
+    errors = []
+    for nodes in (41, 81):
+        res = derived_closure(s, road, order=2, nodes=nodes)
+        errors.append(abs(res.rms["suspension_deflection"] / lin.rms["suspension_deflection"] - 1))
+    assert errors[1] < 5e-6 and errors[1] < errors[0] / 8.0
+    for name in ("suspension_velocity", "tire_deflection"):
+        assert res.rms[name] == pytest.approx(lin.rms[name], rel=5e-6), name
+    assert res.mean_deflection == pytest.approx(lin.mean_deflection, rel=5e-6)
+    # the regression on z2 and ż2 is the Gaussian equivalent stiffness and damping
+    assert res.regression[0] == pytest.approx(lin.equivalent_stiffness, rel=5e-6)
+    assert res.regression[1] == pytest.approx(lin.equivalent_damping, rel=5e-6)
+    assert np.allclose(res.regression[2:], 0.0, atol=1e-6 * lin.equivalent_stiffness)
+
+
+def test_order_two_with_a_unilateral_tire_is_the_gaussian_linearization_of_that_tire():
+    """Class D at 30 m/s, where the Gaussian puts the wheel off the road 0.43 % of the time: the
+    closure's clip max(kt zt, −W) on the grid against the closed-form equivalent tire of
+    linearization.tire (kt Φ(α) and its mean shift). The bilateral tire is 7e-4 to 2e-3 away,
+    so the clip is what is tested."""
+    s = dataclasses.replace(st.HydropneumaticSuspension.paper(), tire_contact="unilateral")
+    road = st.ISO8608Road("D", speed=30.0)
+    lin = st.linearize(s, road, spring="gaussian", quadrature_nodes=40)
+    both = st.linearize(dataclasses.replace(s, tire_contact="bilateral"), road,
+                        spring="gaussian", quadrature_nodes=40)  # fmt: skip
+    res = derived_closure(s, road, order=2, nodes=41)
+    for name in ("suspension_deflection", "suspension_velocity", "tire_deflection",
+                 "relative_dynamic_load"):  # fmt: skip
+        assert res.rms[name] == pytest.approx(lin.rms[name], rel=1e-4), name
+    assert max(abs(both.rms[n] / lin.rms[n] - 1.0) for n in RMS) > 5e-4
+    assert res.mean_deflection == pytest.approx(lin.mean_deflection, rel=2e-4)
+    # the time off the road is an indicator's mean: the trapezoid rule is first order across
+    # its jump, so only to 2 %
+    assert res.lift_off_fraction == pytest.approx(lin.lift_off_fraction, rel=0.02)
+    assert res.lift_off_fraction > 1e-3
+
+
+def test_bad_input_is_named():
+    s, road = st.HydropneumaticSuspension.paper(), st.ISO8608Road("C", speed=20.0)
+    with pytest.raises(st.ParameterError, match="tire_damping = 500"):
+        derived_closure(dataclasses.replace(s, tire_damping=500.0), road)
+    with pytest.raises(st.ParameterError, match="family must be one of"):
+        derived_closure(s, road, family="cubic")
+    measured = st.MeasuredRoad(synthetic_profile(256e-6, 500.0, seed=1), speed=20.0)
+    with pytest.raises(st.ParameterError, match="needs an ISO8608Road"):
+        derived_closure(s, measured)
