@@ -4,7 +4,7 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from suspension_tf import (
@@ -29,6 +29,9 @@ PAPER = HydropneumaticSuspension.paper()
     st.sampled_from(["taylor", "gaussian"]),
     st.floats(0.0, 300.0),
 )
+# found by hypothesis: on class D the Gauss-Hermite rule's smallest gas volume lies beyond the
+# one where the linear stiffness alone equals the target, and the bracket started below it
+@example(0.41015625, 0.33372277210102697, "D", 15.03125, "gaussian", 0.0)
 def test_matched_design_relinearizes_onto_its_target(xi, gamma, road_class, speed, spring, ff):
     road = ISO8608Road(road_class, speed=speed)
     base = HydropneumaticSuspension.paper(friction_force=ff)

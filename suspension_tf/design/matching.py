@@ -236,8 +236,13 @@ def _gas_volume(s, k, sigma, spring, nodes, gam):
             f"sigma = {sigma:.4g} m before its Gauss-Hermite rule leaves the gas volume "
             f"(V0 = {lo:.4g} m^3, V0/A = {lo / area:.4g} m)"
         )
-    hi = n * weight * area / k  # where k1 alone equals k: the gas law is stiffer, k(hi) > k
-    while spring_of(hi) > k:
+    # where k1 alone equals k (the gas law is stiffer there), but never below lo: on a rough
+    # road the rule's limit lo can lie beyond it, and the gas law has no value below lo
+    hi = max(n * weight * area / k, lo)
+    for _ in range(64):
+        k_hi = spring_of(hi)
+        if k_hi is not None and k_hi <= k:
+            break
         hi *= 2.0
     if not (math.isfinite(lo) and math.isfinite(hi) and lo < hi):
         raise UnreachableTargetError(
