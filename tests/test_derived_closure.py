@@ -100,6 +100,10 @@ def test_bad_input_is_named():
         derived_closure(dataclasses.replace(s, tire_damping=500.0), road)
     with pytest.raises(st.ParameterError, match="family must be one of"):
         derived_closure(s, road, family="cubic")
+    with pytest.raises(st.ParameterError, match="grid_states must be 3"):
+        derived_closure(dataclasses.replace(s, tire_contact="unilateral"), road, grid_states=2)
+    with pytest.raises(st.ParameterError, match="grid_states must be 2 or 3, got 4"):
+        derived_closure(s, road, grid_states=4)
     measured = st.MeasuredRoad(synthetic_profile(256e-6, 500.0, seed=1), speed=20.0)
     with pytest.raises(st.ParameterError, match="needs an ISO8608Road"):
         derived_closure(s, measured)

@@ -83,7 +83,8 @@ class DerivedClosureResult:
 
 def derived_closure(suspension, road, *, order: int = 4, nodes: int | None = None,
                     hermite_nodes: int = 5, width: float = 7.0, tol: float = 1e-10,
-                    max_iter: int = 60, family: str = "auto") -> DerivedClosureResult:  # fmt: skip
+                    max_iter: int = 60, family: str = "auto",
+                    grid_states: int | None = None) -> DerivedClosureResult:  # fmt: skip
     """Close the nonlinear quarter car on an ISO 8608 road by maximum entropy over its state.
 
     Parameters
@@ -99,6 +100,10 @@ def derived_closure(suspension, road, *, order: int = 4, nodes: int | None = Non
         Trapezoid nodes per grid state.
     hermite_nodes : int, optional
         Gauss–Hermite nodes per other state.
+    grid_states : {2, 3}, optional
+        States on the trapezoid grid: the deflection and its velocity (2, the bilateral tire's
+        default), and the tire deflection too (3, which the unilateral tire needs for its clip).
+        The grid sees the density's tails; the Gauss–Hermite nodes only near the middle.
     width : float, optional
         Half-width of the grid in standard deviations of the Gaussian closure.
     tol, max_iter : float, int, optional
@@ -123,8 +128,11 @@ def derived_closure(suspension, road, *, order: int = 4, nodes: int | None = Non
     --------
     >>> import suspension_tf as st
     >>> r = derived_closure(st.HydropneumaticSuspension.paper(), st.ISO8608Road("C", speed=20.0))
-    >>> round(r.rms["suspension_deflection"] * 1e3, 1)  # mm; Monte Carlo: 8.5 ± 0.01
-    8.5
+    >>> round(r.rms["suspension_deflection"] * 1e3, 2)  # mm; Monte Carlo 8.37 ± 0.01 (below)
+    8.46
+
+    The Monte Carlo is design 0 of docs/validation_grid.json (128 runs × 300 s); the paper's
+    Gaussian linearization gives 7.9 mm there.
     """
     s = suspension
     if getattr(s, "tire_damping", 0.0) > 0.0:
@@ -140,8 +148,11 @@ def derived_closure(suspension, road, *, order: int = 4, nodes: int | None = Non
     unilateral = s.tire_contact == "unilateral"
     system = _system(s, road, unilateral)
     a, b, force, g = system
-    k = 3 if unilateral else 2
-    nodes = (27 if unilateral else 41) if nodes is None else nodes
+    k = (3 if unilateral else 2) if grid_states is None else grid_states
+    if k not in (2, 3) or (unilateral and k != 3):
+        valid = "3 (the unilateral tire's clip needs zt on the grid)" if unilateral else "2 or 3"
+        raise ParameterError(f"grid_states must be {valid}, got {grid_states!r}")
+    nodes = (27 if k == 3 else 41) if nodes is None else nodes
     gauss = maximum_entropy_closure(a, b, force, g, order=2, nodes=nodes, width=width, tol=tol,
                                     max_iter=max_iter, grid_states=k, hermite_nodes=hermite_nodes,
                                     reference=_reference(s, road, a, b, g))  # fmt: skip
