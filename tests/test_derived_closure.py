@@ -13,6 +13,7 @@ import pathlib
 
 import numpy as np
 import pytest
+import scipy.special
 
 import suspension_tf as st
 from suspension_tf.linearization.quarter_car_closure import derived_closure
@@ -94,14 +95,30 @@ def test_order_two_with_a_unilateral_tire_is_the_gaussian_linearization_of_that_
     assert res.lift_off_fraction > 1e-3
 
 
+def test_a_unilateral_tire_that_never_lifts_is_closed_like_the_bilateral_one():
+    """Class B at 10 m/s: the Gaussian puts the wheel off the road far less than 1e-6 of the
+    time, so the tire deflection goes on Gauss–Hermite nodes as the bilateral tire's does (the
+    grid, with its 27³ nodes, stalls on most such designs) and the answer is the bilateral one;
+    the time off the road is the Gaussian closure's, in closed form."""
+    s, road = st.HydropneumaticSuspension.paper(), st.ISO8608Road("B", speed=10.0)
+    both = derived_closure(s, road)
+    one = derived_closure(dataclasses.replace(s, tire_contact="unilateral"), road)
+    for name in RMS:
+        assert one.rms[name] == pytest.approx(both.rms[name], rel=1e-12), name
+    weight = (s.sprung_mass + s.unsprung_mass) * s.gravity
+    lin = st.linearize(dataclasses.replace(s, tire_contact="unilateral"), road, spring="gaussian")
+    sd = lin.rms["tire_deflection"]
+    expected = scipy.special.ndtr(-weight / s.tire_stiffness / sd)
+    assert 0.0 < one.lift_off_fraction < 1e-6
+    assert one.lift_off_fraction == pytest.approx(expected, rel=1e-3)
+
+
 def test_bad_input_is_named():
     s, road = st.HydropneumaticSuspension.paper(), st.ISO8608Road("C", speed=20.0)
     with pytest.raises(st.ParameterError, match="tire_damping = 500"):
         derived_closure(dataclasses.replace(s, tire_damping=500.0), road)
     with pytest.raises(st.ParameterError, match="family must be one of"):
         derived_closure(s, road, family="cubic")
-    with pytest.raises(st.ParameterError, match="grid_states must be 3"):
-        derived_closure(dataclasses.replace(s, tire_contact="unilateral"), road, grid_states=2)
     with pytest.raises(st.ParameterError, match="grid_states must be 2 or 3, got 4"):
         derived_closure(s, road, grid_states=4)
     measured = st.MeasuredRoad(synthetic_profile(256e-6, 500.0, seed=1), speed=20.0)

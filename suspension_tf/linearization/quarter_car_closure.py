@@ -14,7 +14,7 @@ road state drops out, a = 0).
 the density ∝ exp(−Σ λ_α x^α) over every monomial of degree ≤ 4 in all five states, its λ set
 by the moment equations E[𝓛 x^α] = 0 of the same monomials: nothing fitted (docs/theory.md,
 section 9). The strut's states go on a trapezoid grid, the others by Gauss–Hermite quadrature
-(and the tire deflection on the grid too when the tire can lift off).
+(and the tire deflection on the grid too when the tire lifts off the road).
 
 The outputs are the density's own: the RMS of z2, ż2 and zt, the body acceleration from the
 exact identity m2 z̈s = F (its variance E[F²] − E[F]², not a linear part plus a residual), the
@@ -26,11 +26,13 @@ the residual force's variance spread like the linear part's (docs/theory.md, sec
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 
 import numpy as np
 import scipy.linalg
+import scipy.special
 
 from ..errors import ConvergenceError, ParameterError
 from ..linear.weighting import weighting_matrices
@@ -43,6 +45,11 @@ EDGE_TOLERANCE = 1e-3
 """Largest density at the grid's edge (7 reference standard deviations), relative to the peak,
 that the car's closure accepts: its solutions can have heavier tails than a Gaussian in the
 grid's directions, and their moments do not move when the grid is widened."""
+
+LIFT_OFF_NEGLIGIBLE = 1e-6
+"""Time off the road, by the reference Gaussian, below which a unilateral tire's deflection goes
+on Gauss–Hermite nodes like the bilateral tire's (its clip then moves the moments by about that
+much); above it, on the trapezoid grid."""
 
 STATES = ("suspension_deflection", "suspension_velocity", "tire_deflection",
           "sprung_velocity", "road_displacement")  # fmt: skip
@@ -62,7 +69,8 @@ class DerivedClosureResult:
     mean_deflection : float
         E[z2], m (positive in compression).
     lift_off_fraction : float
-        Share of the time the tire force is zero (0 for the bilateral tire).
+        Share of the time the tire force is zero (0 for the bilateral tire); with the tire
+        deflection on Gauss–Hermite nodes (``grid_states = 2``), the Gaussian closure's.
     regression : ndarray (5,) or (4,)
         The strut force's least-squares regression on the states (:data:`STATES`), N per unit.
     family : str
@@ -101,9 +109,11 @@ def derived_closure(suspension, road, *, order: int = 4, nodes: int | None = Non
     hermite_nodes : int, optional
         Gauss–Hermite nodes per other state.
     grid_states : {2, 3}, optional
-        States on the trapezoid grid: the deflection and its velocity (2, the bilateral tire's
-        default), and the tire deflection too (3, which the unilateral tire needs for its clip).
-        The grid sees the density's tails; the Gauss–Hermite nodes only near the middle.
+        States on the trapezoid grid: the deflection and its velocity (2), and the tire
+        deflection too (3). The grid sees the density's tails, the Gauss–Hermite nodes only
+        near the middle; a unilateral tire's clip acts only where the grid reaches. Default: 3
+        for a unilateral tire that the reference Gaussian lifts off the road for more than
+        :data:`LIFT_OFF_NEGLIGIBLE` of the time, else 2.
     width : float, optional
         Half-width of the grid in standard deviations of the Gaussian closure.
     tol, max_iter : float, int, optional
@@ -148,28 +158,24 @@ def derived_closure(suspension, road, *, order: int = 4, nodes: int | None = Non
     unilateral = s.tire_contact == "unilateral"
     system = _system(s, road, unilateral)
     a, b, force, g = system
-    k = (3 if unilateral else 2) if grid_states is None else grid_states
-    if k not in (2, 3) or (unilateral and k != 3):
-        valid = "3 (the unilateral tire's clip needs zt on the grid)" if unilateral else "2 or 3"
-        raise ParameterError(f"grid_states must be {valid}, got {grid_states!r}")
+    reference = _reference(s, road, a, b, g)
+    k = _grid_states(s, unilateral, grid_states, reference)
     nodes = (27 if k == 3 else 41) if nodes is None else nodes
-    gauss = maximum_entropy_closure(a, b, force, g, order=2, nodes=nodes, width=width, tol=tol,
-                                    max_iter=max_iter, grid_states=k, hermite_nodes=hermite_nodes,
-                                    reference=_reference(s, road, a, b, g))  # fmt: skip
+    kw = dict(nodes=nodes, width=width, tol=tol, max_iter=max_iter, grid_states=k,
+              hermite_nodes=hermite_nodes)  # fmt: skip
+    gauss = maximum_entropy_closure(a, b, force, g, order=2, reference=reference, **kw)
     res, used = gauss, "gaussian"
     tried = ("full", "hermite-2") if family == "auto" else (family,)
     for j, fam in enumerate(tried if order > 2 else ()):
         try:
-            res = maximum_entropy_closure(a, b, force, g, order=order, nodes=nodes, width=width,
-                                          tol=tol, max_iter=max_iter, grid_states=k,
-                                          hermite_nodes=hermite_nodes,
+            res = maximum_entropy_closure(a, b, force, g, order=order,
                                           reference=_exact_identities(gauss),
                                           exponents=_family(fam, a.shape[0], k, order),
-                                          edge_tolerance=EDGE_TOLERANCE)  # fmt: skip
+                                          edge_tolerance=EDGE_TOLERANCE, **kw)  # fmt: skip
         except ConvergenceError as err:
             if j < len(tried) - 1:
                 continue
-            if unilateral and _lift_off(s, gauss) > 1e-6:
+            if unilateral and _lift_off(s, gauss) > LIFT_OFF_NEGLIGIBLE:
                 raise ConvergenceError(
                     f"{err} - with the wheel off the road ({_lift_off(s, gauss):.2g} of the time "
                     "by the Gaussian closure) the order-4 closure has not been found to converge "
@@ -178,7 +184,30 @@ def derived_closure(suspension, road, *, order: int = 4, nodes: int | None = Non
             raise
         used = fam
         break
-    return _outputs(s, road, system, res, unilateral, used)
+    out = _outputs(s, road, system, res, unilateral, used)
+    if unilateral and k == 2:  # the clip is not on the grid: the Gaussian closure's share
+        out = dataclasses.replace(out, lift_off_fraction=_gaussian_lift_off(s, gauss))
+    return out
+
+
+def _grid_states(s, unilateral, grid_states, reference):
+    """2 or 3 grid states: 3 by default only where the reference Gaussian lifts the wheel off
+    the road for more than :data:`LIFT_OFF_NEGLIGIBLE` of the time (the clip then matters and
+    needs zt on the grid, whose tails it also sees)."""
+    if grid_states is None:
+        lifts = unilateral and _gaussian_lift_off(s, reference) > LIFT_OFF_NEGLIGIBLE
+        return 3 if lifts else 2
+    if grid_states not in (2, 3):
+        raise ParameterError(f"grid_states must be 2 or 3, got {grid_states!r}")
+    return grid_states
+
+
+def _gaussian_lift_off(s, gaussian):
+    """P(kt zt < −(m1 + m2) g) under a Gaussian (mean, covariance) or a closure's."""
+    mean, cov = (gaussian.mean, gaussian.covariance) if hasattr(gaussian, "mean") else gaussian
+    weight = (s.unsprung_mass + s.sprung_mass) * s.gravity
+    sd = math.sqrt(cov[2, 2])
+    return float(scipy.special.ndtr((-weight / s.tire_stiffness - mean[2]) / sd))
 
 
 def _exact_identities(gauss):
