@@ -1,0 +1,190 @@
+"""Regenerate docs/derived-closure.md: the quarter car's derived closure against Monte Carlo.
+
+Run:  python docs/make_derived_closure.py > docs/derived-closure.md     (about 40 minutes; or
+      sections in two processes: `development paper` and `test quadrature`, concatenated)
+
+:func:`suspension_tf.linearization.derived_closure` (order 4, its defaults) on every design of
+the three stored Monte Carlo sets: the development grid (docs/validation_grid.json, the paper's
+bilateral tire), the paper's truck with either tire on classes D–E (docs/tire_validation.json)
+and the test grid (docs/test_grid.json, every tire unilateral, drawn once and never used to
+choose anything). Each row gives the closure's error against Monte Carlo, and the worst RMS
+error of the paper's Gaussian linearization beside it; the cost is the closure's time over the
+Gaussian linearization's on the same design, in the same run.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import pathlib
+import sys
+import time
+import warnings
+
+import numpy as np
+
+import suspension_tf as st
+from suspension_tf.linearization import derived_closure
+
+DOCS = pathlib.Path(__file__).resolve().parent
+sys.path.insert(0, str(DOCS))
+from make_test_grid import road_of, suspension_of  # noqa: E402
+
+RMS = ("body_acceleration", "suspension_deflection", "suspension_velocity", "tire_deflection",
+       "relative_dynamic_load")  # fmt: skip
+PAPER = st.HydropneumaticSuspension.paper()
+SHORT = ("acc", "z2", "ż2", "tire", "load")
+
+
+def _load(name):
+    return json.loads((DOCS / name).read_text(encoding="utf-8"))
+
+
+def development():
+    for i, d in enumerate(_load("validation_grid.json")["designs"]):
+        if d.get("status", "ok") != "ok":
+            continue
+        inp = d["inputs"]
+        s = st.HydropneumaticSuspension.paper(
+            **{k: v for k, v in inp.items() if k not in ("road_class", "speed")}
+        )
+        road = st.ISO8608Road(inp["road_class"], speed=inp["speed"])
+        yield f"{i}: {inp['road_class']} {inp['speed']:g} m/s", s, road, d
+
+
+def paper_truck():
+    for d in _load("tire_validation.json")["designs"]:
+        s = dataclasses.replace(st.HydropneumaticSuspension.paper(), tire_contact=d["tire_contact"])
+        road = st.ISO8608Road(d["road_class"], speed=d["speed"])
+        mean = {"mean_deflection": d["mean"]["suspension_deflection"],
+                "mean_deflection_stderr": d["mean_stderr"]["suspension_deflection"]}  # fmt: skip
+        label = f"{d['road_class']} {d['speed']:g} m/s {d['tire_contact']}"
+        yield label, s, road, {**d, **mean}
+
+
+def test_grid():
+    for i, d in enumerate(_load("test_grid.json")["designs"]):
+        yield (
+            f"{i}: {d['kind']}, {d['road_class']} {d['speed']:.0f} m/s",
+            suspension_of(d),
+            road_of(d),
+            d,
+        )
+
+
+def _timed(fn):
+    t0 = time.perf_counter()
+    try:
+        return fn(), time.perf_counter() - t0
+    except st.SuspensionTFError as err:
+        return err, time.perf_counter() - t0
+
+
+def measure(label, s, road, mc):
+    """One row's numbers: the closure's errors (or its error message), the Gaussian's worst."""
+    gauss, t_gauss = _timed(lambda: st.linearize(s, road))
+    res, t_closure = _timed(lambda: derived_closure(s, road))
+    row = {
+        "label": label,
+        "lift_mc": mc.get("lift_off_fraction", 0.0),
+        "ratio": t_closure / t_gauss if not isinstance(gauss, Exception) else np.nan,
+    }
+    if not isinstance(gauss, Exception):
+        row["gauss_worst"] = max(abs(gauss.rms[n] / mc["rms"][n] - 1.0) for n in RMS)
+    if isinstance(res, Exception):
+        row["error"] = f"{type(res).__name__}: {str(res).split(' - ')[0][:90]}"
+        return row
+    row["errors"] = [res.rms[n] / mc["rms"][n] - 1.0 for n in RMS]
+    row["mean"] = res.mean_deflection / mc["mean_deflection"] - 1.0
+    row["mean_se"] = (res.mean_deflection - mc["mean_deflection"]) / mc["mean_deflection_stderr"]
+    row["family"], row["lift"] = res.family, res.lift_off_fraction
+    row["meets"] = max(abs(e) for e in row["errors"]) < 0.02 and (
+        abs(row["mean"]) < 0.05 or abs(row["mean_se"]) < 3.0
+    )
+    return row
+
+
+def _pct(x):
+    return f"{100.0 * x:+.2f}"
+
+
+def table(title, rows):
+    print(f"## {title}\n")
+    print("| design | family | " + " | ".join(f"{s} %" for s in SHORT) + " | mean % (SE) | "
+          "off road: closure / MC | Gaussian's worst RMS % | cost × Gaussian |")  # fmt: skip
+    print("|---" * 11 + "|")
+    for r in rows:
+        gauss = f"{100 * r['gauss_worst']:.1f}" if "gauss_worst" in r else "–"
+        cost = f"{r['ratio']:.0f}" if np.isfinite(r["ratio"]) else "–"
+        if "error" in r:
+            print(f"| {r['label']} | {r['error']} |" + " |" * 6 + f" {gauss} | {cost} |")
+            continue
+        errs = " | ".join(_pct(e) for e in r["errors"])
+        print(f"| {r['label']} | {r['family']} | {errs} | {_pct(r['mean'])} ({r['mean_se']:+.1f}) "
+              f"| {r['lift']:.2g} / {r['lift_mc']:.2g} | {gauss} | {cost} |")  # fmt: skip
+    solved = [r for r in rows if "error" not in r]
+    meets = sum(r["meets"] for r in solved)
+    ratios = [r["ratio"] for r in rows if np.isfinite(r["ratio"])]
+    print(f"\n{len(solved)} of {len(rows)} designs solved; {meets} of {len(rows)} meet the bar (every "
+          "RMS within 2 %, the mean within 5 % or 3 standard errors); median cost "
+          f"{np.median(ratios):.0f} × the Gaussian linearization.\n")  # fmt: skip
+
+
+def quadrature():
+    """The paper's truck, bilateral tire, with its quadrature varied: more Gauss–Hermite nodes,
+    and the tire deflection on the trapezoid grid (which sees the tails)."""
+    print("## The quadrature varied (the paper's truck, bilateral tire)\n")
+    print("Errors against Monte Carlo (the tables above); `grid_states = 3` puts the tire "
+          "deflection on the trapezoid grid (27 nodes per state) instead of Gauss–Hermite "
+          "nodes.\n")  # fmt: skip
+    print("| road | quadrature | family | " + " | ".join(f"{s} %" for s in SHORT) + " |")
+    print("|---" * 8 + "|")
+    mc = {(d["road_class"], d["speed"]): d for d in _load("tire_validation.json")["designs"]
+          if d["tire_contact"] == "bilateral"}  # fmt: skip
+    for road_class, speed in (("D", 10.0), ("D", 20.0)):
+        road = st.ISO8608Road(road_class, speed=speed)
+        ref = mc[(road_class, speed)]
+        for label, kw in (("2 grid + 5 Hermite", {}), ("2 grid + 7 Hermite", {"hermite_nodes": 7}),
+                          ("3 grid + 5 Hermite", {"grid_states": 3})):  # fmt: skip
+            res, _ = _timed(lambda kw=kw, road=road: derived_closure(PAPER, road, **kw))
+            if isinstance(res, Exception):
+                msg = f"{type(res).__name__}: {str(res)[:80]}"
+                print(f"| {road_class} {speed:g} m/s | {label} | {msg} |" + " |" * 5)
+                continue
+            errs = " | ".join(_pct(res.rms[n] / ref["rms"][n] - 1.0) for n in RMS)
+            print(f"| {road_class} {speed:g} m/s | {label} | {res.family} | {errs} |")
+    print()
+
+
+SECTIONS = ("development", "paper", "test", "quadrature")
+
+
+def main(sections):
+    """Print the named sections (default all, in order; the header with the first)."""
+    warnings.simplefilter("ignore", st.SuspensionTFWarning)
+    if sections[0] == SECTIONS[0]:
+        print("# The derived closure of the quarter car against Monte Carlo\n")
+        print("Made by `python docs/make_derived_closure.py` (run by hand: it takes long; "
+              "sections by name, e.g. `... development paper` then `... test quadrature`, "
+              "concatenated). `derived_closure` with its defaults (order 4, 41 × 41 trapezoid "
+              "nodes on the deflection and its velocity, 5 Gauss–Hermite nodes on each other "
+              "state; 27³ × 5² for a unilateral tire that the Gaussian lifts off the road more "
+              "than 1e-6 of the time); errors are closure / Monte Carlo − 1. The method is in "
+              "docs/theory.md, section 9.\n")  # fmt: skip
+    tables = {"development": ("Development grid (the paper's bilateral tire)", development),
+              "paper": ("The paper's truck, either tire", paper_truck),
+              "test": ("Test grid (unilateral tires; never used to choose)", test_grid)}  # fmt: skip
+    for name in sections:
+        if name == "quadrature":
+            quadrature()
+        else:
+            title, designs = tables[name]
+            table(title, [measure(*d) for d in designs()])
+
+
+if __name__ == "__main__":
+    chosen = sys.argv[1:] or list(SECTIONS)
+    unknown = [s for s in chosen if s not in SECTIONS]
+    if unknown:
+        sys.exit(f"sections must be among {SECTIONS}, got {unknown}")
+    main(chosen)
