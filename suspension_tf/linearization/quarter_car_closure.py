@@ -37,7 +37,7 @@ import scipy.special
 from ..errors import ConvergenceError, ParameterError
 from ..linear.weighting import weighting_matrices
 from ..road.iso8608 import ISO8608Road
-from .moment_closure import MomentClosureResult, maximum_entropy_closure
+from .moment_closure import MomentClosureResult, maximum_entropy_closure, monomials
 
 __all__ = ["DerivedClosureResult", "derived_closure"]
 
@@ -45,6 +45,9 @@ EDGE_TOLERANCE = 1e-3
 """Largest density at the grid's edge (7 reference standard deviations), relative to the peak,
 that the car's closure accepts: its solutions can have heavier tails than a Gaussian in the
 grid's directions, and their moments do not move when the grid is widened."""
+
+FAMILIES = ("auto", "full", "hermite-2")
+"""The exponent families ``derived_closure`` accepts (``"auto"``: full, then hermite-2)."""
 
 LIFT_OFF_NEGLIGIBLE = 1e-6
 """Time off the road, by the reference Gaussian, below which a unilateral tire's deflection goes
@@ -145,16 +148,7 @@ def derived_closure(suspension, road, *, order: int = 4, nodes: int | None = Non
     Gaussian linearization gives 7.9 mm there.
     """
     s = suspension
-    if getattr(s, "tire_damping", 0.0) > 0.0:
-        raise ParameterError(
-            f"tire_damping = {s.tire_damping:g} N*s/m: the derived closure is for an undamped "
-            "tire (0); use closure='gaussian' for a damped one"
-        )
-    if not isinstance(road, ISO8608Road):
-        raise ParameterError(
-            f"the derived closure needs an ISO8608Road (a rational spectrum), got "
-            f"{type(road).__name__}"
-        )
+    _check_inputs(s, road, family)
     unilateral = s.tire_contact == "unilateral"
     system = _system(s, road, unilateral)
     a, b, force, g = system
@@ -175,9 +169,10 @@ def derived_closure(suspension, road, *, order: int = 4, nodes: int | None = Non
         except ConvergenceError as err:
             if j < len(tried) - 1:
                 continue
-            if unilateral and _lift_off(s, gauss) > LIFT_OFF_NEGLIGIBLE:
+            lift = _lift_off(s, gauss) if unilateral else 0.0
+            if lift > LIFT_OFF_NEGLIGIBLE:
                 raise ConvergenceError(
-                    f"{err} - with the wheel off the road ({_lift_off(s, gauss):.2g} of the time "
+                    f"{err} - with the wheel off the road ({lift:.2g} of the time "
                     "by the Gaussian closure) the order-4 closure has not been found to converge "
                     "(docs/theory.md, section 9); order=2 gives the Gaussian closure"
                 ) from None
@@ -188,6 +183,22 @@ def derived_closure(suspension, road, *, order: int = 4, nodes: int | None = Non
     if unilateral and k == 2:  # the clip is not on the grid: the Gaussian closure's share
         out = dataclasses.replace(out, lift_off_fraction=_gaussian_lift_off(s, gauss))
     return out
+
+
+def _check_inputs(s, road, family):
+    """A ParameterError that names the input the closure cannot take, before any work."""
+    if getattr(s, "tire_damping", 0.0) > 0.0:
+        raise ParameterError(
+            f"tire_damping = {s.tire_damping:g} N*s/m: the derived closure is for an undamped "
+            "tire (0); use closure='gaussian' for a damped one"
+        )
+    if not isinstance(road, ISO8608Road):
+        raise ParameterError(
+            f"the derived closure needs an ISO8608Road (a rational spectrum), got "
+            f"{type(road).__name__}"
+        )
+    if family not in FAMILIES:
+        raise ParameterError(f"family must be one of {FAMILIES}, got {family!r}")
 
 
 def _grid_states(s, unilateral, grid_states, reference):
@@ -229,13 +240,11 @@ def _lift_off(s, res):
 
 
 def _family(family, d, k, order):
-    from .moment_closure import monomials
-
     if family == "full":
         return None
     if family == "hermite-2":  # degree ≤ 2 in the Hermite states: Gaussian given the grid's
         return [al for al in monomials(d, order) if sum(al[k:]) <= 2]
-    raise ParameterError(f"family must be one of ('auto', 'full', 'hermite-2'), got {family!r}")
+    raise ParameterError(f"family must be one of {FAMILIES}, got {family!r}")
 
 
 def _reference(s, road, a, b, g):
