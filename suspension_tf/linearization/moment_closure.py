@@ -308,7 +308,7 @@ class _Grid:
     """The closure in standardized coordinates z (x = origin + S z, S lower triangular): the
     first ``k`` coordinates on a trapezoid tensor grid, the rest at Gauss–Hermite nodes."""
 
-    def __init__(self, a, b, force, g, alphas, origin, s, nodes, width, k, hermite):
+    def __init__(self, a, b, force, g, alphas, origin, s, nodes, width, k, hermite, basis=True):
         d = a.shape[0]
         axis = np.linspace(-width, width, nodes)
         gh, ghw = np.polynomial.hermite_e.hermegauss(hermite)
@@ -341,7 +341,8 @@ class _Grid:
         powers = np.ones((order + 1, len(z), d))
         for j in range(1, order + 1):
             powers[j] = powers[j - 1] * z
-        self.basis = np.column_stack([_power(powers, al) for al in self.alphas])  # z^α per node
+        if basis:  # z^α per node (the exponential family's; a Hermite series has its own)
+            self.basis = np.column_stack([_power(powers, al) for al in self.alphas])
         self.generator = np.vstack([_generator(powers, drift, diff, al) for al in self.alphas])
 
     def weights(self, lam):
