@@ -80,10 +80,14 @@ def main():
     print(f"  Gaussian closure, same spring:                {t_gl * 1e3:8.3f} ms")
     print(f"  ratio non-Gaussian/Gaussian (goal <= 10):     {t_ng / t_gl:8.1f}x")
     print(f"  ratio non-Gaussian/paper's Taylor method:     {t_ng / t_ours:8.1f}x")
-    # the derived closure over the car's whole state (order 4): the bar is 20x
-    t_dc = best(lambda: st.linearization.derived_closure(susp, road), 1)
-    print(f"derived_closure (order 4, whole state):        {t_dc * 1e3:8.1f} ms")
+    # the derived closures over the car's whole state: the bar is 20x
+    dc = st.linearization.derived_closure
+    t_dc = best(lambda: dc(susp, road), 1)
+    print(f"derived_closure (quasi-moment, order 8):       {t_dc * 1e3:8.1f} ms")
     print(f"  ratio derived/Gaussian closure (goal <= 20):  {t_dc / t_gl:8.0f}x")
+    t_me = best(lambda: dc(susp, road, method="maximum-entropy"), 1)
+    print(f"derived_closure (maximum entropy, order 4):    {t_me * 1e3:8.1f} ms")
+    print(f"  ratio derived/Gaussian closure (goal <= 20):  {t_me / t_gl:8.0f}x")
 
     car = ours.car
     r1, r2 = st.rms_lyapunov(car, road), rms_with_control(car, road)

@@ -1,4 +1,5 @@
-"""linearization.derived_closure: the quarter car closed by maximum entropy over its state.
+"""linearization.derived_closure: the quarter car closed over its whole state, by the
+quasi-moment-neglect series (the default) or by maximum entropy.
 
 References are independent of the closure: the Monte Carlo of the nonlinear model stored in
 docs/validation_grid.json (128 runs of the exact gas law per design, made by
@@ -34,10 +35,11 @@ def _design(i):
     return s, st.ISO8608Road(inp["road_class"], speed=inp["speed"]), d
 
 
+@pytest.mark.parametrize("method", ["quasi-moment", "maximum-entropy"])
 @pytest.mark.parametrize("index", [0, 4])  # the paper's truck; Ff = 861 N on a 1.46 L strut
-def test_every_rms_within_two_percent_of_monte_carlo(index):
+def test_every_rms_within_two_percent_of_monte_carlo(index, method):
     s, road, mc = _design(index)
-    res = derived_closure(s, road)
+    res = derived_closure(s, road, method=method)
     gauss = st.linearize(s, road, spring="gaussian")
     for name in RMS:
         err = res.rms[name] / mc["rms"][name] - 1.0
@@ -51,17 +53,48 @@ def test_every_rms_within_two_percent_of_monte_carlo(index):
     mean_err = abs(res.mean_deflection / mc["mean_deflection"] - 1.0)
     paper_mean = abs(gauss.mean_deflection / mc["mean_deflection"] - 1.0)
     assert mean_err < paper_mean / 1.5
-    assert res.family == "full" and res.moments.moment_residual < 1e-10
+    assert res.method == method
+    if method == "quasi-moment":  # the issue's bar on the mean: 5 %
+        assert mean_err < 0.05
+        # a linear solve: the equations hold to round-off of the imbalance it corrects
+        assert res.moments.moment_residual < 1e-10 * res.moments.moment_scale
+    else:
+        assert res.family == "full" and res.moments.moment_residual < 1e-10
 
 
-def test_order_two_is_the_papers_gaussian_linearization_with_the_gas_law():
+def test_the_series_follows_a_wheel_that_leaves_the_road():
+    """The paper's truck with the unilateral tire on class D at 30 m/s, where Monte Carlo
+    (docs/tire_validation.json, 128 runs × 120 s, made by docs/make_tire_validation.py) keeps
+    the wheel off the road 0.58 % of the time: the series with zt on the grid, where the
+    maximum-entropy closure stalls, gets every RMS within 2 % and the time off the road within
+    5 %; the Gaussian closure's unilateral tire is 3 % out on the deflection."""
+    mc = next(d for d in json.loads((ROOT / "docs" / "tire_validation.json").read_text(
+        encoding="utf-8"))["designs"] if d["road_class"] == "D" and d["speed"] == 30.0
+        and d["tire_contact"] == "unilateral")  # fmt: skip
+    s = dataclasses.replace(st.HydropneumaticSuspension.paper(), tire_contact="unilateral")
+    road = st.ISO8608Road("D", speed=30.0)
+    res = derived_closure(s, road)
+    for name in RMS:
+        err = res.rms[name] / mc["rms"][name] - 1.0
+        assert abs(err) < 0.02, (name, err)
+    assert res.lift_off_fraction == pytest.approx(mc["lift_off_fraction"], rel=0.05)
+    mean = mc["mean"]["suspension_deflection"]
+    assert abs(res.mean_deflection / mean - 1.0) < 0.05
+    gauss = st.linearize(s, road, spring="gaussian")
+    paper = abs(gauss.rms["suspension_deflection"] / mc["rms"]["suspension_deflection"] - 1.0)
+    assert paper > 0.03
+
+
+@pytest.mark.parametrize("method", ["quasi-moment", "maximum-entropy"])
+def test_order_two_is_the_papers_gaussian_linearization_with_the_gas_law(method):
     """Equal up to the grid's quadrature, whose error falls as h⁴ (the orifice's |ż2| kink on
-    a line of nodes): doubling the nodes cuts it by more than 8."""
+    a line of nodes): doubling the nodes cuts it by more than 8. Both closures of degree 2 are
+    the Gaussian closure (the exponent's, or the series re-centred to its fixed point)."""
     s, road = st.HydropneumaticSuspension.paper(), st.ISO8608Road("D", speed=15.0)
     lin = st.linearize(s, road, spring="gaussian", quadrature_nodes=40)
     errors = []
     for nodes in (41, 81):
-        res = derived_closure(s, road, order=2, nodes=nodes)
+        res = derived_closure(s, road, method=method, order=2, nodes=nodes, tol=1e-12)
         errors.append(abs(res.rms["suspension_deflection"] / lin.rms["suspension_deflection"] - 1))
     assert errors[1] < 5e-6 and errors[1] < errors[0] / 8.0
     for name in ("suspension_velocity", "tire_deflection"):
@@ -73,7 +106,8 @@ def test_order_two_is_the_papers_gaussian_linearization_with_the_gas_law():
     assert np.allclose(res.regression[2:], 0.0, atol=1e-6 * lin.equivalent_stiffness)
 
 
-def test_order_two_with_a_unilateral_tire_is_the_gaussian_linearization_of_that_tire():
+@pytest.mark.parametrize("method", ["quasi-moment", "maximum-entropy"])
+def test_order_two_with_a_unilateral_tire_is_the_gaussian_linearization_of_that_tire(method):
     """Class D at 30 m/s, where the Gaussian puts the wheel off the road 0.43 % of the time: the
     closure's clip max(kt zt, −W) on the grid against the closed-form equivalent tire of
     linearization.tire (kt Φ(α) and its mean shift). The bilateral tire is 7e-4 to 2e-3 away,
@@ -83,7 +117,7 @@ def test_order_two_with_a_unilateral_tire_is_the_gaussian_linearization_of_that_
     lin = st.linearize(s, road, spring="gaussian", quadrature_nodes=40)
     both = st.linearize(dataclasses.replace(s, tire_contact="bilateral"), road,
                         spring="gaussian", quadrature_nodes=40)  # fmt: skip
-    res = derived_closure(s, road, order=2, nodes=41)
+    res = derived_closure(s, road, method=method, order=2, nodes=41, tol=1e-12)
     for name in ("suspension_deflection", "suspension_velocity", "tire_deflection",
                  "relative_dynamic_load"):  # fmt: skip
         assert res.rms[name] == pytest.approx(lin.rms[name], rel=1e-4), name
@@ -119,6 +153,8 @@ def test_bad_input_is_named():
         derived_closure(dataclasses.replace(s, tire_damping=500.0), road)
     with pytest.raises(st.ParameterError, match="family must be one of"):
         derived_closure(s, road, family="cubic")
+    with pytest.raises(st.ParameterError, match="method must be one of"):
+        derived_closure(s, road, method="edgeworth")
     with pytest.raises(st.ParameterError, match="grid_states must be 2 or 3, got 4"):
         derived_closure(s, road, grid_states=4)
     measured = st.MeasuredRoad(synthetic_profile(256e-6, 500.0, seed=1), speed=20.0)

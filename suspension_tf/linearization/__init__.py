@@ -2,15 +2,17 @@
 
 One engine (:mod:`.evaluation` over :mod:`.fixed_point`) serves the scalar :func:`linearize`
 and :func:`linearize_batch`: a scalar call is a batch of one, bit for bit.
-:func:`maximum_entropy_closure` is the derived moment closure of docs/theory.md, section 9;
-:func:`derived_closure` applies it to the whole state of the nonlinear quarter car (not yet what
-``closure="non-gaussian"`` runs: see docs/derived-closure.md for where it stands).
+:func:`quasi_moment_closure` and :func:`maximum_entropy_closure` are the derived moment
+closures of docs/theory.md, section 9; :func:`derived_closure` applies them to the whole state
+of the nonlinear quarter car (not yet what ``closure="non-gaussian"`` runs: see
+docs/derived-closure.md for where it stands).
 """
 
 from .batch import BatchResult, linearize_batch, sweep
 from .moment_closure import MomentClosureResult, maximum_entropy_closure
 from .quarter_car import SPRINGS, LinearizationResult, linearize
 from .quarter_car_closure import DerivedClosureResult, derived_closure
+from .quasi_moment import QuasiMomentResult, quasi_moment_closure
 from .validity import DOCUMENTED_ACCURACY, THRESHOLDS, ValidityWarning
 
 __all__ = [
@@ -21,10 +23,12 @@ __all__ = [
     "DerivedClosureResult",
     "LinearizationResult",
     "MomentClosureResult",
+    "QuasiMomentResult",
     "ValidityWarning",
     "derived_closure",
     "linearize",
     "linearize_batch",
     "maximum_entropy_closure",
+    "quasi_moment_closure",
     "sweep",
 ]

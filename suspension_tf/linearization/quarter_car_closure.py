@@ -1,4 +1,4 @@
-"""The quarter car closed by maximum entropy over its whole state: a closure derived, not fitted.
+"""The quarter car closed over its whole state: a closure derived, not fitted.
 
 The nonlinear quarter car on an ISO 8608 road is the Itô diffusion (states in this order)
 
@@ -9,11 +9,19 @@ The nonlinear quarter car on an ISO 8608 road is the Itô diffusion (states in t
 with F the whole strut force beyond the static load (gas law, stops, orifice, table,
 friction), f_t the unilateral tire's clip max(kt zt, −(m1 + m2) g) − kt zt (zero for the
 bilateral tire), a = 2π n0 v and σ² the road's velocity intensity (on the white road model the
-road state drops out, a = 0).
-:func:`~suspension_tf.linearization.moment_closure.maximum_entropy_closure` closes it with
-the density ∝ exp(−Σ λ_α x^α) over every monomial of degree ≤ 4 in all five states, its λ set
-by the moment equations E[𝓛 x^α] = 0 of the same monomials: nothing fitted (docs/theory.md,
-section 9). The strut's states go on a trapezoid grid, the others by Gauss–Hermite quadrature
+road state drops out, a = 0). Two closures of its moment equations E[𝓛 φ] = 0 are offered,
+nothing fitted in either (docs/theory.md, section 9):
+
+* ``method="quasi-moment"`` (the default):
+  :func:`~suspension_tf.linearization.quasi_moment.quasi_moment_closure`, the Gram–Charlier
+  series about the density's own Gaussian part with every quasi-moment above order 8
+  neglected (degree ≤ 2 in zt, żs and zr, which the forces do not depend on): one linear solve
+  per move of the reference, continued from the orders 4 and 6;
+* ``method="maximum-entropy"``:
+  :func:`~suspension_tf.linearization.moment_closure.maximum_entropy_closure`, the density
+  ∝ exp(−Σ λ_α x^α) over every monomial of degree ≤ 4 in all five states, by Newton's method.
+
+Either way the strut's states go on a trapezoid grid, the others by Gauss–Hermite quadrature
 (and the tire deflection on the grid too when the tire lifts off the road).
 
 The outputs are the density's own: the RMS of z2, ż2 and zt, the body acceleration from the
@@ -38,6 +46,7 @@ from ..errors import ConvergenceError, ParameterError
 from ..linear.weighting import weighting_matrices
 from ..road.iso8608 import ISO8608Road
 from .moment_closure import MomentClosureResult, maximum_entropy_closure, monomials
+from .quasi_moment import quasi_moment_closure
 
 __all__ = ["DerivedClosureResult", "derived_closure"]
 
@@ -45,6 +54,11 @@ EDGE_TOLERANCE = 1e-3
 """Largest density at the grid's edge (7 reference standard deviations), relative to the peak,
 that the car's closure accepts: its solutions can have heavier tails than a Gaussian in the
 grid's directions, and their moments do not move when the grid is widened."""
+
+METHODS = ("quasi-moment", "maximum-entropy")
+"""The closures ``derived_closure`` offers: the Gram–Charlier series with the quasi-moments
+above its order neglected (a linear solve per reference), or the maximum-entropy density
+(Newton on its exponent)."""
 
 FAMILIES = ("auto", "full", "hermite-2")
 """The exponent families ``derived_closure`` accepts (``"auto"``: full, then hermite-2)."""
@@ -77,11 +91,14 @@ class DerivedClosureResult:
     regression : ndarray (5,) or (4,)
         The strut force's least-squares regression on the states (:data:`STATES`), N per unit.
     family : str
-        The exponent's family that solved: ``"full"`` (every monomial of degree ≤ 4),
-        ``"hermite-2"`` (degree ≤ 2 in the Gauss–Hermite states: Gaussian given the grid's),
-        or ``"gaussian"`` (order 2).
+        The family that solved: ``"full"`` (every monomial of degree ≤ 4), ``"hermite-2"``
+        (degree ≤ 2 in the Gauss–Hermite states; the series always), or ``"gaussian"``
+        (maximum entropy of order 2).
+    method : str
+        ``"quasi-moment"`` or ``"maximum-entropy"``.
     moments : MomentClosureResult
-        The closure itself (its density, residual and iterations).
+        The closure itself (its density, residual and iterations; for the series a
+        :class:`~suspension_tf.linearization.quasi_moment.QuasiMomentResult`).
     """
 
     rms: dict
@@ -89,14 +106,16 @@ class DerivedClosureResult:
     lift_off_fraction: float
     regression: np.ndarray
     family: str
+    method: str
     moments: MomentClosureResult
 
 
-def derived_closure(suspension, road, *, order: int = 4, nodes: int | None = None,
-                    hermite_nodes: int = 5, width: float = 7.0, tol: float = 1e-10,
-                    max_iter: int = 60, family: str = "auto",
-                    grid_states: int | None = None) -> DerivedClosureResult:  # fmt: skip
-    """Close the nonlinear quarter car on an ISO 8608 road by maximum entropy over its state.
+def derived_closure(suspension, road, *, method: str = "quasi-moment", order: int | None = None,
+                    nodes: int | None = None, hermite_nodes: int | None = None,
+                    width: float = 7.0, tol: float | None = None, max_iter: int | None = None,
+                    family: str = "auto", grid_states: int | None = None,
+                    ) -> DerivedClosureResult:  # fmt: skip
+    """Close the nonlinear quarter car on an ISO 8608 road over its whole state.
 
     Parameters
     ----------
@@ -105,12 +124,16 @@ def derived_closure(suspension, road, *, order: int = 4, nodes: int | None = Non
         ``tire_contact``; ``tire_damping`` must be 0.
     road : ISO8608Road
         The road, filtered or white model (one-sided ISO 8608 displacement PSD).
+    method : {"quasi-moment", "maximum-entropy"}, optional
+        The closure (:data:`METHODS`; module docstring).
     order : int, optional
-        Degree of the density's exponent, 2 (Gaussian closure, gas law) or 4.
+        The series' order (even, default 8) or the exponent's degree (2 or 4, default 4);
+        2 is the Gaussian closure with the gas law either way.
     nodes : int, optional
-        Trapezoid nodes per grid state.
+        Trapezoid nodes per grid state (default 41, or 27 with three grid states).
     hermite_nodes : int, optional
-        Gauss–Hermite nodes per other state.
+        Gauss–Hermite nodes per other state (default 3 for the series, exact for its degree in
+        those states; 5 for maximum entropy).
     grid_states : {2, 3}, optional
         States on the trapezoid grid: the deflection and its velocity (2), and the tire
         deflection too (3). The grid sees the density's tails, the Gauss–Hermite nodes only
@@ -120,7 +143,11 @@ def derived_closure(suspension, road, *, order: int = 4, nodes: int | None = Non
     width : float, optional
         Half-width of the grid in standard deviations of the Gaussian closure.
     tol, max_iter : float, int, optional
-        Newton's tolerance on the moment residual and its iteration limit.
+        The series: the tolerance on the reference's move (relative, default 1e-5) and the
+        moves allowed (30). Maximum entropy: Newton's tolerance on the moment residual (1e-10)
+        and its iterations (60).
+    family : {"auto", "full", "hermite-2"}, optional
+        Maximum entropy only: the exponent's monomials (``"auto"``: full, then hermite-2).
 
     Returns
     -------
@@ -129,41 +156,59 @@ def derived_closure(suspension, road, *, order: int = 4, nodes: int | None = Non
     Raises
     ------
     ParameterError
-        A damped tire, or a road without a rational spectrum.
+        A damped tire, a road without a rational spectrum, an unknown method or family.
     GasVolumeExhaustedError
         The Gaussian linearization (the closure's reference) finds the gas volume exhausted.
     ConvergenceError
-        The moment equations have no confined solution of this order, or Newton stalled (with
-        the wheel off the road, the message says how often: the order-4 closure has not been
-        found to converge there; ``order=2`` gives the Gaussian closure).
+        The series' reference did not settle, or its covariance is not positive definite
+        (the truncated series has no stationary solution of that order: heavy friction on a
+        rough road, docs/derived-closure.md); maximum entropy: no confined solution of this
+        order, or Newton stalled (with the wheel off the road, the message says how often).
 
     Examples
     --------
     >>> import suspension_tf as st
-    >>> r = derived_closure(st.HydropneumaticSuspension.paper(), st.ISO8608Road("C", speed=20.0))
+    >>> s, road = st.HydropneumaticSuspension.paper(), st.ISO8608Road("C", speed=20.0)
+    >>> r = derived_closure(s, road)
     >>> round(r.rms["suspension_deflection"] * 1e3, 2)  # mm; Monte Carlo 8.37 ± 0.01 (below)
+    8.37
+    >>> r = derived_closure(s, road, method="maximum-entropy")
+    >>> round(r.rms["suspension_deflection"] * 1e3, 2)
     8.46
 
     The Monte Carlo is design 0 of docs/validation_grid.json (128 runs × 300 s); the paper's
     Gaussian linearization gives 7.9 mm there.
     """
     s = suspension
-    _check_inputs(s, road, family)
+    _check_inputs(s, road, family, method)
     unilateral = s.tire_contact == "unilateral"
     system = _system(s, road, unilateral)
     a, b, force, g = system
     reference = _reference(s, road, a, b, g)
     k = _grid_states(s, unilateral, grid_states, reference)
     nodes = (27 if k == 3 else 41) if nodes is None else nodes
-    kw = dict(nodes=nodes, width=width, tol=tol, max_iter=max_iter, grid_states=k,
-              hermite_nodes=hermite_nodes)  # fmt: skip
+    if method == "quasi-moment":
+        kw = dict(nodes=nodes, width=width, grid_states=k, hermite_degree=2,
+                  hermite_nodes=3 if hermite_nodes is None else hermite_nodes,
+                  tol=1e-5 if tol is None else tol,
+                  max_iter=30 if max_iter is None else max_iter)  # fmt: skip
+        res = _quasi_moment(system, reference, 8 if order is None else order, kw)
+        out = _outputs(s, road, system, res, unilateral, "hermite-2", method)
+        if unilateral and k == 2:  # the clip is not on the grid: the Gaussian closure's share
+            out = dataclasses.replace(out, lift_off_fraction=_gaussian_lift_off(s, reference))
+        return out
+    order = 4 if order is None else order
+    kw = dict(nodes=nodes, width=width, tol=1e-10 if tol is None else tol,
+              max_iter=60 if max_iter is None else max_iter, grid_states=k,
+              hermite_nodes=5 if hermite_nodes is None else hermite_nodes)  # fmt: skip
     gauss = maximum_entropy_closure(a, b, force, g, order=2, reference=reference, **kw)
     res, used = gauss, "gaussian"
     tried = ("full", "hermite-2") if family == "auto" else (family,)
     for j, fam in enumerate(tried if order > 2 else ()):
         try:
             res = maximum_entropy_closure(a, b, force, g, order=order,
-                                          reference=_exact_identities(gauss),
+                                          reference=_exact_identities(gauss.mean,
+                                                                      gauss.covariance),
                                           exponents=_family(fam, a.shape[0], k, order),
                                           edge_tolerance=EDGE_TOLERANCE, **kw)  # fmt: skip
         except ConvergenceError as err:
@@ -179,13 +224,32 @@ def derived_closure(suspension, road, *, order: int = 4, nodes: int | None = Non
             raise
         used = fam
         break
-    out = _outputs(s, road, system, res, unilateral, used)
+    out = _outputs(s, road, system, res, unilateral, used, method)
     if unilateral and k == 2:  # the clip is not on the grid: the Gaussian closure's share
         out = dataclasses.replace(out, lift_off_fraction=_gaussian_lift_off(s, gauss))
     return out
 
 
-def _check_inputs(s, road, family):
+def _quasi_moment(system, reference, order, kw):
+    """The series of the given order, continued from the fixed points of the even orders
+    below it (4, 6, …): about the Gaussian alone the higher orders can start too far from
+    their fixed point to reach it. An intermediate order that does not settle is stepped over;
+    the last one's error is the closure's."""
+    a, b, force, g = system
+    steps = [n for n in range(4, order, 2)] + [order]
+    for n in steps:
+        try:
+            res = quasi_moment_closure(a, b, force, g, order=n, reference=reference,
+                                       identities=_exact_identities, **kw)  # fmt: skip
+        except ConvergenceError:
+            if n == order:
+                raise
+            continue
+        reference = (res.mean, res.covariance)
+    return res
+
+
+def _check_inputs(s, road, family, method):
     """A ParameterError that names the input the closure cannot take, before any work."""
     if getattr(s, "tire_damping", 0.0) > 0.0:
         raise ParameterError(
@@ -199,6 +263,8 @@ def _check_inputs(s, road, family):
         )
     if family not in FAMILIES:
         raise ParameterError(f"family must be one of {FAMILIES}, got {family!r}")
+    if method not in METHODS:
+        raise ParameterError(f"method must be one of {METHODS}, got {method!r}")
 
 
 def _grid_states(s, unilateral, grid_states, reference):
@@ -221,13 +287,13 @@ def _gaussian_lift_off(s, gaussian):
     return float(scipy.special.ndtr((-weight / s.tire_stiffness - mean[2]) / sd))
 
 
-def _exact_identities(gauss):
+def _exact_identities(mean, cov):
     """The Gaussian closure's mean and covariance with E[ż2] = 0 and E[z2 ż2] = 0 made exact
     (both hold in any stationary state): the grid then has a line of nodes on ż2 = 0 exactly,
     where the friction's sign(ż2) jumps and takes its midpoint 0, so that the trapezoid rule
     stays second-order across the jump instead of adding a line of ±Ff to E[F] by the last
     bit of a 1e-13 mean."""
-    mean, cov = gauss.mean.copy(), gauss.covariance.copy()
+    mean, cov = mean.copy(), cov.copy()
     mean[1] = 0.0
     cov[0, 1] = cov[1, 0] = 0.0
     return mean, cov
@@ -299,7 +365,7 @@ def _system(s, road, unilateral):
     return a, b, force, g
 
 
-def _outputs(s, road, system, res, unilateral, family):
+def _outputs(s, road, system, res, unilateral, family, method):
     m1, m2, kt = s.unsprung_mass, s.sprung_mass, s.tire_stiffness
     weight = (m1 + m2) * s.gravity
     a, b, _, g = system
@@ -330,7 +396,7 @@ def _outputs(s, road, system, res, unilateral, family):
         raise ConvergenceError("the derived closure's moments are not finite")
     return DerivedClosureResult(rms=rms, mean_deflection=float(res.mean[0]),
                                 lift_off_fraction=lift, regression=c[:, 0].copy(),
-                                family=family, moments=res)  # fmt: skip
+                                family=family, method=method, moments=res)  # fmt: skip
 
 
 def _weighted_acceleration(a_eq, g, out, acc_var, cov):
