@@ -183,7 +183,7 @@ def derived_closure(suspension, road, *, method: str = "quasi-moment", order: in
     _check_inputs(s, road, family, method)
     unilateral = s.tire_contact == "unilateral"
     system = _system(s, road, unilateral)
-    a, b, force, g = system
+    a, b, _, g = system
     reference = _reference(s, road, a, b, g)
     k = _grid_states(s, unilateral, grid_states, reference)
     nodes = (27 if k == 3 else 41) if nodes is None else nodes
@@ -193,28 +193,37 @@ def derived_closure(suspension, road, *, method: str = "quasi-moment", order: in
                   tol=1e-5 if tol is None else tol,
                   max_iter=30 if max_iter is None else max_iter)  # fmt: skip
         res = _quasi_moment(system, reference, 8 if order is None else order, kw)
-        out = _outputs(s, road, system, res, unilateral, "hermite-2", method)
-        if unilateral and k == 2:  # the clip is not on the grid: the Gaussian closure's share
-            out = dataclasses.replace(out, lift_off_fraction=_gaussian_lift_off(s, reference))
-        return out
-    order = 4 if order is None else order
-    kw = dict(nodes=nodes, width=width, tol=1e-10 if tol is None else tol,
-              max_iter=60 if max_iter is None else max_iter, grid_states=k,
-              hermite_nodes=5 if hermite_nodes is None else hermite_nodes)  # fmt: skip
+        used, gauss = "hermite-2", reference
+    else:
+        kw = dict(nodes=nodes, width=width, tol=1e-10 if tol is None else tol,
+                  max_iter=60 if max_iter is None else max_iter, grid_states=k,
+                  hermite_nodes=5 if hermite_nodes is None else hermite_nodes)  # fmt: skip
+        res, used, gauss = _maximum_entropy(s, system, reference, 4 if order is None else order,
+                                            family, kw)  # fmt: skip
+    out = _outputs(s, road, system, res, unilateral, used, method)
+    if unilateral and k == 2:  # the clip is not on the grid: the Gaussian closure's share
+        out = dataclasses.replace(out, lift_off_fraction=_gaussian_lift_off(s, gauss))
+    return out
+
+
+def _maximum_entropy(s, system, reference, order, family, kw):
+    """(result, family, Gaussian closure): the order-2 closure on the same grid, then the
+    families tried in turn from it; with the wheel off the road the error says how often."""
+    a, b, force, g = system
     gauss = maximum_entropy_closure(a, b, force, g, order=2, reference=reference, **kw)
-    res, used = gauss, "gaussian"
     tried = ("full", "hermite-2") if family == "auto" else (family,)
     for j, fam in enumerate(tried if order > 2 else ()):
         try:
             res = maximum_entropy_closure(a, b, force, g, order=order,
                                           reference=_exact_identities(gauss.mean,
                                                                       gauss.covariance),
-                                          exponents=_family(fam, a.shape[0], k, order),
+                                          exponents=_family(fam, a.shape[0], kw["grid_states"],
+                                                            order),
                                           edge_tolerance=EDGE_TOLERANCE, **kw)  # fmt: skip
         except ConvergenceError as err:
             if j < len(tried) - 1:
                 continue
-            lift = _lift_off(s, gauss) if unilateral else 0.0
+            lift = _lift_off(s, gauss) if s.tire_contact == "unilateral" else 0.0
             if lift > LIFT_OFF_NEGLIGIBLE:
                 raise ConvergenceError(
                     f"{err} - with the wheel off the road ({lift:.2g} of the time "
@@ -222,12 +231,8 @@ def derived_closure(suspension, road, *, method: str = "quasi-moment", order: in
                     "(docs/theory.md, section 9); order=2 gives the Gaussian closure"
                 ) from None
             raise
-        used = fam
-        break
-    out = _outputs(s, road, system, res, unilateral, used, method)
-    if unilateral and k == 2:  # the clip is not on the grid: the Gaussian closure's share
-        out = dataclasses.replace(out, lift_off_fraction=_gaussian_lift_off(s, gauss))
-    return out
+        return res, fam, gauss
+    return gauss, "gaussian", gauss
 
 
 def _quasi_moment(system, reference, order, kw):
