@@ -1,9 +1,12 @@
 """Regenerate docs/derived-closure.md: the quarter car's derived closure against Monte Carlo.
 
-Run:  python docs/make_derived_closure.py > docs/derived-closure.md     (about 40 minutes; or
-      sections in two processes: `development paper` and `test quadrature`, concatenated)
+Run:  python docs/make_derived_closure.py > docs/derived-closure.md     (the quasi-moment
+      series, the default: about 25 minutes; or sections in two processes, `development paper`
+      and `test quadrature`, concatenated)
+      python docs/make_derived_closure.py --method maximum-entropy \
+          > docs/derived-closure-maximum-entropy.md                      (about 40 minutes)
 
-:func:`suspension_tf.linearization.derived_closure` (order 4, its defaults) on every design of
+:func:`suspension_tf.linearization.derived_closure` (its defaults for the method) on every design of
 the three stored Monte Carlo sets: the development grid (docs/validation_grid.json, the paper's
 bilateral tire), the paper's truck with either tire on classes D–E (docs/tire_validation.json)
 and the test grid (docs/test_grid.json, every tire unilateral, drawn once and never used to
@@ -33,6 +36,7 @@ from make_test_grid import road_of, suspension_of  # noqa: E402
 RMS = ("body_acceleration", "suspension_deflection", "suspension_velocity", "tire_deflection",
        "relative_dynamic_load")  # fmt: skip
 PAPER = st.HydropneumaticSuspension.paper()
+METHOD = "quasi-moment"  # set by --method
 SHORT = ("acc", "z2", "ż2", "tire", "load")
 
 
@@ -83,7 +87,7 @@ def _timed(fn):
 def measure(label, s, road, mc):
     """One row's numbers: the closure's errors (or its error message), the Gaussian's worst."""
     gauss, t_gauss = _timed(lambda: st.linearize(s, road))
-    res, t_closure = _timed(lambda: derived_closure(s, road))
+    res, t_closure = _timed(lambda: derived_closure(s, road, method=METHOD))
     row = {
         "label": label,
         "lift_mc": mc.get("lift_off_fraction", 0.0),
@@ -131,12 +135,9 @@ def table(title, rows):
 
 
 def quadrature():
-    """The paper's truck, bilateral tire, with its quadrature varied: more Gauss–Hermite nodes,
-    and the tire deflection on the trapezoid grid (which sees the tails)."""
+    """The paper's truck, bilateral tire, with its quadrature varied."""
     print("## The quadrature varied (the paper's truck, bilateral tire)\n")
-    print("Errors against Monte Carlo (the tables above); `grid_states = 3` puts the tire "
-          "deflection on the trapezoid grid (27 nodes per state) instead of Gauss–Hermite "
-          "nodes.\n")  # fmt: skip
+    print("Errors against Monte Carlo (the tables above). " + QUADRATURE_NOTE[METHOD] + "\n")
     print("| road | quadrature | family | " + " | ".join(f"{s} %" for s in SHORT) + " |")
     print("|---" * 8 + "|")
     mc = {(d["road_class"], d["speed"]): d for d in _load("tire_validation.json")["designs"]
@@ -144,9 +145,9 @@ def quadrature():
     for road_class, speed in (("D", 10.0), ("D", 20.0)):
         road = st.ISO8608Road(road_class, speed=speed)
         ref = mc[(road_class, speed)]
-        for label, kw in (("2 grid + 5 Hermite", {}), ("2 grid + 7 Hermite", {"hermite_nodes": 7}),
-                          ("3 grid + 5 Hermite", {"grid_states": 3})):  # fmt: skip
-            res, _ = _timed(lambda kw=kw, road=road: derived_closure(PAPER, road, **kw))
+        for label, kw in QUADRATURES[METHOD]:
+            res, _ = _timed(lambda kw=kw, road=road: derived_closure(PAPER, road, method=METHOD,
+                                                                     **kw))  # fmt: skip
             if isinstance(res, Exception):
                 msg = f"{type(res).__name__}: {str(res)[:80]}"
                 print(f"| {road_class} {speed:g} m/s | {label} | {msg} |" + " |" * 5)
@@ -156,6 +157,34 @@ def quadrature():
     print()
 
 
+QUADRATURES = {
+    "quasi-moment": (("41² grid ± 7 sd + 3 Hermite", {}),
+                     ("61² grid ± 8 sd + 3 Hermite", {"nodes": 61, "width": 8.0}),
+                     ("41² grid ± 7 sd + 5 Hermite", {"hermite_nodes": 5}),
+                     ("order 6", {"order": 6}), ("order 10", {"order": 10})),
+    "maximum-entropy": (("2 grid + 5 Hermite", {}), ("2 grid + 7 Hermite", {"hermite_nodes": 7}),
+                        ("3 grid + 5 Hermite", {"grid_states": 3})),
+}  # fmt: skip
+QUADRATURE_NOTE = {
+    "quasi-moment": "A wider, finer grid and more Gauss–Hermite nodes (exact for the series' "
+                    "degree in those states: nothing should move), and the series' order.",
+    "maximum-entropy": "`grid_states = 3` puts the tire deflection on the trapezoid grid (27 "
+                       "nodes per state) instead of Gauss–Hermite nodes.",
+}  # fmt: skip
+HEADERS = {
+    "quasi-moment": "`derived_closure` with its defaults (the quasi-moment series of order 8, "
+                    "continued from orders 4 and 6; 41 × 41 trapezoid nodes on ± 7 reference "
+                    "standard deviations of the deflection and its velocity, 3 Gauss–Hermite "
+                    "nodes on each other state; 27³ × 3² with the tire deflection on the grid "
+                    "too, for a unilateral tire that the Gaussian lifts off the road more than "
+                    "1e-6 of the time)",
+    "maximum-entropy": "`derived_closure` with `method=\"maximum-entropy\"` and its defaults "
+                       "(order 4, 41 × 41 trapezoid nodes on the deflection and its velocity, 5 "
+                       "Gauss–Hermite nodes on each other state; 27³ × 5² for a unilateral tire "
+                       "that the Gaussian lifts off the road more than 1e-6 of the time)",
+}  # fmt: skip
+
+
 SECTIONS = ("development", "paper", "test", "quadrature")
 
 
@@ -163,14 +192,13 @@ def main(sections):
     """Print the named sections (default all, in order; the header with the first)."""
     warnings.simplefilter("ignore", st.SuspensionTFWarning)
     if sections[0] == SECTIONS[0]:
-        print("# The derived closure of the quarter car against Monte Carlo\n")
-        print("Made by `python docs/make_derived_closure.py` (run by hand: it takes long; "
+        title = {"quasi-moment": "", "maximum-entropy": " (maximum entropy)"}[METHOD]
+        flag = "" if METHOD == "quasi-moment" else f" --method {METHOD}"
+        print(f"# The derived closure of the quarter car against Monte Carlo{title}\n")
+        print(f"Made by `python docs/make_derived_closure.py{flag}` (run by hand: it takes long; "
               "sections by name, e.g. `... development paper` then `... test quadrature`, "
-              "concatenated). `derived_closure` with its defaults (order 4, 41 × 41 trapezoid "
-              "nodes on the deflection and its velocity, 5 Gauss–Hermite nodes on each other "
-              "state; 27³ × 5² for a unilateral tire that the Gaussian lifts off the road more "
-              "than 1e-6 of the time); errors are closure / Monte Carlo − 1. The method is in "
-              "docs/theory.md, section 9.\n")  # fmt: skip
+              f"concatenated). {HEADERS[METHOD]}; errors are closure / Monte Carlo − 1. The "
+              "method is in docs/theory.md, section 9.\n")  # fmt: skip
     tables = {"development": ("Development grid (the paper's bilateral tire)", development),
               "paper": ("The paper's truck, either tire", paper_truck),
               "test": ("Test grid (unilateral tires; never used to choose)", test_grid)}  # fmt: skip
@@ -183,7 +211,12 @@ def main(sections):
 
 
 if __name__ == "__main__":
-    chosen = sys.argv[1:] or list(SECTIONS)
+    args = sys.argv[1:]
+    if args[:1] == ["--method"]:
+        METHOD, args = args[1], args[2:]
+        if METHOD not in ("quasi-moment", "maximum-entropy"):
+            sys.exit(f"--method must be quasi-moment or maximum-entropy, got {METHOD}")
+    chosen = args or list(SECTIONS)
     unknown = [s for s in chosen if s not in SECTIONS]
     if unknown:
         sys.exit(f"sections must be among {SECTIONS}, got {unknown}")
