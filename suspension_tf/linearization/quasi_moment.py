@@ -41,7 +41,7 @@ import scipy.linalg
 from numpy.polynomial import hermite_e
 
 from ..errors import ConvergenceError, ParameterError
-from .moment_closure import MomentClosureResult, _checked, _Grid, monomials
+from .moment_closure import MomentClosureResult, _checked, _Grid, _lyapunov_reference, monomials
 
 __all__ = ["QuasiMomentResult", "quasi_moment_closure", "quasi_moment_exponents"]
 
@@ -148,8 +148,6 @@ def quasi_moment_closure(
                              f"{hermite_degree!r}")  # fmt: skip
     betas = quasi_moment_exponents(d, order, grid_states, hermite_degree)
     if reference is None:
-        from .moment_closure import _lyapunov_reference
-
         reference = _lyapunov_reference(a, g)
     mean, cov = (np.asarray(v, dtype=float) for v in reference)
     for it in range(1, max_iter + 1):
