@@ -127,7 +127,7 @@ def derived_closure(suspension, road, *, method: str = "quasi-moment", order: in
     method : {"quasi-moment", "maximum-entropy"}, optional
         The closure (:data:`METHODS`; module docstring).
     order : int, optional
-        The series' order (even, default 8) or the exponent's degree (2 or 4, default 4);
+        The series' order (≥ 2, default 8) or the exponent's degree (2 or 4, default 4);
         2 is the Gaussian closure with the gas law either way.
     nodes : int, optional
         Trapezoid nodes per grid state (default 41, or 27 with three grid states).
