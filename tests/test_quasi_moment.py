@@ -16,6 +16,8 @@ from suspension_tf.linearization.quasi_moment import (
     quasi_moment_exponents,
 )
 
+from . import quasi_moment_reference as reference
+
 C, K, EPS, G = 0.4, 1.0, 1.0, 1.0
 DUFFING = (np.array([[0.0, 1.0], [-K, -C]]), np.array([[0.0], [-K * EPS]]),
            lambda x: x[:, :1] ** 3, np.array([[0.0], [G]]))  # fmt: skip
@@ -67,15 +69,81 @@ def test_a_linear_force_gives_the_lyapunov_gaussian():
     assert np.allclose(res.force_regression[:, 0], gains, atol=1e-9)
 
 
-def test_three_hermite_nodes_are_exact_for_the_series_in_the_other_states():
-    """An OU state beside Duffing, coupled linearly into it: the integrands are polynomials of
-    degree ≤ 5 in it, so 3 and 7 Gauss–Hermite nodes agree to round-off."""
-    a = np.array([[0.0, 1.0, 0.0], [-K, -C, 0.5], [0.0, 0.0, -2.0]])
-    b = np.array([[0.0], [-K * EPS], [0.0]])
-    g = np.array([[0.0, 0.0], [G, 0.0], [0.0, 1.0]])
-    res = [quasi_moment_closure(a, b, lambda x: x[:, :1] ** 3, g, order=6, grid_states=2,
-                                hermite_nodes=n) for n in (3, 7)]  # fmt: skip
-    assert np.allclose(res[0].covariance, res[1].covariance, rtol=1e-10, atol=1e-14)
+OU_BESIDE_DUFFING = (np.array([[0.0, 1.0, 0.0], [-K, -C, 0.5], [0.0, 0.0, -2.0]]),
+                     np.array([[0.0], [-K * EPS], [0.0]]), lambda x: x[:, :1] ** 3,
+                     np.array([[0.0, 0.0], [G, 0.0], [0.0, 1.0]]))  # fmt: skip
+
+
+def _friction_beside_an_ou_state():
+    """Linear spring, Coulomb friction (a jump on the grid line ẋ = 0) and an OU state."""
+    a = np.array([[0.0, 1.0, 0.0], [-1.0, -0.2, 0.6], [0.0, 0.0, -1.5]])
+    b = np.array([[0.0], [-1.0], [0.0]])
+    g = np.array([[0.0, 0.0], [0.8, 0.0], [0.0, 1.0]])
+    return a, b, lambda x: 0.3 * np.sign(x[:, 1:2]), g
+
+
+@pytest.mark.parametrize("system", [OU_BESIDE_DUFFING, _friction_beside_an_ou_state()],
+                         ids=["cubic spring", "friction"])  # fmt: skip
+def test_the_hermite_algebra_matches_brute_force_quadrature(system):
+    """The exact Hermite algebra against the series' first implementation
+    (tests/quasi_moment_reference.py: every expectation a sum over the full tensor of nodes,
+    monomial test functions, Gauss–Hermite nodes in the third state). A grid of ±10 standard
+    deviations makes the trapezoid rule's truncation of the polynomial terms negligible; the
+    friction's jump then sits on the same grid line in both."""
+    kw = dict(order=6, grid_states=2, nodes=101, width=10.0, tol=1e-12)
+
+    def ident(m, c):  # E[ẋ] = 0 and E[x ẋ] = 0 exactly
+        m, c = m.copy(), c.copy()
+        m[1] = c[0, 1] = c[1, 0] = 0.0
+        return m, c
+
+    res = quasi_moment_closure(*system, identities=ident, **kw)
+    ref = reference.quasi_moment_closure(*system, identities=ident, hermite_nodes=5, **kw)
+    scale = np.max(np.abs(ref.covariance))
+    assert np.allclose(res.covariance, ref.covariance, rtol=0, atol=1e-9 * scale)
+    assert np.allclose(res.coefficients, ref.coefficients, rtol=0, atol=1e-8)
+    assert np.allclose(res.force_regression, ref.force_regression, rtol=1e-8, atol=1e-10)
+    assert np.allclose(res.force_mean, ref.force_mean, rtol=0, atol=1e-10)
+    assert np.allclose(res.force_second_moment, ref.force_second_moment, rtol=1e-8)
+    assert res.negative_mass == pytest.approx(ref.negative_mass, rel=1e-6, abs=1e-12)
+
+
+def test_the_moment_equations_hold_by_quadrature_at_the_solution():
+    """E[𝓛 z^α] recomputed at the solution by quadrature over the full nodes of ``expect``
+    (grid × Gauss–Hermite, exact in the third state for these degrees), for every monomial of
+    the series' set: zero to 1e-10 of the size of its own terms, E[|𝓛 z^α|]."""
+    a, b, f, g = OU_BESIDE_DUFFING
+    res = quasi_moment_closure(a, b, f, g, order=6, grid_states=2, nodes=101, width=10.0)
+    s_inv, m = np.linalg.inv(res.scale), res.origin
+    diff = s_inv @ g @ g.T @ s_inv.T
+
+    def generator(alpha, x):
+        z = (x - m) @ s_inv.T
+        zdot = (x @ a.T + f(x) @ b.T) @ s_inv.T
+        out = np.zeros(len(x))
+        for j in range(3):
+            lo = list(alpha)
+            if not lo[j]:
+                continue
+            lo[j] -= 1
+            out += alpha[j] * np.prod(z ** np.array(lo), axis=1) * zdot[:, j]
+            for i in range(3):
+                lo2 = list(lo)
+                if lo2[i]:
+                    lo2[i] -= 1
+                    out += 0.5 * diff[j, i] * alpha[j] * lo[i] * np.prod(z ** np.array(lo2), axis=1)
+        return out
+
+    for al in res.exponents:
+        value = float(res.expect(lambda x, al=al: generator(al, x)))
+        size = float(res.expect(lambda x, al=al: np.abs(generator(al, x))))
+        assert abs(value) < 1e-10 * size, al
+
+
+def test_a_force_on_states_beyond_the_grid_is_refused():
+    a, b, _, g = OU_BESIDE_DUFFING
+    with pytest.raises(ParameterError, match="force depends on states beyond grid_states = 2"):
+        quasi_moment_closure(a, b, lambda x: x[:, 2:3] ** 3, g, order=4, grid_states=2)
 
 
 def test_exponents_keep_low_degree_in_the_hermite_states():

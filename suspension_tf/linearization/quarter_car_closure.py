@@ -182,14 +182,19 @@ def derived_closure(suspension, road, *, method: str = "quasi-moment", order: in
     s = suspension
     _check_inputs(s, road, family, method)
     unilateral = s.tire_contact == "unilateral"
-    system = _system(s, road, unilateral)
-    a, b, _, g = system
+    a, b, _, g = _system(s, road, unilateral)
     reference = _reference(s, road, a, b, g)
     k = _grid_states(s, unilateral, grid_states, reference)
+    # the clip acts in the closure only where zt is on the grid
+    system = _system(s, road, unilateral and k == 3)
     nodes = (27 if k == 3 else 41) if nodes is None else nodes
     if method == "quasi-moment":
+        if hermite_nodes is not None:
+            raise ParameterError(
+                f"hermite_nodes = {hermite_nodes!r} is for method='maximum-entropy': the series "
+                "integrates the states off the grid exactly"
+            )
         kw = dict(nodes=nodes, width=width, grid_states=k, hermite_degree=2,
-                  hermite_nodes=3 if hermite_nodes is None else hermite_nodes,
                   tol=1e-5 if tol is None else tol,
                   max_iter=30 if max_iter is None else max_iter)  # fmt: skip
         res = _quasi_moment(system, reference, 8 if order is None else order, kw)
@@ -200,7 +205,7 @@ def derived_closure(suspension, road, *, method: str = "quasi-moment", order: in
                   hermite_nodes=5 if hermite_nodes is None else hermite_nodes)  # fmt: skip
         res, used, gauss = _maximum_entropy(s, system, reference, 4 if order is None else order,
                                             family, kw)  # fmt: skip
-    out = _outputs(s, road, system, res, unilateral, used, method)
+    out = _outputs(s, road, system, res, unilateral and k == 3, used, method)
     if unilateral and k == 2:  # the clip is not on the grid: the Gaussian closure's share
         out = dataclasses.replace(out, lift_off_fraction=_gaussian_lift_off(s, gauss))
     return out
@@ -307,7 +312,8 @@ def _exact_identities(mean, cov):
 def _lift_off(s, res):
     """Share of the closed density's mass where the tire would pull (kt zt < −(m1 + m2) g)."""
     weight = (s.unsprung_mass + s.sprung_mass) * s.gravity
-    return float(res.expect(lambda x: (s.tire_stiffness * x[:, 2] < -weight).astype(float)))
+    expect = getattr(res, "expect_grid", res.expect)  # the series: zt on its grid
+    return float(expect(lambda x: (s.tire_stiffness * x[:, 2] < -weight).astype(float)))
 
 
 def _family(family, d, k, order):
@@ -381,8 +387,9 @@ def _outputs(s, road, system, res, unilateral, family, method):
         def transmitted(x):
             return np.maximum(kt * x[:, 2], -weight)
 
-        tm = float(res.expect(transmitted))
-        load_var = float(res.expect(lambda x: (transmitted(x) - tm) ** 2))
+        expect = getattr(res, "expect_grid", res.expect)  # zt is a grid state here
+        tm = float(expect(transmitted))
+        load_var = float(expect(lambda x: (transmitted(x) - tm) ** 2))
         lift = _lift_off(s, res)
     else:
         load_var, lift = kt**2 * cov[2, 2], 0.0

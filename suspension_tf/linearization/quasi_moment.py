@@ -10,9 +10,10 @@ z = S⁻¹ (x − m),
 φ the standard normal density and He_β the multivariate (probabilists') Hermite polynomials
 over a set of multi-indices β of degree 1 … N; c_β = E[He_β(z)] / β! are the density's
 quasi-moments, and every quasi-moment outside the set is neglected (set to zero). The
-moment equations E[𝓛 z^α] = 0 of the monomials of the same set are then *linear* in c,
+moment equations E[𝓛 ψ_α] = 0 of the test functions ψ_α = He_α / √α! of the same set (the
+span of the monomials z^α) are then *linear* in c,
 
-    Σ_β c_β E_φ[He_β 𝓛 z^α] = −E_φ[𝓛 z^α],
+    Σ_β c_β E_φ[He_β 𝓛 ψ_α] = −E_φ[𝓛 ψ_α],
 
 one linear solve: no Newton iteration, nothing to stall, and the density is normalized
 whatever c is. The reference is then moved to the solution's mean and covariance and the
@@ -24,26 +25,34 @@ section 9). The truncated series can be negative in places; its moments are thos
 linear functional that makes the equations hold, and ``negative_mass`` says how much of it
 is below zero.
 
-States beyond ``grid_states`` (those the force does not depend on) enter the series with
-degree at most ``hermite_degree``; every integrand is then a polynomial of low degree in them
-times their Gaussian weight, which ``hermite_nodes`` Gauss–Hermite nodes integrate exactly
-(3 nodes are exact to degree 5: enough for ``hermite_degree`` 2 and a drift linear in them).
-The leading states go on a trapezoid grid weighted by φ, which handles forces that are not
-smooth (friction's jump, the orifice's and the tire clip's kinks).
+The force may depend only on the leading ``grid_states`` states u; the others, y, enter the
+series with degree at most ``hermite_degree``. Every integral is then exact Hermite algebra
+except the force's: E_φ[ψ_β 𝓛 ψ_α] of the linear drift is a sparse matrix of coefficients,
+the y-part of each force term is a Kronecker delta, and what remains is the force's Hermite
+moments E[f ψ_r(u)] on a trapezoid grid in u (which handles forces that are not smooth:
+friction's jump, the orifice's and the tire clip's kinks). The tables of that algebra do not
+depend on the reference, so a move of the reference costs one evaluation of the force on the
+grid, a few small contractions and one linear solve (:mod:`.hermite_tables`).
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+import functools
+import math
+from dataclasses import dataclass, field
 
 import numpy as np
 import scipy.linalg
-from numpy.polynomial import hermite_e
 
 from ..errors import ConvergenceError, ParameterError
-from .moment_closure import MomentClosureResult, _checked, _Grid, _lyapunov_reference, monomials
+from .hermite_tables import hermite_table, tables
+from .moment_closure import MAX_POINTS, MomentClosureResult, _lyapunov_reference, _matrix
 
 __all__ = ["QuasiMomentResult", "quasi_moment_closure", "quasi_moment_exponents"]
+
+EXPECT_NODES = 5
+"""Gauss–Hermite nodes per non-grid state in :meth:`QuasiMomentResult.expect` (exact for the
+series, of degree ≤ 2 there, times a function of degree ≤ 7 in those states)."""
 
 
 @dataclass(frozen=True)
@@ -51,44 +60,83 @@ class QuasiMomentResult(MomentClosureResult):
     """A :class:`MomentClosureResult` whose ``coefficients`` are the quasi-moments c_β of the
     ``exponents`` β (p(z) = φ(z) [1 + Σ c_β He_β(z)] in the standardized coordinates z).
 
+    ``moment_residual`` is the largest |E[𝓛 ψ_α]| at the solution, for the normalized Hermite
+    test functions ψ_α of the series' own multi-indices; ``edge_mass`` the largest weight of
+    the grid marginal on the grid's boundary, relative to its largest.
+
     Attributes
     ----------
-    negative_mass : float
-        ∫ max(−p, 0): the part of the truncated series below zero (0 for a density).
     moment_scale : float
-        Largest |E[𝓛 z^α]| under the last reference Gaussian alone: the imbalance the series
+        Largest |E[𝓛 ψ_α]| under the last reference Gaussian alone: the imbalance the series
         corrects, against which ``moment_residual`` is round-off (a relative 1e-10 or less).
     """
 
-    negative_mass: float = 0.0
     moment_scale: float = 0.0
+    _series: object = field(default=None, repr=False, compare=False)
+
+    def expect(self, g):
+        """E[g(x)] under the series: the grid in the grid states, :data:`EXPECT_NODES`
+        Gauss–Hermite nodes in the others. g maps an (n, d) array of states to (n,) or (n, k).
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> a = np.array([[0.0, 1.0], [-1.0, -0.4]])
+        >>> r = quasi_moment_closure(a, np.array([[0.0], [-1.0]]), lambda x: x[:, :1] ** 3,
+        ...                          np.array([[0.0], [1.0]]), order=4)
+        >>> bool(np.isclose(r.expect(lambda x: x[:, 0] ** 2), r.covariance[0, 0]))
+        True
+        """
+        x, w = self._full_nodes
+        return np.tensordot(w, np.asarray(g(x), dtype=float), axes=(0, 0))
+
+    def expect_grid(self, g):
+        """E[g(x)] for a g of the grid states only, on the grid alone (the other states are
+        integrated out exactly; g sees them as NaN, and a g that reads them is refused)."""
+        sol = self._series
+        x = sol.grid_states_only()
+        out = np.tensordot(sol.marginal[()], np.asarray(g(x), dtype=float), axes=(0, 0))
+        if not np.all(np.isfinite(out)):
+            raise ParameterError("expect_grid: the function reads states beyond the grid states")
+        return out
+
+    @functools.cached_property
+    def _full_nodes(self):
+        return self._series.full_nodes(EXPECT_NODES)
+
+    @functools.cached_property
+    def negative_mass(self) -> float:
+        """∫ max(−p, 0) (on the nodes of :meth:`expect`): the part of the truncated series
+        below zero (0 for a density)."""
+        w = self._full_nodes[1]
+        return float(-np.sum(w[w < 0.0]))
 
 
 def quasi_moment_exponents(dim: int, order: int, grid_states: int, hermite_degree: int) -> list:
     """The multi-indices β of the series: degree 1 … ``order``, at most ``hermite_degree`` in
-    the states beyond the first ``grid_states``.
+    the states beyond the first ``grid_states``, by degree.
 
     Examples
     --------
     >>> quasi_moment_exponents(3, 2, 2, 1)
     [(1, 0, 0), (0, 1, 0), (0, 0, 1), (2, 0, 0), (1, 1, 0), (1, 0, 1), (0, 2, 0), (0, 1, 1)]
     """
-    return [al for al in monomials(dim, order) if sum(al[grid_states:]) <= hermite_degree]
+    return list(tables(dim, grid_states, order, hermite_degree, 11, 4.0).betas)
 
 
 def quasi_moment_closure(
     drift_matrix, force_matrix, force, diffusion, *, order: int = 8, reference=None,
     nodes: int | None = None, width: float = 8.0, grid_states: int | None = None,
-    hermite_nodes: int = 3, hermite_degree: int = 2, tol: float = 1e-9, max_iter: int = 30,
-    identities=None,
+    hermite_degree: int = 2, tol: float = 1e-9, max_iter: int = 30, identities=None,
 ) -> QuasiMomentResult:  # fmt: skip
     """Stationary statistics of ``dx = (A x + B f(x)) dt + G dW`` by quasi-moment neglect.
 
     Parameters
     ----------
     drift_matrix, force_matrix, force, diffusion
-        A (d, d) in 1/s, B (d, m), f (an (n, d) array of states to (n, m) forces) and G (d, w)
-        as for :func:`~suspension_tf.linearization.maximum_entropy_closure`.
+        A (d, d) in 1/s, B (d, m), f (an (n, d) array of states to (n, m) forces, depending
+        on the first ``grid_states`` states only) and G (d, w), as for
+        :func:`~suspension_tf.linearization.maximum_entropy_closure`.
     order : int, optional
         N ≥ 2: the highest degree of the series (2: the Gaussian closure).
     reference : (mean, covariance), optional
@@ -96,12 +144,11 @@ def quasi_moment_closure(
     nodes : int, optional
         Trapezoid nodes per grid state (default: 161 for one or two grid states, 41 for three).
     width : float, optional
-        Half-width of the grid in reference standard deviations (≥ 4).
+        Half-width of the grid in reference standard deviations (≥ 4): the force's integrals
+        are truncated there, the rest is exact.
     grid_states : int, optional
         How many leading states go on the grid (1 to 3; default all, at most 3): those the
         force depends on.
-    hermite_nodes : int, optional
-        Gauss–Hermite nodes per other state (2 to 12).
     hermite_degree : int, optional
         Highest degree of the series in the other states (0 to ``order``).
     tol : float, optional
@@ -121,7 +168,8 @@ def quasi_moment_closure(
     Raises
     ------
     ParameterError
-        Shapes, a small ``order``, ``hermite_degree`` out of range, a non-finite force.
+        Shapes, a small ``order``, ``hermite_degree`` out of range, a non-finite force, a
+        force that depends on states beyond the grid.
     ConvergenceError
         The linear system is singular, the solution's covariance is not positive definite,
         or the reference did not settle in ``max_iter`` moves.
@@ -138,36 +186,62 @@ def quasi_moment_closure(
     >>> round(float(r.covariance[0, 0]), 4)
     0.5421
     """
-    a, b, g, nodes, grid_states = _checked(drift_matrix, force_matrix, diffusion, 2, nodes,
-                                           width, grid_states, hermite_nodes)  # fmt: skip
-    d = a.shape[0]
-    if not (isinstance(order, int) and order >= 2):
-        raise ParameterError(f"order must be an integer >= 2, got {order!r}")
-    if not (isinstance(hermite_degree, int) and 0 <= hermite_degree <= order):
-        raise ParameterError(f"hermite_degree must be an integer from 0 to order = {order}, got "
-                             f"{hermite_degree!r}")  # fmt: skip
-    betas = quasi_moment_exponents(d, order, grid_states, hermite_degree)
-    if reference is None:
-        reference = _lyapunov_reference(a, g)
-    mean, cov = (np.asarray(v, dtype=float) for v in reference)
+    a, b, g, k = _checked(drift_matrix, force_matrix, diffusion, grid_states, order,
+                          hermite_degree)  # fmt: skip
+    nodes = _checked_grid(nodes, k, width)
+    tab = tables(a.shape[0], k, order, hermite_degree, nodes, float(width))
+    mean, cov = _lyapunov_reference(a, g) if reference is None else reference
+    mean, cov = np.array(mean, dtype=float), np.array(cov, dtype=float)
     for it in range(1, max_iter + 1):
         if identities is not None:
             mean, cov = identities(mean, cov)
         s = _cholesky(cov)
-        grid = _Grid(a, b, force, g, betas, mean, s, nodes, width, grid_states, hermite_nodes,
-                     basis=False)  # fmt: skip
-        c, w, scale = _solve(grid, betas)
-        new_mean, new_cov = _moments(grid.x, w)
+        sol = _Solution(tab, a, b, force, g, mean, s, check=it == 1)
+        new_mean, new_cov = sol.moments()
         sd, new_sd = np.sqrt(np.diag(cov)), np.sqrt(np.abs(np.diag(new_cov)))
         move = max(np.max(np.abs(np.linalg.solve(s, new_mean - mean))),
                    np.max(np.abs(new_sd / sd - 1.0)))  # fmt: skip
         if move < tol:
-            return _result(grid, betas, c, w, it, mean, s, scale)
+            return sol.result(it)
         mean, cov = new_mean, new_cov
     raise ConvergenceError(
         f"the quasi-moment closure's reference did not settle in {max_iter} moves (last move "
         f"{move:.1e} standard deviations, tolerance {tol:g})"
     )
+
+
+def _checked(drift_matrix, force_matrix, diffusion, grid_states, order, hermite_degree):
+    a = _matrix("drift_matrix", drift_matrix)
+    d = a.shape[0]
+    if a.shape != (d, d):
+        raise ParameterError(f"drift_matrix must be square, got shape {a.shape}")
+    b, g = _matrix("force_matrix", force_matrix), _matrix("diffusion", diffusion)
+    if b.shape[0] != d or g.shape[0] != d:
+        raise ParameterError(f"force_matrix and diffusion need {d} rows (one per state), got "
+                             f"{b.shape[0]} and {g.shape[0]}")  # fmt: skip
+    k = min(d, 3) if grid_states is None else grid_states
+    if not (isinstance(k, int) and 1 <= k <= min(d, 3)):
+        raise ParameterError(f"grid_states must be an integer from 1 to {min(d, 3)}, got "
+                             f"{grid_states!r}")  # fmt: skip
+    if not (isinstance(order, int) and order >= 2):
+        raise ParameterError(f"order must be an integer >= 2, got {order!r}")
+    if not (isinstance(hermite_degree, int) and 0 <= hermite_degree <= order):
+        raise ParameterError(f"hermite_degree must be an integer from 0 to order = {order}, got "
+                             f"{hermite_degree!r}")  # fmt: skip
+    return a, b, g, k
+
+
+def _checked_grid(nodes, k, width):
+    nodes = (161 if k <= 2 else 41) if nodes is None else nodes
+    if not (isinstance(nodes, int) and nodes >= 11):
+        raise ParameterError(f"nodes must be an integer >= 11 (grid points per state), got "
+                             f"{nodes!r}")  # fmt: skip
+    if nodes**k > MAX_POINTS:
+        raise ParameterError(f"nodes = {nodes} on {k} grid states make {nodes**k:.3g} grid "
+                             f"points, above {MAX_POINTS:.0e}")  # fmt: skip
+    if not (np.isfinite(width) and width >= 4.0):
+        raise ParameterError(f"width must be >= 4 (reference standard deviations), got {width!r}")
+    return nodes
 
 
 def _cholesky(cov):
@@ -180,51 +254,133 @@ def _cholesky(cov):
         ) from None
 
 
-def _hermite(z, betas):
-    """He_β(z) at every node, (n, len(betas))."""
-    top = max(max(be) for be in betas)
-    table = [hermite_e.hermeval(z, [0.0] * k + [1.0]) for k in range(top + 1)]  # (n, d) each
-    out = np.ones((len(z), len(betas)))
-    for j, be in enumerate(betas):
-        for i, k in enumerate(be):
-            if k:
-                out[:, j] *= table[k][:, i]
-    return out
+class _Solution:
+    """The series solved about one reference N(m, S Sᵀ): c̃ (normalized: c̃_β = c_β √β!)."""
+
+    def __init__(self, tab, a, b, force, g, mean, s, check=False):
+        self.tab, self.mean, self.s = tab, mean, s
+        d, k = tab.d, tab.k
+        u = np.stack(np.meshgrid(*[tab.axis] * k, indexing="ij"), axis=-1).reshape(-1, k)
+        self.u = u
+        x = mean + u @ s[:, :k].T  # the other states at z = 0: the force must not see them
+        self.f = _force(force, x, b.shape[1], s, k if check else None)
+        s_inv = scipy.linalg.solve_triangular(s, np.eye(d), lower=True)
+        gains = s_inv @ b
+        products = np.stack([tab.grid_products(self.f[:, m]) for m in range(b.shape[1])])
+        full = tab.matrix(s_inv @ a @ s, s_inv @ (a @ mean), s_inv @ g @ g.T @ s_inv.T, gains,
+                          products)  # fmt: skip
+        mat, rhs = full[:, 1:], -full[:, 0]
+        lu = scipy.linalg.lu_factor(mat, check_finite=False)
+        if not np.all(np.isfinite(lu[0])) or np.min(np.abs(np.diag(lu[0]))) == 0.0:
+            raise ConvergenceError(
+                "the quasi-moment closure's moment equations are singular at this order"
+            )
+        c = scipy.linalg.lu_solve(lu, rhs)
+        c -= scipy.linalg.lu_solve(lu, mat @ c - rhs)  # one refinement: round-off
+        self.c = c
+        self.residual = float(np.max(np.abs(mat @ c - rhs)))
+        self.scale = float(np.max(np.abs(rhs)))
+
+    def _coef(self, beta):
+        j = self.tab.col.get(beta)
+        return 0.0 if j is None or j == 0 else self.c[j - 1]
+
+    def moments(self):
+        """Mean and covariance of x, exactly from the quasi-moments of degree 1 and 2."""
+        d = self.tab.d
+        ez, ezz = np.zeros(d), np.eye(d)
+        for i in range(d):
+            e = [0] * d
+            e[i] = 1
+            ez[i] = self._coef(tuple(e))
+            for j in range(i, d):
+                e2 = [0] * d
+                e2[i] += 1
+                e2[j] += 1
+                v = self._coef(tuple(e2)) * (math.sqrt(2.0) if i == j else 1.0)
+                ezz[i, j] += v
+                if j != i:
+                    ezz[j, i] += v
+        cov = self.s @ (ezz - np.outer(ez, ez)) @ self.s.T
+        return self.mean + self.s @ ez, 0.5 * (cov + cov.T)
+
+    @functools.cached_property
+    def marginal(self):
+        """{y multi-index γ: ω_γ(u)}: the weights on the grid of E[ψ_γ(y) g(u)] = Σ ω_γ g, for
+        every γ of the series' degree in y (γ = () short for the zero: the grid marginal)."""
+        tab, k = self.tab, self.tab.k
+        out = {be[k:]: np.zeros(len(tab.ub)) for be in tab.col}
+        index = {b: i for i, b in enumerate(tab.ub)}
+        for be, j in tab.col.items():
+            out[be[k:]][index[be[:k]]] = 1.0 if j == 0 else self.c[j - 1]
+        w = functools.reduce(np.multiply.outer, [tab.weights] * k).ravel()
+        out = {gam: w * tab.grid_tensor(v) for gam, v in out.items()}
+        out[()] = out[(0,) * (tab.d - k)]
+        return out
+
+    def grid_states_only(self):
+        x = np.full((len(self.u), self.tab.d), np.nan)
+        x[:, : self.tab.k] = self.mean[: self.tab.k] + self.u @ self.s[: self.tab.k, : self.tab.k].T
+        return x
+
+    def full_nodes(self, n):
+        """(x, w) on the grid × n Gauss–Hermite nodes per other state: the series' weights."""
+        tab, r = self.tab, self.tab.d - self.tab.k
+        gh, ghw = np.polynomial.hermite_e.hermegauss(n)
+        idx = [i.ravel() for i in np.meshgrid(*[np.arange(n)] * r, indexing="ij")]
+        y = np.stack([gh[i] for i in idx], axis=-1) if r else np.zeros((1, 0))
+        yw = np.prod([ghw[i] / ghw.sum() for i in idx], axis=0) if r else np.ones(1)
+        table = hermite_table(gh, tab.order)
+        w = np.zeros((len(self.u), len(y)))
+        for gam, om in self.marginal.items():
+            if gam != () or not r:
+                psi = np.prod([table[g][i] for g, i in zip(gam, idx)], axis=0) if r else 1.0
+                w += np.outer(om, psi * yw)
+        z = np.concatenate([np.repeat(self.u, len(y), axis=0), np.tile(y, (len(self.u), 1))],
+                           axis=1)  # fmt: skip
+        return self.mean + z @ self.s.T, w.ravel()
+
+    def result(self, iterations):
+        tab, k, s = self.tab, self.tab.k, self.s
+        mean, cov = self.moments()
+        om = self.marginal
+        f = self.f
+        fm = om[()] @ f
+        ezf = np.zeros((tab.d, f.shape[1]))
+        ezf[:k] = (self.u * om[()][:, None]).T @ f
+        for i in range(k, tab.d):
+            e = [0] * (tab.d - k)
+            e[i - k] = 1
+            ezf[i] = om[tuple(e)] @ f if tuple(e) in om else 0.0
+        ez = np.linalg.solve(s, mean - self.mean)
+        cross = s @ (ezf - np.outer(ez, fm))
+        edge = np.abs(om[()][tab.edge.ravel()])
+        return QuasiMomentResult(
+            mean=mean, covariance=cov, exponents=list(tab.betas), coefficients=self.c / tab.norms,
+            origin=self.mean, scale=s, moment_residual=self.residual,
+            edge_mass=float(np.max(edge, initial=0.0) / np.max(np.abs(om[()]))),
+            iterations=iterations, force_mean=fm, force_regression=np.linalg.solve(cov, cross),
+            force_second_moment=(f * om[()][:, None]).T @ f, moment_scale=self.scale,
+            _series=self,
+        )  # fmt: skip
 
 
-def _solve(grid, betas):
-    """The quasi-moments c and the signed node weights w of p = φ (1 + Σ c He)."""
-    w0 = np.exp(grid.log_base - 0.5 * np.sum(grid.z**2, axis=1))
-    w0 /= w0.sum()
-    he = _hermite(grid.z, betas)
-    gw = grid.generator * w0
-    mat, rhs = gw @ he, -gw.sum(axis=1)
-    lu = scipy.linalg.lu_factor(mat, check_finite=False)
-    if not np.all(np.isfinite(lu[0])) or np.min(np.abs(np.diag(lu[0]))) == 0.0:
-        raise ConvergenceError(
-            "the quasi-moment closure's moment equations are singular at this order"
+def _force(force, x, m, s, check_k):
+    f = np.asarray(force(x), dtype=float).reshape(len(x), -1)
+    if f.shape[1] != m:
+        raise ParameterError(f"force returns {f.shape[1]} components, force_matrix has {m} "
+                             "columns")  # fmt: skip
+    if not np.all(np.isfinite(f)):
+        raise ParameterError(
+            "force is not finite on the grid: the density would reach a state where the "
+            "force law is undefined (narrow the grid: width)"
         )
-    c = scipy.linalg.lu_solve(lu, rhs)
-    c -= scipy.linalg.lu_solve(lu, mat @ c - rhs)  # one refinement: the equations to round-off
-    return c, w0 * (1.0 + he @ c), float(np.max(np.abs(rhs)))
-
-
-def _moments(x, w):
-    mean = w @ x
-    xc = x - mean
-    return mean, (xc * w[:, None]).T @ xc
-
-
-def _result(grid, betas, c, w, iterations, origin, s, scale):
-    x, f = grid.x, grid.f
-    mean, cov = _moments(x, w)
-    fm = w @ f
-    cross = (x - mean).T @ ((f - fm) * w[:, None])
-    return QuasiMomentResult(
-        mean=mean, covariance=cov, exponents=list(betas), coefficients=c, origin=origin,
-        scale=s, moment_residual=float(np.max(np.abs(grid.generator @ w))),
-        edge_mass=float(np.max(np.abs(w[grid.edge]), initial=0.0) / np.max(np.abs(w))),
-        iterations=iterations, force_mean=fm, force_regression=np.linalg.solve(cov, cross),
-        force_second_moment=(f * w[:, None]).T @ f, _grid=(x, w),
-        negative_mass=float(-np.sum(w[w < 0.0])), moment_scale=scale,
-    )  # fmt: skip
+    if check_k is not None and check_k < x.shape[1]:
+        moved = x + s[:, check_k:].sum(axis=1)  # one standard step in every other state
+        if not np.allclose(np.asarray(force(moved), dtype=float).reshape(len(x), -1), f,
+                           rtol=1e-12, atol=0.0):  # fmt: skip
+            raise ParameterError(
+                f"force depends on states beyond grid_states = {check_k}: put those states "
+                "first, on the grid"
+            )
+    return f

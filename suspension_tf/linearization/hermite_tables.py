@@ -1,0 +1,244 @@
+"""Reference-free tables of the quasi-moment series: its Hermite algebra, exact and precomputed.
+
+The series of :mod:`~suspension_tf.linearization.quasi_moment` lives in the standardized
+coordinates z = (u, y) of a reference Gaussian: u the ``k`` grid states (those the force
+depends on), y the others. Its density is φ(z) Σ_β c̃_β ψ_β(z), with ψ_β = He_β / √β! the
+normalized (probabilists') Hermite polynomials, orthonormal under φ. Everything the closure
+integrates is a product of two of them, times the force or not:
+
+- the generator of ψ_α under a linear drift and constant diffusion is again a short sum of
+  ψ's (∂ψ_n = √n ψ_(n−1), z ψ_n = √(n+1) ψ_(n+1) + √n ψ_(n−1)), whose integral against ψ_β is
+  its coefficient: an exact, sparse matrix;
+- the force's terms E_φ[ψ_β ψ_a f(u)] factor into E[ψ_βy ψ_ay] = δ (the other states, exact)
+  and a grid integral of ψ_βu ψ_au f(u), which the product rule ψ_p ψ_q = Σ_s l(p, q, s)
+  ψ_(p+q−2s) turns into a fixed linear map of the force's Hermite moments E[f ψ_r(u)].
+
+None of it depends on the reference Gaussian, the design or the road: a table is built once
+per (states, grid states, order, degree in y, nodes, width) and reused by every reference move
+and every design (``tables``, cached).
+"""
+
+from __future__ import annotations
+
+import functools
+import itertools
+import math
+
+import numpy as np
+import scipy.sparse
+
+__all__ = ["SeriesTables", "hermite_table", "product_coefficients", "tables"]
+
+
+def hermite_table(t, degree: int) -> np.ndarray:
+    """ψ_r(t) = He_r(t) / √r! for r = 0 … ``degree``, shape (degree + 1, len(t)).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> float(hermite_table(np.array([2.0]), 2)[2, 0]) == (4.0 - 1.0) / np.sqrt(2.0)
+    True
+    """
+    t = np.asarray(t, dtype=float)
+    out = np.empty((degree + 1, t.size))
+    out[0] = 1.0
+    if degree >= 1:
+        out[1] = t
+    for r in range(1, degree):  # He_(r+1) = t He_r − r He_(r−1), normalized
+        out[r + 1] = (t * out[r] - math.sqrt(r) * out[r - 1]) / math.sqrt(r + 1)
+    return out
+
+
+def product_coefficients(p: int, q: int) -> list:
+    """ψ_p ψ_q = Σ (coefficient · ψ_r) as [(r, coefficient)]: the product (linearization)
+    formula He_p He_q = Σ_s C(p, s) C(q, s) s! He_(p+q−2s), normalized.
+
+    Examples
+    --------
+    >>> [(r, round(c, 12)) for r, c in product_coefficients(1, 1)]  # t² = √2 ψ_2 + 1
+    [(2, 1.414213562373), (0, 1.0)]
+    """
+    out = []
+    for s in range(min(p, q) + 1):
+        r = p + q - 2 * s
+        coef = math.comb(p, s) * math.comb(q, s) * math.factorial(s)
+        coef *= math.sqrt(math.factorial(r) / (math.factorial(p) * math.factorial(q)))
+        out.append((r, coef))
+    return out
+
+
+def _lower(dim, degree):
+    """Multi-indices of degree 0 … ``degree``, the zero first."""
+    return [a for n in range(degree + 1)
+            for a in sorted((a for a in itertools.product(range(n + 1), repeat=dim)
+                             if sum(a) == n), reverse=True)]  # fmt: skip
+
+
+class SeriesTables:
+    """The index maps and fixed matrices of one series (see the module docstring).
+
+    Attributes
+    ----------
+    betas : list of tuple
+        The series' multi-indices β (degree 1 … order, at most ``hermite_degree`` in y); the
+        moment equations use the same set as test functions ψ_α.
+    norms : ndarray
+        √β! per β: c_β = c̃_β / √β! are the quasi-moments of p = φ [1 + Σ c_β He_β].
+    axis, weights : ndarray
+        The grid's nodes per state (in reference standard deviations) and the trapezoid
+        weights h φ(t) on them (φ the standard normal density).
+    """
+
+    def __init__(self, d, k, order, hermite_degree, nodes, width):
+        self.d, self.k, self.order = d, k, order
+        self.betas = [be for be in _lower(d, order)[1:] if sum(be[k:]) <= hermite_degree]
+        cols = [(0,) * d, *self.betas]
+        self.col = {be: j for j, be in enumerate(cols)}
+        self.norms = np.array([math.sqrt(math.prod(math.factorial(n) for n in be))
+                               for be in self.betas])  # fmt: skip
+        self.axis = np.linspace(-width, width, nodes)
+        w = (self.axis[1] - self.axis[0]) * np.exp(-0.5 * self.axis**2) / math.sqrt(2 * math.pi)
+        w[[0, -1]] *= 0.5
+        self.weights = w
+        self.edge = np.zeros((nodes,) * k, dtype=bool)
+        for i in range(k):
+            index = [slice(None)] * k
+            index[i] = [0, -1]
+            self.edge[tuple(index)] = True
+        self.psi = hermite_table(self.axis, 2 * order)  # ψ_r on the axis, r ≤ 2N
+        self.ua = _lower(k, max(order - 1, 0))  # u parts of α − e_j
+        self.ub = _lower(k, order)  # u parts of the series' terms (with ψ_0)
+        self._product_map()
+        self._force_indices()
+        self._drift_indices()
+
+    # --- the grid integral E[ψ_a(u) ψ_b(u) f(u)] from the Hermite moments E[f ψ_r(u)]
+    def _product_map(self):
+        k, top = self.k, 2 * self.order
+        rows, cols, vals = [], [], []
+        cache = {}
+        for ia, a in enumerate(self.ua):
+            for ib, b in enumerate(self.ub):
+                terms = [cache.setdefault((p, q), product_coefficients(p, q))
+                         for p, q in zip(a, b)]  # fmt: skip
+                for combo in itertools.product(*terms):
+                    rows.append(ia * len(self.ub) + ib)
+                    cols.append(np.ravel_multi_index([r for r, _ in combo], (top,) * k))
+                    vals.append(math.prod(c for _, c in combo))
+        self.product = scipy.sparse.csr_matrix(
+            (vals, (rows, cols)), shape=(len(self.ua) * len(self.ub), top**k)
+        )
+
+    def hermite_moments(self, f):
+        """E[f(u) ψ_r(u)] for every r < 2N per grid state, shape (2N,)·k, from the force at the
+        nodes (nodes**k,): the grid's trapezoid rule, one contraction per state."""
+        k, n = self.k, len(self.axis)
+        t = f.reshape((n,) * k)
+        table = self.psi[: 2 * self.order] * self.weights  # (2N, nodes)
+        for _ in range(k):  # contract the leading node axis, append the degree axis
+            t = np.tensordot(t, table, axes=(0, 1))
+        return t
+
+    def grid_products(self, f):
+        """E[ψ_a(u) ψ_b(u) f(u)] for a in ``ua``, b in ``ub``: shape (len(ua), len(ub))."""
+        return (self.product @ self.hermite_moments(f).ravel()).reshape(len(self.ua), -1)
+
+    # --- where each term of the moment equations lands in the matrix [column ψ_0 | c̃]
+    def _force_indices(self):
+        """Per state j: the flat matrix positions (α, β), the flat positions in the grid
+        products (a_u, β_u) and √α_j, for E[ψ_β ∂_j ψ_α f] = √α_j E[ψ_β ψ_(α−e_j) f]."""
+        k, ncol = self.k, len(self.col)
+        ua = {a: i for i, a in enumerate(self.ua)}
+        ub = {b: i for i, b in enumerate(self.ub)}
+        by_y = {}
+        for be, j in self.col.items():
+            by_y.setdefault(be[k:], []).append((j, ub[be[:k]]))
+        self.force_index = []
+        for j in range(self.d):
+            flat, gflat, coef = [], [], []
+            for row, al in enumerate(self.betas):
+                if not al[j]:
+                    continue
+                a = list(al)
+                a[j] -= 1
+                ia = ua[tuple(a[:k])]
+                for col, ib in by_y.get(tuple(a[k:]), ()):
+                    flat.append(row * ncol + col)
+                    gflat.append(ia * len(self.ub) + ib)
+                    coef.append(math.sqrt(al[j]))
+            self.force_index.append((np.array(flat, dtype=np.intp),
+                                     np.array(gflat, dtype=np.intp), np.array(coef)))  # fmt: skip
+
+    def _drift_indices(self):
+        """Sparse entries of E[ψ_β 𝓛₀ ψ_α] for the linear drift C z + b and diffusion D:
+        (flat position, parameter index into [C.ravel(), b, D.ravel()], coefficient)."""
+        d, ncol = self.d, len(self.col)
+        flat, param, coef = [], [], []
+
+        def put(row, target, p, c):
+            col = self.col.get(tuple(target))
+            if col is not None and c != 0.0:  # targets outside the series are orthogonal to it
+                flat.append(row * ncol + col)
+                param.append(p)
+                coef.append(c)
+
+        for row, al in enumerate(self.betas):
+            for j in range(d):
+                if not al[j]:
+                    continue
+                sj = math.sqrt(al[j])
+                a = list(al)
+                a[j] -= 1
+                put(row, a, d * d + j, sj)  # b_j ∂_j ψ_α
+                for i in range(d):  # C_ji z_i ∂_j ψ_α
+                    up = list(a)
+                    up[i] += 1
+                    put(row, up, j * d + i, sj * math.sqrt(a[i] + 1))
+                    if a[i]:
+                        down = list(a)
+                        down[i] -= 1
+                        put(row, down, j * d + i, sj * math.sqrt(a[i]))
+                        # ½ D_ji ∂_i ∂_j ψ_α = ½ D_ji √α_j √a_i ψ_(a − e_i)
+                        put(row, down, d * d + d + j * d + i, 0.5 * sj * math.sqrt(a[i]))
+        self.drift_flat = np.array(flat, dtype=np.intp)
+        self.drift_param = np.array(param, dtype=np.intp)
+        self.drift_coef = np.array(coef)
+
+    def matrix(self, c, b, diff, gains, products):
+        """The moment equations E_p[𝓛 ψ_α] = M_full [1, c̃]: (len(betas), 1 + len(betas)).
+
+        ``c``, ``b``, ``diff``: the drift's linear part, its constant and the diffusion in z;
+        ``gains`` (d, m): S⁻¹ B; ``products``: the grid products of each force component."""
+        n, ncol = len(self.betas), len(self.col)
+        theta = np.concatenate([c.ravel(), b, diff.ravel()])
+        full = np.bincount(self.drift_flat, weights=self.drift_coef * theta[self.drift_param],
+                           minlength=n * ncol)  # fmt: skip
+        for j, (flat, gflat, coef) in enumerate(self.force_index):
+            if flat.size and np.any(gains[j]):
+                table = np.tensordot(gains[j], products, axes=(0, 0)).ravel()
+                full[flat] += coef * table[gflat]
+        return full.reshape(n, ncol)
+
+    def grid_tensor(self, coefficients):
+        """Σ_b coefficients[b] ψ_b(u) at every node, for coefficients over ``ub``: one
+        contraction per state of the (N+1)**k coefficient tensor."""
+        k, top = self.k, self.order + 1
+        t = np.zeros((top,) * k)
+        for i, b in enumerate(self.ub):
+            t[b] = coefficients[i]
+        table = self.psi[:top]
+        for _ in range(k):
+            t = np.tensordot(t, table, axes=(0, 0))
+        return t.ravel()
+
+
+@functools.lru_cache(maxsize=16)
+def tables(d, k, order, hermite_degree, nodes, width) -> SeriesTables:
+    """The cached :class:`SeriesTables` of one layout.
+
+    Examples
+    --------
+    >>> len(tables(2, 2, 4, 4, 21, 8.0).betas)  # degree 1 … 4 in two states
+    14
+    """
+    return SeriesTables(d, k, order, hermite_degree, nodes, width)

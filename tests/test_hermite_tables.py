@@ -1,0 +1,65 @@
+"""linearization.hermite_tables: the series' Hermite algebra against numpy's Hermite_e module
+(an independent implementation: hermeval, hermemul) and direct quadrature."""
+
+import math
+
+import numpy as np
+import pytest
+from numpy.polynomial import hermite_e
+
+from suspension_tf.linearization.hermite_tables import (
+    hermite_table,
+    product_coefficients,
+    tables,
+)
+
+
+def test_the_table_is_numpys_hermite_e_normalized():
+    t = np.linspace(-6.0, 6.0, 13)
+    table = hermite_table(t, 14)
+    for r in range(15):
+        ref = hermite_e.hermeval(t, [0.0] * r + [1.0]) / math.sqrt(math.factorial(r))
+        assert np.allclose(table[r], ref, rtol=1e-12, atol=1e-12), r
+
+
+@pytest.mark.parametrize("p", range(9))
+def test_the_product_rule_is_numpys_hermemul(p):
+    for q in range(9):
+        series = np.zeros(p + q + 1)
+        for r, c in product_coefficients(p, q):
+            series[r] += c / math.sqrt(math.factorial(r))
+        ref = hermite_e.hermemul([0.0] * p + [1.0], [0.0] * q + [1.0])
+        ref = ref / math.sqrt(math.factorial(p) * math.factorial(q))
+        assert np.allclose(series, ref, rtol=1e-12, atol=1e-12), (p, q)
+
+
+def test_the_normalized_polynomials_are_orthonormal_on_the_grid():
+    tab = tables(2, 2, 4, 4, 201, 10.0)  # ψ_0 … ψ_8: degree 16 products
+    w = tab.weights
+    gram = (tab.psi * w) @ tab.psi.T
+    assert np.allclose(gram, np.eye(len(gram)), atol=1e-10)
+
+
+@pytest.mark.parametrize("k", [1, 2, 3])
+def test_grid_products_are_the_direct_quadrature(k):
+    """E[ψ_a ψ_b f] from the force's Hermite moments and the product rule, against the sum
+    over the nodes of ψ_a ψ_b f w, for a force with a jump and a kink."""
+    tab = tables(k + 1, k, 5, 2, 15, 6.0)
+    u = np.stack(np.meshgrid(*[tab.axis] * k, indexing="ij"), axis=-1).reshape(-1, k)
+    f = np.sign(u[:, 0]) + np.abs(u[:, -1]) * u[:, 0] ** 2
+    w = np.prod(np.interp(u, tab.axis, tab.weights), axis=1)
+
+    def psi(multi):
+        return np.prod([np.interp(u[:, i], tab.axis, tab.psi[n]) for i, n in enumerate(multi)],
+                       axis=0)  # fmt: skip
+
+    got = tab.grid_products(f)
+    ref = np.array([[np.sum(w * f * psi(a) * psi(b)) for b in tab.ub] for a in tab.ua])
+    assert np.allclose(got, ref, rtol=1e-10, atol=1e-12)
+
+
+def test_the_series_keeps_its_degree_rule():
+    tab = tables(4, 2, 6, 2, 11, 4.0)
+    assert all(1 <= sum(be) <= 6 and sum(be[2:]) <= 2 for be in tab.betas)
+    assert (0, 0, 1, 1) in tab.betas and (0, 0, 3, 0) not in tab.betas
+    assert tab.norms[tab.betas.index((2, 0, 1, 0)) - 0] == pytest.approx(math.sqrt(2.0))
