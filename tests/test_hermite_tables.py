@@ -53,7 +53,7 @@ def test_grid_products_are_the_direct_quadrature(k):
         return np.prod([np.interp(u[:, i], tab.axis, tab.psi[n]) for i, n in enumerate(multi)],
                        axis=0)  # fmt: skip
 
-    got = tab.grid_products(f)
+    got = tab.grid_products(f)[0]
     ref = np.array([[np.sum(w * f * psi(a) * psi(b)) for b in tab.ub] for a in tab.ua])
     assert np.allclose(got, ref, rtol=1e-10, atol=1e-12)
 

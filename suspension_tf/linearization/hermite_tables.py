@@ -140,8 +140,11 @@ class SeriesTables:
         return t
 
     def grid_products(self, f):
-        """E[ψ_a(u) ψ_b(u) f(u)] for a in ``ua``, b in ``ub``: shape (len(ua), len(ub))."""
-        return (self.product @ self.hermite_moments(f).ravel()).reshape(len(self.ua), -1)
+        """E[ψ_a(u) ψ_b(u) f(u)] for a in ``ua``, b in ``ub`` and each column of f (nodes**k,
+        m): shape (m, len(ua), len(ub))."""
+        f = np.asarray(f, dtype=float).reshape(len(self.axis) ** self.k, -1)
+        moments = np.stack([self.hermite_moments(col).ravel() for col in f.T], axis=1)
+        return (self.product @ moments).T.reshape(f.shape[1], len(self.ua), len(self.ub))
 
     # --- where each term of the moment equations lands in the matrix [column ψ_0 | c̃]
     def _force_indices(self):
@@ -204,20 +207,30 @@ class SeriesTables:
         self.drift_param = np.array(param, dtype=np.intp)
         self.drift_coef = np.array(coef)
 
+    @functools.cached_property
+    def assembly(self):
+        """One sparse map from [C.ravel(), b, D.ravel(), G_0, …, G_(d−1)] (G_j the grid
+        products weighted by the force gains of state j) to the flat matrix of equations."""
+        n, ncol, d = len(self.betas), len(self.col), self.d
+        size = len(self.ua) * len(self.ub)
+        rows = [self.drift_flat] + [flat for flat, _, _ in self.force_index]
+        cols = [self.drift_param] + [2 * d * d + d + j * size + g
+                                     for j, (_, g, _) in enumerate(self.force_index)]  # fmt: skip
+        vals = [self.drift_coef] + [coef for _, _, coef in self.force_index]
+        return scipy.sparse.csr_matrix(
+            (np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))),
+            shape=(n * ncol, 2 * d * d + d + d * size),
+        )
+
     def matrix(self, c, b, diff, gains, products):
         """The moment equations E_p[𝓛 ψ_α] = M_full [1, c̃]: (len(betas), 1 + len(betas)).
 
         ``c``, ``b``, ``diff``: the drift's linear part, its constant and the diffusion in z;
-        ``gains`` (d, m): S⁻¹ B; ``products``: the grid products of each force component."""
-        n, ncol = len(self.betas), len(self.col)
-        theta = np.concatenate([c.ravel(), b, diff.ravel()])
-        full = np.bincount(self.drift_flat, weights=self.drift_coef * theta[self.drift_param],
-                           minlength=n * ncol)  # fmt: skip
-        for j, (flat, gflat, coef) in enumerate(self.force_index):
-            if flat.size and np.any(gains[j]):
-                table = np.tensordot(gains[j], products, axes=(0, 0)).ravel()
-                full[flat] += coef * table[gflat]
-        return full.reshape(n, ncol)
+        ``gains`` (d, m): S⁻¹ B; ``products`` (m, len(ua), len(ub)): the grid products of
+        each force component."""
+        weighted = np.tensordot(gains, products, axes=(1, 0))  # (d, ua, ub)
+        v = np.concatenate([c.ravel(), b, diff.ravel(), weighted.ravel()])
+        return (self.assembly @ v).reshape(len(self.betas), len(self.col))
 
     def grid_tensor(self, coefficients):
         """Σ_b coefficients[b] ψ_b(u) at every node, for coefficients over ``ub``: one

@@ -63,6 +63,11 @@ above its order neglected (a linear solve per reference), or the maximum-entropy
 FAMILIES = ("auto", "full", "hermite-2")
 """The exponent families ``derived_closure`` accepts (``"auto"``: full, then hermite-2)."""
 
+INTERMEDIATE_TOL = 1e-2
+"""The reference's tolerance at the series' intermediate orders (4, 6): they only bring it near
+the last order's fixed point (a looser or tighter value changes no RMS of docs/derived-closure.md
+by 0.01 %, measured on the development grid and the paper's truck)."""
+
 LIFT_OFF_NEGLIGIBLE = 1e-6
 """Time off the road, by the reference Gaussian, below which a unilateral tire's deflection goes
 on Gauss–Hermite nodes like the bilateral tire's (its clip then moves the moments by about that
@@ -248,9 +253,11 @@ def _quasi_moment(system, reference, order, kw):
     a, b, force, g = system
     steps = [n for n in range(4, order, 2)] + [order]
     for n in steps:
+        # an intermediate order only has to bring the reference near the next one's fixed point
+        step = kw if n == order else dict(kw, tol=max(kw["tol"], INTERMEDIATE_TOL))
         try:
             res = quasi_moment_closure(a, b, force, g, order=n, reference=reference,
-                                       identities=_exact_identities, **kw)  # fmt: skip
+                                       identities=_exact_identities, **step)  # fmt: skip
         except ConvergenceError:
             if n == order:
                 raise

@@ -192,11 +192,13 @@ def quasi_moment_closure(
     tab = tables(a.shape[0], k, order, hermite_degree, nodes, float(width))
     mean, cov = _lyapunov_reference(a, g) if reference is None else reference
     mean, cov = np.array(mean, dtype=float), np.array(cov, dtype=float)
+    lu = None  # the last factorization: the next reference's matrix is close to it
     for it in range(1, max_iter + 1):
         if identities is not None:
             mean, cov = identities(mean, cov)
         s = _cholesky(cov)
-        sol = _Solution(tab, a, b, force, g, mean, s, check=it == 1)
+        sol = _Solution(tab, a, b, force, g, mean, s, check=it == 1, lu=lu)
+        lu = sol.lu
         new_mean, new_cov = sol.moments()
         sd, new_sd = np.sqrt(np.diag(cov)), np.sqrt(np.abs(np.diag(new_cov)))
         move = max(np.max(np.abs(np.linalg.solve(s, new_mean - mean))),
@@ -257,7 +259,7 @@ def _cholesky(cov):
 class _Solution:
     """The series solved about one reference N(m, S Sᵀ): c̃ (normalized: c̃_β = c_β √β!)."""
 
-    def __init__(self, tab, a, b, force, g, mean, s, check=False):
+    def __init__(self, tab, a, b, force, g, mean, s, check=False, lu=None):
         self.tab, self.mean, self.s = tab, mean, s
         d, k = tab.d, tab.k
         u = np.stack(np.meshgrid(*[tab.axis] * k, indexing="ij"), axis=-1).reshape(-1, k)
@@ -266,20 +268,23 @@ class _Solution:
         self.f = _force(force, x, b.shape[1], s, k if check else None)
         s_inv = scipy.linalg.solve_triangular(s, np.eye(d), lower=True)
         gains = s_inv @ b
-        products = np.stack([tab.grid_products(self.f[:, m]) for m in range(b.shape[1])])
+        products = tab.grid_products(self.f)
         full = tab.matrix(s_inv @ a @ s, s_inv @ (a @ mean), s_inv @ g @ g.T @ s_inv.T, gains,
                           products)  # fmt: skip
         mat, rhs = full[:, 1:], -full[:, 0]
-        lu = scipy.linalg.lu_factor(mat, check_finite=False)
-        if not np.all(np.isfinite(lu[0])) or np.min(np.abs(np.diag(lu[0]))) == 0.0:
-            raise ConvergenceError(
-                "the quasi-moment closure's moment equations are singular at this order"
-            )
-        c = scipy.linalg.lu_solve(lu, rhs)
-        c -= scipy.linalg.lu_solve(lu, mat @ c - rhs)  # one refinement: round-off
+        self.scale = float(np.max(np.abs(rhs)))
+        c = None if lu is None else _refined(lu, mat, rhs, 1e-12 * self.scale)
+        if c is None:  # no factorization yet, or the last one is too far from this matrix
+            lu = scipy.linalg.lu_factor(mat, check_finite=False)
+            if not np.all(np.isfinite(lu[0])) or np.min(np.abs(np.diag(lu[0]))) == 0.0:
+                raise ConvergenceError(
+                    "the quasi-moment closure's moment equations are singular at this order"
+                )
+            c = scipy.linalg.lu_solve(lu, rhs)
+            c -= scipy.linalg.lu_solve(lu, mat @ c - rhs)  # one refinement: round-off
+        self.lu = lu
         self.c = c
         self.residual = float(np.max(np.abs(mat @ c - rhs)))
-        self.scale = float(np.max(np.abs(rhs)))
 
     def _coef(self, beta):
         j = self.tab.col.get(beta)
@@ -363,6 +368,23 @@ class _Solution:
             force_second_moment=(f * om[()][:, None]).T @ f, moment_scale=self.scale,
             _series=self,
         )  # fmt: skip
+
+
+def _refined(lu, mat, rhs, target, steps=8):
+    """Solve mat c = rhs by iterative refinement on the factorization of a nearby matrix, or
+    None if it does not contract fast (then the caller factorizes mat itself)."""
+    c = scipy.linalg.lu_solve(lu, rhs, check_finite=False)
+    last = np.inf
+    for _ in range(steps):
+        r = mat @ c - rhs
+        norm = float(np.max(np.abs(r)))
+        if norm <= target:
+            return c
+        if norm > 0.25 * last:
+            return None
+        last = norm
+        c -= scipy.linalg.lu_solve(lu, r, check_finite=False)
+    return None
 
 
 def _force(force, x, m, s, check_k):
