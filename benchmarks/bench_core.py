@@ -85,6 +85,17 @@ def main():
     t_dc = best(lambda: dc(susp, road), 1)
     print(f"derived_closure (quasi-moment, order 8):       {t_dc * 1e3:8.1f} ms")
     print(f"  ratio derived/Gaussian closure (goal <= 20):  {t_dc / t_gl:8.0f}x")
+    t_lin = best(lambda: st.linearize(susp, road, closure="non-gaussian"), 5)
+    print(f"linearize, closure='non-gaussian' (derived):  {t_lin * 1e3:8.1f} ms")
+    print(f"  ratio derived/Gaussian closure (goal <= 20):  {t_lin / t_gl:8.1f}x")
+    grid = {"hydraulic_damping": np.linspace(1.2e5, 2.6e5, 8), "road_class": ["C", "D"]}
+    t_batch = best(lambda: st.linearize_batch(grid, closure="non-gaussian"), 1) / 16
+    t_gbatch = best(lambda: st.linearize_batch(grid, spring="gaussian"), 5) / 16
+    print(f"linearize_batch, closure='non-gaussian', per design: {t_batch * 1e3:6.1f} ms")
+    print(
+        f"  ratio against the Gaussian closure's single call: {t_batch / t_gl:8.1f}x "
+        f"(its batch: {t_gbatch * 1e6:.0f} us per design)"
+    )
     t_me = best(lambda: dc(susp, road, method="maximum-entropy"), 1)
     print(f"derived_closure (maximum entropy, order 4):    {t_me * 1e3:8.1f} ms")
     print(f"  ratio derived/Gaussian closure (goal <= 20):  {t_me / t_gl:8.0f}x")

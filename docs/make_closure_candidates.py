@@ -133,7 +133,7 @@ def velocity_frequency(res):
 
 
 def variant(susp, road, spring, oracle=None, velocity_only=False):
-    """``closure="non-gaussian"`` with some shape factors replaced (a study, not the API).
+    """``closure="fitted"`` with some shape factors replaced (a study, not the API).
 
     ``oracle``: the Monte Carlo moments of the design, put in place of every fitted factor;
     ``velocity_only``: the deflection taken Gaussian (skewness 0, kurtosis 3), as the
@@ -153,7 +153,7 @@ def variant(susp, road, spring, oracle=None, velocity_only=False):
 
     closure_module.shape_factors = replaced
     try:
-        return st.linearize(susp, road, spring=spring, closure="non-gaussian")
+        return st.linearize(susp, road, spring=spring, closure="fitted")
     finally:
         closure_module.shape_factors = fitted
 
@@ -206,7 +206,7 @@ def main():
             "gaussian": res,
             "velocity_taylor": variant(susp, road, "taylor", velocity_only=True),
             "shape_taylor": variant(susp, road, "taylor"),
-            "shipped": st.linearize(susp, road, closure="non-gaussian"),
+            "shipped": st.linearize(susp, road, closure="fitted"),
             "oracle": variant(susp, road, "gaussian", oracle=r["moments"]),
         }
         for name, pred in preds.items():

@@ -1,8 +1,7 @@
 """Regenerate docs/derived-closure.md: the quarter car's derived closure against Monte Carlo.
 
 Run:  python docs/make_derived_closure.py > docs/derived-closure.md     (the quasi-moment
-      series, the default: about 25 minutes; or sections in two processes, `development paper`
-      and `test quadrature`, concatenated)
+      series, the default: about a minute)
       python docs/make_derived_closure.py --method maximum-entropy \
           > docs/derived-closure-maximum-entropy.md                      (about 40 minutes)
 
@@ -158,26 +157,27 @@ def quadrature():
 
 
 QUADRATURES = {
-    "quasi-moment": (("41² grid ± 7 sd + 3 Hermite", {}),
-                     ("61² grid ± 8 sd + 3 Hermite", {"nodes": 61, "width": 8.0}),
-                     ("41² grid ± 7 sd + 5 Hermite", {"hermite_nodes": 5}),
+    "quasi-moment": (("41² grid ± 7 sd", {}), ("61² grid ± 8 sd", {"nodes": 61, "width": 8.0}),
+                     ("81² grid ± 9 sd", {"nodes": 81, "width": 9.0}),
                      ("order 6", {"order": 6}), ("order 10", {"order": 10})),
     "maximum-entropy": (("2 grid + 5 Hermite", {}), ("2 grid + 7 Hermite", {"hermite_nodes": 7}),
                         ("3 grid + 5 Hermite", {"grid_states": 3})),
 }  # fmt: skip
 QUADRATURE_NOTE = {
-    "quasi-moment": "A wider, finer grid and more Gauss–Hermite nodes (exact for the series' "
-                    "degree in those states: nothing should move), and the series' order.",
+    "quasi-moment": "A wider, finer grid (the only quadrature: the other states are "
+                    "integrated exactly), and the series' order.",
     "maximum-entropy": "`grid_states = 3` puts the tire deflection on the trapezoid grid (27 "
                        "nodes per state) instead of Gauss–Hermite nodes.",
 }  # fmt: skip
 HEADERS = {
     "quasi-moment": "`derived_closure` with its defaults (the quasi-moment series of order 8, "
-                    "continued from orders 4 and 6; 41 × 41 trapezoid nodes on ± 7 reference "
-                    "standard deviations of the deflection and its velocity, 3 Gauss–Hermite "
-                    "nodes on each other state; 27³ × 3² with the tire deflection on the grid "
-                    "too, for a unilateral tire that the Gaussian lifts off the road more than "
-                    "1e-6 of the time)",
+                    "continued from orders 4 and 6; the force on 41 × 41 trapezoid nodes on ± 7 "
+                    "reference standard deviations of the deflection and its velocity, the "
+                    "other states exact; 27³ nodes with the tire deflection on the grid too, "
+                    "for a unilateral tire that the Gaussian lifts off the road more than 1e-6 "
+                    "of the time). The cost column is the closure's time over the paper's "
+                    "Gaussian linearization's, one call each, the series' fixed tables built "
+                    "beforehand (once per process: 0.1 s, 1.5 s with three grid states)",
     "maximum-entropy": "`derived_closure` with `method=\"maximum-entropy\"` and its defaults "
                        "(order 4, 41 × 41 trapezoid nodes on the deflection and its velocity, 5 "
                        "Gauss–Hermite nodes on each other state; 27³ × 5² for a unilateral tire "
@@ -191,14 +191,25 @@ SECTIONS = ("development", "paper", "test", "quadrature")
 def main(sections):
     """Print the named sections (default all, in order; the header with the first)."""
     warnings.simplefilter("ignore", st.SuspensionTFWarning)
+    if METHOD == "quasi-moment":  # the series' tables, built once per process
+        from suspension_tf.linearization.hermite_tables import tables
+
+        for k, nodes in ((2, 41), (3, 27)):
+            for order in (4, 6, 8):
+                tables(5, k, order, 2, nodes, 7.0)
     if sections[0] == SECTIONS[0]:
         title = {"quasi-moment": "", "maximum-entropy": " (maximum entropy)"}[METHOD]
         flag = "" if METHOD == "quasi-moment" else f" --method {METHOD}"
         print(f"# The derived closure of the quarter car against Monte Carlo{title}\n")
-        print(f"Made by `python docs/make_derived_closure.py{flag}` (run by hand: it takes long; "
-              "sections by name, e.g. `... development paper` then `... test quadrature`, "
-              f"concatenated). {HEADERS[METHOD]}; errors are closure / Monte Carlo − 1. The "
-              "method is in docs/theory.md, section 9.\n")  # fmt: skip
+        how = (
+            "about a minute"
+            if METHOD == "quasi-moment"
+            else "it takes long; sections by "
+            "name, e.g. `... development paper` then `... test quadrature`, concatenated"
+        )
+        print(f"Made by `python docs/make_derived_closure.py{flag}` (run by hand: {how}). "
+              f"{HEADERS[METHOD]}; errors are closure / Monte Carlo − 1. The method is in "
+              "docs/theory.md, section 9.\n")  # fmt: skip
     tables = {"development": ("Development grid (the paper's bilateral tire)", development),
               "paper": ("The paper's truck, either tire", paper_truck),
               "test": ("Test grid (unilateral tires; never used to choose)", test_grid)}  # fmt: skip

@@ -322,8 +322,9 @@ stiffness_plot(sty)
 ### Beyond the paper: the non-Gaussian closure
 
 The paper's Gaussian velocity makes the damper too strong: on its own vehicle the deflection
-comes out 5 % low against Monte Carlo (docs/validation.md). `closure="non-gaussian"` uses the
-velocity's and the deflection's actual shape (fitted, semi-empirical):
+comes out 5 % low against Monte Carlo (docs/validation.md). `closure="non-gaussian"` closes
+the moment equations of the whole nonlinear car instead, with a non-Gaussian density derived
+from them (a Gram–Charlier series of order 8; nothing fitted, docs/theory.md section 9):
 """),
     code("""
 from suspension_tf.simulation import simulate

@@ -28,9 +28,9 @@ SHORT = {
     "relative_dynamic_load": "dyn. load",
 }
 LIFT = 1e-3  # the tire-lift-off threshold of suspension_tf.linearization.validity
-CLOSURES = (("gaussian", "taylor"), ("gaussian", "gaussian"), ("non-gaussian", "gaussian"),
-            ("non-gaussian", "taylor"))  # fmt: skip
-SHIPPED = {"gaussian": ("gaussian", "taylor"), "non-gaussian": ("non-gaussian", "gaussian")}
+CLOSURES = (("gaussian", "taylor"), ("gaussian", "gaussian"), ("fitted", "gaussian"),
+            ("fitted", "taylor"))  # fmt: skip
+SHIPPED = {"gaussian": ("gaussian", "taylor"), "fitted": ("fitted", "gaussian")}
 """Each closure with its default spring (suspension_tf.linearization.closure.default_spring)."""
 
 
@@ -65,7 +65,7 @@ def predictions(row):
 
 def comparison(summary, se):
     """(cases closer, list of cases farther by over 2 SE, cases) of the shipped closures."""
-    ng, g = summary[SHIPPED["non-gaussian"]], summary[SHIPPED["gaussian"]]
+    ng, g = summary[SHIPPED["fitted"]], summary[SHIPPED["gaussian"]]
     better, worse, total = 0, [], 0
     for n in RESPONSES:
         gauss = dict(g[n])
@@ -110,7 +110,7 @@ def main():
     )
     print(
         "**The closures.** *gaussian*: the paper's method (Taylor spring; with the full gas law "
-        'as a check). *non-gaussian*: `closure="non-gaussian"` with its default spring, the '
+        'as a check). *fitted*: `closure="fitted"` with its default spring, the '
         "full gas law (`suspension_tf.linearization.closure`: coefficients for the actual distributions of "
         "the deflection velocity and the deflection, fitted to a separate training grid, "
         "`docs/make_closure_fit.py`); with the Taylor spring as a check. Entries: linearized / "
@@ -155,7 +155,7 @@ def main():
         name = label(key)
         print(f"| {name} | " + " | ".join(f"{w[n]:.2f} %" for n in RESPONSES)
               + f" | {w['mean']:.1f} % |")  # fmt: skip
-    ng = worst[SHIPPED["non-gaussian"]]
+    ng = worst[SHIPPED["fitted"]]
     met_rms = all(ng[n] <= 2.0 for n in RESPONSES)
     met_mean = ng["mean"] <= 5.0
     failing = [SHORT[n] for n in RESPONSES if ng[n] > 2.0]
@@ -168,9 +168,9 @@ def main():
               "not met everywhere**: the non-Gaussian closure exceeds it for "
               + ", ".join(failing + ([] if met_mean else ["the mean deflection"]))
               + ".")  # fmt: skip
-        misses = [(i, n, e) for n in RESPONSES for i, e in summary[SHIPPED["non-gaussian"]][n]
+        misses = [(i, n, e) for n in RESPONSES for i, e in summary[SHIPPED["fitted"]][n]
                   if abs(e) > 2.0]  # fmt: skip
-        misses += [(i, "mean", e) for i, e in summary[SHIPPED["non-gaussian"]]["mean"]
+        misses += [(i, "mean", e) for i, e in summary[SHIPPED["fitted"]]["mean"]
                    if abs(e) > 5.0]  # fmt: skip
         designs = sorted({i for i, _, _ in misses})
         print(f"It is met on {sum(valid) - len(designs)} of the {sum(valid)} designs; the misses: "

@@ -269,7 +269,7 @@ def test_grid():
           "chose the fitted closure's structure; this one only measures. Entries: "
           "linearized / Monte Carlo − 1 in %; a star marks an error beyond both 2 % (RMS; "
           "5 % for the mean deflection) and 3 standard errors, the issue's bar.\n")  # fmt: skip
-    closures = ("gaussian", "non-gaussian")
+    closures = ("gaussian", "fitted")
     head = " | ".join(SHORT_TEST.values())
     print(f"| # | design | road | off the road | closure | {head} | mean defl. |")
     print("|---|---|---|---|---|" + "---|" * (len(RESPONSES) + 1))

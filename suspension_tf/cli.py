@@ -304,8 +304,9 @@ def _add_closure(p, what="the linearization"):
         choices=["gaussian", "non-gaussian", "fitted"],
         default="gaussian",
         help=f"closure of {what}: gaussian = the paper's (Gaussian deflection velocity); "
-        "fitted = for the velocity's actual distribution, semi-empirical "
-        "(docs/validation.md); non-gaussian = for now the same as fitted (default gaussian)",
+        "non-gaussian = derived from the moment equations over the whole state, nothing "
+        "fitted, any strut and either tire (docs/derived-closure.md); fitted = the "
+        "semi-empirical closure for the paper's strut (docs/validation.md) (default gaussian)",
     )
 
 

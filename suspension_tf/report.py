@@ -232,10 +232,24 @@ def analyze_text(res, version: str = "") -> str:
         if res.spring == "taylor"
         else "full gas law, Gaussian expectations"
     )
-    spring += (
-        "; Gaussian closure (the paper's)"
-        if res.closure == "gaussian"
-        else f"; {res.closure} closure (fitted, semi-empirical, docs/validation.md)"
+    spring += {
+        "gaussian": "; Gaussian closure (the paper's)",
+        "fitted": "; fitted closure (semi-empirical, docs/validation.md)",
+        "non-gaussian": "; non-gaussian closure (derived from the moment equations, nothing "
+        "fitted, docs/derived-closure.md)",
+    }[res.closure]
+    solved = (
+        f"the series' reference settled in {res.iterations} moves, moment residual "
+        f"{res.residual:.1e} of the imbalance"
+        if res.closure == "non-gaussian"
+        else f"Newton converged in {res.iterations} iterations, relative residual "
+        f"{res.residual:.1e}"
+    )
+    parts = (
+        "the force regressed on every state; not split by element"
+        if res.closure == "non-gaussian"
+        else f"{_damper_word(res.suspension)} {res.hydraulic_equivalent_damping:.6g}, friction "
+        f"{res.friction_equivalent_damping:.6g}"
     )
     modes = res.car.modes()
     lines = [
@@ -244,16 +258,13 @@ def analyze_text(res, version: str = "") -> str:
         *_inputs_lines(
             s,
             res.road,
-            f"{spring}; Newton converged in {res.iterations} "
-            f"iterations, relative residual {res.residual:.1e}",
+            f"{spring}; {solved}",
         ),
         "",
         *_static_lines(s),
         "",
         "equivalent linear suspension (Eq. 24)",
-        f"  damping lambda            {res.equivalent_damping:12.6g} N*s/m "
-        f"({_damper_word(res.suspension)} {res.hydraulic_equivalent_damping:.6g}, friction "
-        f"{res.friction_equivalent_damping:.6g})",
+        f"  damping lambda            {res.equivalent_damping:12.6g} N*s/m ({parts})",
         f"  stiffness k               {res.equivalent_stiffness:12.6g} N/m",
         f"  mean deflection m_z2      {res.mean_deflection * 1e3:12.5g} mm   "
         + (

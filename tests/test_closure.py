@@ -13,6 +13,7 @@ import scipy.stats
 import suspension_tf as st
 from suspension_tf.cli import main
 from suspension_tf.linear.quarter_car import RESPONSES
+from suspension_tf.linearization import derived_closure
 from suspension_tf.linearization.closure import (
     CLOSURES,
     FORMS,
@@ -174,8 +175,8 @@ def test_shape_factors_reproduce_the_training_data():
 def test_closure_changes_the_damping_the_right_way():
     # the simulated velocity is flatter than Gaussian (c3 < sqrt(8/π)): less damping, larger σ
     g = st.linearize(PAPER, spring="gaussian")
-    ng = st.linearize(PAPER, closure="non-gaussian")
-    assert ng.closure == "non-gaussian" and g.closure == "gaussian"
+    ng = st.linearize(PAPER, closure="fitted")
+    assert ng.closure == "fitted" and g.closure == "gaussian"
     c3 = ng.equivalent_damping / (PAPER.hydraulic_damping * ng.rms["suspension_velocity"])
     assert 1.2 < c3 < 2 * math.sqrt(2 / math.pi)
     assert ng.rms["suspension_deflection"] > 1.03 * g.rms["suspension_deflection"]
@@ -216,7 +217,7 @@ def test_batch_rows_equal_the_scalar_call():
 def test_extrapolated_features_warn():
     rough = st.ISO8608Road(roughness=8e-6, speed=10.0)  # class A, far below the training box
     with pytest.warns(st.SuspensionTFWarning, match="closure"):
-        res = st.linearize(PAPER, rough, closure="non-gaussian")
+        res = st.linearize(PAPER, rough, closure="fitted")
     assert "closure-extrapolated" in [w.code for w in res.warnings]
     assert "closure-extrapolated" not in [w.code for w in st.linearize(PAPER).warnings]
 
@@ -238,21 +239,27 @@ def test_closure_failures_say_so():
     assert errors and all("GasVolumeExhaustedError" in e or "gas volume" in e for e in errors)
 
 
-def test_fitted_names_the_same_closure_as_non_gaussian():
-    # "fitted" is the closure's lasting name; "non-gaussian" stays the same closure for now
-    assert is_fitted("fitted") and is_fitted("non-gaussian") and not is_fitted("gaussian")
+def test_non_gaussian_is_the_derived_closure_and_fitted_the_fit():
+    """closure="non-gaussian" runs the derived closure (derived_closure's RMS values, its
+    regression on z2 and ż2 as k and λ); "fitted" keeps the semi-empirical one."""
+    assert is_fitted("fitted") and not is_fitted("non-gaussian") and not is_fitted("gaussian")
     road = st.ISO8608Road("D", speed=20.0)
     a = st.linearize(PAPER, road, closure="fitted")
     b = st.linearize(PAPER, road, closure="non-gaussian")
-    g = st.linearize(PAPER, road, closure="gaussian", spring="gaussian")
+    d = derived_closure(PAPER, road)
     assert a.closure == "fitted" and b.closure == "non-gaussian"
-    assert a.rms == b.rms and a.mean_deflection == b.mean_deflection
-    assert a.rms["suspension_deflection"] > 1.03 * g.rms["suspension_deflection"]
+    assert b.rms == d.rms and b.mean_deflection == d.mean_deflection
+    assert (b.equivalent_stiffness, b.equivalent_damping) == tuple(d.regression[:2])
+    assert list(b.regression.values()) == list(d.regression)
+    assert a.regression is None and a.rms != b.rms
+    assert math.isnan(b.hydraulic_equivalent_damping) and b.residual < 1e-10
     grid = {"friction_force": [0.0, 400.0], "speed": [15.0, 25.0]}
-    ra = st.linearize_batch(grid, closure="fitted").columns
-    rb = st.linearize_batch(grid, closure="non-gaussian").columns
-    for name in RESPONSES:
-        np.testing.assert_array_equal(ra[name], rb[name])
+    rb = st.linearize_batch(grid, closure="non-gaussian")
+    for i, (ff, v) in enumerate(zip(np.ravel(rb["friction_force"]), np.ravel(rb["speed"]))):
+        one = derived_closure(st.HydropneumaticSuspension.paper(friction_force=float(ff)),
+                              st.ISO8608Road("C", speed=float(v)))  # fmt: skip
+        for name in RESPONSES:
+            assert float(np.ravel(rb[name])[i]) == one.rms[name]
 
 
 def test_fitted_refuses_a_real_strut_by_its_own_name():
@@ -267,7 +274,7 @@ def test_cli_fitted_closure_flag(capsys, closure):
     assert main(["analyze", "--closure", closure, "--json"]) == 0
     out = json.loads(capsys.readouterr().out)
     assert out["inputs"]["closure"] == closure
-    ref = st.linearize(PAPER, closure="fitted")
+    ref = st.linearize(PAPER, closure=closure)
     assert out["rms"]["suspension_deflection"] == pytest.approx(
         ref.rms["suspension_deflection"], rel=1e-12
     )
@@ -283,6 +290,21 @@ def test_cli_closure_flag(capsys):
     )
 
 
+def test_cli_non_gaussian_reports_the_regression_and_says_why_it_fails(capsys):
+    assert main(["analyze", "--closure", "non-gaussian", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    ref = st.linearize(PAPER, closure="non-gaussian")
+    assert out["regression"] == pytest.approx(ref.regression, rel=1e-12)
+    # heavy friction on class D (development design 9): the series has no positive definite
+    # fixed point, and says so in one line
+    code = main(["analyze", "--closure", "non-gaussian", "--road-class", "D", "--speed",
+                 "17.86483", "--hydraulic-damping", "202149.4", "--friction", "693.94",
+                 "--gas-volume", "0.0013395", "--sprung-mass", "3839.48", "--unsprung-mass",
+                 "485.47"])  # fmt: skip
+    err = capsys.readouterr().err
+    assert code == 2 and err.count("\n") == 1 and "not positive definite" in err
+
+
 @pytest.mark.parametrize("cmd", ["analyze", "simulate", "sweep"])
 def test_cli_bad_closure_exit_2_one_line(capsys, cmd):
     code = main([cmd, "--closure", "lognormal"])
@@ -294,5 +316,8 @@ def test_simulate_reports_the_closures_prediction():
     mc = simulate(PAPER, st.ISO8608Road("C"), duration=5.0, transient=1.0, runs=2, seed=1,
                      closure="non-gaussian")  # fmt: skip
     ref = st.linearize(PAPER, st.ISO8608Road("C"), closure="non-gaussian")
-    assert mc.prediction == {n: ref.rms[n] for n in RESPONSES}
+    # to round-off, not bit for bit: the prediction is computed while the simulation holds
+    # BLAS to one thread, and the derived closure's linear solves round by the thread count
+    for n in RESPONSES:
+        assert mc.prediction[n] == pytest.approx(ref.rms[n], rel=1e-12)
     assert "non-gaussian closure" in mc.prediction_note and "gaussian spring" in mc.prediction_note

@@ -155,6 +155,8 @@ def test_bad_input_is_named():
         derived_closure(s, road, family="cubic")
     with pytest.raises(st.ParameterError, match="method must be one of"):
         derived_closure(s, road, method="edgeworth")
+    with pytest.raises(st.ParameterError, match="hermite_nodes = 5 is for method='maximum"):
+        derived_closure(s, road, hermite_nodes=5)
     with pytest.raises(st.ParameterError, match="grid_states must be 2 or 3, got 4"):
         derived_closure(s, road, grid_states=4)
     measured = st.MeasuredRoad(synthetic_profile(256e-6, 500.0, seed=1), speed=20.0)

@@ -195,10 +195,29 @@ def test_stops_stiffen_and_report_their_contact():
 
 def test_real_strut_refuses_the_fitted_closure_and_match():
     s = st.HydropneumaticSuspension.paper(rebound_damping=3e5)
-    with pytest.raises(st.ParameterError, match="non-gaussian"):
-        st.linearize(s, closure="non-gaussian")
+    with pytest.raises(st.ParameterError, match="closure='fitted' is fitted to the paper's"):
+        st.linearize(s, closure="fitted")
     with pytest.raises(st.ParameterError, match="match inverts the paper's strut"):
         match(s, st.ISO8608Road("C"), damping_ratio=0.4, frequency_ratio=0.25)
+
+
+def test_the_derived_closure_takes_a_real_strut():
+    """closure="non-gaussian" (derived, not fitted) closes an asymmetric orifice with stops and
+    a damper table, in the scalar call and in a batch alike."""
+    table = DamperTable(velocity=(-1.0, 0.0, 1.0), force=(-6e4, 0.0, 2e4))
+    s = st.HydropneumaticSuspension.paper(rebound_damping=3e5, bump_stop_compression=0.02,
+                                          bump_stop_extension=0.02, bump_stop_stiffness=2e6,
+                                          damper_table=table)  # fmt: skip
+    res = st.linearize(s, closure="non-gaussian")
+    ref = st.linearization.derived_closure(s, st.ISO8608Road("C", speed=20.0))
+    assert res.rms == ref.rms and res.mean_deflection == ref.mean_deflection
+    gauss = st.linearize(s, spring="gaussian")
+    assert res.mean_deflection != gauss.mean_deflection  # the asymmetry's jacking, its own
+    batch = st.linearize_batch({"rebound_damping": [3e5], "bump_stop_compression": [0.02],
+                                "bump_stop_extension": [0.02], "bump_stop_stiffness": [2e6]},
+                               damper_table=table, closure="non-gaussian")  # fmt: skip
+    for name in RESPONSES:
+        assert float(batch[name][0]) == pytest.approx(res.rms[name], rel=1e-12)
 
 
 def test_batch_and_sweep_equal_the_scalar_calls():

@@ -4,8 +4,9 @@ One engine (:mod:`.evaluation` over :mod:`.fixed_point`) serves the scalar :func
 and :func:`linearize_batch`: a scalar call is a batch of one, bit for bit.
 :func:`quasi_moment_closure` and :func:`maximum_entropy_closure` are the derived moment
 closures of docs/theory.md, section 9; :func:`derived_closure` applies them to the whole state
-of the nonlinear quarter car (not yet what ``closure="non-gaussian"`` runs: see
-docs/derived-closure.md for where it stands).
+of the nonlinear quarter car, and its quasi-moment series is what ``closure="non-gaussian"``
+runs (docs/derived-closure.md); ``closure="fitted"`` is the semi-empirical closure of
+:mod:`.closure`.
 """
 
 from .batch import BatchResult, linearize_batch, sweep

@@ -27,6 +27,7 @@ from ..road.iso8608 import _CONVENTIONS, _MODELS, ROAD_CLASSES
 from .closure import check_closure, default_spring
 from .evaluation import STOP_COLUMNS, STRUT_COLUMNS, STRUT_FIELDS, SUSPENSION_FIELDS, evaluate
 from .quarter_car import _check_options
+from .quarter_car_closure import derived_rows
 
 __all__ = [
     "BATCH_COLUMNS",
@@ -515,8 +516,10 @@ def linearize_batch(
 
     def chunk(lo, hi):
         sub = {k: v[lo:hi] for k, v in flat.items()}
-        cols = evaluate(sub, None if classes is None else classes[lo:hi], *args,
-                        closure=closure, table=damper_table)[0]  # fmt: skip
+        cols, _, errors = evaluate(sub, None if classes is None else classes[lo:hi], *args,
+                                   closure=closure, table=damper_table)  # fmt: skip
+        if closure == "non-gaussian":  # the derived closure, row by row from the Gaussian one
+            derived_rows(sub, cols, errors, model, convention, float(cutoff), damper_table)
         for name in _SAME_AS_RMS:
             del cols[name]
         return cols

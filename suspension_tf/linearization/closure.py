@@ -1,9 +1,10 @@
-"""Closures of the statistical linearization: the paper's Gaussian one, and a non-Gaussian one.
+"""Closures of the statistical linearization: the paper's Gaussian one, and a fitted one.
 
 ``closure="gaussian"`` (the paper): the deflection velocity ż2 is taken Gaussian, so
 ``λ2 = sqrt(8/π) R σ`` and ``λ3 = sqrt(2/π) Ff/σ``.
 
-``closure="fitted"`` (also, for now, ``closure="non-gaussian"``): the least-squares
+``closure="fitted"`` (until the derived closure of :mod:`.quarter_car_closure` took the name,
+also ``closure="non-gaussian"``): the least-squares
 (equivalently, equal-dissipated-power) coefficients for the *actual* distribution of ż2,
 
 * ``λ2 = c3 R σ`` with c3 = E|ż2|³/σ³, and ``λ3 = c1 Ff/σ`` with c1 = E|ż2|/σ;
@@ -71,11 +72,10 @@ __all__ = [
 ]
 
 CLOSURES = ("gaussian", "non-gaussian", "fitted")
-FITTED_CLOSURES = ("non-gaussian", "fitted")
-"""The names of the semi-empirical closure of this module. ``"fitted"`` names it for what it is
-and will keep naming it; ``"non-gaussian"`` is, for now, the same closure, and is meant to become
-a closure derived from the moment equations (docs/theory.md, section 9) once one meets the
-accuracy bar on the test grid."""
+FITTED_CLOSURES = ("fitted",)
+"""The names of the semi-empirical closure of this module. ``"non-gaussian"`` is the closure
+derived from the moment equations (:mod:`.quarter_car_closure`, docs/theory.md, section 9);
+until it was, it named this one."""
 FEATURES = ("log_kappa", "friction_share", "spring_asymmetry")
 TARGETS = {
     "abs_cube": "velocity_abs_cube",
@@ -101,7 +101,7 @@ def is_fitted(closure) -> bool:
     Examples
     --------
     >>> is_fitted("fitted"), is_fitted("non-gaussian"), is_fitted("gaussian")
-    (True, True, False)
+    (True, False, False)
     """
     return check_closure(closure) in FITTED_CLOSURES
 

@@ -24,7 +24,7 @@ from .fixed_point import build_problem, solve
 from .tire import unilateral_tire
 from .validity import check, damper_asymmetry, statics, table_outside
 
-__all__ = ["STRUT_FIELDS", "SUSPENSION_FIELDS", "evaluate", "strut_flat"]
+__all__ = ["STRUT_FIELDS", "SUSPENSION_FIELDS", "design_columns", "evaluate", "strut_flat"]
 
 SUSPENSION_FIELDS = (
     "sprung_mass",
@@ -72,6 +72,21 @@ def strut_flat(suspension):
         "bump_stop_extension": inf if s.bump_stop_extension is None else s.bump_stop_extension,
         "bump_stop_stiffness": s.bump_stop_stiffness,
     }
+
+
+def design_columns(s, road, stroke=None):
+    """One design (a suspension, an ISO 8608 road, a stroke in m or None) as the engine's
+    columns: arrays of length 1."""
+    flat = {name: np.array([float(getattr(s, name))]) for name in SUSPENSION_FIELDS}
+    if not s.is_paper_strut:
+        flat.update({name: np.array([v]) for name, v in strut_flat(s).items()})
+    flat["roughness"] = np.array([road.roughness_coefficient])
+    flat["speed"] = np.array([road.speed])
+    if stroke is not None:
+        flat["stroke"] = np.array([stroke])
+    if s.tire_contact == "unilateral":
+        flat["unilateral"] = np.array([True])
+    return flat
 
 
 def evaluate(flat, classes, spring, model, convention, cutoff, tol, max_iter, nodes,

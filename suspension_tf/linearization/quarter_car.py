@@ -43,7 +43,8 @@ from ..model.vehicle import Vehicle
 from ..road.iso8608 import ISO8608Road
 from ..road.measured import MeasuredRoad
 from .closure import check_closure, default_spring
-from .evaluation import SUSPENSION_FIELDS, evaluate, strut_flat
+from .evaluation import design_columns, evaluate
+from .quarter_car_closure import derived_columns
 from .validity import messages, statics, table_outside
 
 __all__ = ["LinearizationResult", "linearize"]
@@ -99,8 +100,12 @@ class LinearizationResult:
     stroke_exceedance_probability : float or None
         Fraction of time beyond either stop; None without a stroke.
     closure : str
-        ``"gaussian"`` (the paper) or ``"non-gaussian"``; for the latter, ``iterations`` and
-        ``history`` are those of its own fixed point, which starts from the Gaussian one.
+        ``"gaussian"`` (the paper), ``"fitted"`` (``iterations`` and ``history`` are then those
+        of its own fixed point, which starts from the Gaussian one) or ``"non-gaussian"`` (the
+        derived closure: ``iterations`` are its reference's moves, ``residual`` its moment
+        residual relative to the imbalance it corrects, ``history`` the Gaussian start's;
+        ``hydraulic_equivalent_damping`` and ``friction_equivalent_damping`` are NaN, the
+        regression not being split by force element).
     warnings : tuple of ValidityWarning
         The validity checks this result fails (:mod:`suspension_tf.validity`); each was also
         issued as a :class:`~suspension_tf.SuspensionTFWarning`. Empty in the paper's case.
@@ -121,6 +126,12 @@ class LinearizationResult:
         wheel rides higher); ``tire_deflection`` is then the RMS of the geometric deflection
         w − z1 about its mean and ``relative_dynamic_load`` that of the force the tire
         transmits. None with the paper's bilateral tire.
+    regression : dict or None
+        ``closure="non-gaussian"``: the strut force's least-squares regression on every state
+        of the car and road (keys ``suspension_deflection`` N/m, ``suspension_velocity``
+        N·s/m, ``tire_deflection`` N/m, ``sprung_velocity`` N·s/m, ``road_displacement``
+        N/m, the states of :data:`~suspension_tf.linearization.quarter_car_closure.STATES`);
+        None otherwise.
     """
 
     suspension: HydropneumaticSuspension
@@ -155,6 +166,7 @@ class LinearizationResult:
     lift_off_fraction: float | None = None
     equivalent_tire_stiffness: float | None = None
     tire_mean_deflection: float | None = None
+    regression: dict | None = None
 
     @property
     def system(self):
@@ -203,6 +215,8 @@ class LinearizationResult:
                      "bump_stop_mean_force"):  # fmt: skip
             if getattr(self, name) is not None:
                 out[name] = getattr(self, name)
+        if self.regression is not None:  # the derived closure's force regression, SI
+            out["regression"] = dict(self.regression)
         if self.stroke is not None:
             out["stroke"] = self.stroke
             out["bump_stop_rate"] = self.bump_stop_rate
@@ -278,8 +292,11 @@ def linearize(
         ``"fitted"``: coefficients for the velocity's actual, flatter distribution, a
         mean damper force, and the damper force's residual in the body acceleration
         (:mod:`suspension_tf.closure`; semi-empirical, see docs/validation.md).
-        ``"non-gaussian"``: for now the same closure as ``"fitted"``; the name is kept for a
-        closure derived from the moment equations (docs/theory.md, section 9).
+        ``"non-gaussian"``: the closure derived from the moment equations over the car's
+        whole state, nothing fitted (:func:`~suspension_tf.linearization.derived_closure`,
+        the quasi-moment series of order 8; docs/theory.md, section 9): any strut, either
+        tire; k and λ are then the strut force's regression on z2 and ż2, ``regression``
+        its regression on every state, and the RMS values are the closed density's.
 
     Returns
     -------
@@ -322,7 +339,7 @@ def linearize(
     # would be faster but would be a second implementation to keep equal. For many designs,
     # linearize_batch does 10^5 per second.
     spectrum = road.quadrature_grid() if isinstance(road, MeasuredRoad) else None
-    cols, sol, error = evaluate(_design_columns(s, road, stroke), None, spring, road.model,
+    cols, sol, error = evaluate(design_columns(s, road, stroke), None, spring, road.model,
                                 road.convention, road.cutoff, tol, max_iter, quadrature_nodes,
                                 history=True, closure=closure, table=s.damper_table,
                                 spectrum=spectrum)  # fmt: skip
@@ -331,6 +348,8 @@ def linearize(
             sol.raise_for(0)
         raise error[0](cols["error"][0].split(": ", 1)[1])
     row = {name: _plain(col[0]) for name, col in cols.items()}
+    if closure == "non-gaussian":  # the derived closure, from the Gaussian one just solved
+        row.update(derived_columns(s, road))
     found = _validity_warnings(s, row, road)
     for w in found:
         warnings.warn(SuspensionTFWarning(str(w)), stacklevel=2)
@@ -377,20 +396,6 @@ def _checked(suspension, road, spring, tol, max_iter, quadrature_nodes, stroke, 
     return road, spring, stroke
 
 
-def _design_columns(s, road, stroke):
-    """One design as the engine's columns: arrays of length 1."""
-    flat = {name: np.array([float(getattr(s, name))]) for name in SUSPENSION_FIELDS}
-    if not s.is_paper_strut:
-        flat.update({name: np.array([v]) for name, v in strut_flat(s).items()})
-    flat["roughness"] = np.array([road.roughness_coefficient])
-    flat["speed"] = np.array([road.speed])
-    if stroke is not None:
-        flat["stroke"] = np.array([stroke])
-    if s.tire_contact == "unilateral":
-        flat["unilateral"] = np.array([True])
-    return flat
-
-
 def _validity_warnings(s, row, road):
     """The validity warnings of a solved design, with the values their sentences quote."""
     taylor_limit = s.gas_volume / ((s.polytropic_index + 1.0) * s.piston_area)
@@ -416,7 +421,7 @@ def _result(s, road, spring, closure, stroke, row, history, found):
     optional = ("bump_stop_rate", "stroke_exceedance_probability", "damper_mean_force",
                 "asymmetry_mean_shift", "bump_stop_contact_fraction", "compression_stop_fraction",
                 "extension_stop_fraction", "bump_stop_mean_force", "lift_off_fraction",
-                "equivalent_tire_stiffness", "tire_mean_deflection")  # fmt: skip
+                "equivalent_tire_stiffness", "tire_mean_deflection", "regression")  # fmt: skip
     return LinearizationResult(
         suspension=s,
         road=road,

@@ -21,8 +21,11 @@ nothing fitted in either (docs/theory.md, section 9):
   :func:`~suspension_tf.linearization.moment_closure.maximum_entropy_closure`, the density
   ∝ exp(−Σ λ_α x^α) over every monomial of degree ≤ 4 in all five states, by Newton's method.
 
-Either way the strut's states go on a trapezoid grid, the others by Gauss–Hermite quadrature
-(and the tire deflection on the grid too when the tire lifts off the road).
+Either way the strut's states go on a trapezoid grid (and the tire deflection too when the
+tire lifts off the road); the series integrates the other states exactly, maximum entropy by
+Gauss–Hermite quadrature. The series is what ``linearize(..., closure="non-gaussian")`` and
+``linearize_batch(..., closure="non-gaussian")`` run (:func:`derived_columns`,
+:func:`derived_rows`).
 
 The outputs are the density's own: the RMS of z2, ż2 and zt, the body acceleration from the
 exact identity m2 z̈s = F (its variance E[F²] − E[F]², not a linear part plus a residual), the
@@ -43,12 +46,14 @@ import scipy.linalg
 import scipy.special
 
 from ..errors import ConvergenceError, ParameterError
+from ..linear.metrics import lift_off_probability
 from ..linear.weighting import weighting_matrices
 from ..road.iso8608 import ISO8608Road
+from .evaluation import design_columns, evaluate
 from .moment_closure import MomentClosureResult, maximum_entropy_closure, monomials
 from .quasi_moment import quasi_moment_closure
 
-__all__ = ["DerivedClosureResult", "derived_closure"]
+__all__ = ["DerivedClosureResult", "derived_closure", "derived_columns", "derived_rows"]
 
 EDGE_TOLERANCE = 1e-3
 """Largest density at the grid's edge (7 reference standard deviations), relative to the peak,
@@ -137,8 +142,8 @@ def derived_closure(suspension, road, *, method: str = "quasi-moment", order: in
     nodes : int, optional
         Trapezoid nodes per grid state (default 41, or 27 with three grid states).
     hermite_nodes : int, optional
-        Gauss–Hermite nodes per other state (default 3 for the series, exact for its degree in
-        those states; 5 for maximum entropy).
+        Maximum entropy only: Gauss–Hermite nodes per other state (default 5). The series
+        integrates those states exactly and refuses the argument.
     grid_states : {2, 3}, optional
         States on the trapezoid grid: the deflection and its velocity (2), and the tire
         deflection too (3). The grid sees the density's tails, the Gauss–Hermite nodes only
@@ -331,19 +336,122 @@ def _family(family, d, k, order):
     raise ParameterError(f"family must be one of {FAMILIES}, got {family!r}")
 
 
+def derived_rows(flat, cols, errors, model, convention, cutoff, table=None):
+    """Replace the solved rows of the engine's ``cols`` (the Gaussian closure with the gas
+    law) by :func:`derived_columns`, in place; a row the derived closure refuses is marked
+    failed with its error, as the engine marks its own. ``errors`` (per row, the exception
+    class or None) is updated too."""
+    from ..errors import SuspensionTFError
+
+    for i in np.flatnonzero(cols["converged"]):
+        s, road = _row_design(flat, i, model, convention, cutoff, table)
+        try:
+            got = derived_columns(s, road)
+        except SuspensionTFError as err:
+            cols["converged"][i] = False
+            cols["error"][i] = f"{type(err).__name__}: {err}"
+            errors[i] = type(err)
+            for name, col in cols.items():
+                if name in _DERIVED_COLUMNS and col.dtype.kind == "f":
+                    col[i] = np.nan
+            cols["warnings"][i] = ""
+            continue
+        got.pop("regression")
+        for name, value in got.items():
+            if name in cols:
+                cols[name][i] = value
+    return cols, errors
+
+
+_DERIVED_COLUMNS = ("equivalent_damping", "equivalent_stiffness", "mean_deflection",
+                    "damping_ratio", "frequency_ratio", "hydraulic_equivalent_damping",
+                    "friction_equivalent_damping", "deflection_std", "velocity_std", "residual",
+                    "body_acceleration", "suspension_deflection", "suspension_velocity",
+                    "tire_deflection", "relative_dynamic_load", "weighted_body_acceleration",
+                    "lift_off_probability", "lift_off_fraction", "equivalent_tire_stiffness",
+                    "tire_mean_deflection", "mass_ratio")  # fmt: skip
+
+
+def _row_design(flat, i, model, convention, cutoff, table):
+    """(HydropneumaticSuspension, ISO8608Road) of row i of the engine's flat arrays."""
+    from ..model.suspension import HydropneumaticSuspension
+    from .evaluation import SUSPENSION_FIELDS
+
+    kw = {name: float(flat[name][i]) for name in SUSPENSION_FIELDS}
+    if "compression_damping" in flat:
+        kw["compression_damping"] = float(flat["compression_damping"][i])
+        kw["rebound_damping"] = float(flat["rebound_damping"][i])
+        for side in ("bump_stop_compression", "bump_stop_extension"):
+            v = float(flat[side][i])
+            kw[side] = None if math.isinf(v) else v
+        kw["bump_stop_stiffness"] = float(flat["bump_stop_stiffness"][i])
+    unilateral = "unilateral" in flat and bool(flat["unilateral"][i])
+    contact = "unilateral" if unilateral else "bilateral"
+    s = HydropneumaticSuspension(**kw, damper_table=table, tire_contact=contact)
+    road = ISO8608Road(roughness=float(flat["roughness"][i]), speed=float(flat["speed"][i]),
+                       model=model, convention=convention, cutoff=cutoff)  # fmt: skip
+    return s, road
+
+
 def _reference(s, road, a, b, g):
     """The Gaussian that standardizes the first grid: the paper's statistical linearization
     (gas law), k z2 + λ ż2 about its mean deflection, as a linear car's Lyapunov solution."""
-    from .quarter_car import linearize
-
-    lin = linearize(s, road, spring="gaussian")
+    cols, sol, error = evaluate(design_columns(s, road), None, "gaussian", road.model,
+                                road.convention, road.cutoff, 1e-10, 50, 20,
+                                table=s.damper_table)  # fmt: skip
+    if error[0] is not None:  # what linearize(s, road, spring="gaussian") raises
+        if sol.error[0] is not None:
+            sol.raise_for(0)
+        raise error[0](cols["error"][0].split(": ", 1)[1])
     c = np.zeros(a.shape[0])
-    c[0], c[1] = lin.equivalent_stiffness, lin.equivalent_damping
+    c[0], c[1] = cols["equivalent_stiffness"][0], cols["equivalent_damping"][0]
     a_eq = a + np.outer(b[:, 0], c)
     p = scipy.linalg.solve_continuous_lyapunov(a_eq, -g @ g.T)
     mean = np.zeros(a.shape[0])
-    mean[0] = lin.mean_deflection
+    mean[0] = cols["mean_deflection"][0]
     return mean, 0.5 * (p + p.T)
+
+
+def derived_columns(suspension, road) -> dict:
+    """One design's engine columns (:data:`~suspension_tf.batch.BATCH_COLUMNS` names) from
+    the default derived closure: what ``closure="non-gaussian"`` reports.
+
+    The equivalent stiffness and damping are the strut force's regression on z2 and ż2 (N/m,
+    N·s/m; the full regression on every state is ``regression``, keyed by :data:`STATES`);
+    the closure does not split the damping into the orifice's and the friction's parts
+    (those columns are NaN). ``residual`` is the moment residual relative to the imbalance it
+    corrects, ``iterations`` the reference's moves at the last order.
+
+    Examples
+    --------
+    >>> import suspension_tf as st
+    >>> cols = derived_columns(st.HydropneumaticSuspension.paper(), st.ISO8608Road("C"))
+    >>> round(cols["suspension_deflection"] * 1e3, 2)  # mm
+    8.37
+    """
+    s = suspension
+    r = derived_closure(s, road)
+    k, lam = float(r.regression[0]), float(r.regression[1])
+    m1, m2, kt = s.unsprung_mass, s.sprung_mass, s.tire_stiffness
+    w0 = math.sqrt(k / m2) if k > 0.0 else math.nan
+    res = r.moments
+    out = dict(
+        equivalent_damping=lam, equivalent_stiffness=k, mean_deflection=r.mean_deflection,
+        damping_ratio=lam / (2.0 * m2 * w0), frequency_ratio=w0 / math.sqrt(kt / m1),
+        hydraulic_equivalent_damping=math.nan, friction_equivalent_damping=math.nan,
+        deflection_std=r.rms["suspension_deflection"], velocity_std=r.rms["suspension_velocity"],
+        residual=res.moment_residual / max(getattr(res, "moment_scale", 1.0), 1e-300),
+        iterations=res.iterations, **r.rms,
+        regression=dict(zip(STATES, (float(v) for v in r.regression))),
+    )  # fmt: skip
+    if s.tire_contact == "unilateral":
+        clip = res.force_regression[2, 1] if res.force_regression.shape[1] > 1 else 0.0
+        out.update(lift_off_fraction=r.lift_off_fraction, lift_off_probability=r.lift_off_fraction,
+                   equivalent_tire_stiffness=kt + float(clip),
+                   tire_mean_deflection=float(res.mean[2]))  # fmt: skip
+    else:
+        out["lift_off_probability"] = float(lift_off_probability(r.rms["relative_dynamic_load"]))
+    return out
 
 
 def _system(s, road, unilateral):

@@ -26,7 +26,7 @@ Each check has a code, a threshold and a reason (``docs/validity.md`` gives them
     friction's share, the gas volume's use, the tire load) lies outside the box of the
     development grid on which the documented accuracy was measured (:mod:`.domain`).
 ``closure-extrapolated``
-    (``closure="non-gaussian"``) a feature of the design lies more than 5 % of its range
+    (``closure="fitted"``) a feature of the design lies more than 5 % of its range
     outside the box of the designs the closure was fitted to.
 ``bump-stop-contact``
     The strut is on a bump stop more than 1 % of the time (Gaussian deflection). A stop is a
@@ -217,7 +217,7 @@ def _damping_ratio(v):
 def _closure_extrapolated(v):
     return (
         "the design's features (damper relaxation against velocity frequency, friction "
-        "share, spring asymmetry) lie outside the box the non-Gaussian closure was "
+        "share, spring asymmetry) lie outside the box the fitted closure was "
         "fitted to (docs/make_closure_fit.py): its shape factors are extrapolated"
     )
 
@@ -343,26 +343,32 @@ DOCUMENTED_ACCURACY = {
         "tire_deflection": 0.02,
         "relative_dynamic_load": 0.02,
     },
-    "non-gaussian": {
+    "fitted": {
         "body_acceleration": 0.02,
         "suspension_deflection": 0.02,
         "suspension_velocity": 0.01,
         "tire_deflection": 0.025,
         "relative_dynamic_load": 0.025,
     },
+    # the derived closure: the issue's bar, which docs/derived-closure.md measures on every
+    # stored Monte Carlo design (and lists the designs where it is missed)
+    "non-gaussian": dict.fromkeys(
+        ("body_acceleration", "suspension_deflection", "suspension_velocity",
+         "tire_deflection", "relative_dynamic_load"), 0.02),
     "linear": dict.fromkeys(
         ("body_acceleration", "suspension_deflection", "suspension_velocity",
          "tire_deflection", "relative_dynamic_load"), 0.0),
 }  # fmt: skip
 """Relative accuracy against Monte Carlo that the docs claim, per closure and response
-(``docs/validation.md`` measures it on its grid; a linear car must agree within its standard
+(``docs/validation.md`` measures the Gaussian and fitted closures on its grid,
+``docs/derived-closure.md`` the derived one; a linear car must agree within its standard
 errors). ``simulate`` warns with code ``prediction-disagrees`` when a measured error exceeds it
 by more than 3 standard errors."""
 
 
 def monte_carlo_warnings(relative_error, rms, rms_stderr, closure="gaussian"):
     """``prediction-disagrees`` warnings of a Monte Carlo result (empty if all agree)."""
-    accuracy = DOCUMENTED_ACCURACY["non-gaussian" if closure == "fitted" else closure]
+    accuracy = DOCUMENTED_ACCURACY[closure]
     out = []
     for name, err in relative_error.items():
         se = rms_stderr[name] / rms[name]
