@@ -177,7 +177,7 @@ HEADERS = {
                     "for a unilateral tire that the Gaussian lifts off the road more than 1e-6 "
                     "of the time). The cost column is the closure's time over the paper's "
                     "Gaussian linearization's, one call each, the series' fixed tables built "
-                    "beforehand (once per process: 0.1 s, 1.5 s with three grid states)",
+                    "beforehand (once per process; the time it took is printed below)",
     "maximum-entropy": "`derived_closure` with `method=\"maximum-entropy\"` and its defaults "
                        "(order 4, 41 × 41 trapezoid nodes on the deflection and its velocity, 5 "
                        "Gauss–Hermite nodes on each other state; 27³ × 5² for a unilateral tire "
@@ -191,12 +191,15 @@ SECTIONS = ("development", "paper", "test", "quadrature")
 def main(sections):
     """Print the named sections (default all, in order; the header with the first)."""
     warnings.simplefilter("ignore", st.SuspensionTFWarning)
+    built = {}
     if METHOD == "quasi-moment":  # the series' tables, built once per process
         from suspension_tf.linearization.hermite_tables import tables
 
         for k, nodes in ((2, 41), (3, 27)):
+            t0 = time.perf_counter()
             for order in (4, 6, 8):
                 tables(5, k, order, 2, nodes, 7.0)
+            built[k] = time.perf_counter() - t0
     if sections[0] == SECTIONS[0]:
         title = {"quasi-moment": "", "maximum-entropy": " (maximum entropy)"}[METHOD]
         flag = "" if METHOD == "quasi-moment" else f" --method {METHOD}"
@@ -210,6 +213,9 @@ def main(sections):
         print(f"Made by `python docs/make_derived_closure.py{flag}` (run by hand: {how}). "
               f"{HEADERS[METHOD]}; errors are closure / Monte Carlo − 1. The method is in "
               "docs/theory.md, section 9.\n")  # fmt: skip
+        if built:
+            print(f"The series' tables took {built[2]:.2f} s to build (two grid states, "
+                  f"orders 4, 6, 8) and {built[3]:.2f} s (three), once for the run.\n")
     tables = {"development": ("Development grid (the paper's bilateral tire)", development),
               "paper": ("The paper's truck, either tire", paper_truck),
               "test": ("Test grid (unilateral tires; never used to choose)", test_grid)}  # fmt: skip
