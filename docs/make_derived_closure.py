@@ -214,8 +214,10 @@ def main(sections):
               f"{HEADERS[METHOD]}; errors are closure / Monte Carlo − 1. The method is in "
               "docs/theory.md, section 9.\n")  # fmt: skip
         if built:
-            print(f"The series' tables took {built[2]:.2f} s to build (two grid states, "
-                  f"orders 4, 6, 8) and {built[3]:.2f} s (three), once for the run.\n")
+            print(
+                f"The series' tables took {built[2]:.2f} s to build (two grid states, "
+                f"orders 4, 6, 8) and {built[3]:.2f} s (three), once for the run.\n"
+            )
     tables = {"development": ("Development grid (the paper's bilateral tire)", development),
               "paper": ("The paper's truck, either tire", paper_truck),
               "test": ("Test grid (unilateral tires; never used to choose)", test_grid)}  # fmt: skip
