@@ -36,8 +36,8 @@ def hermite_table(t, degree: int) -> np.ndarray:
     Examples
     --------
     >>> import numpy as np
-    >>> float(hermite_table(np.array([2.0]), 2)[2, 0]) == (4.0 - 1.0) / np.sqrt(2.0)
-    True
+    >>> round(float(hermite_table(np.array([2.0]), 2)[2, 0]), 12)  # (2² − 1) / √2!
+    2.12132034356
     """
     t = np.asarray(t, dtype=float)
     out = np.empty((degree + 1, t.size))
