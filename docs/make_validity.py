@@ -95,16 +95,24 @@ def main():
         t = THRESHOLDS[code]
         cond = when.format(lo=t[0], hi=t[1]) if isinstance(t, tuple) else when.format(t=t)
         print(f"| `{code}` | {cond} | {why} |")
-    from suspension_tf.linearization.domain import VALIDATED_DOMAIN, VALIDATED_INPUTS
+    from suspension_tf.linearization.domain import (
+        DERIVED_DOMAIN,
+        VALIDATED_DOMAIN,
+        VALIDATED_INPUTS,
+    )
 
     inputs = ", ".join(f"{k} {lo:.3g}" + ("" if lo == hi else f"–{hi:.3g}")
                        for k, (lo, hi) in VALIDATED_INPUTS.items())  # fmt: skip
     box = ", ".join(f"{k} {lo:.3g}–{hi:.3g}" for k, (lo, hi) in VALIDATED_DOMAIN.items())
+    derived = ", ".join(f"{k} {lo:.3g}–{hi:.3g}" for k, (lo, hi) in DERIVED_DOMAIN.items())
     print(f"| `outside-validated-domain` | a dimensionless feature more than 5 % of its range "
           f"outside the development grid's box: {box}; the message also names the inputs "
           f"outside the grid's own (SI units: {inputs}) | the documented accuracy was measured "
           "inside that box; docs/validation.md's test grid shows how far the errors grow "
-          "outside it |")  # fmt: skip
+          "outside it. With `closure=\"non-gaussian\"` the box is the derived closure's own, "
+          f"that of the designs docs/derived-closure.md measures it on: {derived} (inputs: "
+          "`domain.DERIVED_INPUTS`); where the series has no solution there, its error says "
+          "so too |")  # fmt: skip
     print(
         "| `prediction-disagrees` | `simulate`: a linearized RMS differs from the Monte Carlo "
         "by more than the documented accuracy plus 3 standard errors | the accuracy "

@@ -77,3 +77,53 @@ def test_the_warning_names_the_inputs_outside_the_grid_with_their_units():
     assert "in its inputs: sprung_mass = 450 kg (grid 2.32e+03–4.19e+03 kg)" in w.message
     assert "tire_stiffness = 2e+05 N/m (grid 7.8e+05 N/m only)" in w.message
     assert "speed" not in w.message.split("in its inputs:")[1]  # 20 m/s is inside
+
+
+def test_the_derived_box_is_that_of_the_designs_it_was_measured_on():
+    """DERIVED_DOMAIN, DERIVED_INPUTS and DERIVED_ROAD_CLASSES are what
+    docs/make_derived_domain.py finds over the three sets of docs/derived-closure.md."""
+    import sys
+
+    from suspension_tf.linearization.domain import (
+        DERIVED_DOMAIN,
+        DERIVED_INPUTS,
+        DERIVED_ROAD_CLASSES,
+    )
+
+    sys.path.insert(0, str(ROOT / "docs"))
+    import make_derived_domain
+
+    feats, inputs, classes = make_derived_domain.boxes()
+    for box, seen in ((DERIVED_DOMAIN, feats), (DERIVED_INPUTS, inputs)):
+        assert set(box) == set(seen)
+        for name, (lo, hi) in box.items():
+            assert lo == pytest.approx(seen[name][0], rel=5e-5, abs=1e-12), name
+            assert hi == pytest.approx(seen[name][1], rel=5e-5), name
+    assert DERIVED_ROAD_CLASSES == classes
+
+
+def test_the_derived_closure_warns_outside_its_own_box():
+    light = st.HydropneumaticSuspension.paper(sprung_mass=1200.0)  # m2/m1 = 1.85
+    with pytest.warns(st.SuspensionTFWarning, match="outside-validated-domain"):
+        res = st.linearize(light, closure="non-gaussian")
+    (w,) = [w for w in res.warnings if w.code == "outside-validated-domain"]
+    assert "docs/derived-closure.md" in w.message
+    assert "mass_ratio = 1.85 (validated 2.62–15.7)" in w.message
+    # a passenger-car corner: outside the development grid, inside the derived closure's box
+    corner = st.HydropneumaticSuspension.paper(sprung_mass=450.0, unsprung_mass=40.0,
+                                               tire_stiffness=2e5, piston_area=9.6e-4,
+                                               gas_volume=4e-4, hydraulic_damping=1e4)  # fmt: skip
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", st.SuspensionTFWarning)
+        codes = {c: [w.code for w in st.linearize(corner, closure=c).warnings]
+                 for c in ("gaussian", "non-gaussian")}  # fmt: skip
+    assert "outside-validated-domain" in codes["gaussian"]
+    assert "outside-validated-domain" not in codes["non-gaussian"]
+    # where the series has no solution outside its box, the error says where the design lies
+    stiff = st.HydropneumaticSuspension.paper(hydraulic_damping=2e6)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", st.SuspensionTFWarning)
+        with pytest.raises(st.ConvergenceError, match=r"damping_ratio = 2.65 \(validated 0.269"):
+            st.linearize(stiff, closure="non-gaussian")
+        batch = st.linearize_batch({"sprung_mass": [3250.0, 1200.0]}, closure="non-gaussian")
+    assert ["outside-validated-domain" in str(x) for x in batch["warnings"]] == [False, True]

@@ -13,6 +13,9 @@ to the grid's (``tests/test_domain.py``). The features:
 * ``gas_use`` (|m_z2| + 3 σ_z2) / (V0/A), how far the strokes reach into the gas volume;
 * ``tire_load`` the RMS relative dynamic tire load.
 
+The derived closure (``closure="non-gaussian"``) has its own, wider box, ``DERIVED_DOMAIN``
+and ``DERIVED_INPUTS``: the designs of docs/derived-closure.md it was measured on.
+
 The same grid in the vehicle's own inputs is ``VALIDATED_INPUTS``: heavy trucks with the
 paper's piston, tire and gas (fields the grid did not vary have one value). The warning is
 raised by the dimensionless box (a scaled design is the same problem) and names the inputs
@@ -23,7 +26,15 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["VALIDATED_DOMAIN", "VALIDATED_INPUTS", "domain_features", "outside_domain"]
+__all__ = [
+    "DERIVED_DOMAIN",
+    "DERIVED_INPUTS",
+    "VALIDATED_DOMAIN",
+    "VALIDATED_INPUTS",
+    "boxes",
+    "domain_features",
+    "outside_domain",
+]
 
 VALIDATED_DOMAIN = {
     "mass_ratio": (3.1321, 7.9627),
@@ -51,10 +62,57 @@ VALIDATED_INPUTS = {
 VALIDATED_ROAD_CLASSES = ("B", "C", "D", "E")
 """The ISO 8608 classes of the development grid."""
 
+DERIVED_DOMAIN = {
+    "mass_ratio": (2.6192, 15.665),
+    "frequency_ratio": (0.07023, 0.36607),
+    "damping_ratio": (0.26936, 2.2723),
+    "friction_share": (0.0, 0.55759),
+    "gas_use": (0.028172, 0.39389),
+    "tire_load": (0.047771, 0.88738),
+}
+"""(low, high) of each feature over the designs the derived closure (``closure="non-gaussian"``)
+is measured on in docs/derived-closure.md (development grid, the paper's truck with either tire,
+test grid), from the Gaussian linearization with the gas law that it starts from; printed by
+docs/make_derived_domain.py (5 significant digits)."""
+
+DERIVED_INPUTS = {
+    "sprung_mass": (365.85, 5842.8),
+    "unsprung_mass": (35.849, 878.42),
+    "tire_stiffness": (1.5354e05, 1.4918e06),
+    "piston_area": (0.00057757, 0.0123),
+    "gas_volume": (6.04e-05, 0.0062613),
+    "compression_coefficient": (2547.2, 4.845e05),
+    "rebound_coefficient": (7490.8, 8.9917e05),
+    "friction_force": (0.0, 1224.3),
+    "speed": (10.0, 30.0),
+}
+"""(low, high) of each input over the same designs, SI units (5 significant digits)."""
+
+DERIVED_ROAD_CLASSES = ("B", "C", "D", "E")
+
+BOXES = {
+    "non-gaussian": (
+        DERIVED_DOMAIN,
+        DERIVED_INPUTS,
+        DERIVED_ROAD_CLASSES,
+        "docs/derived-closure.md",
+    ),
+}
+"""Per closure: (features box, inputs box, road classes, the doc that measures it); a closure
+not named here is measured on the development grid (docs/validation.md)."""
+
+
+def boxes(closure="gaussian"):
+    """(features box, inputs box, road classes, doc) of a closure's validated domain."""
+    return BOXES.get(closure, (VALIDATED_DOMAIN, VALIDATED_INPUTS, VALIDATED_ROAD_CLASSES,
+                               "docs/validation.md"))  # fmt: skip
+
+
 _MARGIN = 0.05  # of each feature's span: the grid's own edge designs are inside
 _UNITS = {"sprung_mass": "kg", "unsprung_mass": "kg", "tire_stiffness": "N/m",
           "piston_area": "m²", "gas_volume": "m³", "polytropic_index": "",
-          "hydraulic_damping": "N·s²/m²", "friction_force": "N", "speed": "m/s"}  # fmt: skip
+          "hydraulic_damping": "N·s²/m²", "friction_force": "N", "speed": "m/s",
+          "compression_coefficient": "N·s²/m²", "rebound_coefficient": "N·s²/m²"}  # fmt: skip
 
 
 def domain_features(mass_ratio, frequency_ratio, damping_ratio, hydraulic_damping,
@@ -73,10 +131,11 @@ def domain_features(mass_ratio, frequency_ratio, damping_ratio, hydraulic_dampin
         }
 
 
-def outside_domain(features: dict):
-    """Boolean array: the designs with a feature outside the validated box (NaN: not)."""
+def outside_domain(features: dict, closure: str = "gaussian"):
+    """Boolean array: the designs with a feature outside the closure's validated box (NaN:
+    not)."""
     out = None
-    for name, (lo, hi) in VALIDATED_DOMAIN.items():
+    for name, (lo, hi) in boxes(closure)[0].items():
         x = np.asarray(features[name], dtype=float)
         span = hi - lo
         with np.errstate(invalid="ignore"):
@@ -85,10 +144,11 @@ def outside_domain(features: dict):
     return out
 
 
-def describe_outside(features: dict) -> str:
-    """The features of one design (scalars) outside the box, with their value and range."""
+def describe_outside(features: dict, closure: str = "gaussian") -> str:
+    """The features of one design (scalars) outside the closure's box, with their value and
+    range."""
     parts = []
-    for name, (lo, hi) in VALIDATED_DOMAIN.items():
+    for name, (lo, hi) in boxes(closure)[0].items():
         x = float(features[name])
         span = hi - lo
         if x < lo - _MARGIN * span or x > hi + _MARGIN * span:
@@ -96,7 +156,7 @@ def describe_outside(features: dict) -> str:
     return "; ".join(parts)
 
 
-def describe_inputs_outside(values: dict) -> str:
+def describe_inputs_outside(values: dict, closure: str = "gaussian") -> str:
     """The inputs of one design (scalars, SI) outside the development grid's, with its range.
 
     Examples
@@ -104,8 +164,9 @@ def describe_inputs_outside(values: dict) -> str:
     >>> describe_inputs_outside({"sprung_mass": 400.0, "speed": 20.0})
     'sprung_mass = 400 kg (grid 2.32e+03–4.19e+03 kg)'
     """
+    _, box, classes, _ = boxes(closure)
     parts = []
-    for name, (lo, hi) in VALIDATED_INPUTS.items():
+    for name, (lo, hi) in box.items():
         if name not in values:
             continue
         x = float(values[name])
@@ -115,6 +176,6 @@ def describe_inputs_outside(values: dict) -> str:
             grid = f"{lo:.3g}{unit} only" if lo == hi else f"{lo:.3g}–{hi:.3g}{unit}"
             parts.append(f"{name} = {x:.3g}{unit} (grid {grid})")
     cls = values.get("road_class")
-    if isinstance(cls, str) and cls not in VALIDATED_ROAD_CLASSES:
-        parts.append(f"road_class = {cls} (grid {', '.join(VALIDATED_ROAD_CLASSES)})")
+    if isinstance(cls, str) and cls not in classes:
+        parts.append(f"road_class = {cls} (grid {', '.join(classes)})")
     return "; ".join(parts)

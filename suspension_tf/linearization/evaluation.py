@@ -323,7 +323,7 @@ def _evaluate(flat, classes, spring, model, convention, cutoff, tol, max_iter, n
     if strut or table is not None:
         cols["damping_asymmetry"] = np.where(ok, _asymmetry(flat, sol, table), np.nan)
     flags = _validity_flags(flat, sol, cols, spring, strut, table)
-    flags["outside-validated-domain"] = outside_domain(_features(flat, sol, cols))
+    flags["outside-validated-domain"] = outside_domain(_features(flat, sol, cols), closure)
     if outside is not None:
         flags["closure-extrapolated"] = outside
     warn = np.full(ok.size, "", dtype=object)

@@ -35,7 +35,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..errors import ParameterError, SuspensionTFWarning, check_positive
+from ..errors import ConvergenceError, ParameterError, SuspensionTFWarning, check_positive
 from ..linear.metrics import RMS_NAMES
 from ..linear.quarter_car import QuarterCar
 from ..model.suspension import HydropneumaticSuspension
@@ -348,9 +348,16 @@ def linearize(
             sol.raise_for(0)
         raise error[0](cols["error"][0].split(": ", 1)[1])
     row = {name: _plain(col[0]) for name, col in cols.items()}
+    # the engine's flags come from the Gaussian solution: their sentences quote its values
+    found = _validity_warnings(s, row, road, closure)
     if closure == "non-gaussian":  # the derived closure, from the Gaussian one just solved
-        row.update(derived_columns(s, road))
-    found = _validity_warnings(s, row, road)
+        try:
+            row.update(derived_columns(s, road))
+        except ConvergenceError as err:
+            outside = [w for w in found if w.code == "outside-validated-domain"]
+            if not outside:
+                raise
+            raise ConvergenceError(f"{err} - {outside[0].message}") from None
     for w in found:
         warnings.warn(SuspensionTFWarning(str(w)), stacklevel=2)
     return _result(s, road, spring, closure, stroke, row, tuple(sol.history[0]), found)
@@ -396,10 +403,12 @@ def _checked(suspension, road, spring, tol, max_iter, quadrature_nodes, stroke, 
     return road, spring, stroke
 
 
-def _validity_warnings(s, row, road):
+def _validity_warnings(s, row, road, closure="gaussian"):
     """The validity warnings of a solved design, with the values their sentences quote."""
     taylor_limit = s.gas_volume / ((s.polytropic_index + 1.0) * s.piston_area)
-    values = dict(row, gas_limit=s.gas_limit_deflection, taylor_limit=taylor_limit)
+    values = dict(row, gas_limit=s.gas_limit_deflection, taylor_limit=taylor_limit,
+                  closure=closure, compression_coefficient=s.compression_coefficient,
+                  rebound_coefficient=s.rebound_coefficient)  # fmt: skip
     values.update(statics(s.unsprung_mass, s.sprung_mass, s.tire_stiffness, s.gravity,
                           s.piston_area, road.speed))  # fmt: skip
     if s.damper_table is not None:

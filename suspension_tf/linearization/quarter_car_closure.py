@@ -349,7 +349,10 @@ def derived_rows(flat, cols, errors, model, convention, cutoff, table=None):
             got = derived_columns(s, road)
         except SuspensionTFError as err:
             cols["converged"][i] = False
-            cols["error"][i] = f"{type(err).__name__}: {err}"
+            outside = "outside-validated-domain" in cols["warnings"][i].split(";")
+            where = (" - the design lies outside the box the derived closure was measured on "
+                     "(docs/derived-closure.md)") if outside else ""  # fmt: skip
+            cols["error"][i] = f"{type(err).__name__}: {err}{where}"
             errors[i] = type(err)
             for name, col in cols.items():
                 if name in _DERIVED_COLUMNS and col.dtype.kind == "f":

@@ -24,7 +24,8 @@ Each check has a code, a threshold and a reason (``docs/validity.md`` gives them
 ``outside-validated-domain``
     a dimensionless feature of the design (mass and frequency ratios, damping ratio, the
     friction's share, the gas volume's use, the tire load) lies outside the box of the
-    development grid on which the documented accuracy was measured (:mod:`.domain`).
+    development grid on which the documented accuracy was measured (:mod:`.domain`); with
+    ``closure="non-gaussian"``, of the designs the derived closure was measured on.
 ``closure-extrapolated``
     (``closure="fitted"``) a feature of the design lies more than 5 % of its range
     outside the box of the designs the closure was fitted to.
@@ -293,7 +294,14 @@ def _outside_validated_domain(v):
                             v["hydraulic_equivalent_damping"], v["friction_equivalent_damping"],
                             v["mean_deflection"], v["deflection_std"], gas_limit,
                             v["relative_dynamic_load"])  # fmt: skip
-    inputs = describe_inputs_outside(v)
+    closure = v.get("closure", "gaussian")
+    inputs = describe_inputs_outside(v, closure)
+    if closure == "non-gaussian":
+        return (
+            f"the design lies outside the box of the designs on which the derived closure's "
+            f"accuracy was measured (docs/derived-closure.md): {describe_outside(feats, closure)}"
+            + (f"; in its inputs: {inputs}" if inputs else "")
+        )
     return (
         f"the design lies outside the box of the development grid on which the accuracy of "
         f"docs/validation.md was measured: {describe_outside(feats)}"
