@@ -134,26 +134,40 @@ def table(title, rows):
 
 
 def quadrature():
-    """The paper's truck, bilateral tire, with its quadrature varied."""
-    print("## The quadrature varied (the paper's truck, bilateral tire)\n")
+    """The paper's truck with its quadrature varied: bilateral (two grid states) and
+    unilateral on class E (the tire deflection on the grid too)."""
+    print("## The quadrature varied (the paper's truck)\n")
     print("Errors against Monte Carlo (the tables above). " + QUADRATURE_NOTE[METHOD] + "\n")
-    print("| road | quadrature | family | " + " | ".join(f"{s} %" for s in SHORT) + " |")
-    print("|---" * 8 + "|")
-    mc = {(d["road_class"], d["speed"]): d for d in _load("tire_validation.json")["designs"]
-          if d["tire_contact"] == "bilateral"}  # fmt: skip
-    for road_class, speed in (("D", 10.0), ("D", 20.0)):
+    print("| road | quadrature | family | " + " | ".join(f"{s} %" for s in SHORT) + " | off road: "
+          "closure / MC |")  # fmt: skip
+    print("|---" * 9 + "|")
+    mc = {(d["road_class"], d["speed"], d["tire_contact"]): d
+          for d in _load("tire_validation.json")["designs"]}  # fmt: skip
+    cases = [(c, v, "bilateral", QUADRATURES[METHOD]) for c, v in (("D", 10.0), ("D", 20.0))]
+    cases += [(c, v, "unilateral", UNILATERAL_QUADRATURES.get(METHOD, ()))
+              for c, v in (("E", 10.0), ("E", 20.0))]  # fmt: skip
+    for road_class, speed, contact, variants in cases:
         road = st.ISO8608Road(road_class, speed=speed)
-        ref = mc[(road_class, speed)]
-        for label, kw in QUADRATURES[METHOD]:
-            res, _ = _timed(lambda kw=kw, road=road: derived_closure(PAPER, road, method=METHOD,
-                                                                     **kw))  # fmt: skip
+        s = dataclasses.replace(PAPER, tire_contact=contact)
+        ref = mc[(road_class, speed, contact)]
+        for label, kw in variants:
+            res, _ = _timed(lambda kw=kw, road=road, s=s: derived_closure(s, road, method=METHOD,
+                                                                          **kw))  # fmt: skip
+            where = f"{road_class} {speed:g} m/s {contact}"
             if isinstance(res, Exception):
                 msg = f"{type(res).__name__}: {str(res)[:80]}"
-                print(f"| {road_class} {speed:g} m/s | {label} | {msg} |" + " |" * 5)
+                print(f"| {where} | {label} | {msg} |" + " |" * 6)
                 continue
             errs = " | ".join(_pct(res.rms[n] / ref["rms"][n] - 1.0) for n in RMS)
-            print(f"| {road_class} {speed:g} m/s | {label} | {res.family} | {errs} |")
+            lift = f"{res.lift_off_fraction:.2g} / {ref.get('lift_off_fraction', 0.0):.2g}"
+            print(f"| {where} | {label} | {res.family} | {errs} | {lift} |")
     print()
+
+
+UNILATERAL_QUADRATURES = {
+    "quasi-moment": (("27³ grid ± 7 sd", {"nodes": 27}), ("41³ grid ± 7 sd", {}),
+                     ("55³ grid ± 8 sd", {"nodes": 55, "width": 8.0})),
+}  # fmt: skip
 
 
 QUADRATURES = {
@@ -165,7 +179,9 @@ QUADRATURES = {
 }  # fmt: skip
 QUADRATURE_NOTE = {
     "quasi-moment": "A wider, finer grid (the only quadrature: the other states are "
-                    "integrated exactly), and the series' order.",
+                    "integrated exactly), and the series' order; with the unilateral tire "
+                    "on class E the tire deflection is on the grid too (its default there, "
+                    "41³ nodes, against the first choice, 27³).",
     "maximum-entropy": "`grid_states = 3` puts the tire deflection on the trapezoid grid (27 "
                        "nodes per state) instead of Gauss–Hermite nodes.",
 }  # fmt: skip
@@ -173,7 +189,7 @@ HEADERS = {
     "quasi-moment": "`derived_closure` with its defaults (the quasi-moment series of order 8, "
                     "continued from orders 4 and 6; the force on 41 × 41 trapezoid nodes on ± 7 "
                     "reference standard deviations of the deflection and its velocity, the "
-                    "other states exact; 27³ nodes with the tire deflection on the grid too, "
+                    "other states exact; 41³ nodes with the tire deflection on the grid too, "
                     "for a unilateral tire that the Gaussian lifts off the road more than 1e-6 "
                     "of the time). The cost column is the closure's time over the paper's "
                     "Gaussian linearization's, one call each, the series' fixed tables built "
@@ -195,7 +211,7 @@ def main(sections):
     if METHOD == "quasi-moment":  # the series' tables, built once per process
         from suspension_tf.linearization.hermite_tables import tables
 
-        for k, nodes in ((2, 41), (3, 27)):
+        for k, nodes in ((2, 41), (3, 41)):
             t0 = time.perf_counter()
             for order in (4, 6, 8):
                 tables(5, k, order, 2, nodes, 7.0)

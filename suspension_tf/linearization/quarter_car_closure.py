@@ -140,7 +140,8 @@ def derived_closure(suspension, road, *, method: str = "quasi-moment", order: in
         The series' order (≥ 2, default 8) or the exponent's degree (2 or 4, default 4);
         2 is the Gaussian closure with the gas law either way.
     nodes : int, optional
-        Trapezoid nodes per grid state (default 41, or 27 with three grid states).
+        Trapezoid nodes per grid state (default 41; 27 for maximum entropy with three grid
+        states).
     hermite_nodes : int, optional
         Maximum entropy only: Gauss–Hermite nodes per other state (default 5). The series
         integrates those states exactly and refuses the argument.
@@ -197,7 +198,12 @@ def derived_closure(suspension, road, *, method: str = "quasi-moment", order: in
     k = _grid_states(s, unilateral, grid_states, reference)
     # the clip acts in the closure only where zt is on the grid
     system = _system(s, road, unilateral and k == 3)
-    nodes = (27 if k == 3 else 41) if nodes is None else nodes
+    # three grid states: 41 per state for the series (27 leaves the time off the road a
+    # factor 4 low on the paper's truck on class E at 10 m/s, and moves its RMS values by up
+    # to 0.7 % on E at 20 m/s: docs/derived-closure.md's last table); 27 for maximum
+    # entropy, whose Gauss–Hermite nodes multiply the grid
+    three = 41 if method == "quasi-moment" else 27
+    nodes = (three if k == 3 else 41) if nodes is None else nodes
     if method == "quasi-moment":
         if hermite_nodes is not None:
             raise ParameterError(
