@@ -62,6 +62,23 @@ def test_every_rms_within_two_percent_of_monte_carlo(index, method):
         assert res.family == "full" and res.moments.moment_residual < 1e-10
 
 
+def test_where_order_eight_has_no_solution_order_ten_is_tried():
+    """Development design 9 (694 N of friction on class D): order 8 has no positive definite
+    fixed point, so the default falls back to order 10, which meets the bar there; an order
+    asked for by name is not replaced."""
+    s, road, mc = _design(9)
+    with pytest.raises(st.ConvergenceError, match="not positive definite"):
+        derived_closure(s, road, order=8)
+    res = derived_closure(s, road)
+    assert max(sum(al) for al in res.moments.exponents) == 10
+    for name in RMS:
+        assert abs(res.rms[name] / mc["rms"][name] - 1.0) < 0.02, name
+    assert abs(res.mean_deflection / mc["mean_deflection"] - 1.0) < 0.05
+    # an order that solves is kept: the paper's truck stays at 8
+    s0, road0, _ = _design(0)
+    assert max(sum(al) for al in derived_closure(s0, road0).moments.exponents) == 8
+
+
 def test_the_series_follows_a_wheel_that_leaves_the_road():
     """The paper's truck with the unilateral tire on class D at 30 m/s, where Monte Carlo
     (docs/tire_validation.json, 128 runs × 120 s, made by docs/make_tire_validation.py) keeps

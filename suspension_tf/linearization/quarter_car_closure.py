@@ -68,6 +68,15 @@ above its order neglected (a linear solve per reference), or the maximum-entropy
 FAMILIES = ("auto", "full", "hermite-2")
 """The exponent families ``derived_closure`` accepts (``"auto"``: full, then hermite-2)."""
 
+DEFAULT_ORDER = 8
+"""The series' order by default."""
+
+FALLBACK_ORDER = 10
+"""The order tried, from order 8's last reference, where order 8 has no positive-definite
+fixed point (or does not settle): development design 9 (694 N of friction on class D) has
+none at orders 6 and 8 and one at 10, which meets the accuracy bar there (chosen on the
+development grid; tests/test_derived_closure.py)."""
+
 INTERMEDIATE_TOL = 1e-2
 """The reference's tolerance at the series' intermediate orders (4, 6): they only bring it near
 the last order's fixed point (a looser or tighter value changes no RMS of docs/derived-closure.md
@@ -137,8 +146,9 @@ def derived_closure(suspension, road, *, method: str = "quasi-moment", order: in
     method : {"quasi-moment", "maximum-entropy"}, optional
         The closure (:data:`METHODS`; module docstring).
     order : int, optional
-        The series' order (≥ 2, default 8) or the exponent's degree (2 or 4, default 4);
-        2 is the Gaussian closure with the gas law either way.
+        The series' order (≥ 2; default 8, or 10 where order 8 has no solution: see
+        :data:`FALLBACK_ORDER`) or the exponent's degree (2 or 4, default 4); 2 is the
+        Gaussian closure with the gas law either way.
     nodes : int, optional
         Trapezoid nodes per grid state (default 41; 27 for maximum entropy with three grid
         states).
@@ -213,7 +223,7 @@ def derived_closure(suspension, road, *, method: str = "quasi-moment", order: in
         kw = dict(nodes=nodes, width=width, grid_states=k, hermite_degree=2,
                   tol=1e-5 if tol is None else tol,
                   max_iter=30 if max_iter is None else max_iter)  # fmt: skip
-        res = _quasi_moment(system, reference, 8 if order is None else order, kw)
+        res = _quasi_moment(system, reference, order, kw)
         used, gauss = "hermite-2", reference
     else:
         kw = dict(nodes=nodes, width=width, tol=1e-10 if tol is None else tol,
@@ -257,22 +267,27 @@ def _maximum_entropy(s, system, reference, order, family, kw):
 
 
 def _quasi_moment(system, reference, order, kw):
-    """The series of the given order, continued from the fixed points of the even orders
-    below it (4, 6, …): about the Gaussian alone the higher orders can start too far from
-    their fixed point to reach it. An intermediate order that does not settle is stepped over;
-    the last one's error is the closure's."""
+    """The series of the given order (default :data:`DEFAULT_ORDER`, then
+    :data:`FALLBACK_ORDER` where it has no solution), continued from the fixed points of the
+    even orders below it (4, 6, …): about the Gaussian alone the higher orders can start too
+    far from their fixed point to reach it. An intermediate order that does not settle is
+    stepped over; the last one's error is the closure's."""
     a, b, force, g = system
-    steps = [n for n in range(4, order, 2)] + [order]
+    last = [order] if order is not None else [DEFAULT_ORDER, FALLBACK_ORDER]
+    steps = [n for n in range(4, last[0], 2)] + last
     for n in steps:
         # an intermediate order only has to bring the reference near the next one's fixed point
-        step = kw if n == order else dict(kw, tol=max(kw["tol"], INTERMEDIATE_TOL))
+        final = n in last
+        step = kw if final else dict(kw, tol=max(kw["tol"], INTERMEDIATE_TOL))
         try:
             res = quasi_moment_closure(a, b, force, g, order=n, reference=reference,
                                        identities=_exact_identities, **step)  # fmt: skip
         except ConvergenceError:
-            if n == order:
+            if n == steps[-1]:
                 raise
             continue
+        if final:
+            return res
         reference = (res.mean, res.covariance)
     return res
 
