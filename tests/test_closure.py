@@ -295,14 +295,12 @@ def test_cli_non_gaussian_reports_the_regression_and_says_why_it_fails(capsys):
     out = json.loads(capsys.readouterr().out)
     ref = st.linearize(PAPER, closure="non-gaussian")
     assert out["regression"] == pytest.approx(ref.regression, rel=1e-12)
-    # heavy friction on class D (development design 9): the series has no positive definite
-    # fixed point, and says so in one line
-    code = main(["analyze", "--closure", "non-gaussian", "--road-class", "D", "--speed",
-                 "17.86483", "--hydraulic-damping", "202149.4", "--friction", "693.94",
-                 "--gas-volume", "0.0013395", "--sprung-mass", "3839.48", "--unsprung-mass",
-                 "485.47"])  # fmt: skip
+    # a strut damped far beyond the designs measured (ξe 2.65): the series has no positive
+    # definite fixed point, and says so in one line, with where the design lies
+    code = main(["analyze", "--closure", "non-gaussian", "--hydraulic-damping", "2e6"])
     err = capsys.readouterr().err
     assert code == 2 and err.count("\n") == 1 and "not positive definite" in err
+    assert "derived-closure.md" in err
 
 
 @pytest.mark.parametrize("cmd", ["analyze", "simulate", "sweep"])
