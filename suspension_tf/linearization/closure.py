@@ -115,6 +115,12 @@ def default_spring(spring, closure):
     its tire-load error on the validation grid is larger (docs/validation.md).
     """
     if spring is not None:
+        if spring == "taylor" and check_closure(closure) == "non-gaussian":
+            raise ParameterError(
+                "spring = 'taylor' does not apply to closure='non-gaussian': the derived "
+                "closure closes the strut's own force law (the exact gas law); use "
+                "spring='gaussian' (its default) or closure='gaussian'/'fitted'"
+            )
         return spring
     return "taylor" if check_closure(closure) == "gaussian" else "gaussian"
 
