@@ -119,7 +119,7 @@ def default_spring(spring, closure):
             raise ParameterError(
                 "spring = 'taylor' does not apply to closure='non-gaussian': the derived "
                 "closure closes the strut's own force law (the exact gas law); use "
-                "spring='gaussian' (its default) or closure='gaussian'/'fitted'"
+                "spring='gaussian' (its default), or closure='gaussian' or closure='fitted'"
             )
         return spring
     return "taylor" if check_closure(closure) == "gaussian" else "gaussian"
