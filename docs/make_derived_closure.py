@@ -6,8 +6,9 @@ Run:  python docs/make_derived_closure.py > docs/derived-closure.md     (the qua
           > docs/derived-closure-maximum-entropy.md                      (about 40 minutes)
 
 :func:`suspension_tf.linearization.derived_closure` (its defaults for the method) on every design of
-the three stored Monte Carlo sets: the development grid (docs/validation_grid.json, the paper's
-bilateral tire), the paper's truck with either tire on classes D–E (docs/tire_validation.json)
+the stored Monte Carlo sets: the development grid (docs/validation_grid.json, the paper's
+bilateral tire), the paper's truck with either tire on classes D–E (docs/tire_validation.json),
+the lift-off development grid (docs/liftoff_grid.json: unilateral tires that leave the road)
 and the test grid (docs/test_grid.json, every tire unilateral, drawn once and never used to
 choose anything). Each row gives the closure's error against Monte Carlo, and the worst RMS
 error of the paper's Gaussian linearization beside it; the cost is the closure's time over the
@@ -65,6 +66,16 @@ def paper_truck():
         yield label, s, road, {**d, **mean}
 
 
+def liftoff_grid():
+    for i, d in enumerate(_load("liftoff_grid.json")["designs"]):
+        yield (
+            f"{i}: {d['kind']}, {d['road_class']} {d['speed']:.0f} m/s",
+            suspension_of(d),
+            road_of(d),
+            d,
+        )
+
+
 def test_grid():
     for i, d in enumerate(_load("test_grid.json")["designs"]):
         yield (
@@ -90,6 +101,7 @@ def measure(label, s, road, mc):
     row = {
         "label": label,
         "lift_mc": mc.get("lift_off_fraction", 0.0),
+        "unilateral": s.tire_contact == "unilateral",
         "ratio": t_closure / t_gauss if not isinstance(gauss, Exception) else np.nan,
     }
     if not isinstance(gauss, Exception):
@@ -131,6 +143,12 @@ def table(title, rows):
     print(f"\n{len(solved)} of {len(rows)} designs solved; {meets} of {len(rows)} meet the bar (every "
           "RMS within 2 %, the mean within 5 % or 3 standard errors); median cost "
           f"{np.median(ratios):.0f} × the Gaussian linearization.\n")  # fmt: skip
+    off = [r for r in rows if r["unilateral"] and r["lift_mc"] > 0.01]
+    if off:
+        good = sum(r.get("meets", False) for r in off)
+        print(f"Unilateral tires off the road more than 1 % of the time (Monte Carlo): "
+              f"{len(off)} designs, "
+              f"{sum('error' not in r for r in off)} solved, {good} meet the bar.\n")  # fmt: skip
 
 
 def quadrature():
@@ -201,7 +219,7 @@ HEADERS = {
 }  # fmt: skip
 
 
-SECTIONS = ("development", "paper", "test", "quadrature")
+SECTIONS = ("development", "paper", "liftoff", "test", "quadrature")
 
 
 def main(sections):
@@ -236,6 +254,8 @@ def main(sections):
             )
     tables = {"development": ("Development grid (the paper's bilateral tire)", development),
               "paper": ("The paper's truck, either tire", paper_truck),
+              "liftoff": ("Lift-off development grid (unilateral tires off the road; "
+                          "docs/liftoff_grid.json)", liftoff_grid),
               "test": ("Test grid (unilateral tires; never used to choose)", test_grid)}  # fmt: skip
     for name in sections:
         if name == "quadrature":

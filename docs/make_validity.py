@@ -43,6 +43,13 @@ REASONS = {
         "body acceleration RMS > {t:g} m/s²",
         "about 1 g RMS: a body on a road cannot sustain it with the tire on the road",
     ),
+    "derived-lift-off": (
+        '`closure="non-gaussian"`, unilateral tire: the closure\'s time off the road > {t:g}, '
+        "or below 0",
+        "the truncated series' tails carry the lift-off; on the lift-off development grid of "
+        "docs/derived-closure.md most designs off the road that often miss the accuracy bar, "
+        "the mean deflection most, and the truncated density can go negative",
+    ),
     "bump-stop-contact": (
         "time on either bump stop > {t:g} (Gaussian deflection)",
         "a stop is a kink the Gaussian equivalent smooths over; with more contact the RMS "

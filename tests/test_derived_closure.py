@@ -11,6 +11,7 @@ Gaussian expectations of the forces).
 import dataclasses
 import json
 import pathlib
+import warnings
 
 import numpy as np
 import pytest
@@ -179,3 +180,20 @@ def test_bad_input_is_named():
     measured = st.MeasuredRoad(synthetic_profile(256e-6, 500.0, seed=1), speed=20.0)
     with pytest.raises(st.ParameterError, match="needs an ISO8608Road"):
         derived_closure(s, measured)
+
+
+def test_non_gaussian_warns_where_the_wheel_is_off_the_road_often():
+    """Beyond 1 % of the time off the road the derived closure's accuracy is not established
+    (the lift-off development grid of docs/derived-closure.md): it says so, in the scalar call
+    and in a batch; at 0.6 % (the paper's truck on class D at 30 m/s) it does not."""
+    s = dataclasses.replace(st.HydropneumaticSuspension.paper(), tire_contact="unilateral")
+    with pytest.warns(st.SuspensionTFWarning, match="derived-lift-off"):
+        rough = st.linearize(s, st.ISO8608Road("E", speed=20.0), closure="non-gaussian")
+    assert rough.lift_off_fraction > 0.01
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", st.SuspensionTFWarning)
+        quiet = st.linearize(s, st.ISO8608Road("D", speed=30.0), closure="non-gaussian")
+    assert 0.001 < quiet.lift_off_fraction < 0.01
+    batch = st.linearize_batch({"road_class": ["D", "E"], "speed": [30.0, 20.0]},
+                               closure="non-gaussian", tire_contact="unilateral")  # fmt: skip
+    assert ["derived-lift-off" in str(w) for w in batch["warnings"]] == [False, True]

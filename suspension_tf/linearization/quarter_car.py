@@ -358,6 +358,7 @@ def linearize(
             if not outside:
                 raise
             raise ConvergenceError(f"{err} - {outside[0].message}") from None
+        found += tuple(messages(row.pop("derived_warnings"), row))
     for w in found:
         warnings.warn(SuspensionTFWarning(str(w)), stacklevel=2)
     return _result(s, road, spring, closure, stroke, row, tuple(sol.history[0]), found)

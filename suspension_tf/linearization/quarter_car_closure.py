@@ -52,6 +52,7 @@ from ..road.iso8608 import ISO8608Road
 from .evaluation import design_columns, evaluate
 from .moment_closure import MomentClosureResult, maximum_entropy_closure, monomials
 from .quasi_moment import quasi_moment_closure
+from .validity import THRESHOLDS
 
 __all__ = ["DerivedClosureResult", "derived_closure", "derived_columns", "derived_rows"]
 
@@ -381,6 +382,8 @@ def derived_rows(flat, cols, errors, model, convention, cutoff, table=None):
             cols["warnings"][i] = ""
             continue
         got.pop("regression")
+        codes = [c for c in cols["warnings"][i].split(";") if c] + got.pop("derived_warnings")
+        cols["warnings"][i] = ";".join(codes)
         for name, value in got.items():
             if name in cols:
                 cols[name][i] = value
@@ -444,7 +447,8 @@ def derived_columns(suspension, road) -> dict:
     N·s/m; the full regression on every state is ``regression``, keyed by :data:`STATES`);
     the closure does not split the damping into the orifice's and the friction's parts
     (those columns are NaN). ``residual`` is the moment residual relative to the imbalance it
-    corrects, ``iterations`` the reference's moves at the last order.
+    corrects, ``iterations`` the reference's moves at the last order; ``derived_warnings`` the
+    validity codes of the closure's own result (``derived-lift-off``).
 
     Examples
     --------
@@ -468,7 +472,11 @@ def derived_columns(suspension, road) -> dict:
         iterations=res.iterations, **r.rms,
         regression=dict(zip(STATES, (float(v) for v in r.regression))),
     )  # fmt: skip
+    out["derived_warnings"] = []
     if s.tire_contact == "unilateral":
+        lift = r.lift_off_fraction
+        if lift > THRESHOLDS["derived-lift-off"] or lift < 0.0:
+            out["derived_warnings"].append("derived-lift-off")
         clip = res.force_regression[2, 1] if res.force_regression.shape[1] > 1 else 0.0
         out.update(lift_off_fraction=r.lift_off_fraction, lift_off_probability=r.lift_off_fraction,
                    equivalent_tire_stiffness=kt + float(clip),

@@ -29,6 +29,10 @@ Each check has a code, a threshold and a reason (``docs/validity.md`` gives them
 ``closure-extrapolated``
     (``closure="fitted"``) a feature of the design lies more than 5 % of its range
     outside the box of the designs the closure was fitted to.
+``derived-lift-off``
+    (``closure="non-gaussian"``, unilateral tire) the derived closure puts the wheel off the
+    road more than 1 % of the time, or its truncated density gives a negative time: there its
+    accuracy is not established (docs/derived-closure.md, the lift-off development grid).
 ``bump-stop-contact``
     The strut is on a bump stop more than 1 % of the time (Gaussian deflection). A stop is a
     kink the Gaussian equivalent smooths over; with more contact the response is far from
@@ -72,6 +76,7 @@ THRESHOLDS = {
     "implausible-tire-deflection": 0.2,  # m: static tire deflection (m1 + m2) g / kt
     "implausible-gas-pressure": 50e6,  # Pa: static gas pressure m2 g / A
     "implausible-speed": 100.0,  # m/s (360 km/h)
+    "derived-lift-off": 0.01,  # the derived closure's time off the road
 }
 """The thresholds of the checks (see the module docstring for the reasons)."""
 
@@ -318,7 +323,20 @@ def _body_acceleration(v):
     )
 
 
+def _derived_lift_off(v):
+    lift = v["lift_off_fraction"]
+    text = (f"the derived closure puts the wheel off the road {lift:.3g} of the time; beyond "
+            f"{THRESHOLDS['derived-lift-off']:g} its accuracy is not established (see the "
+            "lift-off development grid of docs/derived-closure.md for how far it misses, the "
+            "mean deflection most)")  # fmt: skip
+    if lift < 0.0:
+        text += ("; the truncated series is negative there, so that time is not a "
+                 "probability")  # fmt: skip
+    return text
+
+
 _TEXTS = {
+    "derived-lift-off": _derived_lift_off,
     "friction-holds-load": _friction_holds_load,
     "tire-lift-off": _tire_lift_off,
     "gas-volume-limit": _gas_volume_limit,
