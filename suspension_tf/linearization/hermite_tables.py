@@ -114,19 +114,28 @@ class SeriesTables:
 
     # --- the grid integral E[ψ_a(u) ψ_b(u) f(u)] from the Hermite moments E[f ψ_r(u)]
     def _product_map(self):
-        k, top = self.k, 2 * self.order
-        rows, cols, vals = [], [], []
-        cache = {}
-        for ia, a in enumerate(self.ua):
-            for ib, b in enumerate(self.ub):
-                terms = [cache.setdefault((p, q), product_coefficients(p, q))
-                         for p, q in zip(a, b)]  # fmt: skip
-                for combo in itertools.product(*terms):
-                    rows.append(ia * len(self.ub) + ib)
-                    cols.append(np.ravel_multi_index([r for r, _ in combo], (top,) * k))
-                    vals.append(math.prod(c for _, c in combo))
+        # every (a, b) pair at once, one grid state at a time: each state multiplies the
+        # pair's terms by its 1D product rule ψ_p ψ_q = Σ_s l(p, q, s) ψ_(p+q−2s)
+        k, top, n = self.k, 2 * self.order, self.order + 1
+        r1, c1 = np.full((n, n, n), -1), np.zeros((n, n, n))
+        for p in range(n):
+            for q in range(n):
+                for s, (r, c) in enumerate(product_coefficients(p, q)):
+                    r1[p, q, s], c1[p, q, s] = r, c
+        ua = np.array(self.ua, dtype=np.intp).reshape(-1, k)
+        ub = np.array(self.ub, dtype=np.intp).reshape(-1, k)
+        ia, ib = (m.ravel() for m in np.meshgrid(np.arange(len(ua)), np.arange(len(ub)),
+                                                 indexing="ij"))  # fmt: skip
+        rows, a, b = ia * len(ub) + ib, ua[ia], ub[ib]
+        cols, vals = np.zeros(rows.size, dtype=np.intp), np.ones(rows.size)
+        for i in range(k):
+            r, c = r1[a[:, i], b[:, i]], c1[a[:, i], b[:, i]]
+            term, s = np.nonzero(r >= 0)
+            rows, a, b = rows[term], a[term], b[term]
+            cols = cols[term] * top + r[term, s]
+            vals = vals[term] * c[term, s]
         self.product = scipy.sparse.csr_matrix(
-            (vals, (rows, cols)), shape=(len(self.ua) * len(self.ub), top**k)
+            (vals, (rows, cols)), shape=(len(ua) * len(ub), top**k)
         )
 
     def hermite_moments(self, f):
