@@ -20,10 +20,10 @@ import platform
 import warnings
 
 import numpy as np
-from make_test_grid import draw, road_of, suspension_of
+from make_test_grid import draw, record, road_of, suspension_of
 
 import suspension_tf as st
-from suspension_tf.simulation import SimulationError, max_time_step, simulate
+from suspension_tf.simulation import SimulationError
 
 RUNS, DURATION, TRANSIENT, SEED, COUNT = 128, 240.0, 5.0, 4242, 32
 LIFT_OFF = 1e-3
@@ -45,18 +45,13 @@ def main():
             lin = st.linearize(s, road)
             if (lin.lift_off_fraction or 0.0) < LIFT_OFF:
                 continue
-            dt = min(1e-3, 0.5 * max_time_step(s, road))
-            mc = simulate(s, road, duration=DURATION, transient=TRANSIENT, runs=RUNS, dt=dt,
-                          seed=SEED + i)  # fmt: skip
+            rec = record(d, s, road, SEED + i, RUNS, DURATION, TRANSIENT)
         except (st.LinearizationError, SimulationError, st.ParameterError) as exc:
             out.setdefault("refused", []).append({**d, "why": f"{type(exc).__name__}: {exc}"})
             continue
-        out["designs"].append({**d, "dt": dt, "rms": mc.rms, "rms_stderr": mc.rms_stderr,
-                               "mean_deflection": mc.mean_deflection,
-                               "mean_deflection_stderr": mc.mean_stderr["suspension_deflection"],
-                               "lift_off_fraction": mc.events["lift_off_fraction"]})  # fmt: skip
+        out["designs"].append(rec)
         print(f"{i:2d} {d['kind']:13s} class {d['road_class']} {d['speed']:4.1f} m/s, off the "
-              f"road {100 * mc.events['lift_off_fraction']:.2f} %", flush=True)  # fmt: skip
+              f"road {100 * rec['lift_off_fraction']:.2f} %", flush=True)  # fmt: skip
     OUT.write_text(json.dumps(out, indent=1, default=float) + "\n", encoding="utf-8")
 
 

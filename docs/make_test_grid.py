@@ -83,6 +83,16 @@ def road_of(d):
     return st.ISO8608Road(d["road_class"], speed=d["speed"])
 
 
+def record(d, s, road, seed, runs, duration, transient):
+    """The design's stored record: its inputs, the time step and the Monte Carlo statistics."""
+    dt = min(1e-3, 0.5 * max_time_step(s, road))
+    mc = simulate(s, road, duration=duration, transient=transient, runs=runs, dt=dt, seed=seed)
+    return {**d, "dt": dt, "rms": mc.rms, "rms_stderr": mc.rms_stderr,
+            "mean_deflection": mc.mean_deflection,
+            "mean_deflection_stderr": mc.mean_stderr["suspension_deflection"],
+            "lift_off_fraction": mc.events["lift_off_fraction"]}  # fmt: skip
+
+
 def main():
     warnings.simplefilter("ignore", st.SuspensionTFWarning)
     rng = np.random.default_rng(SEED)
@@ -93,20 +103,14 @@ def main():
         d = draw(rng)
         i = len(out["designs"])
         try:
-            s, road = suspension_of(d), road_of(d)
-            dt = min(1e-3, 0.5 * max_time_step(s, road))
-            mc = simulate(s, road, duration=DURATION, transient=TRANSIENT, runs=RUNS, dt=dt,
-                          seed=SEED + i)  # fmt: skip
+            rec = record(d, suspension_of(d), road_of(d), SEED + i, RUNS, DURATION, TRANSIENT)
         except (st.LinearizationError, SimulationError, st.ParameterError) as exc:
             out.setdefault("refused", []).append({**d, "why": f"{type(exc).__name__}: {exc}"})
             continue
-        out["designs"].append({**d, "dt": dt, "rms": mc.rms, "rms_stderr": mc.rms_stderr,
-                               "mean_deflection": mc.mean_deflection,
-                               "mean_deflection_stderr": mc.mean_stderr["suspension_deflection"],
-                               "lift_off_fraction": mc.events["lift_off_fraction"]})  # fmt: skip
+        out["designs"].append(rec)
         print(
             f"{i:2d} {d['kind']:13s} class {d['road_class']} {d['speed']:4.1f} m/s, "
-            f"off the road {100 * mc.events['lift_off_fraction']:.2f} %",
+            f"off the road {100 * rec['lift_off_fraction']:.2f} %",
             flush=True,
         )
     # the integrator: dt against dt/2 on the three designs with the largest dt / limit
