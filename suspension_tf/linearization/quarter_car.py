@@ -351,17 +351,23 @@ def linearize(
     # the engine's flags come from the Gaussian solution: their sentences quote its values
     found = _validity_warnings(s, row, road, closure)
     if closure == "non-gaussian":  # the derived closure, from the Gaussian one just solved
-        try:
-            row.update(derived_columns(s, road))
-        except ConvergenceError as err:
-            outside = [w for w in found if w.code == "outside-validated-domain"]
-            if not outside:
-                raise
-            raise ConvergenceError(f"{err} - {outside[0].message}") from None
-        found += tuple(messages(row.pop("derived_warnings"), row))
+        found += _derived(s, road, row, found)
     for w in found:
         warnings.warn(SuspensionTFWarning(str(w)), stacklevel=2)
     return _result(s, road, spring, closure, stroke, row, tuple(sol.history[0]), found)
+
+
+def _derived(s, road, row, found):
+    """Overwrite ``row`` with the derived closure's columns; its own validity warnings. A
+    failure outside the validated box says where the design lies."""
+    try:
+        row.update(derived_columns(s, road))
+    except ConvergenceError as err:
+        outside = [w for w in found if w.code == "outside-validated-domain"]
+        if not outside:
+            raise
+        raise ConvergenceError(f"{err} - {outside[0].message}") from None
+    return tuple(messages(row.pop("derived_warnings"), row))
 
 
 def _vehicle(vehicle, road, spring, tol, max_iter, nodes, stroke, closure, method, pade_order):

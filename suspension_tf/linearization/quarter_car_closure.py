@@ -209,12 +209,7 @@ def derived_closure(suspension, road, *, method: str = "quasi-moment", order: in
     k = _grid_states(s, unilateral, grid_states, reference)
     # the clip acts in the closure only where zt is on the grid
     system = _system(s, road, unilateral and k == 3)
-    # three grid states: 41 per state for the series (27 leaves the time off the road a
-    # factor 4 low on the paper's truck on class E at 10 m/s, and moves its RMS values by up
-    # to 0.7 % on E at 20 m/s: docs/derived-closure.md's last table); 27 for maximum
-    # entropy, whose Gauss–Hermite nodes multiply the grid
-    three = 41 if method == "quasi-moment" else 27
-    nodes = (three if k == 3 else 41) if nodes is None else nodes
+    nodes = _default_nodes(method, k) if nodes is None else nodes
     if method == "quasi-moment":
         if hermite_nodes is not None:
             raise ParameterError(
@@ -236,6 +231,14 @@ def derived_closure(suspension, road, *, method: str = "quasi-moment", order: in
     if unilateral and k == 2:  # the clip is not on the grid: the Gaussian closure's share
         out = dataclasses.replace(out, lift_off_fraction=_gaussian_lift_off(s, gauss))
     return out
+
+
+def _default_nodes(method, k):
+    """Trapezoid nodes per grid state: 41; with three grid states 41 for the series (27 leaves
+    the time off the road a factor 4 low on the paper's truck on class E at 10 m/s, and moves
+    its RMS values by up to 0.7 % on E at 20 m/s: docs/derived-closure.md's last table) and 27
+    for maximum entropy, whose Gauss–Hermite nodes multiply the grid."""
+    return 27 if (k == 3 and method == "maximum-entropy") else 41
 
 
 def _maximum_entropy(s, system, reference, order, family, kw):
