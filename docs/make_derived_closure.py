@@ -28,6 +28,7 @@ import numpy as np
 
 import suspension_tf as st
 from suspension_tf.linearization import derived_closure
+from suspension_tf.linearization.quarter_car_closure import not_settled
 
 DOCS = pathlib.Path(__file__).resolve().parent
 sys.path.insert(0, str(DOCS))
@@ -113,6 +114,9 @@ def measure(label, s, road, mc):
     row["mean"] = res.mean_deflection / mc["mean_deflection"] - 1.0
     row["mean_se"] = (res.mean_deflection - mc["mean_deflection"]) / mc["mean_deflection_stderr"]
     row["family"], row["lift"] = res.family, res.lift_off_fraction
+    row["change"] = res.largest_order_change
+    row["flag"] = res.order_change is not None and not_settled(
+        res.largest_order_change, res.mean_change, res.rms["suspension_deflection"])  # fmt: skip
     row["meets"] = max(abs(e) for e in row["errors"]) < 0.02 and (
         abs(row["mean"]) < 0.05 or abs(row["mean_se"]) < 3.0
     )
@@ -126,23 +130,34 @@ def _pct(x):
 def table(title, rows):
     print(f"## {title}\n")
     print("| design | family | " + " | ".join(f"{s} %" for s in SHORT) + " | mean % (SE) | "
-          "off road: closure / MC | Gaussian's worst RMS % | cost × Gaussian |")  # fmt: skip
-    print("|---" * 11 + "|")
+          "off road: closure / MC | order change % | Gaussian's worst RMS % | "
+          "cost × Gaussian |")  # fmt: skip
+    print("|---" * 12 + "|")
     for r in rows:
         gauss = f"{100 * r['gauss_worst']:.1f}" if "gauss_worst" in r else "–"
         cost = f"{r['ratio']:.0f}" if np.isfinite(r["ratio"]) else "–"
         if "error" in r:
-            print(f"| {r['label']} | {r['error']} |" + " |" * 6 + f" {gauss} | {cost} |")
+            print(f"| {r['label']} | {r['error']} |" + " |" * 7 + f" {gauss} | {cost} |")
             continue
         errs = " | ".join(_pct(e) for e in r["errors"])
+        change = "–" if r["change"] is None else f"{100 * r['change']:.2f}" + " !" * r["flag"]
         print(f"| {r['label']} | {r['family']} | {errs} | {_pct(r['mean'])} ({r['mean_se']:+.1f}) "
-              f"| {r['lift']:.2g} / {r['lift_mc']:.2g} | {gauss} | {cost} |")  # fmt: skip
+              f"| {r['lift']:.2g} / {r['lift_mc']:.2g} | {change} | {gauss} | {cost} |")  # fmt: skip
     solved = [r for r in rows if "error" not in r]
     meets = sum(r["meets"] for r in solved)
     ratios = [r["ratio"] for r in rows if np.isfinite(r["ratio"])]
     print(f"\n{len(solved)} of {len(rows)} designs solved; {meets} of {len(rows)} meet the bar (every "
           "RMS within 2 %, the mean within 5 % or 3 standard errors); median cost "
           f"{np.median(ratios):.0f} × the Gaussian linearization.\n")  # fmt: skip
+    if any(r["change"] is not None for r in solved):
+        miss = [r for r in solved if not r["meets"]]
+        met = [r for r in solved if r["meets"]]
+        print(f"The `derived-order-change` warning (marked !: an RMS value moved more than 2 % "
+              "from the series' order below (6, or 4 where 6 has no solution) to its last, or "
+              "the mean more than 2 % of the "
+              f"deflection's RMS) flags {sum(r['flag'] for r in miss)} of the {len(miss)} "
+              f"solved designs that miss the bar, and {sum(r['flag'] for r in met)} of the "
+              f"{len(met)} that meet it.\n")  # fmt: skip
     off = [r for r in rows if r["unilateral"] and r["lift_mc"] > 0.01]
     if off:
         good = sum(r.get("meets", False) for r in off)
@@ -182,6 +197,39 @@ def quadrature():
     print()
 
 
+def orders():
+    """The series' order varied on lift-off development design 5 (a passenger car on class D
+    at 22 m/s, off the road 8 % of the time), and the shape of its Monte Carlo velocity."""
+    label, s, road, mc = list(liftoff_grid())[ORDERS_DESIGN]
+    print(f"## The order varied where the wheel leaves the road (lift-off design {label})\n")
+    print("Monte Carlo mean deflection "
+          f"{1e3 * mc['mean_deflection']:+.3f} ± {1e3 * mc['mean_deflection_stderr']:.3f} mm, "
+          f"off the road {mc['lift_off_fraction']:.3g} of the time.\n")  # fmt: skip
+    print("| order | " + " | ".join(f"{n} %" for n in SHORT) + " | mean, mm | off road |")
+    print("|---" * 8 + "|")
+    for order in (4, 6, 8, 10, 12):
+        res, _ = _timed(lambda order=order: derived_closure(s, road, order=order))
+        if isinstance(res, Exception):
+            print(f"| {order} | {type(res).__name__}: {str(res)[:80]} |" + " |" * 6)
+            continue
+        errs = " | ".join(_pct(res.rms[n] / mc["rms"][n] - 1.0) for n in RMS)
+        print(f"| {order} | {errs} | {1e3 * res.mean_deflection:+.3f} | "
+              f"{res.lift_off_fraction:.3g} |")  # fmt: skip
+    from suspension_tf.simulation import time_history
+
+    runs = [time_history(s, road, duration=200.0, dt=mc["dt"], run=r, seed=ORDERS_SEED)
+            for r in range(4)]  # fmt: skip
+    v = np.concatenate([h.suspension_velocity for h in runs])
+    z = (v - v.mean()) / v.std()
+    print(f"\nIts suspension velocity in Monte Carlo (4 runs × 200 s, seed {ORDERS_SEED}): "
+          f"skewness {np.mean(z**3):+.3f}, kurtosis {np.mean(z**4):.2f} (a Gaussian's 3; "
+          "a sine's 1.5).\n")  # fmt: skip
+
+
+ORDERS_DESIGN = 5
+ORDERS_SEED = 0
+
+
 UNILATERAL_QUADRATURES = {
     "quasi-moment": (("27³ grid ± 7 sd", {"nodes": 27}), ("41³ grid ± 7 sd", {}),
                      ("55³ grid ± 8 sd", {"nodes": 55, "width": 8.0})),
@@ -211,7 +259,11 @@ HEADERS = {
                     "for a unilateral tire that the Gaussian lifts off the road more than 1e-6 "
                     "of the time). The cost column is the closure's time over the paper's "
                     "Gaussian linearization's, one call each, the series' fixed tables built "
-                    "beforehand (once per process; the time it took is printed below)",
+                    "beforehand (once per process; the time it took is printed below). The "
+                    "order change is the closure's own error estimate, measured on no Monte "
+                    "Carlo: the largest relative change of the five RMS values from the "
+                    "series' order 6 (solved to the same tolerance; 4 where 6 has no solution) "
+                    "to its last",
     "maximum-entropy": "`derived_closure` with `method=\"maximum-entropy\"` and its defaults "
                        "(order 4, 41 × 41 trapezoid nodes on the deflection and its velocity, 5 "
                        "Gauss–Hermite nodes on each other state; 27³ × 5² for a unilateral tire "
@@ -219,7 +271,7 @@ HEADERS = {
 }  # fmt: skip
 
 
-SECTIONS = ("development", "paper", "liftoff", "test", "quadrature")
+SECTIONS = ("development", "paper", "liftoff", "test", "quadrature", "orders")
 
 
 def main(sections):
@@ -260,6 +312,8 @@ def main(sections):
     for name in sections:
         if name == "quadrature":
             quadrature()
+        elif name == "orders":
+            orders()
         else:
             title, designs = tables[name]
             table(title, [measure(*d) for d in designs()])

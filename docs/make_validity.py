@@ -50,6 +50,13 @@ REASONS = {
         "docs/derived-closure.md most designs off the road that often miss the accuracy bar, "
         "the mean deflection most, and the truncated density can go negative",
     ),
+    "derived-order-change": (
+        '`closure="non-gaussian"`: an RMS value moved > {pct:g} % from the series\' order 6 '
+        "to its order 8, or the mean deflection > {t:g} of the deflection's RMS",
+        "the series has not settled in its order and its error is likely of that size: the "
+        "truncation's own estimate, no Monte Carlo; docs/derived-closure.md counts the designs "
+        "it flags among those that miss the accuracy bar and those that meet it",
+    ),
     "bump-stop-contact": (
         "time on either bump stop > {t:g} (Gaussian deflection)",
         "a stop is a kink the Gaussian equivalent smooths over; with more contact the RMS "
@@ -100,7 +107,9 @@ def main():
     print("|---|---|---|")
     for code, (when, why) in REASONS.items():
         t = THRESHOLDS[code]
-        cond = when.format(lo=t[0], hi=t[1]) if isinstance(t, tuple) else when.format(t=t)
+        cond = (
+            when.format(lo=t[0], hi=t[1]) if isinstance(t, tuple) else when.format(t=t, pct=100 * t)
+        )
         print(f"| `{code}` | {cond} | {why} |")
     from suspension_tf.linearization.domain import (
         DERIVED_DOMAIN,

@@ -241,6 +241,12 @@ def analyze_text(res, version: str = "") -> str:
     solved = (
         f"the series' reference settled in {res.iterations} moves, moment residual "
         f"{res.residual:.1e} of the imbalance"
+        + (
+            ""
+            if res.order_change is None
+            else f"; its RMS values moved by up to {100 * res.order_change:.2g} % from the "
+            "order below (the series' own error estimate)"
+        )
         if res.closure == "non-gaussian"
         else f"Newton converged in {res.iterations} iterations, relative residual "
         f"{res.residual:.1e}"
@@ -342,6 +348,8 @@ def _units_of(obj, key_units):
 
 _EXTRA_UNITS = {
     "lift_off_fraction": "1",
+    "order_change": "1",
+    "order_mean_change": "m",
     "equivalent_tire_stiffness": "N/m",
     "tire_mean_deflection": "m",
     "tire_contact": "",

@@ -197,3 +197,58 @@ def test_non_gaussian_warns_where_the_wheel_is_off_the_road_often():
     batch = st.linearize_batch({"road_class": ["D", "E"], "speed": [30.0, 20.0]},
                                closure="non-gaussian", tire_contact="unilateral")  # fmt: skip
     assert ["derived-lift-off" in str(w) for w in batch["warnings"]] == [False, True]
+
+
+def test_order_change_is_the_change_from_the_order_below():
+    """The series' own error estimate: its outputs against those of order 6 solved on its
+    own (a separate call, continued from order 4 only), and none where there is no lower
+    order (order 4 is continued from nothing)."""
+    s, road = st.HydropneumaticSuspension.paper(), st.ISO8608Road("D", speed=20.0)
+    r, r6 = derived_closure(s, road), derived_closure(s, road, order=6)
+    assert (r.order, r.compared_order, r6.order, r6.compared_order) == (8, 6, 6, 4)
+    for name in r.rms:
+        want = r.rms[name] / r6.rms[name] - 1.0
+        assert r.order_change[name] == pytest.approx(want, abs=1e-4), name
+    assert r.mean_change == pytest.approx(r.mean_deflection - r6.mean_deflection,
+                                          abs=1e-4 * r.rms["suspension_deflection"])  # fmt: skip
+    assert r.largest_order_change == max(abs(r.order_change[n]) for n in RMS)
+    assert 0.0 < r.largest_order_change < 0.02
+    low = derived_closure(s, road, order=4)
+    assert (low.order, low.compared_order, low.order_change, low.largest_order_change) == (
+        4, None, None, None)  # fmt: skip
+
+
+def test_non_gaussian_warns_where_the_series_has_not_settled_in_its_order():
+    """Beyond a 2 % change from order 6 to 8 (the paper's truck, unilateral, on class E at
+    20 m/s: 2.8 %, where the measured error is 3.1 %) the closure says so, with the numbers,
+    in the scalar call, a batch (its ``order_change`` column equal to the scalar's) and the
+    JSON of ``as_dict``; on class D at 30 m/s (1.2 %) it does not."""
+    s = dataclasses.replace(st.HydropneumaticSuspension.paper(), tire_contact="unilateral")
+    moved = r"derived-order-change: .* moved by up to 2\.8 %"
+    with pytest.warns(st.SuspensionTFWarning, match=moved):
+        rough = st.linearize(s, st.ISO8608Road("E", speed=20.0), closure="non-gaussian")
+    assert 0.02 < rough.order_change < 0.04
+    assert rough.as_dict()["order_change"] == rough.order_change
+    assert rough.as_dict()["order_mean_change"] == rough.order_mean_change
+    quiet = st.linearize(s, st.ISO8608Road("D", speed=30.0), closure="non-gaussian")
+    assert quiet.order_change < 0.02
+    assert "derived-order-change" not in [w.code for w in quiet.warnings]
+    batch = st.linearize_batch({"road_class": ["D", "E"], "speed": [30.0, 20.0]},
+                               closure="non-gaussian", tire_contact="unilateral")  # fmt: skip
+    assert ["derived-order-change" in str(w) for w in batch["warnings"]] == [False, True]
+    assert batch["order_change"] == pytest.approx([quiet.order_change, rough.order_change])
+    assert batch["order_mean_change"] == pytest.approx(
+        [quiet.order_mean_change, rough.order_mean_change])  # fmt: skip
+    gaussian = st.linearize(s, st.ISO8608Road("E", speed=20.0), closure="gaussian")
+    assert gaussian.order_change is None and "order_change" not in gaussian.as_dict()
+
+
+def test_the_order_change_rule_on_either_side_of_each_threshold():
+    """2 % of an RMS value (relative), 2 % of the deflection's RMS for the mean (absolute)."""
+    from suspension_tf.linearization.quarter_car_closure import not_settled
+
+    assert not not_settled(0.0199, 1.99e-4, 0.01)
+    assert not_settled(0.0201, 0.0, 0.01)
+    assert not_settled(0.0, 2.01e-4, 0.01)
+    assert not_settled(0.0, -2.01e-4, 0.01)
+    assert not not_settled(0.0, -1.99e-4, 0.01)

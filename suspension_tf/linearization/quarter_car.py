@@ -132,6 +132,11 @@ class LinearizationResult:
         N·s/m, ``tire_deflection`` N/m, ``sprung_velocity`` N·s/m, ``road_displacement``
         N/m, the states of :data:`~suspension_tf.linearization.quarter_car_closure.STATES`);
         None otherwise.
+    order_change, order_mean_change : float or None
+        ``closure="non-gaussian"``: the largest relative change of the five RMS values
+        (dimensionless), and the change of the mean deflection (m), from the series' order
+        below to its last (6 to 8 by default): the closure's own estimate of its truncation
+        error (the ``derived-order-change`` warning beyond 2 %); None otherwise.
     """
 
     suspension: HydropneumaticSuspension
@@ -167,6 +172,8 @@ class LinearizationResult:
     equivalent_tire_stiffness: float | None = None
     tire_mean_deflection: float | None = None
     regression: dict | None = None
+    order_change: float | None = None
+    order_mean_change: float | None = None
 
     @property
     def system(self):
@@ -212,7 +219,7 @@ class LinearizationResult:
         }
         for name in ("damper_mean_force", "asymmetry_mean_shift", "bump_stop_contact_fraction",
                      "compression_stop_fraction", "extension_stop_fraction",
-                     "bump_stop_mean_force"):  # fmt: skip
+                     "bump_stop_mean_force", "order_change", "order_mean_change"):  # fmt: skip
             if getattr(self, name) is not None:
                 out[name] = getattr(self, name)
         if self.regression is not None:  # the derived closure's force regression, SI
@@ -437,7 +444,8 @@ def _result(s, road, spring, closure, stroke, row, history, found):
     optional = ("bump_stop_rate", "stroke_exceedance_probability", "damper_mean_force",
                 "asymmetry_mean_shift", "bump_stop_contact_fraction", "compression_stop_fraction",
                 "extension_stop_fraction", "bump_stop_mean_force", "lift_off_fraction",
-                "equivalent_tire_stiffness", "tire_mean_deflection", "regression")  # fmt: skip
+                "equivalent_tire_stiffness", "tire_mean_deflection", "regression",
+                "order_change", "order_mean_change")  # fmt: skip
     return LinearizationResult(
         suspension=s,
         road=road,
@@ -460,8 +468,13 @@ def _result(s, road, spring, closure, stroke, row, history, found):
         stroke=stroke,
         warnings=found,
         closure=closure,
-        **{name: row.get(name) for name in optional},
+        **{name: _none_if_nan(row.get(name)) for name in optional},
     )
+
+
+def _none_if_nan(v):
+    """None for a missing optional value (a NaN column: no lower order to compare with)."""
+    return None if isinstance(v, float) and math.isnan(v) else v
 
 
 def _plain(v):

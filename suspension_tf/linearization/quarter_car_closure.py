@@ -79,14 +79,20 @@ none at orders 6 and 8 and one at 10, which meets the accuracy bar there (chosen
 development grid; tests/test_derived_closure.py)."""
 
 INTERMEDIATE_TOL = 1e-2
-"""The reference's tolerance at the series' intermediate orders (4, 6): they only bring it near
-the last order's fixed point (a looser or tighter value changes no RMS of docs/derived-closure.md
-by 0.01 %, measured on the development grid and the paper's truck)."""
+"""The reference's tolerance at the series' intermediate orders below the one just under the
+last (order 4 by default): they only bring it near the next order's fixed point (a looser or
+tighter value changes no RMS of docs/derived-closure.md by 0.01 %, measured on the development
+grid and the paper's truck). The order just below the last is solved to the full tolerance: its
+outputs are compared with the last order's (``DerivedClosureResult.order_change``)."""
 
 LIFT_OFF_NEGLIGIBLE = 1e-6
 """Time off the road, by the reference Gaussian, below which a unilateral tire's deflection goes
 on Gauss–Hermite nodes like the bilateral tire's (its clip then moves the moments by about that
 much); above it, on the trapezoid grid."""
+
+BAR_RESPONSES = ("body_acceleration", "suspension_deflection", "suspension_velocity",
+                 "tire_deflection", "relative_dynamic_load")  # fmt: skip
+"""The responses of the accuracy bar (docs/derived-closure.md): every RMS within 2 %."""
 
 STATES = ("suspension_deflection", "suspension_velocity", "tire_deflection",
           "sprung_velocity", "road_displacement")  # fmt: skip
@@ -119,6 +125,19 @@ class DerivedClosureResult:
     moments : MomentClosureResult
         The closure itself (its density, residual and iterations; for the series a
         :class:`~suspension_tf.linearization.quasi_moment.QuasiMomentResult`).
+    order : int or None
+        The series' order that solved (8, or 10 where 8 has none); None for maximum entropy.
+    compared_order : int or None
+        The lower order the series was continued from, whose outputs ``order_change`` and
+        ``mean_change`` compare (6 by default); None where there is none (order 4, maximum
+        entropy).
+    order_change : dict or None
+        Per key of ``rms``, the relative change from ``compared_order`` to ``order``
+        (``rms[name] / rms_lower[name] − 1``): the series' own estimate of its truncation
+        error, measured on no Monte Carlo (docs/derived-closure.md compares it with the
+        actual error).
+    mean_change : float or None
+        ``mean_deflection`` minus the lower order's, m.
     """
 
     rms: dict
@@ -128,6 +147,27 @@ class DerivedClosureResult:
     family: str
     method: str
     moments: MomentClosureResult
+    order: int | None = None
+    compared_order: int | None = None
+    order_change: dict | None = None
+    mean_change: float | None = None
+
+    @property
+    def largest_order_change(self) -> float | None:
+        """max |order_change| over the five responses of the accuracy bar (body
+        acceleration, deflection, its velocity, tire deflection, dynamic load); None where
+        there is no lower order.
+
+        Examples
+        --------
+        >>> import suspension_tf as st
+        >>> r = derived_closure(st.HydropneumaticSuspension.paper(), st.ISO8608Road("C"))
+        >>> r.compared_order, r.order, r.largest_order_change < 0.02
+        (6, 8, True)
+        """
+        if self.order_change is None:
+            return None
+        return max(abs(self.order_change[name]) for name in BAR_RESPONSES)
 
 
 def derived_closure(suspension, road, *, method: str = "quasi-moment", order: int | None = None,
@@ -219,7 +259,7 @@ def derived_closure(suspension, road, *, method: str = "quasi-moment", order: in
         kw = dict(nodes=nodes, width=width, grid_states=k, hermite_degree=2,
                   tol=1e-5 if tol is None else tol,
                   max_iter=30 if max_iter is None else max_iter)  # fmt: skip
-        res = _quasi_moment(system, reference, order, kw)
+        res, lower = _quasi_moment(system, reference, order, kw)
         used, gauss = "hermite-2", reference
     else:
         kw = dict(nodes=nodes, width=width, tol=1e-10 if tol is None else tol,
@@ -228,9 +268,29 @@ def derived_closure(suspension, road, *, method: str = "quasi-moment", order: in
         res, used, gauss = _maximum_entropy(s, system, reference, 4 if order is None else order,
                                             family, kw)  # fmt: skip
     out = _outputs(s, road, system, res, unilateral and k == 3, used, method)
+    if method == "quasi-moment":
+        out = _compared(out, lower, lambda r: _outputs(s, road, system, r, unilateral and k == 3,
+                                                       used, method))  # fmt: skip
     if unilateral and k == 2:  # the clip is not on the grid: the Gaussian closure's share
         out = dataclasses.replace(out, lift_off_fraction=_gaussian_lift_off(s, gauss))
     return out
+
+
+def _compared(out, lower, outputs):
+    """``out`` with its series order and the change of its outputs from the lower order's
+    solution ``lower`` (None: nothing to compare)."""
+    order = _series_order(out.moments)
+    if lower is None:
+        return dataclasses.replace(out, order=order)
+    low = outputs(lower)
+    change = {name: out.rms[name] / low.rms[name] - 1.0 for name in out.rms}
+    return dataclasses.replace(out, order=order, compared_order=_series_order(lower),
+                               order_change=change,
+                               mean_change=out.mean_deflection - low.mean_deflection)  # fmt: skip
+
+
+def _series_order(res):
+    return max(sum(beta) for beta in res.exponents)
 
 
 def _default_nodes(method, k):
@@ -271,18 +331,23 @@ def _maximum_entropy(s, system, reference, order, family, kw):
 
 
 def _quasi_moment(system, reference, order, kw):
-    """The series of the given order (default :data:`DEFAULT_ORDER`, then
+    """(result, lower): the series of the given order (default :data:`DEFAULT_ORDER`, then
     :data:`FALLBACK_ORDER` where it has no solution), continued from the fixed points of the
     even orders below it (4, 6, …): about the Gaussian alone the higher orders can start too
     far from their fixed point to reach it. An intermediate order that does not settle is
-    stepped over; the last one's error is the closure's."""
+    stepped over; the last one's error is the closure's. ``lower`` is the last intermediate
+    order that solved (None if none did), solved to the full tolerance when it is the one
+    just below ``order`` (its outputs are compared with the result's)."""
     a, b, force, g = system
     last = [order] if order is not None else [DEFAULT_ORDER, FALLBACK_ORDER]
     steps = [n for n in range(4, last[0], 2)] + last
+    lower = None
     for n in steps:
-        # an intermediate order only has to bring the reference near the next one's fixed point
+        # an intermediate order only has to bring the reference near the next one's fixed
+        # point, except the one just below, whose outputs are the truncation's estimate
         final = n in last
-        step = kw if final else dict(kw, tol=max(kw["tol"], INTERMEDIATE_TOL))
+        loose = n < last[0] - 2
+        step = dict(kw, tol=max(kw["tol"], INTERMEDIATE_TOL)) if loose else kw
         try:
             res = quasi_moment_closure(a, b, force, g, order=n, reference=reference,
                                        identities=_exact_identities, **step)  # fmt: skip
@@ -291,9 +356,10 @@ def _quasi_moment(system, reference, order, kw):
                 raise
             continue
         if final:
-            return res
+            return res, lower
+        lower = res
         reference = (res.mean, res.covariance)
-    return res
+    return res, lower
 
 
 def _check_inputs(s, road, family, method):
@@ -388,6 +454,8 @@ def derived_rows(flat, cols, errors, model, convention, cutoff, table=None):
         codes = [c for c in cols["warnings"][i].split(";") if c] + got.pop("derived_warnings")
         cols["warnings"][i] = ";".join(codes)
         for name, value in got.items():
+            if name in _ORDER_COLUMNS and name not in cols:
+                cols[name] = np.full(len(cols["converged"]), np.nan)
             if name in cols:
                 cols[name][i] = value
     return cols, errors
@@ -399,7 +467,12 @@ _DERIVED_COLUMNS = ("equivalent_damping", "equivalent_stiffness", "mean_deflecti
                     "body_acceleration", "suspension_deflection", "suspension_velocity",
                     "tire_deflection", "relative_dynamic_load", "weighted_body_acceleration",
                     "lift_off_probability", "lift_off_fraction", "equivalent_tire_stiffness",
-                    "tire_mean_deflection", "mass_ratio")  # fmt: skip
+                    "tire_mean_deflection", "mass_ratio", "order_change",
+                    "order_mean_change")  # fmt: skip
+
+
+_ORDER_COLUMNS = ("order_change", "order_mean_change")
+"""The derived closure's own columns, beside the engine's (NaN where a row did not solve)."""
 
 
 def _row_design(flat, i, model, convention, cutoff, table):
@@ -450,8 +523,10 @@ def derived_columns(suspension, road) -> dict:
     N·s/m; the full regression on every state is ``regression``, keyed by :data:`STATES`);
     the closure does not split the damping into the orifice's and the friction's parts
     (those columns are NaN). ``residual`` is the moment residual relative to the imbalance it
-    corrects, ``iterations`` the reference's moves at the last order; ``derived_warnings`` the
-    validity codes of the closure's own result (``derived-lift-off``).
+    corrects, ``iterations`` the reference's moves at the last order; ``order_change`` the
+    largest relative change of the five RMS values from the order below (dimensionless) and
+    ``order_mean_change`` that of the mean deflection (m); ``derived_warnings`` the validity
+    codes of the closure's own result (``derived-order-change``, ``derived-lift-off``).
 
     Examples
     --------
@@ -476,6 +551,11 @@ def derived_columns(suspension, road) -> dict:
         regression=dict(zip(STATES, (float(v) for v in r.regression))),
     )  # fmt: skip
     out["derived_warnings"] = []
+    change = r.largest_order_change
+    out["order_change"] = math.nan if change is None else change
+    out["order_mean_change"] = math.nan if r.mean_change is None else r.mean_change
+    if change is not None and not_settled(change, r.mean_change, out["deflection_std"]):
+        out["derived_warnings"].append("derived-order-change")
     if s.tire_contact == "unilateral":
         lift = r.lift_off_fraction
         if lift > THRESHOLDS["derived-lift-off"] or lift < 0.0:
@@ -487,6 +567,20 @@ def derived_columns(suspension, road) -> dict:
     else:
         out["lift_off_probability"] = float(lift_off_probability(r.rms["relative_dynamic_load"]))
     return out
+
+
+def not_settled(order_change, mean_change, deflection_std):
+    """The ``derived-order-change`` rule: an RMS value moved by more than
+    ``THRESHOLDS["derived-order-change"]`` (2 %, relative) from the order below, or the mean
+    deflection by more than that share of the deflection's RMS (both m).
+
+    Examples
+    --------
+    >>> not_settled(0.019, 0.0, 0.01), not_settled(0.021, 0.0, 0.01), not_settled(0.0, 2.1e-4, 0.01)
+    (False, True, True)
+    """
+    limit = THRESHOLDS["derived-order-change"]
+    return bool(order_change > limit or abs(mean_change) > limit * deflection_std)
 
 
 def _system(s, road, unilateral):

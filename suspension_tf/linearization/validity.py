@@ -33,6 +33,12 @@ Each check has a code, a threshold and a reason (``docs/validity.md`` gives them
     (``closure="non-gaussian"``, unilateral tire) the derived closure puts the wheel off the
     road more than 1 % of the time, or its truncated density gives a negative time: there its
     accuracy is not established (docs/derived-closure.md, the lift-off development grid).
+``derived-order-change``
+    (``closure="non-gaussian"``) an RMS value of the derived closure moved by more than 2 %
+    from the series' order 6 to its order 8, or its mean deflection by more than 2 % of the
+    deflection's RMS: the series has not settled in its order, and its error is of that size
+    (the truncation's own estimate, no Monte Carlo; docs/derived-closure.md compares it with
+    the measured error).
 ``bump-stop-contact``
     The strut is on a bump stop more than 1 % of the time (Gaussian deflection). A stop is a
     kink the Gaussian equivalent smooths over; with more contact the response is far from
@@ -77,6 +83,7 @@ THRESHOLDS = {
     "implausible-gas-pressure": 50e6,  # Pa: static gas pressure m2 g / A
     "implausible-speed": 100.0,  # m/s (360 km/h)
     "derived-lift-off": 0.01,  # the derived closure's time off the road
+    "derived-order-change": 0.02,  # RMS change order 6 -> 8 (relative), mean's (in σ_z2)
 }
 """The thresholds of the checks (see the module docstring for the reasons)."""
 
@@ -335,7 +342,20 @@ def _derived_lift_off(v):
     return text
 
 
+def _derived_order_change(v):
+    limit = THRESHOLDS["derived-order-change"]
+    return (
+        f"the derived closure's RMS values moved by up to {100 * v['order_change']:.2g} % and "
+        f"its mean deflection by {1e3 * v['order_mean_change']:+.3g} mm "
+        f"({v['order_mean_change'] / v['deflection_std']:+.2g} of the deflection RMS) from "
+        f"the series' order below to its last; beyond {100 * limit:g} % (or {limit:g} RMS) "
+        "the series has not settled in its order and its error is likely of that size "
+        "(docs/derived-closure.md)"
+    )
+
+
 _TEXTS = {
+    "derived-order-change": _derived_order_change,
     "derived-lift-off": _derived_lift_off,
     "friction-holds-load": _friction_holds_load,
     "tire-lift-off": _tire_lift_off,
