@@ -350,7 +350,8 @@ def _derived_order_change(v):
         f"({v['order_mean_change'] / v['deflection_std']:+.2g} of the deflection RMS) from "
         f"the series' order below to its last; beyond {100 * limit:g} % (or {limit:g} RMS) "
         "the series has not settled in its order and its error is likely of that size "
-        "(docs/derived-closure.md)"
+        "(docs/derived-closure.md); the Monte Carlo of the nonlinear model (simulate, or "
+        "suspension-tf simulate) checks it"
     )
 
 
