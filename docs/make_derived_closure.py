@@ -219,11 +219,83 @@ def orders():
 
     runs = [time_history(s, road, duration=200.0, dt=mc["dt"], run=r, seed=ORDERS_SEED)
             for r in range(4)]  # fmt: skip
-    v = np.concatenate([h.suspension_velocity for h in runs])
+    x = np.concatenate([np.column_stack([h.suspension_deflection, h.suspension_velocity,
+                                         h.tire_deflection]) for h in runs])  # fmt: skip
+    v = x[:, 1]
     z = (v - v.mean()) / v.std()
     print(f"\nIts suspension velocity in Monte Carlo (4 runs × 200 s, seed {ORDERS_SEED}): "
           f"skewness {np.mean(z**3):+.3f}, kurtosis {np.mean(z**4):.2f} (a Gaussian's 3; "
           "a sine's 1.5).\n")  # fmt: skip
+    mixture_diagnostic(s, road, x)
+
+
+def mixture_diagnostic(s, road, x):
+    """Can a Gaussian mixture carry this density? Mixtures of K components fitted by EM to
+    the Monte Carlo samples of (z2, ż2, zt): a test of the family, not a closure (a closure
+    must not see Monte Carlo), against the series' own values of what sets the mean."""
+    static = s.sprung_mass * s.gravity
+
+    def needs(e_vv, e_f, sd):
+        return f"{1e3 * e_vv:.3f} | {e_f:+.1f} | {1e3 * sd:.2f} |"
+
+    def sample_needs(y):
+        f = s.strut.force(y[:, 0], y[:, 1], static)
+        return needs(np.mean(y[:, 1] * np.abs(y[:, 1])), np.mean(f), y[:, 0].std())
+
+    print("What sets the mean deflection: E[ż2 |ż2|] (the orifice's mean force over R), the "
+          "strut's mean force beyond the static load (0 in any stationary state) and the "
+          "deflection's RMS, evaluated under each density. The mixtures are fitted by EM to "
+          f"every {MIXTURE_STRIDE}th Monte Carlo sample (seed {MIXTURE_SEED}) and integrated "
+          f"by {MIXTURE_DRAWS} draws: they test whether that family can carry the density, "
+          "and are not a closure (a closure must not see Monte Carlo).\n")  # fmt: skip
+    print("| density | E[ż2 abs(ż2)], 10⁻³ m²/s² | E[F] − m2 g, N | z2 RMS, mm |")
+    print("|---|---|---|---|")
+    print(f"| Monte Carlo | {sample_needs(x)}")
+    res = derived_closure(s, road)
+    e = res.moments.expect_grid
+    f_mean = e(lambda y: s.strut.force(y[:, 0], y[:, 1], static))
+    e_vv = e(lambda y: y[:, 1] * np.abs(y[:, 1]))
+    print(f"| the series, order {res.order} | "
+          f"{needs(e_vv, f_mean, res.rms['suspension_deflection'])}")  # fmt: skip
+    rng = np.random.default_rng(MIXTURE_SEED)
+    data = x[::MIXTURE_STRIDE]
+    for k in (1, 2, 3):
+        w, mu, cov = _em(data, k, rng)
+        pick = rng.choice(k, MIXTURE_DRAWS, p=w)
+        draws = np.concatenate([rng.multivariate_normal(mu[j], cov[j], size=int(np.sum(pick == j)))
+                                for j in range(k)])  # fmt: skip
+        weights = ", ".join(f"{v:.2f}" for v in sorted(w, reverse=True))
+        print(f"| mixture of {k} (weights {weights}) | {sample_needs(draws)}")
+    print()
+
+
+MIXTURE_STRIDE = 20
+MIXTURE_SEED = 3
+MIXTURE_DRAWS = 400_000
+
+
+def _em(x, k, rng, iterations=200):
+    """A k-component Gaussian mixture fitted to the rows of x by expectation-maximization,
+    in standardized coordinates: (weights, means, covariances)."""
+    loc, scale = x.mean(axis=0), x.std(axis=0)
+    z = (x - loc) / scale
+    n, p = z.shape
+    w, mu, cov = np.full(k, 1.0 / k), z[rng.choice(n, k, replace=False)], np.array([np.eye(p)] * k)
+    for _ in range(iterations):
+        log = np.empty((n, k))
+        for j in range(k):
+            dz = z - mu[j]
+            sol = np.linalg.solve(cov[j], dz.T).T
+            log[:, j] = (np.log(w[j]) - 0.5 * np.sum(dz * sol, axis=1)
+                         - 0.5 * np.linalg.slogdet(cov[j])[1])  # fmt: skip
+        r = np.exp(log - log.max(axis=1, keepdims=True))
+        r /= r.sum(axis=1, keepdims=True)
+        nk = r.sum(axis=0)
+        w, mu = nk / n, (r.T @ z) / nk[:, None]
+        for j in range(k):
+            dz = z - mu[j]
+            cov[j] = (r[:, j, None] * dz).T @ dz / nk[j] + 1e-9 * np.eye(p)
+    return w, loc + mu * scale, cov * np.outer(scale, scale)
 
 
 ORDERS_DESIGN = 5
@@ -291,7 +363,7 @@ def main(sections):
         flag = "" if METHOD == "quasi-moment" else f" --method {METHOD}"
         print(f"# The derived closure of the quarter car against Monte Carlo{title}\n")
         how = (
-            "about a minute"
+            "under two minutes"
             if METHOD == "quasi-moment"
             else "it takes long; sections by "
             "name, e.g. `... development paper` then `... test quadrature`, concatenated"
