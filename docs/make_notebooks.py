@@ -336,13 +336,17 @@ for n in ("suspension_deflection", "suspension_velocity"):
     print(f"{n}: Gaussian {100 * (g.rms[n] / mc.rms[n] - 1):+.2f} %, "
           f"non-Gaussian {100 * (ng.rms[n] / mc.rms[n] - 1):+.2f} % of Monte Carlo "
           f"(standard error {100 * mc.rms_stderr[n] / mc.rms[n]:.2f} %)")
+# the closure's own error estimate, with no Monte Carlo: the change from the series' order 6 to 8
+print(f"the non-Gaussian RMS values moved by up to {100 * ng.order_change:.2f} % from order 6 to 8")
 """),
     md("""
 ### Claims of this notebook
 Newton converges in at most 4 iterations to 1e-10; the Taylor stiffness falls and the gas-law
 stiffness rises with roughness; a 0.4 L gas volume on a class E road has no Gaussian-spring
 solution; the friction's share falls with roughness; the stiffness grows with the load; the
-non-Gaussian closure puts the deflection within 1 % of Monte Carlo where the paper's is 5 % low.
+non-Gaussian closure puts the deflection within 1 % of Monte Carlo where the paper's is 5 % low,
+and its own error estimate (the change from the series' order 6 to 8) stays below the 2 % at which
+it would warn (`derived-order-change`).
 """),
     code("""
 assert res.converged and res.iterations <= 4 and res.residual < 1e-10
@@ -353,6 +357,7 @@ assert np.all(np.diff(sty.stiffness, axis=0) > 0)
 n = "suspension_deflection"
 se = 3 * mc.rms_stderr[n] / mc.rms[n]
 assert abs(ng.rms[n] / mc.rms[n] - 1) < 0.01 + se and g.rms[n] / mc.rms[n] - 1 < -0.04 + se
+assert ng.order_change < 0.02 and "derived-order-change" not in [w.code for w in ng.warnings]
 """),
 ]
 
