@@ -252,3 +252,18 @@ def test_the_order_change_rule_on_either_side_of_each_threshold():
     assert not_settled(0.0, 2.01e-4, 0.01)
     assert not_settled(0.0, -2.01e-4, 0.01)
     assert not not_settled(0.0, -1.99e-4, 0.01)
+
+
+def test_where_order_six_has_no_solution_order_eight_is_compared_with_order_four():
+    """Development design 21 (520 N of friction on class D): order 6 has no solution (its
+    reference does not settle), so the estimate compares order 8 with order 4, solved to the
+    full tolerance: the same as order 4 on its own."""
+    s, road, _ = _design(21)
+    r, r4 = derived_closure(s, road), derived_closure(s, road, order=4)
+    with pytest.raises(st.ConvergenceError, match="did not settle"):
+        derived_closure(s, road, order=6)
+    assert (r.order, r.compared_order) == (8, 4)
+    for name in r.rms:
+        assert r.order_change[name] == pytest.approx(r.rms[name] / r4.rms[name] - 1.0, abs=1e-6)
+    assert r.mean_change == pytest.approx(r.mean_deflection - r4.mean_deflection,
+                                          abs=1e-6 * r.rms["suspension_deflection"])  # fmt: skip

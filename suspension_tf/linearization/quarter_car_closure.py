@@ -336,12 +336,12 @@ def _quasi_moment(system, reference, order, kw):
     even orders below it (4, 6, …): about the Gaussian alone the higher orders can start too
     far from their fixed point to reach it. An intermediate order that does not settle is
     stepped over; the last one's error is the closure's. ``lower`` is the last intermediate
-    order that solved (None if none did), solved to the full tolerance when it is the one
-    just below ``order`` (its outputs are compared with the result's)."""
+    order that solved (None if none did), to the full tolerance (its outputs are compared with
+    the result's)."""
     a, b, force, g = system
     last = [order] if order is not None else [DEFAULT_ORDER, FALLBACK_ORDER]
     steps = [n for n in range(4, last[0], 2)] + last
-    lower = None
+    lower, loose_order = None, None
     for n in steps:
         # an intermediate order only has to bring the reference near the next one's fixed
         # point, except the one just below, whose outputs are the truncation's estimate
@@ -356,10 +356,25 @@ def _quasi_moment(system, reference, order, kw):
                 raise
             continue
         if final:
-            return res, lower
-        lower = res
+            return res, _tightened(system, lower, loose_order, kw)
+        lower, loose_order = res, (n if loose else None)
         reference = (res.mean, res.covariance)
     return res, lower
+
+
+def _tightened(system, lower, loose_order, kw):
+    """``lower`` solved to the full tolerance from where it stopped, if it was solved loosely
+    (the order just below the last had no solution); unchanged if it already was, or if the
+    tightened solve fails (then the loose one is compared, the closest there is)."""
+    if lower is None or loose_order is None:
+        return lower
+    a, b, force, g = system
+    try:
+        return quasi_moment_closure(a, b, force, g, order=loose_order,
+                                    reference=(lower.mean, lower.covariance),
+                                    identities=_exact_identities, **kw)  # fmt: skip
+    except ConvergenceError:
+        return lower
 
 
 def _check_inputs(s, road, family, method):
