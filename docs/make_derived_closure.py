@@ -67,24 +67,19 @@ def paper_truck():
         yield label, s, road, {**d, **mean}
 
 
+def _drawn_grid(name):
+    """(label, suspension, road, Monte Carlo record) of each design of a drawn grid file."""
+    for i, d in enumerate(_load(name)["designs"]):
+        label = f"{i}: {d['kind']}, {d['road_class']} {d['speed']:.0f} m/s"
+        yield label, suspension_of(d), road_of(d), d
+
+
 def liftoff_grid():
-    for i, d in enumerate(_load("liftoff_grid.json")["designs"]):
-        yield (
-            f"{i}: {d['kind']}, {d['road_class']} {d['speed']:.0f} m/s",
-            suspension_of(d),
-            road_of(d),
-            d,
-        )
+    return _drawn_grid("liftoff_grid.json")
 
 
 def test_grid():
-    for i, d in enumerate(_load("test_grid.json")["designs"]):
-        yield (
-            f"{i}: {d['kind']}, {d['road_class']} {d['speed']:.0f} m/s",
-            suspension_of(d),
-            road_of(d),
-            d,
-        )
+    return _drawn_grid("test_grid.json")
 
 
 def _timed(fn):
