@@ -221,7 +221,50 @@ def orders():
     print(f"\nIts suspension velocity in Monte Carlo (4 runs × 200 s, seed {ORDERS_SEED}): "
           f"skewness {np.mean(z**3):+.3f}, kurtosis {np.mean(z**4):.2f} (a Gaussian's 3; "
           "a sine's 1.5).\n")  # fmt: skip
+    flight_diagnostic(s, x)
     mixture_diagnostic(s, road, x)
+
+
+def terminal_velocity(s, z2):
+    """The extension velocity v < 0 (m/s) at which the strut's force vanishes at each
+    deflection z2 (m): where its gas spring is balanced by the orifice (and friction), the
+    velocity a wheel in free flight is held at."""
+    static = s.sprung_mass * s.gravity
+    lo, hi = np.full_like(z2, -50.0), np.zeros_like(z2)
+    for _ in range(60):  # bisection: the force rises with the velocity
+        mid = 0.5 * (lo + hi)
+        neg = s.strut.force(z2, mid, static) < -static  # beyond the static load: the whole is 0
+        lo, hi = np.where(neg, mid, lo), np.where(neg, hi, mid)
+    return 0.5 * (lo + hi)
+
+
+def flight_diagnostic(s, x):
+    """The velocity of the Monte Carlo samples of (z2, ż2, zt) in flight and in contact,
+    against the terminal velocity the strut's force balance predicts."""
+    m1, m2 = s.unsprung_mass, s.sprung_mass
+    flight = s.tire_stiffness * x[:, 2] < -(m1 + m2) * s.gravity
+    v, vt = x[:, 1], terminal_velocity(s, x[flight, 0])
+    h = 1e-4 * np.abs(vt)
+    slope = (s.strut.force(x[flight, 0], vt + h, m2 * s.gravity)
+             - s.strut.force(x[flight, 0], vt - h, m2 * s.gravity)) / (2 * h)  # fmt: skip
+    tau = (m1 * m2 / (m1 + m2)) / slope
+    near = np.mean(np.abs(v[flight] / vt - 1.0) < FLIGHT_BAND)
+    print("Why: in flight the tire carries nothing, both masses fall freely and the strut's "
+          "force vanishes, its gas spring balanced by the orifice: the strut extends at the "
+          "terminal velocity v_t where its force is zero at the current deflection, reached in "
+          "m1 m2 / (m1 + m2) / (∂F/∂ż2) (the orifice's time constant). The Monte Carlo samples "
+          "above, split by contact:\n")  # fmt: skip
+    print("| samples | share | ż2 at 1 %, m/s | median | 99 % |")
+    print("|---|---|---|---|---|")
+    for name, pick in (("in flight", flight), ("in contact", ~flight)):
+        q = np.percentile(v[pick], [1, 50, 99])
+        print(f"| {name} | {np.mean(pick):.3f} | {q[0]:+.3f} | {q[1]:+.3f} | {q[2]:+.3f} |")
+    print(f"\nThe terminal velocity at the flight samples' deflections: median {np.median(vt):+.3f}"
+          f" m/s, reached in {1e3 * np.median(tau):.1f} ms (median); "
+          f"{100 * near:.0f} % of the flight samples lie within {100 * FLIGHT_BAND:.0f} % of it. "
+          "The density therefore has a ridge along ż2 = v_t(z2) that holds the flight's share of "
+          "the mass, beside the contact's smooth hump: a Hermite series about one Gaussian "
+          "smears it, and the mean force of the orifice with it.\n")  # fmt: skip
 
 
 def mixture_diagnostic(s, road, x):
@@ -294,6 +337,7 @@ def _em(x, k, rng, iterations=200):
 
 
 ORDERS_DESIGN = 5
+FLIGHT_BAND = 0.1
 ORDERS_SEED = 0
 
 
