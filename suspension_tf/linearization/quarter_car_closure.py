@@ -45,6 +45,7 @@ import numpy as np
 import scipy.linalg
 import scipy.special
 
+from .._threads import one_blas_thread
 from ..errors import ConvergenceError, ParameterError
 from ..linear.metrics import lift_off_probability
 from ..linear.weighting import weighting_matrices
@@ -241,7 +242,14 @@ def derived_closure(suspension, road, *, method: str = "quasi-moment", order: in
     The Monte Carlo is design 0 of docs/validation_grid.json (128 runs × 300 s); the paper's
     Gaussian linearization gives 7.9 mm there.
     """
-    s = suspension
+    # BLAS on one thread: its spinning workers slowed the series' solves 2.5-3x on two cores
+    with one_blas_thread():
+        return _derived_closure(suspension, road, method, order, nodes, hermite_nodes, width,
+                                tol, max_iter, family, grid_states)  # fmt: skip
+
+
+def _derived_closure(s, road, method, order, nodes, hermite_nodes, width, tol, max_iter, family,
+                     grid_states):  # fmt: skip
     _check_inputs(s, road, family, method)
     unilateral = s.tire_contact == "unilateral"
     a, b, _, g = _system(s, road, unilateral)
