@@ -48,7 +48,9 @@ REASONS = {
         "or below 0",
         "the truncated series' tails carry the lift-off; on the lift-off development grid of "
         "docs/derived-closure.md most designs off the road that often miss the accuracy bar, "
-        "the mean deflection most, and the truncated density can go negative",
+        "the mean deflection most, and the truncated density can go negative: in flight the "
+        "strut extends at the velocity where its orifice balances its gas spring, a ridge of "
+        "the density that the series smears",
     ),
     "derived-order-change": (
         '`closure="non-gaussian"`: an RMS value moved > {pct:g} % from the series\' order 6 '

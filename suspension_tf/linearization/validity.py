@@ -32,7 +32,10 @@ Each check has a code, a threshold and a reason (``docs/validity.md`` gives them
 ``derived-lift-off``
     (``closure="non-gaussian"``, unilateral tire) the derived closure puts the wheel off the
     road more than 1 % of the time, or its truncated density gives a negative time: there its
-    accuracy is not established (docs/derived-closure.md, the lift-off development grid).
+    accuracy is not established (docs/derived-closure.md, the lift-off development grid). In
+    flight the strut's force vanishes and it extends at its terminal velocity (the orifice
+    balancing the gas spring), within milliseconds: the density has a ridge there that a
+    Hermite series about one Gaussian smears.
 ``derived-order-change``
     (``closure="non-gaussian"``) an RMS value of the derived closure moved by more than 2 %
     from the series' order 6 to its order 8, or its mean deflection by more than 2 % of the
@@ -335,7 +338,9 @@ def _derived_lift_off(v):
     text = (f"the derived closure puts the wheel off the road {lift:.3g} of the time; beyond "
             f"{THRESHOLDS['derived-lift-off']:g} its accuracy is not established (see the "
             "lift-off development grid of docs/derived-closure.md for how far it misses, the "
-            "mean deflection most)")  # fmt: skip
+            "mean deflection most): in flight the strut extends at the velocity where its "
+            "orifice balances its gas spring, a ridge of the density that the series smears; "
+            "the Monte Carlo of the nonlinear model (simulate) measures it")  # fmt: skip
     if lift < 0.0:
         text += ("; the truncated series is negative there, so that time is not a "
                  "probability")  # fmt: skip
