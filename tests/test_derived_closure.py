@@ -182,6 +182,24 @@ def test_bad_input_is_named():
         derived_closure(s, measured)
 
 
+def test_no_solution_says_why_and_what_to_do_instead():
+    """The paper's truck with a 3x orifice on class E at 20 m/s has no positive definite
+    series: the error says what else solves it, and, with the wheel off the road (the
+    Gaussian closure's 15 %), that the flight is why; with the bilateral tire, no flight."""
+    s = st.HydropneumaticSuspension.paper(hydraulic_damping=5e5, tire_contact="unilateral")
+    road = st.ISO8608Road("E", speed=20.0)
+    with pytest.raises(st.ConvergenceError) as got:
+        st.linearize(s, road, closure="non-gaussian")
+    text = str(got.value)
+    assert "off the road 0.15 of the time" in text and "terminal velocity" in text
+    assert "closure='gaussian' gives the Gaussian linearization" in text and "simulate" in text
+    with pytest.raises(st.ConvergenceError) as got:
+        st.linearize(dataclasses.replace(s, tire_contact="bilateral"), road,
+                     closure="non-gaussian")  # fmt: skip
+    assert "off the road" not in str(got.value)
+    assert "closure='gaussian' gives the Gaussian linearization" in str(got.value)
+
+
 def test_non_gaussian_warns_where_the_wheel_is_off_the_road_often():
     """Beyond 1 % of the time off the road the derived closure's accuracy is not established
     (the lift-off development grid of docs/derived-closure.md): it says so, in the scalar call

@@ -267,7 +267,17 @@ def _derived_closure(s, road, method, order, nodes, hermite_nodes, width, tol, m
         kw = dict(nodes=nodes, width=width, grid_states=k, hermite_degree=2,
                   tol=1e-5 if tol is None else tol,
                   max_iter=30 if max_iter is None else max_iter)  # fmt: skip
-        res, lower = _quasi_moment(system, reference, order, kw)
+        try:
+            res, lower = _quasi_moment(system, reference, order, kw)
+        except ConvergenceError as err:
+            lift = _gaussian_lift_off(s, reference) if unilateral else 0.0
+            if lift <= THRESHOLDS["derived-lift-off"]:
+                raise
+            raise ConvergenceError(
+                f"{err}; the Gaussian closure puts the wheel off the road {lift:.2g} of the "
+                "time, where the series often has no solution: in flight the strut extends at "
+                "its terminal velocity, a ridge of the density (docs/derived-closure.md)"
+            ) from None
         used, gauss = "hermite-2", reference
     else:
         kw = dict(nodes=nodes, width=width, tol=1e-10 if tol is None else tol,
@@ -559,7 +569,13 @@ def derived_columns(suspension, road) -> dict:
     8.37
     """
     s = suspension
-    r = derived_closure(s, road)
+    try:
+        r = derived_closure(s, road)
+    except ConvergenceError as err:  # what a caller of closure="non-gaussian" can do instead
+        raise ConvergenceError(
+            f"{err}; closure='gaussian' gives the Gaussian linearization, and simulate the "
+            "Monte Carlo of the nonlinear model"
+        ) from None
     k, lam = float(r.regression[0]), float(r.regression[1])
     m1, m2, kt = s.unsprung_mass, s.sprung_mass, s.tire_stiffness
     w0 = math.sqrt(k / m2) if k > 0.0 else math.nan
