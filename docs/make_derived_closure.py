@@ -156,9 +156,13 @@ def table(title, rows):
     off = [r for r in rows if r["unilateral"] and r["lift_mc"] > 0.01]
     if off:
         good = sum(r.get("meets", False) for r in off)
+        on = [r for r in rows if r not in off]
         print(f"Unilateral tires off the road more than 1 % of the time (Monte Carlo): "
               f"{len(off)} designs, "
-              f"{sum('error' not in r for r in off)} solved, {good} meet the bar.\n")  # fmt: skip
+              f"{sum('error' not in r for r in off)} solved, {good} meet the bar. The others "
+              f"(on the road at least 99 % of the time, or a bilateral tire): {len(on)} designs, "
+              f"{sum('error' not in r for r in on)} solved, "
+              f"{sum(r.get('meets', False) for r in on)} meet the bar.\n")  # fmt: skip
 
 
 def quadrature():
