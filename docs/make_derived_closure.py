@@ -271,6 +271,65 @@ def flight_diagnostic(s, x):
           "smears it, and the mean force of the orifice with it.\n")  # fmt: skip
 
 
+def flights():
+    """Every lift-off development design: how much of its flight sits on the terminal-velocity
+    ridge, from a short Monte Carlo of its own (FLIGHT_RUNS × FLIGHT_DURATION s, seed 0)."""
+    from suspension_tf.simulation import time_history
+
+    print("## The flight on every lift-off development design\n")
+    print(f"Monte Carlo of each design ({FLIGHT_RUNS} runs × {FLIGHT_DURATION:g} s, seed 0, its "
+          "stored time step): the share of the time off the road; the share of those samples "
+          f"whose ż2 lies within {100 * FLIGHT_BAND:.0f} % of the terminal velocity v_t(z2) (where "
+          "the strut's whole force vanishes: the lift-off design 5 section above); the median "
+          "v_t, the orifice's time constant m1 m2 / (m1 + m2) / (∂F/∂ż2) at it and the mean "
+          "length of a flight; the velocity's RMS; and the closure's error in the mean "
+          "deflection (the lift-off table).\n")  # fmt: skip
+    print("| design | off road | on the ridge | median v_t, m/s | time constant, ms | mean flight, "
+          "ms | ż2 RMS, m/s | closure's mean % |")  # fmt: skip
+    print("|---" * 8 + "|")
+    shares, ratios = [], []
+    for label, s, road, mc in liftoff_grid():
+        runs = [time_history(s, road, duration=FLIGHT_DURATION, dt=mc["dt"], run=r, seed=0)
+                for r in range(FLIGHT_RUNS)]  # fmt: skip
+        m1, m2 = s.unsprung_mass, s.sprung_mass
+        flight = [s.tire_stiffness * h.tire_deflection < -(m1 + m2) * s.gravity for h in runs]
+        starts = sum(int(np.sum(f[1:] & ~f[:-1]) + f[0]) for f in flight)
+        z2 = np.concatenate([h.suspension_deflection for h in runs])
+        v = np.concatenate([h.suspension_velocity for h in runs])
+        fl = np.concatenate(flight)
+        vt = terminal_velocity(s, z2[fl])
+        share = float(np.mean(np.abs(v[fl] / vt - 1.0) < FLIGHT_BAND))
+        shares.append(share)
+        h = 1e-4 * np.abs(vt)
+        slope = (s.strut.force(z2[fl], vt + h, m2 * s.gravity)
+                 - s.strut.force(z2[fl], vt - h, m2 * s.gravity)) / (2 * h)  # fmt: skip
+        with np.errstate(divide="ignore"):  # a flat force (friction's plateau): no time
+            tau = np.median(m1 * m2 / (m1 + m2) / slope)
+        mean_flight = np.sum(fl) * mc["dt"] / max(starts, 1)
+        ratios.append(tau / mean_flight)
+        res, _ = _timed(lambda s=s, road=road: derived_closure(s, road))
+        mean = ("–" if isinstance(res, Exception)
+                else _pct(res.mean_deflection / mc["mean_deflection"] - 1.0))  # fmt: skip
+        print(f"| {label} | {np.mean(fl):.3f} | {share:.2f} | {np.median(vt):+.3f} | "
+              f"{1e3 * tau:.1f} | {1e3 * mean_flight:.0f} | "
+              f"{v.std():.3f} | {mean} |")  # fmt: skip
+    on = [r for x, r in zip(shares, ratios) if x >= FLIGHT_RIDGE]
+    off = [r for x, r in zip(shares, ratios) if x < FLIGHT_RIDGE]
+    print(f"\nOn {len(on)} of the {len(shares)} designs at least {100 * FLIGHT_RIDGE:.0f} % of the "
+          "flight samples lie on the ridge. Their time constant is at most "
+          f"{max(on):.2f} of a mean flight; on the {len(off)} others it is "
+          f"{min(off):.2f} to {max(off):.2f} of one: there a flight often ends before the strut "
+          "gets to v_t. A flight is short (the road's white-noise velocity makes the tire "
+          "deflection cross the lift-off level in bursts), but the strut's extension is capped "
+          "at v_t in contact too: the velocity's lowest percentile is close to it (the design 5 "
+          "table above).\n")  # fmt: skip
+
+
+FLIGHT_RUNS = 4
+FLIGHT_DURATION = 50.0
+FLIGHT_RIDGE = 0.85
+
+
 def mixture_diagnostic(s, road, x):
     """Can a Gaussian mixture carry this density? Mixtures of K components fitted by EM to
     the Monte Carlo samples of (z2, ż2, zt): a test of the family, not a closure (a closure
@@ -386,7 +445,7 @@ HEADERS = {
 }  # fmt: skip
 
 
-SECTIONS = ("development", "paper", "liftoff", "test", "quadrature", "orders")
+SECTIONS = ("development", "paper", "liftoff", "test", "quadrature", "orders", "flights")
 
 
 def main(sections):
@@ -429,6 +488,8 @@ def main(sections):
             quadrature()
         elif name == "orders":
             orders()
+        elif name == "flights":
+            flights()
         else:
             title, designs = tables[name]
             table(title, [measure(*d) for d in designs()])
