@@ -65,7 +65,7 @@ def liftoff():
     """The series on three grid states: the paper's truck, unilateral tire, class E at 20 m/s
     (off the road about 12 % of the time), against the Gaussian closure on the same design,
     and against the same series with BLAS's threads left free (its spinning workers)."""
-    import threadpoolctl
+    import contextlib
 
     from suspension_tf.linearization import quarter_car_closure as qc
 
@@ -73,11 +73,11 @@ def liftoff():
     road = st.ISO8608Road("E", speed=20.0)
     t_gl = best(lambda: st.linearize(susp, road, spring="gaussian"), 5)
     t_dc = best(lambda: st.linearization.derived_closure(susp, road), 1)
-    # derived_closure's defaults, without its one-thread context
-    defaults = dict(method="quasi-moment", order=None, nodes=None, hermite_nodes=None, width=7.0,
-                    tol=None, max_iter=None, family="auto", grid_states=None)  # fmt: skip
-    with threadpoolctl.threadpool_limits(None):
-        t_free = best(lambda: qc._derived_closure(susp, road, **defaults), 1)
+    limited, qc.one_blas_thread = qc.one_blas_thread, contextlib.nullcontext  # threads free
+    try:
+        t_free = best(lambda: st.linearization.derived_closure(susp, road), 1)
+    finally:
+        qc.one_blas_thread = limited
     print(f"derived_closure, unilateral tire off the road (three grid states): {t_dc * 1e3:.0f} ms")
     print(f"  Gaussian closure, same design:                {t_gl * 1e3:8.1f} ms")
     print(f"  ratio derived/Gaussian closure (goal <= 20):  {t_dc / t_gl:8.1f}x")
