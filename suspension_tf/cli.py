@@ -174,15 +174,15 @@ def _add_suspension_arguments(p, sweep=False):
         metavar=metavar,
         help=f"gravity g, m/s^2 (default {STANDARD_GRAVITY:g})",
     )
-    if not sweep:
-        g.add_argument(
-            "--tire-contact",
-            choices=["bilateral", "unilateral"],
-            default="bilateral",
-            help="bilateral: the paper's tire, which also pulls the wheel down; unilateral: a "
-            "tire that only pushes (its force kt z1 + (m1 + m2) g never below 0 N), so the "
-            "wheel leaves the road (default bilateral)",
-        )
+    g.add_argument(
+        "--tire-contact",
+        choices=["bilateral", "unilateral"],
+        default="bilateral",
+        help="bilateral: the paper's tire, which also pulls the wheel down; unilateral: a "
+        "tire that only pushes (its force kt z1 + (m1 + m2) g never below 0 N), so the "
+        "wheel leaves the road (default bilateral)"
+        + ("; one for the whole sweep" if sweep else ""),
+    )
     _add_strut_arguments(p, conv, metavar)
 
 
@@ -659,6 +659,7 @@ def _sweep(args) -> int:
         chunk_size=args.chunk_size,
         closure=args.closure,
         damper_table=_table_of(args),
+        tire_contact=args.tire_contact,
     )
     if args.json:
         text = json.dumps(res.to_json(), indent=1, allow_nan=False)

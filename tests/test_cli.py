@@ -325,6 +325,27 @@ def test_analyze_stroke(capsys):
     assert rc == 2 and "stroke must exceed the magnitude of the mean deflection" in err
 
 
+def test_sweep_takes_the_tire_contact_and_records_it(capsys):
+    """--tire-contact unilateral reaches every row (the wheel leaves the road on class E at
+    20 m/s, the Gaussian's share equal to linearize's) and the CSV's settings say so."""
+    import csv as csv_module
+
+    import suspension_tf as st
+
+    rc, out, _ = run(capsys, "sweep", "--road-class", "C,E", "--speed", "20",
+                     "--tire-contact", "unilateral")  # fmt: skip
+    assert rc == 0
+    lines = out.splitlines()
+    assert "# setting tire_contact: unilateral" in lines
+    rows = list(csv_module.DictReader(line for line in lines if not line.startswith("#")))
+    s = st.HydropneumaticSuspension.paper(tire_contact="unilateral")
+    one = st.linearize(s, st.ISO8608Road("E", speed=20.0))
+    assert float(rows[1]["lift_off_fraction"]) == pytest.approx(one.lift_off_fraction, rel=1e-9)
+    assert float(rows[1]["lift_off_fraction"]) > 0.05 > float(rows[0]["lift_off_fraction"])
+    rc, out, _ = run(capsys, "sweep", "--road-class", "E", "--speed", "20")
+    assert "# setting tire_contact: bilateral" in out.splitlines()
+
+
 def test_sweep_csv_values_lists_and_ranges(capsys, tmp_path):
     import csv as csv_module
 

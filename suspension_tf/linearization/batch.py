@@ -197,8 +197,8 @@ class BatchResult:
         return pd.DataFrame(self.columns)
 
     def settings(self) -> dict:
-        """The run's settings (closure, spring, road model, cutoff, convention, damper table),
-        so that a table read a year later says how it was made."""
+        """The run's settings (closure, spring, tire, road model, cutoff, convention, damper
+        table), so that a table read a year later says how it was made."""
         table = self.options.get("damper_table")
         from .. import __version__
 
@@ -206,6 +206,7 @@ class BatchResult:
             "suspension_tf": __version__,
             "closure": self.options.get("closure", "gaussian"),
             "spring": self.options.get("spring"),
+            "tire_contact": self.options.get("tire_contact", "bilateral"),
             "road_model": self.options.get("model", "filtered"),
             "cutoff": self.options.get("cutoff"),
             "convention": self.options.get("convention", "iso"),
@@ -637,7 +638,7 @@ def sweep(grid: dict, *, chunk_size: int = 50_000, executor=None, progress=None,
     **options
         ``spring``, ``model``, ``convention``, ``cutoff``, ``stroke``, ``tol``, ``max_iter``,
         ``quadrature_nodes``, ``closure`` (a value here applies to every row; in ``grid`` it
-        varies).
+        varies), ``damper_table`` and ``tire_contact`` (one for the whole sweep).
 
     Returns
     -------
@@ -669,6 +670,7 @@ def sweep(grid: dict, *, chunk_size: int = 50_000, executor=None, progress=None,
         "cutoff": float(options.get("cutoff", 0.011)),
         "closure": options.get("closure", "gaussian"),
         "damper_table": options.get("damper_table"),
+        "tire_contact": options.get("tire_contact", "bilateral"),
     }
     return BatchResult(cols, shape, opts)
 
@@ -710,7 +712,8 @@ def _sweep_options(grid, options):
     """The sweep's options, checked: (stroke, the options for linearize_batch)."""
     stroke = options.pop("stroke", None)
     extra = set(options) - {"spring", "model", "convention", "cutoff", "tol", "max_iter",
-                            "quadrature_nodes", "closure", "damper_table"}  # fmt: skip
+                            "quadrature_nodes", "closure", "damper_table",
+                            "tire_contact"}  # fmt: skip
     if extra:
         raise ParameterError(f"unknown sweep option(s): {', '.join(sorted(extra))}")
     for name in ("stroke", "cutoff"):
