@@ -323,3 +323,14 @@ def test_simulate_reports_the_closures_prediction():
     for n in RESPONSES:
         assert mc.prediction[n] == pytest.approx(ref.rms[n], rel=1e-12)
     assert "non-gaussian closure" in mc.prediction_note and "gaussian spring" in mc.prediction_note
+
+
+def test_a_fitted_closure_failure_is_named_as_the_fitted_closure():
+    """The paper's truck, unilateral tire, class E at 20 m/s: the Gaussian closure solves it,
+    the fitted closure's wider deflection reaches the gas limit, and the error says which
+    closure failed (closure="non-gaussian" is the derived one)."""
+    s = st.HydropneumaticSuspension.paper(tire_contact="unilateral")
+    road = st.ISO8608Road("E", speed=20.0)
+    st.linearize(s, road, spring="gaussian")
+    with pytest.raises(st.GasVolumeExhaustedError, match=r"^fitted closure: the gas volume"):
+        st.linearize(s, road, closure="fitted")

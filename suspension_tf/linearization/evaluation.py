@@ -162,7 +162,8 @@ def _unilateral(flat, run, tol):
 
 
 def _closure_solve(flat, problem, sol, tol, max_iter, history):
-    """The non-Gaussian closure: shape factors at the Gaussian solution, then its fixed point.
+    """The fitted closure (closure="fitted"): shape factors at the Gaussian solution, then its
+    fixed point.
 
     Returns the closure's Solution (the Gaussian one's errors kept where it failed), the shape
     factors and the mask of designs whose features lie outside the training box.
@@ -205,7 +206,7 @@ def _closure_solve(flat, problem, sol, tol, max_iter, history):
     shaped.k1 = sol.stiffness[idx]
     part = solve(shaped, tol=tol, max_iter=max_iter, history=history)
     out = sol.copy_empty()
-    out.merge(idx, part, prefix="non-Gaussian closure: ")
+    out.merge(idx, part, prefix="fitted closure: ")
     for i in np.flatnonzero(~good):  # the Gaussian step's failure is the design's
         out.error[i], out.message[i] = sol.error[i], sol.message[i]
         if history:
@@ -246,7 +247,7 @@ def _strut_columns(problem, sol, ok):
 
 
 def _add_residual(rms, ok, shape, flat, lam, k, sigma_v, intensity, a, filtered):
-    """The non-Gaussian closure's residual damper force in the responses it reaches.
+    """The fitted closure's residual damper force in the responses it reaches.
 
     Its variance is (λ σ)² (1/ρ² − 1), ρ the damper force's correlation with ż2. The body
     acceleration takes it whole (m2 z̈s = F, exactly); the tire, for which there is no such

@@ -17,7 +17,7 @@ response y = g * e then follows by residues, with no integral: for y = G(s) e,
 
 :func:`residual_responses` gives, per unit residual variance, the tire deflection's variance
 and the Wk-weighted variance of e/m2 (the residual's share of the body acceleration). The
-non-Gaussian closure (:mod:`suspension_tf.closure`) scales them by its own residual variance.
+fitted closure (``closure="fitted"``, :mod:`.closure`) scales them by its own residual variance.
 """
 
 from __future__ import annotations
