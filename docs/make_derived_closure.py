@@ -274,60 +274,83 @@ def flight_diagnostic(s, x):
 def flights():
     """Every lift-off development design: how much of its flight sits on the terminal-velocity
     ridge, from a short Monte Carlo of its own (FLIGHT_RUNS × FLIGHT_DURATION s, seed 0)."""
-    from suspension_tf.simulation import time_history
-
     print("## The flight on every lift-off development design\n")
     print(f"Monte Carlo of each design ({FLIGHT_RUNS} runs × {FLIGHT_DURATION:g} s, seed 0, its "
           "stored time step): the share of the time off the road; the share of those samples "
           f"whose ż2 lies within {100 * FLIGHT_BAND:.0f} % of the terminal velocity v_t(z2) (where "
           "the strut's whole force vanishes: the lift-off design 5 section above); the median "
           "v_t, the orifice's time constant m1 m2 / (m1 + m2) / (∂F/∂ż2) at it and the mean "
-          "length of a flight; the velocity's RMS; and the closure's error in the mean "
-          "deflection (the lift-off table).\n")  # fmt: skip
+          "length of a flight; the velocity's RMS; the damper's mean force (orifice and "
+          "friction: the strut's force beyond its spring's), split into its shares in contact "
+          "and in flight; and the closure's error in the mean deflection (the lift-off "
+          "table).\n")  # fmt: skip
     print("| design | off road | on the ridge | median v_t, m/s | time constant, ms | mean flight, "
-          "ms | ż2 RMS, m/s | closure's mean % |")  # fmt: skip
-    print("|---" * 8 + "|")
-    shares, ratios = [], []
-    for label, s, road, mc in liftoff_grid():
-        runs = [time_history(s, road, duration=FLIGHT_DURATION, dt=mc["dt"], run=r, seed=0)
-                for r in range(FLIGHT_RUNS)]  # fmt: skip
-        m1, m2 = s.unsprung_mass, s.sprung_mass
-        flight = [s.tire_stiffness * h.tire_deflection < -(m1 + m2) * s.gravity for h in runs]
-        starts = sum(int(np.sum(f[1:] & ~f[:-1]) + f[0]) for f in flight)
-        z2 = np.concatenate([h.suspension_deflection for h in runs])
-        v = np.concatenate([h.suspension_velocity for h in runs])
-        fl = np.concatenate(flight)
-        vt = terminal_velocity(s, z2[fl])
-        share = float(np.mean(np.abs(v[fl] / vt - 1.0) < FLIGHT_BAND))
-        shares.append(share)
-        h = 1e-4 * np.abs(vt)
-        slope = (s.strut.force(z2[fl], vt + h, m2 * s.gravity)
-                 - s.strut.force(z2[fl], vt - h, m2 * s.gravity)) / (2 * h)  # fmt: skip
-        with np.errstate(divide="ignore"):  # a flat force (friction's plateau): no time
-            tau = np.median(m1 * m2 / (m1 + m2) / slope)
-        mean_flight = np.sum(fl) * mc["dt"] / max(starts, 1)
-        ratios.append(tau / mean_flight)
-        res, _ = _timed(lambda s=s, road=road: derived_closure(s, road))
-        mean = ("–" if isinstance(res, Exception)
-                else _pct(res.mean_deflection / mc["mean_deflection"] - 1.0))  # fmt: skip
-        print(f"| {label} | {np.mean(fl):.3f} | {share:.2f} | {np.median(vt):+.3f} | "
-              f"{1e3 * tau:.1f} | {1e3 * mean_flight:.0f} | "
-              f"{v.std():.3f} | {mean} |")  # fmt: skip
-    on = [r for x, r in zip(shares, ratios) if x >= FLIGHT_RIDGE]
-    off = [r for x, r in zip(shares, ratios) if x < FLIGHT_RIDGE]
-    print(f"\nOn {len(on)} of the {len(shares)} designs at least {100 * FLIGHT_RIDGE:.0f} % of the "
+          "ms | ż2 RMS, m/s | damper's mean force, N: in contact / in flight / whole | "
+          "closure's mean % |")  # fmt: skip
+    print("|---" * 9 + "|")
+    rows = [_flight_row(*d) for d in liftoff_grid()]
+    on = [r["ratio"] for r in rows if r["share"] >= FLIGHT_RIDGE]
+    off = [r["ratio"] for r in rows if r["share"] < FLIGHT_RIDGE]
+    print(f"\nOn {len(on)} of the {len(rows)} designs at least {100 * FLIGHT_RIDGE:.0f} % of the "
           "flight samples lie on the ridge. Their time constant is at most "
           f"{max(on):.2f} of a mean flight; on the {len(off)} others it is "
           f"{min(off):.2f} to {max(off):.2f} of one: there a flight often ends before the strut "
           "gets to v_t. A flight is short (the road's white-noise velocity makes the tire "
           "deflection cross the lift-off level in bursts), but the strut's extension is capped "
           "at v_t in contact too: the velocity's lowest percentile is close to it (the design 5 "
-          "table above).\n")  # fmt: skip
+          "table above). The damper's mean force, which with the gas spring's curvature sets "
+          "the mean deflection, has a share in flight that pulls (on the ridge the orifice "
+          "holds the whole gas force) and a share in contact that, on most designs, pushes: "
+          "where the two nearly cancel, the whole is a small difference of two large numbers.",
+          end=" ")  # fmt: skip
+    groups = (("more", [r for r in rows if abs(r["contact"] / r["whole"]) > CANCEL]),
+              ("less", [r for r in rows if abs(r["contact"] / r["whole"]) <= CANCEL]))  # fmt: skip
+    for name, group in groups:
+        errs = [100 * r["error"] for r in group if r["error"] is not None]
+        print(f"Where the share in contact is {name} than {CANCEL:g} times the whole "
+              f"({len(group)} designs, {len(errs)} solved), the closure's mean deflection misses "
+              f"by {min(errs):+.0f} to {max(errs):+.0f} %.", end=" ")  # fmt: skip
+    print("The mean's error follows the cancellation: the series' error in the two shares, "
+          "amplified by it.\n")  # fmt: skip
+
+
+def _flight_row(label, s, road, mc):
+    """One design's row of :func:`flights` (printed), and its numbers for the summary."""
+    from suspension_tf.simulation import time_history
+
+    runs = [time_history(s, road, duration=FLIGHT_DURATION, dt=mc["dt"], run=r, seed=0)
+            for r in range(FLIGHT_RUNS)]  # fmt: skip
+    m1, m2 = s.unsprung_mass, s.sprung_mass
+    static = m2 * s.gravity
+    flight = [s.tire_stiffness * h.tire_deflection < -(m1 + m2) * s.gravity for h in runs]
+    starts = sum(int(np.sum(f[1:] & ~f[:-1]) + f[0]) for f in flight)
+    z2 = np.concatenate([h.suspension_deflection for h in runs])
+    v = np.concatenate([h.suspension_velocity for h in runs])
+    fl = np.concatenate(flight)
+    vt = terminal_velocity(s, z2[fl])
+    share = float(np.mean(np.abs(v[fl] / vt - 1.0) < FLIGHT_BAND))
+    h = 1e-4 * np.abs(vt)
+    slope = (s.strut.force(z2[fl], vt + h, static)
+             - s.strut.force(z2[fl], vt - h, static)) / (2 * h)  # fmt: skip
+    with np.errstate(divide="ignore"):  # a flat force (friction's plateau): no time
+        tau = np.median(m1 * m2 / (m1 + m2) / slope)
+    mean_flight = np.sum(fl) * mc["dt"] / max(starts, 1)
+    damper = s.strut.force(z2, v, static) - s.strut.force(z2, np.zeros_like(v), static)
+    contact, airborne = damper[~fl].sum() / v.size, damper[fl].sum() / v.size
+    res, _ = _timed(lambda: derived_closure(s, road))
+    error = None if isinstance(res, Exception) else res.mean_deflection / mc["mean_deflection"] - 1
+    print(f"| {label} | {np.mean(fl):.3f} | {share:.2f} | {np.median(vt):+.3f} | "
+          f"{1e3 * tau:.1f} | {1e3 * mean_flight:.0f} | {v.std():.3f} | "
+          f"{contact:+.0f} / {airborne:+.0f} / {contact + airborne:+.0f} | "
+          f"{'–' if error is None else _pct(error)} |")  # fmt: skip
+    return {"share": share, "ratio": tau / mean_flight, "contact": contact,
+            "whole": contact + airborne, "error": error}  # fmt: skip
 
 
 FLIGHT_RUNS = 4
 FLIGHT_DURATION = 50.0
 FLIGHT_RIDGE = 0.85
+CANCEL = 5.0
 
 
 def mixture_diagnostic(s, road, x):
