@@ -33,15 +33,26 @@ class QuasiMomentResult(MomentClosureResult):
     moment_scale: float = 0.0
 
 
-def quasi_moment_exponents(dim: int, order: int, grid_states: int, hermite_degree: int) -> list:
-    return [al for al in monomials(dim, order) if sum(al[grid_states:]) <= hermite_degree]
+def quasi_moment_exponents(dim: int, order: int, grid_states: int, hermite_degree: int,
+                           lead_degree: int | None = None) -> list:  # fmt: skip
+    """Degree ≤ hermite_degree in the Hermite states; with lead_degree, also up to lead_degree
+    there (≤ hermite_degree beyond the first of them) in the terms of degree ≤ order − 2."""
+
+    def kept(al):
+        y = al[grid_states:]
+        if sum(y) <= hermite_degree:
+            return True
+        return (lead_degree is not None and sum(y) <= lead_degree
+                and sum(y[1:]) <= hermite_degree and sum(al) <= order - 2)  # fmt: skip
+
+    return [al for al in monomials(dim, order) if kept(al)]
 
 
 def quasi_moment_closure(
     drift_matrix, force_matrix, force, diffusion, *, order: int = 8, reference=None,
     nodes: int | None = None, width: float = 8.0, grid_states: int | None = None,
     hermite_nodes: int = 3, hermite_degree: int = 2, tol: float = 1e-9, max_iter: int = 30,
-    identities=None,
+    identities=None, lead_degree: int | None = None,
 ) -> QuasiMomentResult:  # fmt: skip
     a, b, g, nodes, grid_states = _checked(drift_matrix, force_matrix, diffusion, 2, nodes,
                                            width, grid_states, hermite_nodes)  # fmt: skip
@@ -51,7 +62,7 @@ def quasi_moment_closure(
     if not (isinstance(hermite_degree, int) and 0 <= hermite_degree <= order):
         raise ParameterError(f"hermite_degree must be an integer from 0 to order = {order}, got "
                              f"{hermite_degree!r}")  # fmt: skip
-    betas = quasi_moment_exponents(d, order, grid_states, hermite_degree)
+    betas = quasi_moment_exponents(d, order, grid_states, hermite_degree, lead_degree)
     if reference is None:
         reference = _lyapunov_reference(a, g)
     mean, cov = (np.asarray(v, dtype=float) for v in reference)

@@ -108,6 +108,31 @@ def test_the_hermite_algebra_matches_brute_force_quadrature(system):
     assert res.negative_mass == pytest.approx(ref.negative_mass, rel=1e-6, abs=1e-12)
 
 
+def test_the_lead_degree_matches_brute_force_quadrature():
+    """Two Hermite states beside Duffing's oscillator, the first carried to degree 4 (at most 2
+    in the second, up to total degree order − 2: ``lead_degree``): the exact Hermite algebra
+    against the brute-force reference, whose exponent set is built on its own from that rule.
+    The extension is there (terms of degree 3 and 4 in the first Hermite state) and changes
+    the answer; the second state stays at degree 2."""
+    a = np.array([[0.0, 1.0, 0.0, 0.0], [-K, -C, 0.5, 0.3], [0.0, 0.0, -2.0, 0.0],
+                  [0.0, 0.4, 0.0, -1.0]])  # fmt: skip
+    b = np.array([[0.0], [-K * EPS], [0.0], [0.0]])
+    g = np.array([[0.0, 0.0], [G, 0.0], [0.0, 1.0], [0.0, 0.5]])
+    system = (a, b, lambda x: x[:, :1] ** 3, g)
+    kw = dict(order=6, grid_states=2, nodes=61, width=9.0, tol=1e-12)
+    res = quasi_moment_closure(*system, lead_degree=4, **kw)
+    ref = reference.quasi_moment_closure(*system, hermite_nodes=5, lead_degree=4, **kw)
+    assert res.exponents == ref.exponents
+    assert max(al[2] for al in res.exponents) == 4 and max(al[3] for al in res.exponents) == 2
+    scale = np.max(np.abs(ref.covariance))
+    assert np.allclose(res.covariance, ref.covariance, rtol=0, atol=1e-9 * scale)
+    assert np.allclose(res.coefficients, ref.coefficients, rtol=0, atol=1e-8)
+    assert np.allclose(res.force_regression, ref.force_regression, rtol=1e-8, atol=1e-10)
+    plain = quasi_moment_closure(*system, **kw)
+    assert len(plain.exponents) < len(res.exponents)
+    assert not np.allclose(plain.covariance, res.covariance, rtol=1e-6, atol=0)
+
+
 def test_the_moment_equations_hold_by_quadrature_at_the_solution():
     """E[𝓛 z^α] recomputed at the solution by quadrature over the full nodes of ``expect``
     (grid × Gauss–Hermite, exact in the third state for these degrees), for every monomial of
@@ -157,5 +182,8 @@ def test_bad_input_is_named():
         quasi_moment_closure(*DUFFING, order=1)
     with pytest.raises(ParameterError, match="hermite_degree must be an integer from 0 to"):
         quasi_moment_closure(*DUFFING, order=4, hermite_degree=5)
+    with pytest.raises(ParameterError, match="lead_degree must be None or an integer >= "
+                                             "hermite_degree = 2, got 1"):  # fmt: skip
+        quasi_moment_closure(*DUFFING, order=4, lead_degree=1)
     with pytest.raises(ConvergenceError, match="did not settle in 1 moves"):
         quasi_moment_closure(*DUFFING, order=4, max_iter=1)

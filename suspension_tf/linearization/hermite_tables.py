@@ -67,6 +67,17 @@ def product_coefficients(p: int, q: int) -> list:
     return out
 
 
+def _kept(y, degree, order, hermite_degree, lead_degree):
+    """Whether a term of y-part ``y`` and total ``degree`` is in the series: degree ≤
+    ``hermite_degree`` in the Hermite states y, or up to ``lead_degree`` there with at most
+    ``hermite_degree`` of it outside the first of them, in the terms of total degree ≤ order − 2
+    (a downward-closed set either way)."""
+    if sum(y) <= hermite_degree:
+        return True
+    return (lead_degree is not None and sum(y) <= lead_degree
+            and sum(y[1:]) <= hermite_degree and degree <= order - 2)  # fmt: skip
+
+
 def _lower(dim, degree):
     """Multi-indices of degree 0 … ``degree``, the zero first."""
     return [a for n in range(degree + 1)
@@ -80,8 +91,9 @@ class SeriesTables:
     Attributes
     ----------
     betas : list of tuple
-        The series' multi-indices β (degree 1 … order, at most ``hermite_degree`` in y); the
-        moment equations use the same set as test functions ψ_α.
+        The series' multi-indices β (degree 1 … order, at most ``hermite_degree`` in y, or
+        ``lead_degree`` as :func:`_kept` says); the moment equations use the same set as test
+        functions ψ_α.
     norms : ndarray
         √β! per β: c_β = c̃_β / √β! are the quasi-moments of p = φ [1 + Σ c_β He_β].
     axis, weights : ndarray
@@ -89,9 +101,10 @@ class SeriesTables:
         weights h φ(t) on them (φ the standard normal density).
     """
 
-    def __init__(self, d, k, order, hermite_degree, nodes, width):
+    def __init__(self, d, k, order, hermite_degree, nodes, width, lead_degree=None):
         self.d, self.k, self.order = d, k, order
-        self.betas = [be for be in _lower(d, order)[1:] if sum(be[k:]) <= hermite_degree]
+        self.betas = [be for be in _lower(d, order)[1:]
+                      if _kept(be[k:], sum(be), order, hermite_degree, lead_degree)]  # fmt: skip
         cols = [(0,) * d, *self.betas]
         self.col = {be: j for j, be in enumerate(cols)}
         self.norms = np.array([math.sqrt(math.prod(math.factorial(n) for n in be))
@@ -255,7 +268,7 @@ class SeriesTables:
 
 
 @functools.lru_cache(maxsize=16)
-def tables(d, k, order, hermite_degree, nodes, width) -> SeriesTables:
+def tables(d, k, order, hermite_degree, nodes, width, lead_degree=None) -> SeriesTables:
     """The cached :class:`SeriesTables` of one layout.
 
     Examples
@@ -263,4 +276,4 @@ def tables(d, k, order, hermite_degree, nodes, width) -> SeriesTables:
     >>> len(tables(2, 2, 4, 4, 21, 8.0).betas)  # degree 1 … 4 in two states
     14
     """
-    return SeriesTables(d, k, order, hermite_degree, nodes, width)
+    return SeriesTables(d, k, order, hermite_degree, nodes, width, lead_degree)

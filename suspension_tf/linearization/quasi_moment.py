@@ -112,22 +112,27 @@ class QuasiMomentResult(MomentClosureResult):
         return float(-np.sum(w[w < 0.0]))
 
 
-def quasi_moment_exponents(dim: int, order: int, grid_states: int, hermite_degree: int) -> list:
+def quasi_moment_exponents(dim: int, order: int, grid_states: int, hermite_degree: int,
+                           lead_degree: int | None = None) -> list:  # fmt: skip
     """The multi-indices β of the series: degree 1 … ``order``, at most ``hermite_degree`` in
-    the states beyond the first ``grid_states``, by degree.
+    the states beyond the first ``grid_states`` (with ``lead_degree``, also the terms of
+    :func:`quasi_moment_closure`'s extension), by degree.
 
     Examples
     --------
     >>> quasi_moment_exponents(3, 2, 2, 1)
     [(1, 0, 0), (0, 1, 0), (0, 0, 1), (2, 0, 0), (1, 1, 0), (1, 0, 1), (0, 2, 0), (0, 1, 1)]
+    >>> [be for be in quasi_moment_exponents(3, 5, 2, 2, lead_degree=3) if be[2] > 2]
+    [(0, 0, 3)]
     """
-    return list(tables(dim, grid_states, order, hermite_degree, 11, 4.0).betas)
+    return list(tables(dim, grid_states, order, hermite_degree, 11, 4.0, lead_degree).betas)
 
 
 def quasi_moment_closure(
     drift_matrix, force_matrix, force, diffusion, *, order: int = 8, reference=None,
     nodes: int | None = None, width: float = 8.0, grid_states: int | None = None,
-    hermite_degree: int = 2, tol: float = 1e-9, max_iter: int = 30, identities=None,
+    hermite_degree: int = 2, lead_degree: int | None = None, tol: float = 1e-9,
+    max_iter: int = 30, identities=None,
 ) -> QuasiMomentResult:  # fmt: skip
     """Stationary statistics of ``dx = (A x + B f(x)) dt + G dW`` by quasi-moment neglect.
 
@@ -151,6 +156,13 @@ def quasi_moment_closure(
         force depends on.
     hermite_degree : int, optional
         Highest degree of the series in the other states (0 to ``order``).
+    lead_degree : int, optional
+        Also keep the terms of degree ``hermite_degree`` + 1 … ``lead_degree`` in the other
+        states, with at most ``hermite_degree`` of it outside the first of them, up to total
+        degree ``order`` − 2 (≥ ``hermite_degree``; default None: none). The first
+        other state is then carried further from Gaussian than the rest, at a fraction of the
+        cost of raising ``hermite_degree`` (the quarter car's tire deflection:
+        docs/theory.md, section 9).
     tol : float, optional
         The fixed point's tolerance: the largest move of the reference's mean, in its own
         standard deviations, and of its standard deviations, relative.
@@ -168,8 +180,8 @@ def quasi_moment_closure(
     Raises
     ------
     ParameterError
-        Shapes, a small ``order``, ``hermite_degree`` out of range, a non-finite force, a
-        force that depends on states beyond the grid.
+        Shapes, a small ``order``, ``hermite_degree`` or ``lead_degree`` out of range, a
+        non-finite force, a force that depends on states beyond the grid.
     ConvergenceError
         The linear system is singular, the solution's covariance is not positive definite,
         or the reference did not settle in ``max_iter`` moves.
@@ -187,9 +199,9 @@ def quasi_moment_closure(
     0.5421
     """
     a, b, g, k = _checked(drift_matrix, force_matrix, diffusion, grid_states, order,
-                          hermite_degree)  # fmt: skip
+                          hermite_degree, lead_degree)  # fmt: skip
     nodes = _checked_grid(nodes, k, width)
-    tab = tables(a.shape[0], k, order, hermite_degree, nodes, float(width))
+    tab = tables(a.shape[0], k, order, hermite_degree, nodes, float(width), lead_degree)
     mean, cov = _lyapunov_reference(a, g) if reference is None else reference
     mean, cov = np.array(mean, dtype=float), np.array(cov, dtype=float)
     lu = None  # the last factorization: the next reference's matrix is close to it
@@ -212,7 +224,8 @@ def quasi_moment_closure(
     )
 
 
-def _checked(drift_matrix, force_matrix, diffusion, grid_states, order, hermite_degree):
+def _checked(drift_matrix, force_matrix, diffusion, grid_states, order, hermite_degree,
+             lead_degree=None):  # fmt: skip
     a = _matrix("drift_matrix", drift_matrix)
     d = a.shape[0]
     if a.shape != (d, d):
@@ -230,6 +243,10 @@ def _checked(drift_matrix, force_matrix, diffusion, grid_states, order, hermite_
     if not (isinstance(hermite_degree, int) and 0 <= hermite_degree <= order):
         raise ParameterError(f"hermite_degree must be an integer from 0 to order = {order}, got "
                              f"{hermite_degree!r}")  # fmt: skip
+    if lead_degree is not None and not (isinstance(lead_degree, int)
+                                        and lead_degree >= hermite_degree):  # fmt: skip
+        raise ParameterError(f"lead_degree must be None or an integer >= hermite_degree = "
+                             f"{hermite_degree}, got {lead_degree!r}")  # fmt: skip
     return a, b, g, k
 
 
