@@ -299,9 +299,11 @@ def test_cli_non_gaussian_reports_the_regression_and_says_why_it_fails(capsys):
     out = json.loads(capsys.readouterr().out)
     ref = st.linearize(PAPER, closure="non-gaussian")
     assert out["regression"] == pytest.approx(ref.regression, rel=1e-12)
-    # a strut damped far beyond the designs measured (ξe 2.65): the series has no positive
-    # definite fixed point, and says so in one line, with where the design lies
-    code = main(["analyze", "--closure", "non-gaussian", "--hydraulic-damping", "2e6"])
+    # a 3x orifice on class E at 20 m/s with the unilateral tire (off the road 15 % of the
+    # time by the Gaussian closure): the series has no positive definite fixed point, and
+    # says so in one line, with where the design lies
+    args = "--hydraulic-damping 5e5 --tire-contact unilateral --road-class E --speed 20"
+    code = main(["analyze", "--closure", "non-gaussian", *args.split()])
     err = capsys.readouterr().err
     assert code == 2 and err.count("\n") == 1 and "not positive definite" in err
     assert "derived-closure.md" in err

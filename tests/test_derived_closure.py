@@ -18,7 +18,9 @@ import pytest
 import scipy.special
 
 import suspension_tf as st
+import suspension_tf.linearization.quarter_car_closure as qc
 from suspension_tf.linearization.quarter_car_closure import derived_closure
+from suspension_tf.linearization.quasi_moment import quasi_moment_closure
 from suspension_tf.road import synthetic_profile
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
@@ -63,21 +65,39 @@ def test_every_rms_within_two_percent_of_monte_carlo(index, method):
         assert res.family == "full" and res.moments.moment_residual < 1e-10
 
 
-def test_where_order_eight_has_no_solution_order_ten_is_tried():
-    """Development design 9 (694 N of friction on class D): order 8 has no positive definite
-    fixed point, so the default falls back to order 10, which meets the bar there; an order
-    asked for by name is not replaced."""
+def test_the_tire_deflection_to_degree_four_solves_where_degree_two_has_no_solution():
+    """Development design 9 (694 N of friction on class D): with the tire deflection at degree
+    2 like the other Hermite states the series has no positive definite fixed point at order
+    8; carried to degree 4 (``TIRE_DEGREE``) it has one, which meets the bar there."""
     s, road, mc = _design(9)
-    with pytest.raises(st.ConvergenceError, match="not positive definite"):
-        derived_closure(s, road, order=8)
     res = derived_closure(s, road)
-    assert max(sum(al) for al in res.moments.exponents) == 10
+    assert (res.order, res.compared_order) == (8, 6)
+    assert max(al[2] for al in res.moments.exponents) == qc.TIRE_DEGREE == 4
     for name in RMS:
         assert abs(res.rms[name] / mc["rms"][name] - 1.0) < 0.02, name
     assert abs(res.mean_deflection / mc["mean_deflection"] - 1.0) < 0.05
-    # an order that solves is kept: the paper's truck stays at 8
-    s0, road0, _ = _design(0)
-    assert max(sum(al) for al in derived_closure(s0, road0).moments.exponents) == 8
+    a, b, force, g = qc._system(s, road, False)
+    with pytest.raises(st.ConvergenceError, match="not positive definite"):
+        quasi_moment_closure(a, b, force, g, order=8, nodes=41, width=7.0, grid_states=2,
+                             reference=(res.moments.mean, res.moments.covariance),
+                             hermite_degree=2, identities=qc._exact_identities,
+                             tol=1e-5)  # fmt: skip
+
+
+def test_real_struts_meet_the_bar_with_the_tire_deflection_to_degree_four():
+    """The paper's truck with an asymmetric orifice, Rr/Rc = 4, on class C at 20 m/s (Monte
+    Carlo of docs/strut_validation.json: 256 runs × 300 s, docs/make_strut_validation.py):
+    every RMS within 1 % and the mean deflection (the jacking) within 4.5 %; with the tire
+    deflection at degree 2 like the other Hermite states, the deflection and the tire are
+    1-2 % low and the mean 5 %."""
+    struts = json.loads((ROOT / "docs" / "strut_validation.json").read_text(encoding="utf-8"))
+    d = next(d for d in struts["designs"] if d.get("ratio") == 4.0 and d["road_class"] == "C")
+    s = st.HydropneumaticSuspension.paper(compression_damping=d["compression_damping"],
+                                          rebound_damping=d["rebound_damping"])  # fmt: skip
+    res = derived_closure(s, st.ISO8608Road("C", speed=20.0))
+    for name in RMS:
+        assert abs(res.rms[name] / d["rms"][name] - 1.0) < 0.01, name
+    assert abs(res.mean_deflection / d["mean_deflection"] - 1.0) < 0.045
 
 
 def test_the_series_follows_a_wheel_that_leaves_the_road():
@@ -182,10 +202,12 @@ def test_bad_input_is_named():
         derived_closure(s, measured)
 
 
-def test_no_solution_says_why_and_what_to_do_instead():
-    """The paper's truck with a 3x orifice on class E at 20 m/s has no positive definite
-    series: the error says what else solves it, and, with the wheel off the road (the
-    Gaussian closure's 15 %), that the flight is why; with the bilateral tire, no flight."""
+def test_no_solution_says_why_and_what_to_do_instead(monkeypatch):
+    """The paper's truck with a 3x orifice on class E at 20 m/s, unilateral tire, has no
+    positive definite series: the error says what else solves it, and, with the wheel off the
+    road (the Gaussian closure's 15 %), that the flight is why. No bilateral design measured
+    lacks a solution any more (docs/derived-closure.md); made to fail here, its error has the
+    same hint and no flight."""
     s = st.HydropneumaticSuspension.paper(hydraulic_damping=5e5, tire_contact="unilateral")
     road = st.ISO8608Road("E", speed=20.0)
     with pytest.raises(st.ConvergenceError) as got:
@@ -193,6 +215,11 @@ def test_no_solution_says_why_and_what_to_do_instead():
     text = str(got.value)
     assert "off the road 0.15 of the time" in text and "terminal velocity" in text
     assert "closure='gaussian' gives the Gaussian linearization" in text and "simulate" in text
+
+    def none(*args, **kw):
+        raise st.ConvergenceError("the quasi-moment closure's covariance is not positive definite")
+
+    monkeypatch.setattr(qc, "quasi_moment_closure", none)
     with pytest.raises(st.ConvergenceError) as got:
         st.linearize(dataclasses.replace(s, tire_contact="bilateral"), road,
                      closure="non-gaussian")  # fmt: skip
@@ -272,11 +299,19 @@ def test_the_order_change_rule_on_either_side_of_each_threshold():
     assert not not_settled(0.0, -1.99e-4, 0.01)
 
 
-def test_where_order_six_has_no_solution_order_eight_is_compared_with_order_four():
-    """Development design 21 (520 N of friction on class D): order 6 has no solution (its
-    reference does not settle), so the estimate compares order 8 with order 4, solved to the
-    full tolerance: the same as order 4 on its own."""
-    s, road, _ = _design(21)
+def test_where_order_six_has_no_solution_order_eight_is_compared_with_order_four(monkeypatch):
+    """Where order 6 has no solution (its reference does not settle: made so here, no
+    development design does since the tire deflection went to degree 4), the estimate compares
+    order 8 with order 4, solved to the full tolerance: the same as order 4 on its own."""
+    s, road = st.HydropneumaticSuspension.paper(), st.ISO8608Road("D", speed=20.0)
+    series = qc.quasi_moment_closure
+
+    def no_order_six(*args, **kw):
+        if kw["order"] == 6:
+            raise st.ConvergenceError("the quasi-moment closure's reference did not settle")
+        return series(*args, **kw)
+
+    monkeypatch.setattr(qc, "quasi_moment_closure", no_order_six)
     r, r4 = derived_closure(s, road), derived_closure(s, road, order=4)
     with pytest.raises(st.ConvergenceError, match="did not settle"):
         derived_closure(s, road, order=6)

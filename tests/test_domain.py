@@ -120,10 +120,11 @@ def test_the_derived_closure_warns_outside_its_own_box():
     assert "outside-validated-domain" in codes["gaussian"]
     assert "outside-validated-domain" not in codes["non-gaussian"]
     # where the series has no solution outside its box, the error says where the design lies
-    stiff = st.HydropneumaticSuspension.paper(hydraulic_damping=2e6)
+    # (a 12x orifice, the unilateral tire, class D at 20 m/s: off the road 5 % of the time)
+    stiff = st.HydropneumaticSuspension.paper(hydraulic_damping=2e6, tire_contact="unilateral")
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", st.SuspensionTFWarning)
-        with pytest.raises(st.ConvergenceError, match=r"damping_ratio = 2.65 \(validated 0.269"):
-            st.linearize(stiff, closure="non-gaussian")
+        with pytest.raises(st.ConvergenceError, match=r"damping_ratio = 4.12 \(validated 0.269"):
+            st.linearize(stiff, st.ISO8608Road("D", speed=20.0), closure="non-gaussian")
         batch = st.linearize_batch({"sprung_mass": [3250.0, 1200.0]}, closure="non-gaussian")
     assert ["outside-validated-domain" in str(x) for x in batch["warnings"]] == [False, True]

@@ -73,11 +73,17 @@ FAMILIES = ("auto", "full", "hermite-2")
 DEFAULT_ORDER = 8
 """The series' order by default."""
 
-FALLBACK_ORDER = 10
-"""The order tried, from order 8's last reference, where order 8 has no positive-definite
-fixed point (or does not settle): development design 9 (694 N of friction on class D) has
-none at orders 6 and 8 and one at 10, which meets the accuracy bar there (chosen on the
-development grid; tests/test_derived_closure.py)."""
+TIRE_DEGREE = 4
+"""With the tire deflection off the grid (two grid states), the series carries it to degree 4
+(``lead_degree`` of :func:`~suspension_tf.linearization.quasi_moment.quasi_moment_closure`:
+at most 2 of that in żs and zr, up to total degree 6), the other Hermite states to 2. The
+section `degree` of docs/derived-closure.md measures it on the real struts and the paper's
+truck (bump stops at 1.5-2 σz apart): at degree 2 the tire deflection's RMS came out 0.08-2.04 %
+low, the most with an asymmetric orifice; at 4 it is within -0.51 to +0.68 %, and every
+Hermite state at degree 4 moves no RMS value by more than 0.21 % from there. At degree 2 the
+series also had no solution at order 6 on three development designs (class D, heavy
+friction), which it has now. With the tire deflection on the grid it has the full order
+already."""
 
 INTERMEDIATE_TOL = 1e-2
 """The reference's tolerance at the series' intermediate orders below the one just under the
@@ -175,6 +181,7 @@ def derived_closure(suspension, road, *, method: str = "quasi-moment", order: in
                     nodes: int | None = None, hermite_nodes: int | None = None,
                     width: float = 7.0, tol: float | None = None, max_iter: int | None = None,
                     family: str = "auto", grid_states: int | None = None,
+                    tire_degree: int | None = None,
                     ) -> DerivedClosureResult:  # fmt: skip
     """Close the nonlinear quarter car on an ISO 8608 road over its whole state.
 
@@ -188,9 +195,8 @@ def derived_closure(suspension, road, *, method: str = "quasi-moment", order: in
     method : {"quasi-moment", "maximum-entropy"}, optional
         The closure (:data:`METHODS`; module docstring).
     order : int, optional
-        The series' order (≥ 2; default 8, or 10 where order 8 has no solution: see
-        :data:`FALLBACK_ORDER`) or the exponent's degree (2 or 4, default 4); 2 is the
-        Gaussian closure with the gas law either way.
+        The series' order (≥ 2; default :data:`DEFAULT_ORDER`, 8) or the exponent's degree
+        (2 or 4, default 4); 2 is the Gaussian closure with the gas law either way.
     nodes : int, optional
         Trapezoid nodes per grid state (default 41; 27 for maximum entropy with three grid
         states).
@@ -203,6 +209,10 @@ def derived_closure(suspension, road, *, method: str = "quasi-moment", order: in
         near the middle; a unilateral tire's clip acts only where the grid reaches. Default: 3
         for a unilateral tire that the reference Gaussian lifts off the road for more than
         :data:`LIFT_OFF_NEGLIGIBLE` of the time, else 2.
+    tire_degree : int, optional
+        The series only, with the tire deflection off the grid (two grid states): its degree
+        there (≥ 2, default :data:`TIRE_DEGREE`, 4; 2 keeps it at the other Hermite states'
+        degree). With three grid states it has the full order and the argument has no effect.
     width : float, optional
         Half-width of the grid in standard deviations of the Gaussian closure.
     tol, max_iter : float, int, optional
@@ -224,9 +234,10 @@ def derived_closure(suspension, road, *, method: str = "quasi-moment", order: in
         The Gaussian linearization (the closure's reference) finds the gas volume exhausted.
     ConvergenceError
         The series' reference did not settle, or its covariance is not positive definite
-        (the truncated series has no stationary solution of that order: heavy friction on a
-        rough road, docs/derived-closure.md); maximum entropy: no confined solution of this
-        order, or Newton stalled (with the wheel off the road, the message says how often).
+        (the truncated series has no stationary solution of that order: on the sets measured,
+        only where the wheel leaves the road often, docs/derived-closure.md); maximum entropy:
+        no confined solution of this order, or Newton stalled (with the wheel off the road,
+        the message says how often).
 
     Examples
     --------
@@ -234,7 +245,7 @@ def derived_closure(suspension, road, *, method: str = "quasi-moment", order: in
     >>> s, road = st.HydropneumaticSuspension.paper(), st.ISO8608Road("C", speed=20.0)
     >>> r = derived_closure(s, road)
     >>> round(r.rms["suspension_deflection"] * 1e3, 2)  # mm; Monte Carlo 8.37 ± 0.01 (below)
-    8.37
+    8.36
     >>> r = derived_closure(s, road, method="maximum-entropy")
     >>> round(r.rms["suspension_deflection"] * 1e3, 2)
     8.46
@@ -245,11 +256,11 @@ def derived_closure(suspension, road, *, method: str = "quasi-moment", order: in
     # BLAS on one thread: its spinning workers slowed the series' solves 2.5-3x on two cores
     with one_blas_thread():
         return _derived_closure(suspension, road, method, order, nodes, hermite_nodes, width,
-                                tol, max_iter, family, grid_states)  # fmt: skip
+                                tol, max_iter, family, grid_states, tire_degree)  # fmt: skip
 
 
 def _derived_closure(s, road, method, order, nodes, hermite_nodes, width, tol, max_iter, family,
-                     grid_states):  # fmt: skip
+                     grid_states, tire_degree):  # fmt: skip
     _check_inputs(s, road, family, method)
     unilateral = s.tire_contact == "unilateral"
     a, b, _, g = _system(s, road, unilateral)
@@ -265,6 +276,7 @@ def _derived_closure(s, road, method, order, nodes, hermite_nodes, width, tol, m
                 "integrates the states off the grid exactly"
             )
         kw = dict(nodes=nodes, width=width, grid_states=k, hermite_degree=2,
+                  lead_degree=_tire_degree(tire_degree) if k == 2 else None,
                   tol=1e-5 if tol is None else tol,
                   max_iter=30 if max_iter is None else max_iter)  # fmt: skip
         try:
@@ -349,22 +361,21 @@ def _maximum_entropy(s, system, reference, order, family, kw):
 
 
 def _quasi_moment(system, reference, order, kw):
-    """(result, lower): the series of the given order (default :data:`DEFAULT_ORDER`, then
-    :data:`FALLBACK_ORDER` where it has no solution), continued from the fixed points of the
-    even orders below it (4, 6, …): about the Gaussian alone the higher orders can start too
-    far from their fixed point to reach it. An intermediate order that does not settle is
-    stepped over; the last one's error is the closure's. ``lower`` is the last intermediate
-    order that solved (None if none did), to the full tolerance (its outputs are compared with
-    the result's)."""
+    """(result, lower): the series of the given order (default :data:`DEFAULT_ORDER`),
+    continued from the fixed points of the even orders below it (4, 6, …): about the Gaussian
+    alone the higher orders can start too far from their fixed point to reach it. An
+    intermediate order that does not settle is stepped over; the last one's error is the
+    closure's. ``lower`` is the last intermediate order that solved (None if none did), to the
+    full tolerance (its outputs are compared with the result's)."""
     a, b, force, g = system
-    last = [order] if order is not None else [DEFAULT_ORDER, FALLBACK_ORDER]
-    steps = [n for n in range(4, last[0], 2)] + last
+    last = DEFAULT_ORDER if order is None else order
+    steps = [n for n in range(4, last, 2)] + [last]
     lower, loose_order = None, None
     for n in steps:
         # an intermediate order only has to bring the reference near the next one's fixed
         # point, except the one just below, whose outputs are the truncation's estimate
-        final = n in last
-        loose = n < last[0] - 2
+        final = n == last
+        loose = n < last - 2
         step = dict(kw, tol=max(kw["tol"], INTERMEDIATE_TOL)) if loose else kw
         try:
             res = quasi_moment_closure(a, b, force, g, order=n, reference=reference,
@@ -377,7 +388,6 @@ def _quasi_moment(system, reference, order, kw):
             return res, _tightened(system, lower, loose_order, kw)
         lower, loose_order = res, (n if loose else None)
         reference = (res.mean, res.covariance)
-    return res, lower
 
 
 def _tightened(system, lower, loose_order, kw):
@@ -393,6 +403,13 @@ def _tightened(system, lower, loose_order, kw):
                                     identities=_exact_identities, **kw)  # fmt: skip
     except ConvergenceError:
         return lower
+
+
+def _tire_degree(tire_degree):
+    degree = TIRE_DEGREE if tire_degree is None else tire_degree
+    if not (isinstance(degree, int) and degree >= 2):
+        raise ParameterError(f"tire_degree must be an integer >= 2, got {tire_degree!r}")
+    return degree
 
 
 def _check_inputs(s, road, family, method):
@@ -566,7 +583,7 @@ def derived_columns(suspension, road) -> dict:
     >>> import suspension_tf as st
     >>> cols = derived_columns(st.HydropneumaticSuspension.paper(), st.ISO8608Road("C"))
     >>> round(cols["suspension_deflection"] * 1e3, 2)  # mm
-    8.37
+    8.36
     """
     s = suspension
     try:
