@@ -17,6 +17,7 @@ Gaussian linearization's on the same design, in the same run.
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import json
 import pathlib
@@ -27,11 +28,12 @@ import warnings
 import numpy as np
 
 import suspension_tf as st
-from suspension_tf.linearization import derived_closure
-from suspension_tf.linearization.quarter_car_closure import not_settled
+from suspension_tf.linearization import derived_closure, quarter_car_closure
+from suspension_tf.linearization.quarter_car_closure import TIRE_DEGREE, not_settled
 
 DOCS = pathlib.Path(__file__).resolve().parent
 sys.path.insert(0, str(DOCS))
+from make_strut_validation import suspension_of as strut_of  # noqa: E402
 from make_test_grid import road_of, suspension_of  # noqa: E402
 
 RMS = ("body_acceleration", "suspension_deflection", "suspension_velocity", "tire_deflection",
@@ -76,6 +78,17 @@ def _drawn_grid(name):
 
 def liftoff_grid():
     return _drawn_grid("liftoff_grid.json")
+
+
+def real_struts():
+    """The paper's truck at 20 m/s with an asymmetric orifice or bump stops
+    (docs/strut_validation.json, made by docs/make_strut_validation.py; bilateral tire)."""
+    for d in _load("strut_validation.json")["designs"]:
+        if d["kind"] == "asymmetric":
+            label = f"Rr/Rc {d['ratio']:g}, {d['road_class']}"
+        else:
+            label = f"stops at {d['clearance_sigmas']:g} σz, {d['road_class']}"
+        yield label, strut_of(d), st.ISO8608Road(d["road_class"], speed=20.0), d
 
 
 def test_grid():
@@ -194,6 +207,84 @@ def quadrature():
             lift = f"{res.lift_off_fraction:.2g} / {ref.get('lift_off_fraction', 0.0):.2g}"
             print(f"| {where} | {label} | {res.family} | {errs} | {lift} |")
     print()
+
+
+DEGREES = (("tire 2", {"tire_degree": 2}), ("tire 4 (default)", {}),
+           ("tire 6", {"tire_degree": 6}), ("every Hermite state 4", "all"))  # fmt: skip
+
+
+@contextlib.contextmanager
+def _every_hermite_state(degree):
+    """The series with every Hermite state (not only the tire deflection) to ``degree``: the
+    truncation ``derived_closure`` does not offer, for this comparison only."""
+    series = quarter_car_closure.quasi_moment_closure
+
+    def wider(*args, **kw):
+        return series(*args, **dict(kw, hermite_degree=min(degree, kw["order"]),
+                                    lead_degree=None))  # fmt: skip
+
+    quarter_car_closure.quasi_moment_closure = wider
+    try:
+        yield
+    finally:
+        quarter_car_closure.quasi_moment_closure = series
+
+
+def _degree_errors(s, road, mc, options):
+    if options == "all":
+        with _every_hermite_state(4):
+            res = derived_closure(s, road)
+    else:
+        res = derived_closure(s, road, **options)
+    errs = [res.rms[n] / mc["rms"][n] - 1.0 for n in RMS]
+    return errs, res.mean_deflection / mc["mean_deflection"] - 1.0
+
+
+def degree():
+    """The series' degree in the Hermite states (the tire deflection, the body's velocity and
+    the road, with two grid states) varied on the real struts and the paper's bilateral truck."""
+    print("## The series' degree in the tire deflection (two grid states)\n")
+    print("With the tire deflection off the grid, the series carries it to degree 4 (at most 2 "
+          "of that in the body's velocity and the road, up to total degree 6) and the body's "
+          "velocity and the road to degree 2 (`TIRE_DEGREE`). Each entry: the tire "
+          "deflection's error, the worst of the five RMS errors, the mean deflection's error "
+          "(%), against Monte Carlo. 'every Hermite state 4' raises the other two as well "
+          "(all three to degree 4 together, any total degree: more terms).\n")  # fmt: skip
+    print("| design | " + " | ".join(name for name, _ in DEGREES) + " |")
+    print("|---" * (len(DEGREES) + 1) + "|")
+    rows = [d for d in real_struts()] + [d for d in paper_truck()
+                                         if d[1].tire_contact == "bilateral"]  # fmt: skip
+    spread, low, default, contact = {True: [], False: []}, [], [], []
+    for label, s, road, mc in rows:
+        cells, errs = [], []
+        for _, options in DEGREES:
+            try:
+                e, mean = _degree_errors(s, road, mc, options)
+            except st.SuspensionTFError as err:
+                cells.append(type(err).__name__)
+                errs.append(None)
+                continue
+            errs.append((e, mean))
+            cells.append(f"{_pct(e[3])} / {_pct(max(e, key=abs))} / {_pct(mean)}")
+        print(f"| {label} | " + " | ".join(cells) + " |")
+        near = mc.get("clearance_sigmas", np.inf) <= 2.0  # stops the strut often reaches
+        if all(x is not None for x in errs[1:]):
+            spread[near].append(max(abs(a - b) for a, b in zip(errs[1][0], errs[3][0])))
+        if errs[0] is not None and not near:
+            low.append(errs[0][0][3])
+        if errs[1] is not None and not near:
+            default.append(errs[1][0][3])
+        if near:
+            contact.append(mc["events"]["bump_stop_contact_fraction"])
+    far, near = spread[False], spread[True]
+    print(f"\nWithout the stops at 1.5 and 2 σz ({len(far)} designs), the tire deflection's "
+          f"RMS error at degree 2 ranges {100 * min(low):+.2f} to {100 * max(low):+.2f} %, at "
+          f"degree 4 {100 * min(default):+.2f} to {100 * max(default):+.2f} %, and "
+          f"the default and 'every Hermite state 4' differ by at most {100 * max(far):.2f} % "
+          f"in any RMS value (median {100 * np.median(far):.2f} %): the series has converged "
+          f"in these degrees. With the stops at 1.5 and 2 σz ({len(near)} designs, on the "
+          f"stops {100 * min(contact):.0f}-{100 * max(contact):.0f} % of the time in Monte "
+          f"Carlo) they differ by up to {100 * max(near):.2f} %: there it has not.\n")  # fmt: skip
 
 
 def orders():
@@ -452,7 +543,9 @@ HEADERS = {
     "quasi-moment": "`derived_closure` with its defaults (the quasi-moment series of order 8, "
                     "continued from orders 4 and 6; the force on 41 × 41 trapezoid nodes on ± 7 "
                     "reference standard deviations of the deflection and its velocity, the "
-                    "other states exact; 41³ nodes with the tire deflection on the grid too, "
+                    "other states exact, the series of degree ≤ 4 in the tire deflection and ≤ "
+                    "2 in the other two (the section `degree`); 41³ nodes with the tire "
+                    "deflection on the grid too, "
                     "for a unilateral tire that the Gaussian lifts off the road more than 1e-6 "
                     "of the time). The cost column is the closure's time over the paper's "
                     "Gaussian linearization's, one call each, the series' fixed tables built "
@@ -468,7 +561,8 @@ HEADERS = {
 }  # fmt: skip
 
 
-SECTIONS = ("development", "paper", "liftoff", "test", "quadrature", "orders", "flights")
+SECTIONS = ("development", "paper", "struts", "liftoff", "test", "quadrature", "degree",
+            "orders", "flights")  # fmt: skip
 
 
 def main(sections):
@@ -481,7 +575,7 @@ def main(sections):
         for k, nodes in ((2, 41), (3, 41)):
             t0 = time.perf_counter()
             for order in (4, 6, 8):
-                tables(5, k, order, 2, nodes, 7.0)
+                tables(5, k, order, 2, nodes, 7.0, TIRE_DEGREE if k == 2 else None)
             built[k] = time.perf_counter() - t0
     if sections[0] == SECTIONS[0]:
         title = {"quasi-moment": "", "maximum-entropy": " (maximum entropy)"}[METHOD]
@@ -503,6 +597,8 @@ def main(sections):
             )
     tables = {"development": ("Development grid (the paper's bilateral tire)", development),
               "paper": ("The paper's truck, either tire", paper_truck),
+              "struts": ("Real struts (the paper's truck at 20 m/s, bilateral tire; "
+                         "docs/strut_validation.json)", real_struts),
               "liftoff": ("Lift-off development grid (unilateral tires off the road; "
                           "docs/liftoff_grid.json)", liftoff_grid),
               "test": ("Test grid (unilateral tires; never used to choose)", test_grid)}  # fmt: skip
@@ -511,6 +607,8 @@ def main(sections):
             quadrature()
         elif name == "orders":
             orders()
+        elif name == "degree":
+            degree()
         elif name == "flights":
             flights()
         else:
