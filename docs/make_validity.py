@@ -68,7 +68,9 @@ REASONS = {
         "max/min of the damper force at ±σ_v ≥ {t:g} (Rr/Rc for an orifice; the same measure "
         "for a damper table)",
         "the Gaussian velocity's mean orifice force (Rc − Rr) σ²/2 overstates the jacking, and "
-        "the deflection error grows with the ratio (docs/validation.md, asymmetric orifice)",
+        "the deflection error grows with the ratio (docs/validation.md, asymmetric orifice); "
+        '`closure="non-gaussian"` does not raise it for an orifice (its real struts meet the '
+        "accuracy bar up to Rr/Rc = 4: docs/derived-closure.md), only for a damper table",
     ),
     "stroke-exceeded": (
         "P(deflection beyond ±stroke) > {t:g} (with a stroke)",

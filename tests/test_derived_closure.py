@@ -202,6 +202,25 @@ def test_bad_input_is_named():
         derived_closure(s, measured)
 
 
+def test_the_gaussian_asymmetry_warning_is_not_the_derived_closures():
+    """``damping-asymmetry`` names the Gaussian closure's error on an asymmetric orifice, which
+    the derived closure does not share (the real struts above): closure="non-gaussian" drops
+    it, in the scalar call and the batch, and keeps it for a damper table, which no Monte Carlo
+    has measured it on."""
+    s = st.HydropneumaticSuspension.paper(compression_damping=68e3, rebound_damping=272e3)
+    codes = {c: [w.code for w in st.linearize(s, closure=c).warnings]
+             for c in ("gaussian", "non-gaussian")}  # fmt: skip
+    assert codes == {"gaussian": ["damping-asymmetry"], "non-gaussian": []}
+    grid = {"compression_damping": [68e3], "rebound_damping": [272e3]}
+    assert list(st.linearize_batch(grid, closure="non-gaussian")["warnings"]) == [""]
+    table = st.DamperTable(velocity=[-1.0, 0.0, 1.0], force=[-2.5e5, 0.0, 1e5])
+    tabled = st.HydropneumaticSuspension.paper(hydraulic_damping=0.0, damper_table=table)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", st.SuspensionTFWarning)
+        got = st.linearize(tabled, closure="non-gaussian")
+    assert "damping-asymmetry" in [w.code for w in got.warnings]
+
+
 def test_no_solution_says_why_and_what_to_do_instead(monkeypatch):
     """The paper's truck with a 3x orifice on class E at 20 m/s, unilateral tire, has no
     positive definite series: the error says what else solves it, and, with the wheel off the

@@ -44,7 +44,7 @@ from ..road.iso8608 import ISO8608Road
 from ..road.measured import MeasuredRoad
 from .closure import check_closure, default_spring
 from .evaluation import design_columns, evaluate
-from .quarter_car_closure import derived_columns
+from .quarter_car_closure import derived_columns, gaussian_only
 from .validity import messages, statics, table_outside
 
 __all__ = ["LinearizationResult", "linearize"]
@@ -358,6 +358,7 @@ def linearize(
     # the engine's flags come from the Gaussian solution: their sentences quote its values
     found = _validity_warnings(s, row, road, closure)
     if closure == "non-gaussian":  # the derived closure, from the Gaussian one just solved
+        found = tuple(w for w in found if not gaussian_only(w.code, s))
         found += _derived(s, road, row, found)
     for w in found:
         warnings.warn(SuspensionTFWarning(str(w)), stacklevel=2)

@@ -477,6 +477,21 @@ def _family(family, d, k, order):
     raise ParameterError(f"family must be one of {FAMILIES}, got {family!r}")
 
 
+GAUSSIAN_ONLY = ("damping-asymmetry",)
+"""Validity codes of the Gaussian solution that ``closure="non-gaussian"`` drops for an orifice
+strut: they name the Gaussian closure's own error (the Gaussian velocity's mean orifice force
+overstates the jacking), which the derived closure does not share. Every asymmetric orifice of
+docs/derived-closure.md's real struts (Rr/Rc 1-4 on classes C and D) meets the accuracy bar
+with it. A damper table keeps the warning: no table has been measured against Monte Carlo
+with the derived closure."""
+
+
+def gaussian_only(code, suspension) -> bool:
+    """Whether the Gaussian solution's validity ``code`` is dropped by the derived closure for
+    this suspension (:data:`GAUSSIAN_ONLY`, orifice struts)."""
+    return code in GAUSSIAN_ONLY and suspension.damper_table is None
+
+
 def derived_rows(flat, cols, errors, model, convention, cutoff, table=None):
     """Replace the solved rows of the engine's ``cols`` (the Gaussian closure with the gas
     law) by :func:`derived_columns`, in place; a row the derived closure refuses is marked
@@ -501,7 +516,8 @@ def derived_rows(flat, cols, errors, model, convention, cutoff, table=None):
             cols["warnings"][i] = ""
             continue
         got.pop("regression")
-        codes = [c for c in cols["warnings"][i].split(";") if c] + got.pop("derived_warnings")
+        codes = [c for c in cols["warnings"][i].split(";") if c and not gaussian_only(c, s)]
+        codes += got.pop("derived_warnings")
         cols["warnings"][i] = ";".join(codes)
         for name, value in got.items():
             if name in _ORDER_COLUMNS and name not in cols:

@@ -49,7 +49,8 @@ Each check has a code, a threshold and a reason (``docs/validity.md`` gives them
 ``damping-asymmetry``
     Rr/Rc or Rc/Rr of 2 or more: the Gaussian velocity's mean orifice force (Rc − Rr) σ²/2
     overstates the jacking, and the deflection's error grows with the ratio
-    (docs/validation.md).
+    (docs/validation.md). Not raised with ``closure="non-gaussian"`` on an orifice strut,
+    which the derived closure meets the bar on up to Rr/Rc = 4 (docs/derived-closure.md).
 
 :func:`check` works on arrays of designs; :func:`messages` turns the codes of one into
 sentences with its numbers. The default case (the paper's vehicle, class C, 20 m/s) raises
