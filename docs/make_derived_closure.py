@@ -128,6 +128,8 @@ def measure(label, s, road, mc):
     row["meets"] = max(abs(e) for e in row["errors"]) < 0.02 and (
         abs(row["mean"]) < 0.05 or abs(row["mean_se"]) < 3.0
     )
+    if METHOD == "quasi-moment":  # what closure="non-gaussian" warns of (not timed)
+        row["warned"] = [w.code for w in st.linearize(s, road, closure="non-gaussian").warnings]
     return row
 
 
@@ -166,6 +168,8 @@ def table(title, rows):
               f"deflection's RMS) flags {sum(r['flag'] for r in miss)} of the {len(miss)} "
               f"solved designs that miss the bar, and {sum(r['flag'] for r in met)} of the "
               f"{len(met)} that meet it.\n")  # fmt: skip
+    if any("warned" in r for r in solved):
+        _warned_summary([r for r in solved if not r["meets"]], [r for r in solved if r["meets"]])
     off = [r for r in rows if r["unilateral"] and r["lift_mc"] > 0.01]
     if off:
         good = sum(r.get("meets", False) for r in off)
@@ -176,6 +180,19 @@ def table(title, rows):
               f"(on the road at least 99 % of the time, or a bilateral tire): {len(on)} designs, "
               f"{sum('error' not in r for r in on)} solved, "
               f"{sum(r.get('meets', False) for r in on)} meet the bar.\n")  # fmt: skip
+
+
+def _warned_summary(miss, met):
+    """How many misses and meets any validity warning of closure="non-gaussian" flags."""
+    codes = {}
+    for r in miss:
+        for c in set(r["warned"]):
+            codes[c] = codes.get(c, 0) + 1
+    listed = ", ".join(f"`{c}` {n}" for c, n in sorted(codes.items(), key=lambda x: -x[1]))
+    print(f"Any validity warning of `linearize(..., closure=\"non-gaussian\")` fires on "
+          f"{sum(bool(r['warned']) for r in miss)} of the {len(miss)} solved designs that miss "
+          f"the bar{f' ({listed})' if listed else ''}, and on "
+          f"{sum(bool(r['warned']) for r in met)} of the {len(met)} that meet it.\n")  # fmt: skip
 
 
 def quadrature():
