@@ -234,6 +234,15 @@ def test_no_solution_says_why_and_what_to_do_instead(monkeypatch):
     text = str(got.value)
     assert "off the road 0.15 of the time" in text and "terminal velocity" in text
     assert "closure='gaussian' gives the Gaussian linearization" in text and "simulate" in text
+    # order 6 solves there, and the error says so; with a 6x orifice neither order does
+    assert "order 6 has a solution (derived_closure(..., order=6))" in text
+    assert derived_closure(s, road, order=6).order == 6
+    rougher = dataclasses.replace(s, hydraulic_damping=1e6)
+    with pytest.raises(st.ConvergenceError) as got:
+        derived_closure(rougher, road)
+    assert "not positive definite" in str(got.value) and "order 6 has" not in str(got.value)
+    with pytest.raises(st.ConvergenceError):
+        derived_closure(rougher, road, order=6)
 
     def none(*args, **kw):
         raise st.ConvergenceError("the quasi-moment closure's covariance is not positive definite")

@@ -133,7 +133,7 @@ class DerivedClosureResult:
         The closure itself (its density, residual and iterations; for the series a
         :class:`~suspension_tf.linearization.quasi_moment.QuasiMomentResult`).
     order : int or None
-        The series' order that solved (8, or 10 where 8 has none); None for maximum entropy.
+        The series' order (8 by default); None for maximum entropy.
     compared_order : int or None
         The lower order the series was continued from, whose outputs ``order_change`` and
         ``mean_change`` compare (6 by default); None where there is none (order 4, maximum
@@ -380,10 +380,17 @@ def _quasi_moment(system, reference, order, kw):
         try:
             res = quasi_moment_closure(a, b, force, g, order=n, reference=reference,
                                        identities=_exact_identities, **step)  # fmt: skip
-        except ConvergenceError:
-            if n == steps[-1]:
+        except ConvergenceError as err:
+            if n < last:
+                continue
+            if lower is None or loose_order is not None:
                 raise
-            continue
+            raise ConvergenceError(
+                f"{err}; order {_series_order(lower)} has a solution "
+                f"(derived_closure(..., order={_series_order(lower)})), a coarser truncation "
+                "that misses the accuracy bar where order 8 has none (docs/derived-closure.md, "
+                "section `unsolved`)"
+            ) from None
         if final:
             return res, _tightened(system, lower, loose_order, kw)
         lower, loose_order = res, (n if loose else None)
