@@ -188,7 +188,7 @@ def _warned_summary(miss, met):
     for r in miss:
         for c in set(r["warned"]):
             codes[c] = codes.get(c, 0) + 1
-    listed = ", ".join(f"`{c}` {n}" for c, n in sorted(codes.items(), key=lambda x: -x[1]))
+    listed = ", ".join(f"`{c}` {n}" for c, n in sorted(codes.items(), key=lambda x: (-x[1], x[0])))
     print(f"Any validity warning of `linearize(..., closure=\"non-gaussian\")` fires on "
           f"{sum(bool(r['warned']) for r in miss)} of the {len(miss)} solved designs that miss "
           f"the bar{f' ({listed})' if listed else ''}, and on "
@@ -302,6 +302,44 @@ def degree():
           f"in these degrees. With the stops at 1.5 and 2 σz ({len(near)} designs, on the "
           f"stops {100 * min(contact):.0f}-{100 * max(contact):.0f} % of the time in Monte "
           f"Carlo) they differ by up to {100 * max(near):.2f} %: there it has not.\n")  # fmt: skip
+
+
+def unsolved():
+    """Order 6 against the paper's Gaussian linearization on the development designs where
+    the default order 8 has no solution and order 6 has one (its error message says so)."""
+    print("## Where order 8 has no solution (the development sets)\n")
+    print("The development designs (the paper's truck, the lift-off grid) on which "
+          "`derived_closure` raises at its default order 8 while order 6 solves (the error "
+          "says so): order 6's errors against Monte Carlo, and the paper's Gaussian "
+          "linearization's beside them, in %.\n")  # fmt: skip
+    print("| design | off road, MC | order 6: " + " | ".join(SHORT) + " | mean | Gaussian: "
+          + " | ".join(SHORT) + " | mean |")  # fmt: skip
+    print("|---" * (2 * len(SHORT) + 4) + "|")
+    worst6, worstg = [], []
+    for label, s, road, mc in [*paper_truck(), *liftoff_grid()]:
+        try:
+            derived_closure(s, road)
+            continue
+        except st.ConvergenceError as err:
+            if "order 6 has a solution" not in str(err):
+                continue
+        except st.SuspensionTFError:
+            continue
+        r6, g = derived_closure(s, road, order=6), st.linearize(s, road)
+        e6 = [r6.rms[n] / mc["rms"][n] - 1.0 for n in RMS]
+        eg = [g.rms[n] / mc["rms"][n] - 1.0 for n in RMS]
+        m6 = r6.mean_deflection / mc["mean_deflection"] - 1.0
+        mg = g.mean_deflection / mc["mean_deflection"] - 1.0
+        worst6.append(max(map(abs, e6)))
+        worstg.append(max(map(abs, eg)))
+        print(f"| {label} | {mc.get('lift_off_fraction', 0.0):.3f} | "
+              + " | ".join(_pct(e) for e in e6) + f" | {_pct(m6)} | "
+              + " | ".join(_pct(e) for e in eg) + f" | {_pct(mg)} |")  # fmt: skip
+    if worst6:
+        print(f"\nWorst RMS error per design: order 6 {100 * min(worst6):.1f}–"
+              f"{100 * max(worst6):.1f} %, the Gaussian linearization "
+              f"{100 * min(worstg):.1f}–{100 * max(worstg):.1f} %; every RMS within 2 % on "
+              f"{sum(w < 0.02 for w in worst6)} of the {len(worst6)} at order 6.\n")  # fmt: skip
 
 
 def orders():
@@ -579,7 +617,7 @@ HEADERS = {
 
 
 SECTIONS = ("development", "paper", "struts", "liftoff", "test", "quadrature", "degree",
-            "orders", "flights")  # fmt: skip
+            "unsolved", "orders", "flights")  # fmt: skip
 
 
 def main(sections):
@@ -626,6 +664,8 @@ def main(sections):
             orders()
         elif name == "degree":
             degree()
+        elif name == "unsolved":
+            unsolved()
         elif name == "flights":
             flights()
         else:
