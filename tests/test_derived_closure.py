@@ -9,6 +9,7 @@ Gaussian expectations of the forces).
 """
 
 import dataclasses
+import itertools
 import json
 import pathlib
 import warnings
@@ -82,6 +83,29 @@ def test_the_tire_deflection_to_degree_four_solves_where_degree_two_has_no_solut
                              reference=(res.moments.mean, res.moments.covariance),
                              hermite_degree=2, identities=qc._exact_identities,
                              tol=1e-5)  # fmt: skip
+
+
+def test_the_series_has_the_quasi_moments_theory_md_counts():
+    """docs/theory.md, section 9: 416 quasi-moments at order 8 with two grid states (320 with
+    the tire deflection at degree 2), 656 with the tire deflection on the grid; counted here
+    from the rule as stated (degree 1 … 8; ≤ 2 in the Hermite states, or ≤ 4 there with ≤ 2 in
+    żs and zr in the terms of degree ≤ 6)."""
+
+    def count(k, lead):
+        n = 0
+        for al in itertools.product(range(9), repeat=5):
+            y = al[k:]
+            if not 1 <= sum(al) <= 8:
+                continue
+            n += sum(y) <= 2 or (lead and sum(y) <= 4 and sum(y[1:]) <= 2 and sum(al) <= 6)
+        return n
+
+    s, road = st.HydropneumaticSuspension.paper(), st.ISO8608Road("C", speed=20.0)
+    assert len(derived_closure(s, road).moments.exponents) == count(2, True) == 416
+    assert len(derived_closure(s, road, tire_degree=2).moments.exponents) == count(2, False) == 320
+    uni = dataclasses.replace(s, tire_contact="unilateral")
+    res = derived_closure(uni, st.ISO8608Road("E", speed=20.0))
+    assert len(res.moments.exponents) == count(3, False) == 656
 
 
 def test_real_struts_meet_the_bar_with_the_tire_deflection_to_degree_four():
