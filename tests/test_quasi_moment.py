@@ -133,12 +133,16 @@ def test_the_lead_degree_matches_brute_force_quadrature():
     assert not np.allclose(plain.covariance, res.covariance, rtol=1e-6, atol=0)
 
 
-def test_the_moment_equations_hold_by_quadrature_at_the_solution():
+@pytest.mark.parametrize("lead_degree", [None, 4])
+def test_the_moment_equations_hold_by_quadrature_at_the_solution(lead_degree):
     """E[𝓛 z^α] recomputed at the solution by quadrature over the full nodes of ``expect``
-    (grid × Gauss–Hermite, exact in the third state for these degrees), for every monomial of
-    the series' set: zero to 1e-10 of the size of its own terms, E[|𝓛 z^α|]."""
+    (grid × Gauss–Hermite, exact in the third state for these degrees: the series' degree 4
+    there with ``lead_degree``, times a test function's generator of degree 5), for every
+    monomial of the series' set: zero to 1e-10 of the size of its own terms, E[|𝓛 z^α|]."""
     a, b, f, g = OU_BESIDE_DUFFING
-    res = quasi_moment_closure(a, b, f, g, order=6, grid_states=2, nodes=101, width=10.0)
+    res = quasi_moment_closure(a, b, f, g, order=6, grid_states=2, nodes=101, width=10.0,
+                               lead_degree=lead_degree)  # fmt: skip
+    assert max(al[2] for al in res.exponents) == (lead_degree or 2)
     s_inv, m = np.linalg.inv(res.scale), res.origin
     diff = s_inv @ g @ g.T @ s_inv.T
 
