@@ -78,6 +78,13 @@ def test_the_tire_deflection_to_degree_four_solves_where_degree_two_has_no_solut
         assert abs(res.rms[name] / mc["rms"][name] - 1.0) < 0.02, name
     assert abs(res.mean_deflection / mc["mean_deflection"] - 1.0) < 0.05
     a, b, force, g = qc._system(s, road, False)
+    for bad in (1, 2.5):
+        with pytest.raises(st.ParameterError, match=f"tire_degree must be an integer >= 2, "
+                                                    f"got {bad}"):  # fmt: skip
+            derived_closure(dataclasses.replace(s, tire_contact="unilateral"), road,
+                            grid_states=3, tire_degree=bad)  # fmt: skip
+    with pytest.raises(st.ParameterError, match="tire_degree = 4 is for method='quasi-moment'"):
+        derived_closure(s, road, method="maximum-entropy", tire_degree=4)
     with pytest.raises(st.ConvergenceError, match="not positive definite"):
         quasi_moment_closure(a, b, force, g, order=8, nodes=41, width=7.0, grid_states=2,
                              reference=(res.moments.mean, res.moments.covariance),

@@ -229,7 +229,8 @@ def derived_closure(suspension, road, *, method: str = "quasi-moment", order: in
     Raises
     ------
     ParameterError
-        A damped tire, a road without a rational spectrum, an unknown method or family.
+        A damped tire, a road without a rational spectrum, an unknown method or family, a
+        ``tire_degree`` below 2 or given to maximum entropy.
     GasVolumeExhaustedError
         The Gaussian linearization (the closure's reference) finds the gas volume exhausted.
     ConvergenceError
@@ -275,8 +276,9 @@ def _derived_closure(s, road, method, order, nodes, hermite_nodes, width, tol, m
                 f"hermite_nodes = {hermite_nodes!r} is for method='maximum-entropy': the series "
                 "integrates the states off the grid exactly"
             )
+        lead = _tire_degree(tire_degree)
         kw = dict(nodes=nodes, width=width, grid_states=k, hermite_degree=2,
-                  lead_degree=_tire_degree(tire_degree) if k == 2 else None,
+                  lead_degree=lead if k == 2 else None,
                   tol=1e-5 if tol is None else tol,
                   max_iter=30 if max_iter is None else max_iter)  # fmt: skip
         try:
@@ -292,6 +294,11 @@ def _derived_closure(s, road, method, order, nodes, hermite_nodes, width, tol, m
             ) from None
         used, gauss = "hermite-2", reference
     else:
+        if tire_degree is not None:
+            raise ParameterError(
+                f"tire_degree = {tire_degree!r} is for method='quasi-moment': maximum entropy "
+                "has no Hermite degrees"
+            )
         kw = dict(nodes=nodes, width=width, tol=1e-10 if tol is None else tol,
                   max_iter=60 if max_iter is None else max_iter, grid_states=k,
                   hermite_nodes=5 if hermite_nodes is None else hermite_nodes)  # fmt: skip
@@ -388,8 +395,7 @@ def _quasi_moment(system, reference, order, kw):
             raise ConvergenceError(
                 f"{err}; order {_series_order(lower)} has a solution "
                 f"(derived_closure(..., order={_series_order(lower)})), a coarser truncation "
-                "that misses the accuracy bar where order 8 has none (docs/derived-closure.md, "
-                "section `unsolved`)"
+                "(docs/derived-closure.md, section `unsolved`)"
             ) from None
         if final:
             return res, _tightened(system, lower, loose_order, kw)
