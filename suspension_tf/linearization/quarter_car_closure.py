@@ -262,7 +262,7 @@ def derived_closure(suspension, road, *, method: str = "quasi-moment", order: in
 
 def _derived_closure(s, road, method, order, nodes, hermite_nodes, width, tol, max_iter, family,
                      grid_states, tire_degree):  # fmt: skip
-    _check_inputs(s, road, family, method)
+    _check_inputs(s, road, family, method, tire_degree)
     unilateral = s.tire_contact == "unilateral"
     a, b, _, g = _system(s, road, unilateral)
     reference = _reference(s, road, a, b, g)
@@ -276,7 +276,7 @@ def _derived_closure(s, road, method, order, nodes, hermite_nodes, width, tol, m
                 f"hermite_nodes = {hermite_nodes!r} is for method='maximum-entropy': the series "
                 "integrates the states off the grid exactly"
             )
-        lead = _tire_degree(tire_degree)
+        lead = TIRE_DEGREE if tire_degree is None else tire_degree
         kw = dict(nodes=nodes, width=width, grid_states=k, hermite_degree=2,
                   lead_degree=lead if k == 2 else None,
                   tol=1e-5 if tol is None else tol,
@@ -294,11 +294,6 @@ def _derived_closure(s, road, method, order, nodes, hermite_nodes, width, tol, m
             ) from None
         used, gauss = "hermite-2", reference
     else:
-        if tire_degree is not None:
-            raise ParameterError(
-                f"tire_degree = {tire_degree!r} is for method='quasi-moment': maximum entropy "
-                "has no Hermite degrees"
-            )
         kw = dict(nodes=nodes, width=width, tol=1e-10 if tol is None else tol,
                   max_iter=60 if max_iter is None else max_iter, grid_states=k,
                   hermite_nodes=5 if hermite_nodes is None else hermite_nodes)  # fmt: skip
@@ -418,14 +413,7 @@ def _tightened(system, lower, loose_order, kw):
         return lower
 
 
-def _tire_degree(tire_degree):
-    degree = TIRE_DEGREE if tire_degree is None else tire_degree
-    if not (isinstance(degree, int) and degree >= 2):
-        raise ParameterError(f"tire_degree must be an integer >= 2, got {tire_degree!r}")
-    return degree
-
-
-def _check_inputs(s, road, family, method):
+def _check_inputs(s, road, family, method, tire_degree=None):
     """A ParameterError that names the input the closure cannot take, before any work."""
     if getattr(s, "tire_damping", 0.0) > 0.0:
         raise ParameterError(
@@ -441,6 +429,13 @@ def _check_inputs(s, road, family, method):
         raise ParameterError(f"family must be one of {FAMILIES}, got {family!r}")
     if method not in METHODS:
         raise ParameterError(f"method must be one of {METHODS}, got {method!r}")
+    if tire_degree is not None and method != "quasi-moment":
+        raise ParameterError(
+            f"tire_degree = {tire_degree!r} is for method='quasi-moment': maximum entropy "
+            "has no Hermite degrees"
+        )
+    if tire_degree is not None and not (isinstance(tire_degree, int) and tire_degree >= 2):
+        raise ParameterError(f"tire_degree must be an integer >= 2, got {tire_degree!r}")
 
 
 def _grid_states(s, unilateral, grid_states, reference):
