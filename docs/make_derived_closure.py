@@ -159,6 +159,13 @@ def table(title, rows):
     print(f"\n{len(solved)} of {len(rows)} designs solved; {meets} of {len(rows)} meet the bar (every "
           "RMS within 2 %, the mean within 5 % or 3 standard errors); median cost "
           f"{np.median(ratios):.0f} × the Gaussian linearization.\n")  # fmt: skip
+    if solved:
+        worst = [max(abs(e) for e in r["errors"]) for r in solved]
+        changes = [r["change"] for r in solved if r["change"] is not None]
+        span = (f"; the order change {100 * min(changes):.2f}–{100 * max(changes):.2f} %"
+                if changes else "")  # fmt: skip
+        print(f"Over the solved designs: the worst RMS error {100 * min(worst):.2f}–"
+              f"{100 * max(worst):.2f} %{span}.\n")  # fmt: skip
     if any(r["change"] is not None for r in solved):
         miss = [r for r in solved if not r["meets"]]
         met = [r for r in solved if r["meets"]]
