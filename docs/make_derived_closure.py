@@ -20,6 +20,7 @@ from __future__ import annotations
 import contextlib
 import dataclasses
 import json
+import math
 import pathlib
 import sys
 import time
@@ -29,7 +30,13 @@ import numpy as np
 
 import suspension_tf as st
 from suspension_tf.linearization import derived_closure, quarter_car_closure
-from suspension_tf.linearization.quarter_car_closure import TIRE_DEGREE, not_settled
+from suspension_tf.linearization.quarter_car_closure import (
+    TIRE_DEGREE,
+    derived_columns,
+    not_settled,
+)
+from suspension_tf.linearization.validity import THRESHOLDS
+from suspension_tf.simulation.monte_carlo import time_history
 
 DOCS = pathlib.Path(__file__).resolve().parent
 sys.path.insert(0, str(DOCS))
@@ -187,6 +194,14 @@ def table(title, rows):
               f"(on the road at least 99 % of the time, or a bilateral tire): {len(on)} designs, "
               f"{sum('error' not in r for r in on)} solved, "
               f"{sum(r.get('meets', False) for r in on)} meet the bar.\n")  # fmt: skip
+    lifting = [r for r in rows if r["unilateral"] and r["lift_mc"] > 0.001]
+    if lifting:
+        got = [r for r in lifting if "error" not in r]
+        close = sum(abs(r["lift"] / r["lift_mc"] - 1.0) < 0.2 for r in got)
+        print(f"Off the road more than 0.1 % of the time (Monte Carlo): {len(lifting)} designs, "
+              f"{len(got)} solved, {sum(r['meets'] for r in got)} meet the bar; the closure's "
+              f"time off the road within 20 % of Monte Carlo's on {close} of the {len(got)} "
+              "solved.\n")  # fmt: skip
 
 
 def _warned_summary(miss, met):
@@ -252,6 +267,168 @@ def _every_hermite_state(degree):
         yield
     finally:
         quarter_car_closure.quasi_moment_closure = series
+
+
+@contextlib.contextmanager
+def _uniform_rule():
+    """The series with the grid's uniform trapezoid rule in every state (no split at the
+    strut's kinks): the rule before the split, for this comparison only."""
+    breaks = quarter_car_closure._breaks
+    quarter_car_closure._breaks = lambda strut, k: None
+    try:
+        yield
+    finally:
+        quarter_car_closure._breaks = breaks
+
+
+@contextlib.contextmanager
+def _saturated_friction(eps):
+    """The strut's friction as the Monte Carlo's sat(ż2/ε), the grid split at ±ε and 0."""
+    from suspension_tf.model.strut import Strut
+
+    damper, breaks = Strut.damper_force, quarter_car_closure._breaks
+
+    def saturated(self, velocity):
+        v = np.asarray(velocity, dtype=float)
+        f = np.where(v > 0, self.compression_coefficient, self.rebound_coefficient) * v * abs(v)
+        return f + self.friction_force * np.clip(v / eps, -1.0, 1.0)
+
+    def split(strut, k):
+        return [breaks(strut, k)[0], [-eps, 0.0, eps]] + [[]] * (k - 2)
+
+    Strut.damper_force, quarter_car_closure._breaks = saturated, split
+    try:
+        yield
+    finally:
+        Strut.damper_force, quarter_car_closure._breaks = damper, breaks
+
+
+def _grid_lift_off(s, res):
+    """The time off the road as the grid's rule integrates the indicator (first order across
+    its oblique jump): what ``lift_off_fraction`` was before the closed form."""
+    level = -(s.unsprung_mass + s.sprung_mass) * s.gravity / s.tire_stiffness
+    return float(res.moments.expect_grid(lambda x: (x[:, 2] < level).astype(float)))
+
+
+def breaks():
+    """The grid's rule at the strut's kinks, and the time off the road in closed form."""
+    print("## The grid's rule at the strut's kinks (`breaks`)\n")
+    print(
+        "A bump stop's contact is a kink of the force in z2 and the damper's change of law "
+        "at ż2 = 0 (friction's jump, the orifice's branches) one in ż2. The uniform "
+        "trapezoid rule is second order across a kink that falls between its nodes; split "
+        "there into Gauss–Legendre panels (`suspension_tf.linearization.grid_rule`) the "
+        "rule is high order again. The real struts with stops, each entry the body "
+        "acceleration's and the mean deflection's errors against Monte Carlo (%):\n"
+    )
+    counts = (41, 81, 161)
+    head = " | ".join(f"{rule} {n}" for rule in ("uniform", "split") for n in counts)
+    print(f"| design | MC mean, mm | {head} |")
+    print("|---|---|" + "---|" * (2 * len(counts)))
+    spread = {"uniform": [], "split": []}
+    for label, s, road, mc in real_struts():
+        if "stops" not in label or mc["clearance_sigmas"] > 3:
+            continue
+        cells = []
+        for rule in ("uniform", "split"):
+            means = []
+            for n in counts:
+                with _uniform_rule() if rule == "uniform" else contextlib.nullcontext():
+                    res = derived_closure(s, road, nodes=n)
+                acc = res.rms["body_acceleration"] / mc["rms"]["body_acceleration"] - 1.0
+                means.append(res.mean_deflection / mc["mean_deflection"] - 1.0)
+                cells.append(f"{_pct(acc)} / {_pct(means[-1])}")
+            spread[rule].append(100.0 * (max(means) - min(means)))
+        print(f"| {label} | {1e3 * mc['mean_deflection']:.3f} | " + " | ".join(cells) + " |")
+    print(
+        f"\nThe mean deflection's spread over 41–161 nodes: uniform rule "
+        f"{min(spread['uniform']):.2f}–{max(spread['uniform']):.2f} % of Monte Carlo's, split "
+        f"{min(spread['split']):.2f}–{max(spread['split']):.2f} %.\n"
+    )
+    print(
+        "The damper's law changes at ż2 = 0 too. The orifice's branches meet there with "
+        "a continuous slope, but friction jumps, and on the uniform rule (a node on ż2 = 0, "
+        "weighted with the jump's midpoint 0) its error is second order. Where friction "
+        "dominates the damper (the development grid's class B designs with Ff > 500 N), the "
+        "split rule moves the body acceleration up, and the uniform rule's moves towards it "
+        "with more nodes: its lower value at 41 nodes was that quadrature error, which "
+        "happened to sit closer to Monte Carlo. The reference is converged there: its "
+        "friction is the saturation sat(ż2/ε) with ε = 2 Ff dt (1/m1 + 1/m2) "
+        "(`suspension_tf.simulation.monte_carlo`), 4-10 % of σ_ż2 on these designs, and "
+        "halving dt (and ε with it) changes its body acceleration by the column "
+        "'MC dt check' (rms(dt) / rms(dt/2) − 1, docs/validation_grid.json). The series "
+        "closed with that saturation instead of sign(ż2) (the last column, for this "
+        "comparison only) moves much more: its smooth density crosses the band, while the "
+        "car in Monte Carlo sticks, ż2 held at 0 with the friction force anywhere below Ff "
+        "(the column 'stuck': the share of one 200 s run's samples inside the band, against "
+        "a Gaussian's 2ε / (√(2π) σ_ż2)). "
+        "A stuck strut is mass on ż2 = 0 that a smooth series cannot hold, and without it "
+        "the friction's share of E[F²] is over-counted: the series' own error. Body "
+        "acceleration's error against Monte Carlo (%):\n"
+    )
+    print(
+        "| design | Ff, N | friction share | ε / σ_ż2 | stuck: MC / Gaussian | MC dt check | "
+        "uniform 41 | uniform 161 | split 41 | split 41, sat(ż2/ε) |"
+    )
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    above, below, stuck_max = [], [], 0.0
+    limit = THRESHOLDS["derived-friction-stick"]
+    for label, s, road, mc in development():
+        inp = mc["inputs"]
+        try:
+            cols = derived_columns(s, road)
+        except st.SuspensionTFError:
+            continue
+        share = cols["derived_friction_share"]
+        acc = cols["body_acceleration"] / mc["rms"]["body_acceleration"] - 1.0
+        (above if share > limit else below).append(acc)
+        if inp["road_class"] != "B" or inp["friction_force"] <= 500.0:
+            continue
+        eps = max(1e-4, 2.0 * inp["friction_force"] * mc["dt"]
+                  * (1.0 / inp["unsprung_mass"] + 1.0 / inp["sprung_mass"]))  # fmt: skip
+        cells = []
+        for rule, n in (("uniform", 41), ("uniform", 161), ("split", 41), ("sat", 41)):
+            context = {"uniform": _uniform_rule, "split": contextlib.nullcontext,
+                       "sat": lambda e=eps: _saturated_friction(e)}[rule]  # fmt: skip
+            with context():
+                res = derived_closure(s, road, nodes=n)
+            cells.append(_pct(res.rms["body_acceleration"] / mc["rms"]["body_acceleration"] - 1))
+        ratio = eps / mc["rms"]["suspension_velocity"]
+        check = _pct(mc["dt_check"]["body_acceleration"])
+        v = time_history(s, road, duration=200.0, dt=mc["dt"]).suspension_velocity
+        stuck_max = max(stuck_max, float(np.mean(np.abs(v) < eps)))
+        stuck = f"{np.mean(np.abs(v) < eps):.3f} / {2 * eps / math.sqrt(2 * math.pi) / v.std():.3f}"
+        print(f"| {label} | {inp['friction_force']:.0f} | {share:.3f} | {ratio:.3f} | {stuck} | "
+              f"{check} | " + " | ".join(cells) + " |")  # fmt: skip
+    print(
+        f"\nThe friction share is √(2/π) Ff/σ_ż2 over the closure's equivalent damping "
+        f"(`derived-friction-stick` beyond {limit:g}). Over the solved development designs "
+        f"beyond {limit:g} ({len(above)}), the body acceleration's error is "
+        f"{_pct(min(above))} to {_pct(max(above))} %; below it ({len(below)}), "
+        f"{_pct(min(below))} to {_pct(max(below))} %. The most stuck: "
+        f"{100 * stuck_max:.0f} % of the time."
+    )
+    print()
+    print(
+        "With three grid states the tire's clip is a kink (and the time off the road a "
+        "jump) along zt, which is oblique to the grid's coordinates; the time off the road "
+        "and the transmitted load are therefore integrated along zt alone, in closed form "
+        "(`QuasiMomentResult.expect_linear`). The time off the road by the grid's rule and "
+        "by the closed form:\n"
+    )
+    print("| design | Monte Carlo | grid 41 | grid 55 | closed form 41 | closed form 55 |")
+    print("|---|---|---|---|---|---|")
+    paper = [d for d in paper_truck() if d[0] == "D 30 m/s unilateral"]
+    lifts = [d for i, d in enumerate(liftoff_grid()) if i in (5, 6, 27)]
+    for label, s, road, mc in paper + lifts:
+        grid, exact = [], []
+        for n in (41, 55):
+            res = derived_closure(s, road, nodes=n)
+            grid.append(_grid_lift_off(s, res))
+            exact.append(res.lift_off_fraction)
+        cells = " | ".join(f"{v:.5f}" for v in grid + exact)
+        print(f"| {label} | {mc['lift_off_fraction']:.5f} | {cells} |")
+    print()
 
 
 def _degree_errors(s, road, mc, options):
@@ -623,8 +800,8 @@ HEADERS = {
 }  # fmt: skip
 
 
-SECTIONS = ("development", "paper", "struts", "liftoff", "test", "quadrature", "degree",
-            "unsolved", "orders", "flights")  # fmt: skip
+SECTIONS = ("development", "paper", "struts", "liftoff", "test", "quadrature", "breaks",
+            "degree", "unsolved", "orders", "flights")  # fmt: skip
 
 
 def main(sections):
@@ -669,6 +846,8 @@ def main(sections):
             quadrature()
         elif name == "orders":
             orders()
+        elif name == "breaks":
+            breaks()
         elif name == "degree":
             degree()
         elif name == "unsolved":

@@ -59,6 +59,14 @@ REASONS = {
         "truncation's own estimate, no Monte Carlo; docs/derived-closure.md counts the designs "
         "it flags among those that miss the accuracy bar and those that meet it",
     ),
+    "derived-friction-stick": (
+        '`closure="non-gaussian"`: the friction\'s Gaussian equivalent √(2/π) Ff/σ_ż2 > {t:g} '
+        "of the closure's equivalent damping",
+        "the strut sticks often (in Monte Carlo ż2 held at 0 up to 22 % of the time), mass "
+        "on ż2 = 0 that a smooth series cannot hold; the body acceleration came out 1.3–2.6 % "
+        "high on the development designs beyond the threshold, against at most 1.1 % below it "
+        "(docs/derived-closure.md, section `breaks`)",
+    ),
     "bump-stop-contact": (
         "time on either bump stop > {t:g} (Gaussian deflection)",
         "a stop is a kink the Gaussian equivalent smooths over; with more contact the RMS "

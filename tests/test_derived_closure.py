@@ -131,6 +131,24 @@ def test_real_struts_meet_the_bar_with_the_tire_deflection_to_degree_four():
     assert abs(res.mean_deflection / d["mean_deflection"] - 1.0) < 0.045
 
 
+@pytest.mark.parametrize("clearance", [1.5, 2.0])
+def test_a_bump_stops_mean_deflection_does_not_move_with_the_grid(clearance):
+    """Bump stops at 1.5 and 2 σz on class C (docs/strut_validation.json): the grid split at
+    the stops' contacts gives the same mean deflection at 41 and 81 nodes (to 0.1 % of
+    itself), within 2 % of Monte Carlo. On the uniform rule, whose kink falls between nodes,
+    it moved by 9.5 and 8 % of itself between those counts and missed Monte Carlo by 18.5 and
+    2.9 % at 41 (docs/derived-closure.md, section `breaks`)."""
+    struts = json.loads((ROOT / "docs" / "strut_validation.json").read_text(encoding="utf-8"))
+    d = next(d for d in struts["designs"] if d.get("clearance_sigmas") == clearance
+             and d["road_class"] == "C")  # fmt: skip
+    keys = ("bump_stop_compression", "bump_stop_extension", "bump_stop_stiffness")
+    s = st.HydropneumaticSuspension.paper(**{k: d[k] for k in keys})
+    road = st.ISO8608Road("C", speed=20.0)
+    means = [derived_closure(s, road, nodes=n).mean_deflection for n in (41, 81)]
+    assert means[0] == pytest.approx(means[1], rel=1e-3)
+    assert means[0] == pytest.approx(d["mean_deflection"], rel=0.02)
+
+
 def test_the_series_follows_a_wheel_that_leaves_the_road():
     """The paper's truck with the unilateral tire on class D at 30 m/s, where Monte Carlo
     (docs/tire_validation.json, 128 runs × 120 s, made by docs/make_tire_validation.py) keeps
@@ -147,6 +165,13 @@ def test_the_series_follows_a_wheel_that_leaves_the_road():
         err = res.rms[name] / mc["rms"][name] - 1.0
         assert abs(err) < 0.02, (name, err)
     assert res.lift_off_fraction == pytest.approx(mc["lift_off_fraction"], rel=0.05)
+    # in closed form along zt: the grid's rule, first order across the oblique jump, moved it
+    # by 11 % between 41 and 55 nodes (docs/derived-closure.md, section `breaks`)
+    finer = derived_closure(s, road, nodes=55)
+    assert finer.lift_off_fraction == pytest.approx(res.lift_off_fraction, rel=1e-3)
+    assert finer.rms["relative_dynamic_load"] == pytest.approx(
+        res.rms["relative_dynamic_load"], rel=1e-4
+    )
     mean = mc["mean"]["suspension_deflection"]
     assert abs(res.mean_deflection / mean - 1.0) < 0.05
     gauss = st.linearize(s, road, spring="gaussian")
@@ -156,16 +181,21 @@ def test_the_series_follows_a_wheel_that_leaves_the_road():
 
 @pytest.mark.parametrize("method", ["quasi-moment", "maximum-entropy"])
 def test_order_two_is_the_papers_gaussian_linearization_with_the_gas_law(method):
-    """Equal up to the grid's quadrature, whose error falls as h⁴ (the orifice's |ż2| kink on
-    a line of nodes): doubling the nodes cuts it by more than 8. Both closures of degree 2 are
-    the Gaussian closure (the exponent's, or the series re-centred to its fixed point)."""
+    """Equal up to the grid's quadrature. Maximum entropy's uniform grid has the orifice's
+    |ż2| kink on a line of nodes, and its error falls as h⁴: doubling the nodes cuts it by more
+    than 8. The series' grid is split at ż2 = 0 (the orifice's two branches integrated each to
+    high order): already at 41 nodes within 1e-9. Both closures of degree 2 are the Gaussian
+    closure (the exponent's, or the series re-centred to its fixed point)."""
     s, road = st.HydropneumaticSuspension.paper(), st.ISO8608Road("D", speed=15.0)
     lin = st.linearize(s, road, spring="gaussian", quadrature_nodes=40)
     errors = []
     for nodes in (41, 81):
         res = derived_closure(s, road, method=method, order=2, nodes=nodes, tol=1e-12)
         errors.append(abs(res.rms["suspension_deflection"] / lin.rms["suspension_deflection"] - 1))
-    assert errors[1] < 5e-6 and errors[1] < errors[0] / 8.0
+    if method == "maximum-entropy":
+        assert errors[1] < 5e-6 and errors[1] < errors[0] / 8.0
+    else:
+        assert max(errors) < 1e-9
     for name in ("suspension_velocity", "tire_deflection"):
         assert res.rms[name] == pytest.approx(lin.rms[name], rel=5e-6), name
     assert res.mean_deflection == pytest.approx(lin.mean_deflection, rel=5e-6)
@@ -253,22 +283,24 @@ def test_the_gaussian_asymmetry_warning_is_not_the_derived_closures():
 
 
 def test_no_solution_says_why_and_what_to_do_instead(monkeypatch):
-    """The paper's truck with a 3x orifice on class E at 20 m/s, unilateral tire, has no
-    positive definite series: the error says what else solves it, and, with the wheel off the
-    road (the Gaussian closure's 15 %), that the flight is why. No bilateral design measured
-    lacks a solution any more (docs/derived-closure.md); made to fail here, its error has the
-    same hint and no flight."""
-    s = st.HydropneumaticSuspension.paper(hydraulic_damping=5e5, tire_contact="unilateral")
+    """The paper's truck with a 2.4x orifice on class E at 20 m/s, unilateral tire, has no
+    positive definite series at order 8: the error says what else solves it, and, with the
+    wheel off the road (the Gaussian closure's 13 %), that the flight is why. Order 6 solves
+    there (at 41 and at 55 nodes: a 3x orifice's order 6 solved at 41 uniform nodes and not
+    at 47, and has no solution on the split rule). No bilateral design measured lacks a
+    solution any more (docs/derived-closure.md); made to fail here, its error has the same
+    hint and no flight."""
+    s = st.HydropneumaticSuspension.paper(hydraulic_damping=4e5, tire_contact="unilateral")
     road = st.ISO8608Road("E", speed=20.0)
     with pytest.raises(st.ConvergenceError) as got:
         st.linearize(s, road, closure="non-gaussian")
     text = str(got.value)
-    assert "off the road 0.15 of the time" in text and "terminal velocity" in text
+    assert "off the road 0.13 of the time" in text and "terminal velocity" in text
     assert "closure='gaussian' gives the Gaussian linearization" in text and "simulate" in text
-    # order 6 solves there, and the error says so; with a 6x orifice neither order does
+    # order 6 solves there, and the error says so; with a 3x orifice neither order does
     assert "order 6 has a solution (derived_closure(..., order=6))" in text
     assert derived_closure(s, road, order=6).order == 6
-    rougher = dataclasses.replace(s, hydraulic_damping=1e6)
+    rougher = dataclasses.replace(s, hydraulic_damping=5e5)
     with pytest.raises(st.ConvergenceError) as got:
         derived_closure(rougher, road)
     assert "not positive definite" in str(got.value) and "order 6 has" not in str(got.value)
@@ -301,6 +333,32 @@ def test_non_gaussian_warns_where_the_wheel_is_off_the_road_often():
     batch = st.linearize_batch({"road_class": ["D", "E"], "speed": [30.0, 20.0]},
                                closure="non-gaussian", tire_contact="unilateral")  # fmt: skip
     assert ["derived-lift-off" in str(w) for w in batch["warnings"]] == [False, True]
+
+
+def test_non_gaussian_warns_where_friction_makes_the_strut_stick():
+    """Development design 10 (a heavy truck on class B at 10 m/s, Ff = 811 N; Monte Carlo of
+    docs/validation_grid.json): the friction's equivalent is 0.55 of the closure's damping,
+    the strut sticks in Monte Carlo, and the closure's body acceleration is 2.6 % high: it
+    warns, in the scalar call and in a batch. Design 7 (Ff = 922 N on class B at 30 m/s,
+    share 0.32, acceleration within 0.5 %) and the paper's truck do not."""
+    grid = json.loads((ROOT / "docs" / "validation_grid.json").read_text(encoding="utf-8"))
+    designs = []
+    for i in (10, 7):
+        inp = dict(grid["designs"][i]["inputs"])
+        road = st.ISO8608Road(inp.pop("road_class"), speed=inp.pop("speed"))
+        designs.append((st.HydropneumaticSuspension.paper(**inp), road, grid["designs"][i]))
+    (stuck, road, mc), (sliding, road7, _) = designs
+    with pytest.warns(st.SuspensionTFWarning, match="derived-friction-stick"):
+        res = st.linearize(stuck, road, closure="non-gaussian")
+    assert res.rms["body_acceleration"] / mc["rms"]["body_acceleration"] - 1.0 > 0.02
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", st.SuspensionTFWarning)
+        st.linearize(sliding, road7, closure="non-gaussian")
+        st.linearize(st.HydropneumaticSuspension.paper(), st.ISO8608Road("B", speed=10.0),
+                     closure="non-gaussian")  # fmt: skip
+    inputs = grid["designs"][10]["inputs"]
+    batch = st.linearize_batch({k: [v] for k, v in inputs.items()}, closure="non-gaussian")
+    assert "derived-friction-stick" in str(batch["warnings"][0])
 
 
 def test_order_change_is_the_change_from_the_order_below():

@@ -181,6 +181,73 @@ def test_exponents_keep_low_degree_in_the_hermite_states():
     assert (0, 0, 1, 1) in betas and (1, 0, 2, 0) in betas and (0, 0, 3, 0) not in betas
 
 
+# an oscillator on a bump stop: x'' + c x' + x + kb (x − s)₊ = g ξ, whose force has a kink
+C_STOP, KB, STOP = 0.4, 5.0, 1.0
+ON_A_STOP = (np.array([[0.0, 1.0], [-1.0, -C_STOP]]), np.array([[0.0], [-1.0]]),
+             lambda x: KB * np.maximum(x[:, :1] - STOP, 0.0), np.array([[0.0], [G]]))  # fmt: skip
+
+
+def _on_a_stop_exact():
+    """Mean, variance and P(x > s) of its exact density ∝ exp(−(2c/g²)(ẋ²/2 + U(x)))."""
+    x = np.linspace(-10.0, 10.0, 200001)
+    p = np.exp(-(2.0 * C_STOP / G**2) * (x**2 / 2.0 + KB * np.maximum(x - STOP, 0.0) ** 2 / 2.0))
+    p /= p.sum()
+    m = float(x @ p)
+    return m, float((x - m) ** 2 @ p), float(p[x > STOP].sum())
+
+
+def test_breaks_at_a_kink_make_the_grid_integrals_converged_at_41_nodes():
+    """Split at the stop, the rule integrates the kink to high order: 41 nodes give the
+    321-node answer to 1e-9, where the uniform trapezoid rule is second order across it (its
+    mean still moves by 0.4 % from 81 to 321 nodes). The converged series is within 0.5 % of
+    the exact density's mean and variance (the truncation at order 8)."""
+
+    def solve(nodes, breaks):
+        return quasi_moment_closure(*ON_A_STOP, order=8, nodes=nodes, width=7.0, breaks=breaks)
+
+    split = [solve(n, [[STOP], []]) for n in (41, 321)]
+    assert split[0].mean[0] == pytest.approx(split[1].mean[0], rel=1e-9)
+    assert split[0].covariance[0, 0] == pytest.approx(split[1].covariance[0, 0], rel=1e-9)
+    uniform = [solve(n, None) for n in (41, 81, 321)]
+    assert abs(uniform[0].mean[0] / split[1].mean[0] - 1.0) > 5e-3
+    assert abs(uniform[1].mean[0] / uniform[2].mean[0] - 1.0) > 2e-3
+    mean, var, _ = _on_a_stop_exact()
+    assert split[0].mean[0] == pytest.approx(mean, rel=5e-3)
+    assert split[0].covariance[0, 0] == pytest.approx(var, rel=5e-3)
+
+
+def test_expect_linear_integrates_a_jump_exactly():
+    """P(x > s) by the closed form along x agrees with the grid split at s (to the grid's
+    truncation at 7 σ), not with the uniform grid, and is near the exact density's."""
+    res = quasi_moment_closure(*ON_A_STOP, order=8, nodes=41, width=7.0, breaks=[[STOP], []])
+    above = res.expect_linear([1.0, 0.0], lambda z: (z > STOP).astype(float), [STOP])
+    assert above == pytest.approx(res.expect_grid(lambda x: (x[:, 0] > STOP).astype(float)),
+                                  rel=1e-7)  # fmt: skip
+    coarse = quasi_moment_closure(*ON_A_STOP, order=8, nodes=41, width=7.0)
+    uniform = coarse.expect_grid(lambda x: (x[:, 0] > STOP).astype(float))
+    assert abs(uniform / above - 1.0) > 0.02
+    assert above == pytest.approx(_on_a_stop_exact()[2], rel=0.06)
+    # smooth functions of an oblique combination: the series' own second moment, and its
+    # fourth and fifth by the grid (which sees the quasi-moments of degree 4 and 5; its
+    # truncation at 7 σ leaves 1e-8)
+    ell = np.array([-0.6, 0.8])  # against x, whose density is skewed (the velocity is not)
+    second = res.expect_linear(ell, lambda z: z**2)
+    assert second == pytest.approx(ell @ res.covariance @ ell + (ell @ res.mean) ** 2, rel=1e-12)
+    for power in (4, 5):
+        grid = res.expect_grid(lambda x, p=power: (x @ ell) ** p)
+        assert res.expect_linear(ell, lambda z, p=power: z**p) == pytest.approx(grid, rel=1e-6)
+
+
+def test_bad_breaks_and_combinations_are_named():
+    with pytest.raises(ParameterError, match="breaks must give 2 sequences"):
+        quasi_moment_closure(*ON_A_STOP, order=4, breaks=[[STOP]])
+    with pytest.raises(ParameterError, match="breaks must give 2 sequences"):
+        quasi_moment_closure(*ON_A_STOP, order=4, breaks=[[np.nan], []])
+    res = quasi_moment_closure(*OU_BESIDE_DUFFING, order=4, grid_states=2)
+    with pytest.raises(ParameterError, match="zero beyond the"):
+        res.expect_linear(np.ones(res.mean.size), lambda z: z)
+
+
 def test_bad_input_is_named():
     with pytest.raises(ParameterError, match="order must be an integer >= 2, got 1"):
         quasi_moment_closure(*DUFFING, order=1)

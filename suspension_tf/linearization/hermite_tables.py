@@ -27,6 +27,8 @@ import math
 import numpy as np
 import scipy.sparse
 
+from .grid_rule import panel_rule, uniform_rule
+
 __all__ = ["SeriesTables", "hermite_table", "product_coefficients", "tables"]
 
 
@@ -109,15 +111,9 @@ class SeriesTables:
         self.col = {be: j for j, be in enumerate(cols)}
         self.norms = np.array([math.sqrt(math.prod(math.factorial(n) for n in be))
                                for be in self.betas])  # fmt: skip
-        self.axis = np.linspace(-width, width, nodes)
-        w = (self.axis[1] - self.axis[0]) * np.exp(-0.5 * self.axis**2) / math.sqrt(2 * math.pi)
-        w[[0, -1]] *= 0.5
-        self.weights = w
-        self.edge = np.zeros((nodes,) * k, dtype=bool)
-        for i in range(k):
-            index = [slice(None)] * k
-            index[i] = [0, -1]
-            self.edge[tuple(index)] = True
+        self.width = width
+        uniform = uniform_rule(nodes, width)
+        self.axis, self.weights = uniform.axis, uniform.weights
         self.psi = hermite_table(self.axis, 2 * order)  # ψ_r on the axis, r ≤ 2N
         self.ua = _lower(k, max(order - 1, 0))  # u parts of α − e_j
         self.ub = _lower(k, order)  # u parts of the series' terms (with ψ_0)
@@ -151,21 +147,37 @@ class SeriesTables:
             (vals, (rows, cols)), shape=(len(ua) * len(ub), top**k)
         )
 
-    def hermite_moments(self, f):
+    def state_rules(self, breaks=None):
+        """Per grid state, (nodes, weights, ψ_r at the nodes for r ≤ 2N): the uniform trapezoid
+        rule, or where ``breaks[i]`` (points of state i in its standard deviations, where the
+        force is not smooth) is not empty, Gauss–Legendre panels split there
+        (:func:`~suspension_tf.linearization.grid_rule.panel_rule`)."""
+        out = []
+        for i in range(self.k):
+            points = () if breaks is None else breaks[i]
+            if len(points) == 0:
+                out.append((self.axis, self.weights, self.psi))
+            else:
+                r = panel_rule(len(self.axis), self.width, points)
+                out.append((r.axis, r.weights, hermite_table(r.axis, 2 * self.order)))
+        return out
+
+    def hermite_moments(self, f, rules=None):
         """E[f(u) ψ_r(u)] for every r < 2N per grid state, shape (2N,)·k, from the force at the
-        nodes (nodes**k,): the grid's trapezoid rule, one contraction per state."""
-        k, n = self.k, len(self.axis)
-        t = f.reshape((n,) * k)
-        table = self.psi[: 2 * self.order] * self.weights  # (2N, nodes)
-        for _ in range(k):  # contract the leading node axis, append the degree axis
-            t = np.tensordot(t, table, axes=(0, 1))
+        nodes (nodes**k,): the grid's rule (``rules`` of :meth:`state_rules`; default the
+        uniform trapezoid), one contraction per state."""
+        rules = rules or self.state_rules()
+        t = f.reshape([len(w) for _, w, _ in rules])
+        for _, w, psi in rules:  # contract the leading node axis,
+            t = np.tensordot(t, psi[: 2 * self.order] * w, axes=(0, 1))  # append the degree
         return t
 
-    def grid_products(self, f):
+    def grid_products(self, f, rules=None):
         """E[ψ_a(u) ψ_b(u) f(u)] for a in ``ua``, b in ``ub`` and each column of f (nodes**k,
         m): shape (m, len(ua), len(ub))."""
-        f = np.asarray(f, dtype=float).reshape(len(self.axis) ** self.k, -1)
-        moments = np.stack([self.hermite_moments(col).ravel() for col in f.T], axis=1)
+        rules = rules or self.state_rules()
+        f = np.asarray(f, dtype=float).reshape(math.prod(len(w) for _, w, _ in rules), -1)
+        moments = np.stack([self.hermite_moments(col, rules).ravel() for col in f.T], axis=1)
         return (self.product @ moments).T.reshape(f.shape[1], len(self.ua), len(self.ub))
 
     # --- where each term of the moment equations lands in the matrix [column ψ_0 | c̃]
@@ -254,16 +266,15 @@ class SeriesTables:
         v = np.concatenate([c.ravel(), b, diff.ravel(), weighted.ravel()])
         return (self.assembly @ v).reshape(len(self.betas), len(self.col))
 
-    def grid_tensor(self, coefficients):
+    def grid_tensor(self, coefficients, rules=None):
         """Σ_b coefficients[b] ψ_b(u) at every node, for coefficients over ``ub``: one
         contraction per state of the (N+1)**k coefficient tensor."""
         k, top = self.k, self.order + 1
         t = np.zeros((top,) * k)
         for i, b in enumerate(self.ub):
             t[b] = coefficients[i]
-        table = self.psi[:top]
-        for _ in range(k):
-            t = np.tensordot(t, table, axes=(0, 0))
+        for _, _, psi in rules or self.state_rules():
+            t = np.tensordot(t, psi[:top], axes=(0, 0))
         return t.ravel()
 
 

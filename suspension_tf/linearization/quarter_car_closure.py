@@ -278,7 +278,7 @@ def _derived_closure(s, road, method, order, nodes, hermite_nodes, width, tol, m
             )
         lead = TIRE_DEGREE if tire_degree is None else tire_degree
         kw = dict(nodes=nodes, width=width, grid_states=k, hermite_degree=2,
-                  lead_degree=lead if k == 2 else None,
+                  lead_degree=lead if k == 2 else None, breaks=_breaks(s.strut, k),
                   tol=1e-5 if tol is None else tol,
                   max_iter=30 if max_iter is None else max_iter)  # fmt: skip
         try:
@@ -326,10 +326,10 @@ def _series_order(res):
 
 
 def _default_nodes(method, k):
-    """Trapezoid nodes per grid state: 41; with three grid states 41 for the series (27 leaves
-    the time off the road a factor 4 low on the paper's truck on class E at 10 m/s, and moves
-    its RMS values by up to 0.7 % on E at 20 m/s: docs/derived-closure.md's last table) and 27
-    for maximum entropy, whose Gauss–Hermite nodes multiply the grid."""
+    """Nodes per grid state: 41; with three grid states 41 for the series (at 27 the paper's
+    truck on class E at 20 m/s has no solution, its reference does not settle, where 41 and 55
+    agree to 0.25 %: docs/derived-closure.md, section `quadrature`) and 27 for maximum entropy,
+    whose Gauss–Hermite nodes multiply the grid."""
     return 27 if (k == 3 and method == "maximum-entropy") else 41
 
 
@@ -458,12 +458,28 @@ def _gaussian_lift_off(s, gaussian):
     return float(scipy.special.ndtr((-weight / s.tire_stiffness - mean[2]) / sd))
 
 
+def _breaks(strut, k):
+    """Per grid state, where the strut's force is not smooth: the bump stops' contacts in z2;
+    in ż2 the damper's change of law at 0 (friction's jump, the orifice's two branches) and a
+    damper table's rows. The series' grid is split there (``breaks`` of
+    :func:`~suspension_tf.linearization.quasi_moment.quasi_moment_closure`): a stop's kink
+    between uniform nodes moved the mean deflection by 10–20 % of itself between 41 and 161
+    nodes (docs/derived-closure.md, section `breaks`). The tire's clip, in zt, is oblique to
+    the grid's coordinates and stays on the uniform rule."""
+    stops = [c for c in (strut.bump_stop_compression,
+                         None if strut.bump_stop_extension is None
+                         else -strut.bump_stop_extension) if c is not None]  # fmt: skip
+    table = () if strut.damper_table is None else strut.damper_table.velocity
+    velocity = sorted({0.0, *table})
+    return [stops, velocity] + [[]] * (k - 2)
+
+
 def _exact_identities(mean, cov):
     """The Gaussian closure's mean and covariance with E[ż2] = 0 and E[z2 ż2] = 0 made exact
-    (both hold in any stationary state): the grid then has a line of nodes on ż2 = 0 exactly,
-    where the friction's sign(ż2) jumps and takes its midpoint 0, so that the trapezoid rule
-    stays second-order across the jump instead of adding a line of ±Ff to E[F] by the last
-    bit of a 1e-13 mean."""
+    (both hold in any stationary state): ż2 is then a function of its own grid coordinate
+    alone (the Cholesky factor's S[1, 0] = 0 exactly), so that the grid can be split at
+    ż2 = 0, where friction's sign(ż2) jumps (:func:`_breaks`); a correlation of 1e-13 would
+    make the jump oblique to the grid, which cannot be split along it."""
     mean, cov = mean.copy(), cov.copy()
     mean[1] = 0.0
     cov[0, 1] = cov[1, 0] = 0.0
@@ -473,8 +489,18 @@ def _exact_identities(mean, cov):
 def _lift_off(s, res):
     """Share of the closed density's mass where the tire would pull (kt zt < −(m1 + m2) g)."""
     weight = (s.unsprung_mass + s.sprung_mass) * s.gravity
-    expect = getattr(res, "expect_grid", res.expect)  # the series: zt on its grid
-    return float(expect(lambda x: (s.tire_stiffness * x[:, 2] < -weight).astype(float)))
+    level = -weight / s.tire_stiffness
+    if hasattr(res, "expect_linear"):  # the series, zt on its grid: exact in closed form
+        return res.expect_linear(_tire_deflection(res), lambda z: (z < level).astype(float),
+                                 [level])  # fmt: skip
+    return float(res.expect(lambda x: (x[:, 2] < level).astype(float)))
+
+
+def _tire_deflection(res):
+    """ℓ with ℓ·x = zt, the tire deflection."""
+    ell = np.zeros(res.mean.size)
+    ell[2] = 1.0
+    return ell
 
 
 def _family(family, d, k, order):
@@ -600,7 +626,8 @@ def derived_columns(suspension, road) -> dict:
     corrects, ``iterations`` the reference's moves at the last order; ``order_change`` the
     largest relative change of the five RMS values from the order below (dimensionless) and
     ``order_mean_change`` that of the mean deflection (m); ``derived_warnings`` the validity
-    codes of the closure's own result (``derived-order-change``, ``derived-lift-off``).
+    codes of the closure's own result (``derived-order-change``, ``derived-lift-off``,
+    ``derived-friction-stick``), ``derived_friction_share`` the last one's measure.
 
     Examples
     --------
@@ -636,6 +663,9 @@ def derived_columns(suspension, road) -> dict:
     out["order_mean_change"] = math.nan if r.mean_change is None else r.mean_change
     if change is not None and not_settled(change, r.mean_change, out["deflection_std"]):
         out["derived_warnings"].append("derived-order-change")
+    out["derived_friction_share"] = friction_share(s.friction_force, out["velocity_std"], lam)
+    if out["derived_friction_share"] > THRESHOLDS["derived-friction-stick"]:
+        out["derived_warnings"].append("derived-friction-stick")
     if s.tire_contact == "unilateral":
         lift = r.lift_off_fraction
         if lift > THRESHOLDS["derived-lift-off"] or lift < 0.0:
@@ -647,6 +677,21 @@ def derived_columns(suspension, road) -> dict:
     else:
         out["lift_off_probability"] = float(lift_off_probability(r.rms["relative_dynamic_load"]))
     return out
+
+
+def friction_share(friction_force, velocity_std, equivalent_damping):
+    """The ``derived-friction-stick`` measure: the friction's Gaussian equivalent damping
+    √(2/π) Ff/σ_ż2 (N·s/m, for Ff in N and σ_ż2 in m/s) over the equivalent damping
+    (N·s/m); 0 without friction.
+
+    Examples
+    --------
+    >>> round(friction_share(800.0, 0.04, 40000.0), 3)
+    0.399
+    """
+    if friction_force == 0.0:
+        return 0.0
+    return math.sqrt(2.0 / math.pi) * friction_force / velocity_std / equivalent_damping
 
 
 def not_settled(order_change, mean_change, deflection_std):
@@ -708,12 +753,18 @@ def _outputs(s, road, system, res, unilateral, family, method):
     force_var = res.force_second_moment[0, 0] - fm[0] ** 2
     if unilateral:
 
-        def transmitted(x):
-            return np.maximum(kt * x[:, 2], -weight)
+        def transmitted(z):
+            return np.maximum(kt * z, -weight)
 
-        expect = getattr(res, "expect_grid", res.expect)  # zt is a grid state here
-        tm = float(expect(transmitted))
-        load_var = float(expect(lambda x: (transmitted(x) - tm) ** 2))
+        if hasattr(res, "expect_linear"):
+            # the series: the clip's kink is oblique to the grid, whose rule would be first
+            # order across it; along zt alone the integral is exact
+            level, ell = -weight / kt, _tire_deflection(res)
+            tm = res.expect_linear(ell, transmitted, [level])
+            load_var = res.expect_linear(ell, lambda z: (transmitted(z) - tm) ** 2, [level])
+        else:
+            tm = float(res.expect(lambda x: transmitted(x[:, 2])))
+            load_var = float(res.expect(lambda x: (transmitted(x[:, 2]) - tm) ** 2))
         lift = _lift_off(s, res)
     else:
         load_var, lift = kt**2 * cov[2, 2], 0.0

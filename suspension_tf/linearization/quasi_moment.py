@@ -29,8 +29,9 @@ The force may depend only on the leading ``grid_states`` states u; the others, y
 series with degree at most ``hermite_degree``. Every integral is then exact Hermite algebra
 except the force's: E_φ[ψ_β 𝓛 ψ_α] of the linear drift is a sparse matrix of coefficients,
 the y-part of each force term is a Kronecker delta, and what remains is the force's Hermite
-moments E[f ψ_r(u)] on a trapezoid grid in u (which handles forces that are not smooth:
-friction's jump, the orifice's and the tire clip's kinks). The tables of that algebra do not
+moments E[f ψ_r(u)] on a grid in u: the trapezoid rule, split into Gauss–Legendre panels at
+the force's kinks and jumps where the caller names them (``breaks``: a bump stop's contact,
+friction's jump), high order on either side (:mod:`.grid_rule`). The tables of that algebra do not
 depend on the reference, so a move of the reference costs one evaluation of the force on the
 grid, a few small contractions and one linear solve (:mod:`.hermite_tables`).
 """
@@ -45,6 +46,7 @@ import numpy as np
 import scipy.linalg
 
 from ..errors import ConvergenceError, ParameterError
+from .grid_rule import panel_rule
 from .hermite_tables import hermite_table, tables
 from .moment_closure import MAX_POINTS, MomentClosureResult, _lyapunov_reference, _matrix
 
@@ -100,6 +102,58 @@ class QuasiMomentResult(MomentClosureResult):
             raise ParameterError("expect_grid: the function reads states beyond the grid states")
         return out
 
+    def expect_linear(self, combination, g, breaks=(), width=10.0, nodes=161):
+        """E[g(ℓ·x)] for a g of one linear combination ℓ·x of the grid states, exactly for the
+        series: with ℓ·x = μ + σ v (v standard normal under the reference) and â the
+        combination's direction in the grid coordinates u, E_φ[ψ_b(u) g] = â^b / √b! ·
+        E[He_|b|(v) g(μ + σ v)] (Stein's identity), so only a 1D integral is needed, done on
+        Gauss–Legendre panels split at ``breaks`` (values of ℓ·x where g has a kink or a jump).
+
+        Parameters
+        ----------
+        combination : (d,) array_like
+            ℓ, zero beyond the grid states.
+        g : callable
+            Maps an array of values of ℓ·x to an array of the same shape.
+        breaks : sequence of float, optional
+            Where g is not smooth, in the units of ℓ·x.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> a = np.array([[0.0, 1.0], [-1.0, -0.4]])
+        >>> r = quasi_moment_closure(a, np.array([[0.0], [-1.0]]), lambda x: x[:, :1] ** 3,
+        ...                          np.array([[0.0], [1.0]]), order=4)
+        >>> bool(np.isclose(r.expect_linear([1.0, 0.0], lambda v: v**2), r.covariance[0, 0]))
+        True
+        """
+        sol = self._series
+        tab, k = sol.tab, sol.tab.k
+        ell = np.asarray(combination, dtype=float).ravel()
+        if ell.shape != (tab.d,) or np.any(ell[k:] != 0.0):
+            raise ParameterError(f"combination must have {tab.d} entries, zero beyond the "
+                                 f"{k} grid states, got {combination!r}")  # fmt: skip
+        a = sol.s[:k, :k].T @ ell[:k]
+        sd = float(np.linalg.norm(a))
+        mu = float(ell @ sol.mean)
+        if sd == 0.0:
+            return float(np.asarray(g(np.array([mu])), dtype=float)[0])
+        rule = panel_rule(nodes, width, [(b - mu) / sd for b in breaks])
+        values = np.asarray(g(mu + sd * rule.axis), dtype=float)
+        he = hermite_table(rule.axis, tab.order) * np.sqrt(
+            [math.factorial(n) for n in range(tab.order + 1)])[:, None]  # fmt: skip
+        moments = he @ (rule.weights * values)  # E[He_n(v) g], n ≤ N
+        direction = a / sd
+        out = 0.0
+        for be, j in tab.col.items():
+            if any(be[k:]):
+                continue  # a Hermite factor in the other states integrates to zero
+            b = be[:k]
+            coef = 1.0 if j == 0 else sol.c[j - 1]
+            out += coef * np.prod(direction**b) / math.sqrt(
+                math.prod(math.factorial(n) for n in b)) * moments[sum(b)]  # fmt: skip
+        return float(out)
+
     @functools.cached_property
     def _full_nodes(self):
         return self._series.full_nodes(EXPECT_NODES)
@@ -132,7 +186,7 @@ def quasi_moment_closure(
     drift_matrix, force_matrix, force, diffusion, *, order: int = 8, reference=None,
     nodes: int | None = None, width: float = 8.0, grid_states: int | None = None,
     hermite_degree: int = 2, lead_degree: int | None = None, tol: float = 1e-9,
-    max_iter: int = 30, identities=None,
+    max_iter: int = 30, identities=None, breaks=None,
 ) -> QuasiMomentResult:  # fmt: skip
     """Stationary statistics of ``dx = (A x + B f(x)) dt + G dW`` by quasi-moment neglect.
 
@@ -172,6 +226,13 @@ def quasi_moment_closure(
         ``(mean, covariance) -> (mean, covariance)`` applied to each new reference: moments
         that hold exactly in every stationary state (such as E[ż] = 0 for a position z), made
         exact to the last bit so that a jump of the force stays on a grid line.
+    breaks : sequence of sequences of float, optional
+        Per grid state, its values (in its own units) where the force has a kink or a jump:
+        that state's rule is then split there into Gauss–Legendre panels, high order where
+        the uniform trapezoid rule is second order (:mod:`.grid_rule`). Honoured for a state
+        that is a function of its own grid coordinate alone (the first; another when the
+        reference makes it uncorrelated with the grid states before it, as an identity can),
+        elsewhere the uniform rule stays.
 
     Returns
     -------
@@ -201,6 +262,7 @@ def quasi_moment_closure(
     a, b, g, k = _checked(drift_matrix, force_matrix, diffusion, grid_states, order,
                           hermite_degree, lead_degree)  # fmt: skip
     nodes = _checked_grid(nodes, k, width)
+    breaks = _checked_breaks(breaks, k)
     tab = tables(a.shape[0], k, order, hermite_degree, nodes, float(width), lead_degree)
     mean, cov = _lyapunov_reference(a, g) if reference is None else reference
     mean, cov = np.array(mean, dtype=float), np.array(cov, dtype=float)
@@ -209,7 +271,7 @@ def quasi_moment_closure(
         if identities is not None:
             mean, cov = identities(mean, cov)
         s = _cholesky(cov)
-        sol = _Solution(tab, a, b, force, g, mean, s, check=it == 1, lu=lu)
+        sol = _Solution(tab, a, b, force, g, mean, s, check=it == 1, lu=lu, breaks=breaks)
         lu = sol.lu
         new_mean, new_cov = sol.moments()
         sd, new_sd = np.sqrt(np.diag(cov)), np.sqrt(np.abs(np.diag(new_cov)))
@@ -263,6 +325,23 @@ def _checked_grid(nodes, k, width):
     return nodes
 
 
+def _checked_breaks(breaks, k):
+    if breaks is None:
+        return None
+    out = [np.asarray(b, dtype=float).ravel() for b in breaks]
+    if len(out) != k or not all(np.all(np.isfinite(b)) for b in out):
+        raise ParameterError(f"breaks must give {k} sequences of finite values (one per grid "
+                             f"state), got {breaks!r}")  # fmt: skip
+    return out
+
+
+def _standardized_breaks(breaks, mean, s, k):
+    """The breaks in each grid coordinate, where the state is that coordinate's alone."""
+    if breaks is None:
+        return None
+    return [(b - mean[i]) / s[i, i] if not np.any(s[i, :i]) else () for i, b in enumerate(breaks)]
+
+
 def _cholesky(cov):
     try:
         return np.linalg.cholesky(0.5 * (cov + cov.T))
@@ -276,16 +355,18 @@ def _cholesky(cov):
 class _Solution:
     """The series solved about one reference N(m, S Sᵀ): c̃ (normalized: c̃_β = c_β √β!)."""
 
-    def __init__(self, tab, a, b, force, g, mean, s, check=False, lu=None):
+    def __init__(self, tab, a, b, force, g, mean, s, check=False, lu=None, breaks=None):
         self.tab, self.mean, self.s = tab, mean, s
         d, k = tab.d, tab.k
-        u = np.stack(np.meshgrid(*[tab.axis] * k, indexing="ij"), axis=-1).reshape(-1, k)
+        self.rules = tab.state_rules(_standardized_breaks(breaks, mean, s, k))
+        axes = [t for t, _, _ in self.rules]
+        u = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, k)
         self.u = u
         x = mean + u @ s[:, :k].T  # the other states at z = 0: the force must not see them
         self.f = _force(force, x, b.shape[1], s, k if check else None)
         s_inv = scipy.linalg.solve_triangular(s, np.eye(d), lower=True)
         gains = s_inv @ b
-        products = tab.grid_products(self.f)
+        products = tab.grid_products(self.f, self.rules)
         full = tab.matrix(s_inv @ a @ s, s_inv @ (a @ mean), s_inv @ g @ g.T @ s_inv.T, gains,
                           products)  # fmt: skip
         mat, rhs = full[:, 1:], -full[:, 0]
@@ -335,8 +416,8 @@ class _Solution:
         index = {b: i for i, b in enumerate(tab.ub)}
         for be, j in tab.col.items():
             out[be[k:]][index[be[:k]]] = 1.0 if j == 0 else self.c[j - 1]
-        w = functools.reduce(np.multiply.outer, [tab.weights] * k).ravel()
-        out = {gam: w * tab.grid_tensor(v) for gam, v in out.items()}
+        w = functools.reduce(np.multiply.outer, [w for _, w, _ in self.rules]).ravel()
+        out = {gam: w * tab.grid_tensor(v, self.rules) for gam, v in out.items()}
         out[()] = out[(0,) * (tab.d - k)]
         return out
 
@@ -376,7 +457,7 @@ class _Solution:
             ezf[i] = om[tuple(e)] @ f if tuple(e) in om else 0.0
         ez = np.linalg.solve(s, mean - self.mean)
         cross = s @ (ezf - np.outer(ez, fm))
-        edge = np.abs(om[()][tab.edge.ravel()])
+        edge = np.abs(om[()][_edge([len(t) for t, _, _ in self.rules]).ravel()])
         return QuasiMomentResult(
             mean=mean, covariance=cov, exponents=list(tab.betas), coefficients=self.c / tab.norms,
             origin=self.mean, scale=s, moment_residual=self.residual,
@@ -385,6 +466,16 @@ class _Solution:
             force_second_moment=(f * om[()][:, None]).T @ f, moment_scale=self.scale,
             _series=self,
         )  # fmt: skip
+
+
+def _edge(shape):
+    """The grid's boundary nodes (first and last node of any state), as a boolean array."""
+    edge = np.zeros(shape, dtype=bool)
+    for i in range(len(shape)):
+        index = [slice(None)] * len(shape)
+        index[i] = [0, -1]
+        edge[tuple(index)] = True
+    return edge
 
 
 def _refined(lu, mat, rhs, target, steps=8):

@@ -42,6 +42,13 @@ Each check has a code, a threshold and a reason (``docs/validity.md`` gives them
     deflection's RMS: the series has not settled in its order, and its error is of that size
     (the truncation's own estimate, no Monte Carlo; docs/derived-closure.md compares it with
     the measured error).
+``derived-friction-stick``
+    (``closure="non-gaussian"``) the Coulomb friction's Gaussian equivalent √(2/π) Ff/σ_ż2
+    is more than 0.4 of the derived closure's equivalent damping: the strut sticks often (in
+    Monte Carlo ż2 held at 0, the friction force anywhere below Ff, up to 22 % of the
+    time), mass on ż2 = 0 that a smooth series cannot hold; it counts the friction's whole
+    ±Ff in the body acceleration, which came out 1.3–2.6 % high on the development designs
+    beyond 0.4, against at most 1.1 % on those below (docs/derived-closure.md, section `breaks`).
 ``bump-stop-contact``
     The strut is on a bump stop more than 1 % of the time (Gaussian deflection). A stop is a
     kink the Gaussian equivalent smooths over; with more contact the response is far from
@@ -88,6 +95,7 @@ THRESHOLDS = {
     "implausible-speed": 100.0,  # m/s (360 km/h)
     "derived-lift-off": 0.01,  # the derived closure's time off the road
     "derived-order-change": 0.02,  # RMS change order 6 -> 8 (relative), mean's (in σ_z2)
+    "derived-friction-stick": 0.4,  # sqrt(2/π) Ff/σv over the derived equivalent damping
 }
 """The thresholds of the checks (see the module docstring for the reasons)."""
 
@@ -361,8 +369,21 @@ def _derived_order_change(v):
     )
 
 
+def _derived_friction_stick(v):
+    return (
+        f"the Coulomb friction's Gaussian equivalent sqrt(2/pi) Ff/sigma_v is "
+        f"{v['derived_friction_share']:.2g} of the derived closure's equivalent damping, "
+        f"beyond {THRESHOLDS['derived-friction-stick']:g}: the strut sticks often (zero "
+        "velocity, the friction force below Ff), which the series' smooth density does not "
+        "hold; its body acceleration came out 1.3-2.6 % high on the development designs "
+        "beyond that (docs/derived-closure.md, section `breaks`); the Monte Carlo of the "
+        "nonlinear model (simulate) measures it"
+    )
+
+
 _TEXTS = {
     "derived-order-change": _derived_order_change,
+    "derived-friction-stick": _derived_friction_stick,
     "derived-lift-off": _derived_lift_off,
     "friction-holds-load": _friction_holds_load,
     "tire-lift-off": _tire_lift_off,
