@@ -55,7 +55,7 @@ def uniform_rule(nodes: int, width: float) -> GridRule:
 
     Examples
     --------
-    >>> r = uniform_rule(41, 7.0)
+    >>> r = uniform_rule(61, 10.0)  # beyond ± 10 the tails are below 1e-20
     >>> round(float(r.weights @ r.axis**2), 12)  # E[t²] = 1
     1.0
     """
@@ -91,7 +91,7 @@ def panel_rule(nodes: int, width: float, breaks) -> GridRule:
     >>> import numpy as np
     >>> from scipy.stats import norm
     >>> exact = norm.pdf(1.3) - 1.3 * norm.sf(1.3)
-    >>> r = panel_rule(41, 7.0, [1.3])
+    >>> r = panel_rule(61, 10.0, [1.3])
     >>> bool(abs(r.weights @ np.maximum(r.axis - 1.3, 0.0) - exact) < 1e-12)
     True
     """
