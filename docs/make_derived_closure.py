@@ -136,7 +136,13 @@ def measure(label, s, road, mc):
         abs(row["mean"]) < 0.05 or abs(row["mean_se"]) < 3.0
     )
     if METHOD == "quasi-moment":  # what closure="non-gaussian" warns of (not timed)
-        row["warned"] = [w.code for w in st.linearize(s, road, closure="non-gaussian").warnings]
+        try:
+            lin = st.linearize(s, road, closure="non-gaussian")
+        except st.SuspensionTFError as err:  # the product refuses what the closure returned
+            return {k: v for k, v in row.items() if k in ("label", "lift_mc", "unilateral",
+                                                          "ratio", "gauss_worst")} | {
+                "error": f"{type(err).__name__}: {str(err).split(' - ')[0][:90]}"}  # fmt: skip
+        row["warned"] = [w.code for w in lin.warnings]
     return row
 
 
@@ -758,7 +764,8 @@ ORDERS_SEED = 0
 
 
 UNILATERAL_QUADRATURES = {
-    "quasi-moment": (("27³ grid ± 7 sd", {"nodes": 27}), ("41³ grid ± 7 sd", {}),
+    "quasi-moment": (("27³ grid ± 7 sd", {}), ("41³ grid ± 7 sd", {"nodes": 41}),
+                     ("55³ grid ± 7 sd", {"nodes": 55}),
                      ("55³ grid ± 8 sd", {"nodes": 55, "width": 8.0})),
 }  # fmt: skip
 
@@ -774,7 +781,7 @@ QUADRATURE_NOTE = {
     "quasi-moment": "A wider, finer grid (the only quadrature: the other states are "
                     "integrated exactly), and the series' order; with the unilateral tire "
                     "on class E the tire deflection is on the grid too (its default there, "
-                    "41³ nodes, against the first choice, 27³).",
+                    "27³ nodes, against 41³ and 55³).",
     "maximum-entropy": "`grid_states = 3` puts the tire deflection on the trapezoid grid (27 "
                        "nodes per state) instead of Gauss–Hermite nodes.",
 }  # fmt: skip
@@ -783,7 +790,8 @@ HEADERS = {
                     "continued from orders 4 and 6; the force on 41 × 41 trapezoid nodes on ± 7 "
                     "reference standard deviations of the deflection and its velocity, the "
                     "other states exact, the series of degree ≤ 4 in the tire deflection and ≤ "
-                    "2 in the other two (the section `degree`); 41³ nodes with the tire "
+                    "2 in the other two (the section `degree`), the grid split at the strut's kinks "
+                    "(the section `breaks`); 27³ nodes with the tire "
                     "deflection on the grid too, "
                     "for a unilateral tire that the Gaussian lifts off the road more than 1e-6 "
                     "of the time). The cost column is the closure's time over the paper's "
@@ -811,7 +819,7 @@ def main(sections):
     if METHOD == "quasi-moment":  # the series' tables, built once per process
         from suspension_tf.linearization.hermite_tables import tables
 
-        for k, nodes in ((2, 41), (3, 41)):
+        for k, nodes in ((2, 41), (3, 27)):
             t0 = time.perf_counter()
             for order in (4, 6, 8):
                 tables(5, k, order, 2, nodes, 7.0, TIRE_DEGREE if k == 2 else None)

@@ -179,6 +179,21 @@ def test_the_series_follows_a_wheel_that_leaves_the_road():
     assert paper > 0.03
 
 
+def test_the_clip_is_integrated_along_the_tire_deflection():
+    """On class E at 20 m/s (off the road 9 % of the time) the tire's clip, a kink oblique to
+    the grid, is integrated along zt in the moment equations (``ridges``): the default 27
+    nodes and 55 give the same RMS values and mean to 1e-4; on the grid's rule 27 nodes had
+    no solution there (docs/derived-closure.md, section `quadrature`, which also widens the
+    grid: from ± 7 to ± 8 standard deviations the body acceleration moves by 0.2 %, the
+    series' tails)."""
+    s = dataclasses.replace(st.HydropneumaticSuspension.paper(), tire_contact="unilateral")
+    road = st.ISO8608Road("E", speed=20.0)
+    res, finer = derived_closure(s, road), derived_closure(s, road, nodes=55)
+    for name in RMS:
+        assert finer.rms[name] == pytest.approx(res.rms[name], rel=1e-4), name
+    assert finer.mean_deflection == pytest.approx(res.mean_deflection, rel=1e-4)
+
+
 @pytest.mark.parametrize("method", ["quasi-moment", "maximum-entropy"])
 def test_order_two_is_the_papers_gaussian_linearization_with_the_gas_law(method):
     """Equal up to the grid's quadrature. Maximum entropy's uniform grid has the orifice's
@@ -359,6 +374,54 @@ def test_non_gaussian_warns_where_friction_makes_the_strut_stick():
     inputs = grid["designs"][10]["inputs"]
     batch = st.linearize_batch({k: [v] for k, v in inputs.items()}, closure="non-gaussian")
     assert "derived-friction-stick" in str(batch["warnings"][0])
+
+
+@pytest.mark.parametrize("where, match", [
+    (("liftoff", 9), "equivalent stiffness -[0-9.]+e\\+05 N/m and damping"),
+    (("drawn", None), "equivalent linear car .* is unstable"),
+])  # fmt: skip
+def test_a_series_far_from_a_density_is_refused_with_why(where, match):
+    """Wheels off the road 19 and 15 % of the time (by Monte Carlo, and by the Gaussian
+    closure) where the series solves its equations but is far from a density (negative mass
+    in the hundreds): a negative equivalent stiffness (lift-off design 9) and an unstable
+    equivalent car (a heavy truck on class E, drawn like the test grid by a robustness sweep)
+    had failed deep inside (a ParameterError of the linear car, a math domain error); each is
+    a ConvergenceError that says which and why, and closure='non-gaussian' adds what to do
+    instead. A negative equivalent tire stiffness, forced here, is refused the same way."""
+    import sys
+
+    sys.path.insert(0, str(ROOT / "docs"))
+    from make_test_grid import road_of, suspension_of
+
+    kind, i = where
+    if kind == "liftoff":
+        grid = json.loads((ROOT / "docs" / "liftoff_grid.json").read_text(encoding="utf-8"))
+        d = grid["designs"][i]
+    else:
+        d = {"sprung_mass": 4627.228, "unsprung_mass": 486.543, "tire_stiffness": 1072312.1,
+             "piston_area": 0.0060236346, "gas_volume": 0.0014610918,
+             "hydraulic_damping": 380176.98, "friction_force": 394.564, "road_class": "E",
+             "speed": 15.746}  # fmt: skip
+    s, road = suspension_of(d), road_of(d)
+    with pytest.raises(st.ConvergenceError, match=match) as got:
+        st.linearize(s, road, closure="non-gaussian")
+    assert "far from a density" in str(got.value) and "closure='gaussian'" in str(got.value)
+
+
+def test_a_negative_equivalent_tire_stiffness_is_refused(monkeypatch):
+    s = dataclasses.replace(st.HydropneumaticSuspension.paper(), tire_contact="unilateral")
+    road = st.ISO8608Road("D", speed=30.0)
+    closure = qc.derived_closure
+
+    def pulled(*args, **kw):
+        r = closure(*args, **kw)
+        c = r.moments.force_regression.copy()
+        c[2, 1] = -2.0 * s.tire_stiffness
+        return dataclasses.replace(r, moments=dataclasses.replace(r.moments, force_regression=c))
+
+    monkeypatch.setattr(qc, "derived_closure", pulled)
+    with pytest.raises(st.ConvergenceError, match=r"equivalent tire stiffness -[0-9.e+]+ N/m"):
+        st.linearize(s, road, closure="non-gaussian")
 
 
 def test_order_change_is_the_change_from_the_order_below():

@@ -4,10 +4,10 @@ The series' grid integrals are E_φ[g(t)] = ∫ g(t) φ(t) dt per grid state (t 
 standard deviations, φ the standard normal density), truncated at ± ``width``. For a smooth g
 the uniform trapezoid rule is spectrally accurate there (the integrand and its derivatives
 vanish at the ends). A kink or a jump of g between two nodes makes it second order: a bump
-stop's kink at 1.5 σ moves the quarter car's small mean deflection by 10–20 % of itself
-between 41 and 161 nodes (docs/derived-closure.md, section `breaks`). Splitting the range at
-the known non-smooth points into Gauss–Legendre panels makes each panel's integrand smooth
-and the rule high order again, at the same number of nodes.
+stop's kink at 1.5 σ moves the quarter car's small mean deflection by up to 16 % of Monte
+Carlo's between 41 and 161 nodes (docs/derived-closure.md, section `breaks`). Splitting the
+range at the known non-smooth points into Gauss–Legendre panels makes each panel's integrand
+smooth and the rule high order again, with a few more nodes.
 """
 
 from __future__ import annotations

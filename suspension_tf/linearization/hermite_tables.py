@@ -172,13 +172,29 @@ class SeriesTables:
             t = np.tensordot(t, psi[: 2 * self.order] * w, axes=(0, 1))  # append the degree
         return t
 
-    def grid_products(self, f, rules=None):
+    def grid_products(self, f, rules=None, exact=None):
         """E[ψ_a(u) ψ_b(u) f(u)] for a in ``ua``, b in ``ub`` and each column of f (nodes**k,
-        m): shape (m, len(ua), len(ub))."""
+        m): shape (m, len(ua), len(ub)). ``exact``: per column, None (the grid's rule) or the
+        Hermite moments to use instead (:meth:`ridge_moments`)."""
         rules = rules or self.state_rules()
         f = np.asarray(f, dtype=float).reshape(math.prod(len(w) for _, w, _ in rules), -1)
-        moments = np.stack([self.hermite_moments(col, rules).ravel() for col in f.T], axis=1)
+        moments = np.stack([
+            (self.hermite_moments(col, rules) if exact is None or exact[j] is None
+             else exact[j]).ravel() for j, col in enumerate(f.T)], axis=1)  # fmt: skip
         return (self.product @ moments).T.reshape(f.shape[1], len(self.ua), len(self.ub))
+
+    def ridge_moments(self, direction, line_moments):
+        """E[f ψ_r(u)] (r < 2N per grid state, shape (2N,)·k) of a ridge function
+        f(u) = g(â·u), |â| = 1, from its 1D moments ``line_moments[n]`` = E[ψ_n(v) g(v)],
+        n ≤ k (2N − 1), v standard normal: by Stein's identity E[He_r(u) g(â·u)] = â^r
+        E[g^(|r|)] = â^r E[He_|r|(v) g(v)], so E[ψ_r f] = â^r √(|r|! / r!) E[ψ_|r| g]."""
+        top = 2 * self.order
+        r = np.indices((top,) * self.k).reshape(self.k, -1)
+        total = r.sum(axis=0)
+        log_fact = np.array([math.lgamma(n + 1.0) for n in range(self.k * top)])
+        scale = np.exp(0.5 * (log_fact[total] - log_fact[r].sum(axis=0)))
+        power = np.prod(np.asarray(direction, dtype=float)[:, None] ** r, axis=0)
+        return (np.asarray(line_moments)[total] * power * scale).reshape((top,) * self.k)
 
     # --- where each term of the moment equations lands in the matrix [column ψ_0 | c̃]
     def _force_indices(self):

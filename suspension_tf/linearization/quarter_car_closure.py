@@ -279,6 +279,7 @@ def _derived_closure(s, road, method, order, nodes, hermite_nodes, width, tol, m
         lead = TIRE_DEGREE if tire_degree is None else tire_degree
         kw = dict(nodes=nodes, width=width, grid_states=k, hermite_degree=2,
                   lead_degree=lead if k == 2 else None, breaks=_breaks(s.strut, k),
+                  ridges=_ridges(s, system[0].shape[0]) if unilateral and k == 3 else None,
                   tol=1e-5 if tol is None else tol,
                   max_iter=30 if max_iter is None else max_iter)  # fmt: skip
         try:
@@ -326,11 +327,13 @@ def _series_order(res):
 
 
 def _default_nodes(method, k):
-    """Nodes per grid state: 41; with three grid states 41 for the series (at 27 the paper's
-    truck on class E at 20 m/s has no solution, its reference does not settle, where 41 and 55
-    agree to 0.25 %: docs/derived-closure.md, section `quadrature`) and 27 for maximum entropy,
-    whose Gauss–Hermite nodes multiply the grid."""
-    return 27 if (k == 3 and method == "maximum-entropy") else 41
+    """Nodes per grid state: 41; 27 with three grid states. For the series the grid's rule is
+    then split at the strut's kinks and the tire's clip integrated along zt (``breaks``,
+    ``ridges``), and its outputs at 27, 41 and 55 nodes agree to a few parts in 1e4 on the
+    lift-off designs (docs/derived-closure.md, section `quadrature`); on the uniform rule 27
+    had no solution on the paper's truck on class E at 20 m/s. Maximum entropy's
+    Gauss–Hermite nodes multiply the grid."""
+    return 27 if k == 3 else 41
 
 
 def _maximum_entropy(s, system, reference, order, family, kw):
@@ -463,15 +466,26 @@ def _breaks(strut, k):
     in ż2 the damper's change of law at 0 (friction's jump, the orifice's two branches) and a
     damper table's rows. The series' grid is split there (``breaks`` of
     :func:`~suspension_tf.linearization.quasi_moment.quasi_moment_closure`): a stop's kink
-    between uniform nodes moved the mean deflection by 10–20 % of itself between 41 and 161
-    nodes (docs/derived-closure.md, section `breaks`). The tire's clip, in zt, is oblique to
-    the grid's coordinates and stays on the uniform rule."""
+    between uniform nodes moved the mean deflection by up to 16 % of Monte Carlo's between 41
+    and 161 nodes (docs/derived-closure.md, section `breaks`). The tire's clip, in zt, is
+    oblique to the grid's coordinates: it is integrated along zt instead (:func:`_ridges`)."""
     stops = [c for c in (strut.bump_stop_compression,
                          None if strut.bump_stop_extension is None
                          else -strut.bump_stop_extension) if c is not None]  # fmt: skip
     table = () if strut.damper_table is None else strut.damper_table.velocity
     velocity = sorted({0.0, *table})
     return [stops, velocity] + [[]] * (k - 2)
+
+
+def _ridges(s, d):
+    """The tire's clip (−W − kt zt)₊ as a ridge of zt (``ridges`` of
+    :func:`~suspension_tf.linearization.quasi_moment.quasi_moment_closure`): its kink is
+    oblique to the grid, so its terms in the moment equations are integrated along zt."""
+    weight = (s.unsprung_mass + s.sprung_mass) * s.gravity
+    kt = s.tire_stiffness
+    ell = np.zeros(d)
+    ell[2] = 1.0
+    return [None, (ell, lambda z: np.maximum(-weight - kt * z, 0.0), [-weight / kt])]
 
 
 def _exact_identities(mean, cov):
@@ -645,6 +659,14 @@ def derived_columns(suspension, road) -> dict:
             "Monte Carlo of the nonlinear model"
         ) from None
     k, lam = float(r.regression[0]), float(r.regression[1])
+    if not (k > 0.0 and lam > 0.0):
+        raise ConvergenceError(
+            f"the derived closure's equivalent stiffness {k:.4g} N/m and damping {lam:.4g} N·s/m "
+            "(the strut force's regression on z2 and ż2) must both be > 0 for an equivalent "
+            "linear car, and are not: its truncated series is far from a density there "
+            f"(negative mass {r.moments.negative_mass:.3g}); closure='gaussian' gives the "
+            "Gaussian linearization, and simulate the Monte Carlo of the nonlinear model"
+        )
     m1, m2, kt = s.unsprung_mass, s.sprung_mass, s.tire_stiffness
     w0 = math.sqrt(k / m2) if k > 0.0 else math.nan
     res = r.moments
@@ -671,6 +693,15 @@ def derived_columns(suspension, road) -> dict:
         if lift > THRESHOLDS["derived-lift-off"] or lift < 0.0:
             out["derived_warnings"].append("derived-lift-off")
         clip = res.force_regression[2, 1] if res.force_regression.shape[1] > 1 else 0.0
+        if not kt + clip > 0.0:
+            raise ConvergenceError(
+                f"the derived closure's equivalent tire stiffness {kt + clip:.4g} N/m (the tire "
+                "force's regression on its deflection) must be > 0 for an equivalent linear "
+                "car, and is not: its truncated series is far from a density there (negative "
+                f"mass {res.negative_mass:.3g}, the wheel off the road {lift:.2g} of the time); "
+                "closure='gaussian' gives the Gaussian linearization, and simulate the Monte "
+                "Carlo of the nonlinear model"
+            )
         out.update(lift_off_fraction=r.lift_off_fraction, lift_off_probability=r.lift_off_fraction,
                    equivalent_tire_stiffness=kt + float(clip),
                    tire_mean_deflection=float(res.mean[2]))  # fmt: skip
@@ -770,6 +801,13 @@ def _outputs(s, road, system, res, unilateral, family, method):
         load_var, lift = kt**2 * cov[2, 2], 0.0
     c = res.force_regression  # (n, 2): the strut's and the clip's regressions
     a_eq = a + b @ c.T
+    _check_positive(res, body_acceleration=force_var, relative_dynamic_load=load_var)
+    if not np.all(np.linalg.eigvals(a_eq).real < 0.0):
+        raise ConvergenceError(
+            "the derived closure's equivalent linear car (the force regressed on every state) "
+            "is unstable, so it has no weighted body acceleration: its truncated series is far "
+            f"from a density there (negative mass {_negative_mass(res)})"
+        )
     weighted = _weighted_acceleration(a_eq, g, c[:, 0] / m2, force_var / m2**2, cov)
     rms = {
         "body_acceleration": math.sqrt(force_var) / m2,
@@ -784,6 +822,22 @@ def _outputs(s, road, system, res, unilateral, family, method):
     return DerivedClosureResult(rms=rms, mean_deflection=float(res.mean[0]),
                                 lift_off_fraction=lift, regression=c[:, 0].copy(),
                                 family=family, method=method, moments=res)  # fmt: skip
+
+
+def _negative_mass(res):
+    mass = getattr(res, "negative_mass", None)
+    return "not measured" if mass is None else f"{mass:.3g}"
+
+
+def _check_positive(res, **variances):
+    """A variance the truncated density gives ≤ 0 (or not finite) has no RMS: refused."""
+    for name, value in variances.items():
+        if not (np.isfinite(value) and value > 0.0):
+            raise ConvergenceError(
+                f"the derived closure's {name} variance is {value:.3g}, not positive: its "
+                f"truncated series is far from a density there (negative mass "
+                f"{_negative_mass(res)})"
+            )
 
 
 def _weighted_acceleration(a_eq, g, out, acc_var, cov):

@@ -138,11 +138,9 @@ class QuasiMomentResult(MomentClosureResult):
         mu = float(ell @ sol.mean)
         if sd == 0.0:
             return float(np.asarray(g(np.array([mu])), dtype=float)[0])
-        rule = panel_rule(nodes, width, [(b - mu) / sd for b in breaks])
-        values = np.asarray(g(mu + sd * rule.axis), dtype=float)
-        he = hermite_table(rule.axis, tab.order) * np.sqrt(
-            [math.factorial(n) for n in range(tab.order + 1)])[:, None]  # fmt: skip
-        moments = he @ (rule.weights * values)  # E[He_n(v) g], n ≤ N
+        moments = _line_moments(g, mu, sd, breaks, tab.order, nodes, width) * np.sqrt(
+            [math.factorial(n) for n in range(tab.order + 1)]
+        )  # E[He_n(v) g], n ≤ N
         direction = a / sd
         out = 0.0
         for be, j in tab.col.items():
@@ -186,7 +184,7 @@ def quasi_moment_closure(
     drift_matrix, force_matrix, force, diffusion, *, order: int = 8, reference=None,
     nodes: int | None = None, width: float = 8.0, grid_states: int | None = None,
     hermite_degree: int = 2, lead_degree: int | None = None, tol: float = 1e-9,
-    max_iter: int = 30, identities=None, breaks=None,
+    max_iter: int = 30, identities=None, breaks=None, ridges=None,
 ) -> QuasiMomentResult:  # fmt: skip
     """Stationary statistics of ``dx = (A x + B f(x)) dt + G dW`` by quasi-moment neglect.
 
@@ -201,7 +199,7 @@ def quasi_moment_closure(
     reference : (mean, covariance), optional
         The first reference Gaussian (default: the linear part's Lyapunov solution).
     nodes : int, optional
-        Trapezoid nodes per grid state (default: 161 for one or two grid states, 41 for three).
+        Nodes per grid state (default: 161 for one or two grid states, 41 for three).
     width : float, optional
         Half-width of the grid in reference standard deviations (≥ 4): the force's integrals
         are truncated there, the rest is exact.
@@ -233,6 +231,13 @@ def quasi_moment_closure(
         that is a function of its own grid coordinate alone (the first; another when the
         reference makes it uncorrelated with the grid states before it, as an identity can),
         elsewhere the uniform rule stays.
+    ridges : sequence, optional
+        Per force column, None or ``(combination, g, breaks)``: the column is g(ℓ·x), a
+        function of one linear combination ℓ (zero beyond the grid states) with kinks or jumps
+        at ``breaks`` (values of ℓ·x). Its terms in the moment equations are then integrated
+        exactly, by Stein's identity along ℓ (:meth:`.SeriesTables.ridge_moments`), where a
+        kink oblique to the grid would leave the grid's rule second order; ``force`` must
+        still return the column (the result's force statistics are the grid's).
 
     Returns
     -------
@@ -263,6 +268,7 @@ def quasi_moment_closure(
                           hermite_degree, lead_degree)  # fmt: skip
     nodes = _checked_grid(nodes, k, width)
     breaks = _checked_breaks(breaks, k)
+    ridges = _checked_ridges(ridges, b.shape[1], a.shape[0], k)
     tab = tables(a.shape[0], k, order, hermite_degree, nodes, float(width), lead_degree)
     mean, cov = _lyapunov_reference(a, g) if reference is None else reference
     mean, cov = np.array(mean, dtype=float), np.array(cov, dtype=float)
@@ -271,7 +277,8 @@ def quasi_moment_closure(
         if identities is not None:
             mean, cov = identities(mean, cov)
         s = _cholesky(cov)
-        sol = _Solution(tab, a, b, force, g, mean, s, check=it == 1, lu=lu, breaks=breaks)
+        sol = _Solution(tab, a, b, force, g, mean, s, check=it == 1, lu=lu, breaks=breaks,
+                        ridges=ridges)  # fmt: skip
         lu = sol.lu
         new_mean, new_cov = sol.moments()
         sd, new_sd = np.sqrt(np.diag(cov)), np.sqrt(np.abs(np.diag(new_cov)))
@@ -335,6 +342,28 @@ def _checked_breaks(breaks, k):
     return out
 
 
+def _checked_ridges(ridges, m, d, k):
+    if ridges is None:
+        return None
+    if len(ridges) != m:
+        raise ParameterError(f"ridges must give {m} entries (one per force column), got "
+                             f"{len(ridges)}")  # fmt: skip
+    out = []
+    for j, ridge in enumerate(ridges):
+        if ridge is None:
+            out.append(None)
+            continue
+        ell, g, breaks = ridge
+        ell = np.asarray(ell, dtype=float).ravel()
+        if ell.shape != (d,) or np.any(ell[k:] != 0.0) or not np.any(ell[:k]):
+            raise ParameterError(
+                f"ridges[{j}]'s combination must have {d} entries, not all zero, zero beyond "
+                f"the {k} grid states, got {ridge[0]!r}"
+            )
+        out.append((ell, g, [float(x) for x in np.ravel(breaks)]))
+    return out
+
+
 def _standardized_breaks(breaks, mean, s, k):
     """The breaks in each grid coordinate, where the state is that coordinate's alone."""
     if breaks is None:
@@ -355,7 +384,8 @@ def _cholesky(cov):
 class _Solution:
     """The series solved about one reference N(m, S Sᵀ): c̃ (normalized: c̃_β = c_β √β!)."""
 
-    def __init__(self, tab, a, b, force, g, mean, s, check=False, lu=None, breaks=None):
+    def __init__(self, tab, a, b, force, g, mean, s, check=False, lu=None, breaks=None,
+                 ridges=None):  # fmt: skip
         self.tab, self.mean, self.s = tab, mean, s
         d, k = tab.d, tab.k
         self.rules = tab.state_rules(_standardized_breaks(breaks, mean, s, k))
@@ -366,7 +396,7 @@ class _Solution:
         self.f = _force(force, x, b.shape[1], s, k if check else None)
         s_inv = scipy.linalg.solve_triangular(s, np.eye(d), lower=True)
         gains = s_inv @ b
-        products = tab.grid_products(self.f, self.rules)
+        products = tab.grid_products(self.f, self.rules, _ridge_products(tab, ridges, mean, s))
         full = tab.matrix(s_inv @ a @ s, s_inv @ (a @ mean), s_inv @ g @ g.T @ s_inv.T, gains,
                           products)  # fmt: skip
         mat, rhs = full[:, 1:], -full[:, 0]
@@ -466,6 +496,32 @@ class _Solution:
             force_second_moment=(f * om[()][:, None]).T @ f, moment_scale=self.scale,
             _series=self,
         )  # fmt: skip
+
+
+def _line_moments(g, mu, sd, breaks, degree, nodes=161, width=10.0):
+    """E[ψ_n(v) g(μ + σ v)] for n = 0 … ``degree``, v standard normal: Gauss–Legendre panels
+    split at ``breaks`` (values of μ + σ v where g is not smooth)."""
+    rule = panel_rule(nodes, width, [(b - mu) / sd for b in breaks])
+    values = np.asarray(g(mu + sd * rule.axis), dtype=float)
+    return hermite_table(rule.axis, degree) @ (rule.weights * values)
+
+
+def _ridge_products(tab, ridges, mean, s):
+    """Per force column, the exact Hermite moments of a ridge column (None for the others)."""
+    if ridges is None:
+        return None
+    k, out = tab.k, []
+    for ridge in ridges:
+        if ridge is None:
+            out.append(None)
+            continue
+        ell, g, breaks = ridge
+        a = s[:k, :k].T @ ell[:k]
+        sd = float(np.linalg.norm(a))
+        # a ridge of degree k (2N − 1) in v: 300 nodes (≥ 16 a panel) integrate it exactly
+        line = _line_moments(g, float(ell @ mean), sd, breaks, k * (2 * tab.order - 1), 301, 12.0)
+        out.append(tab.ridge_moments(a / sd, line))
+    return out
 
 
 def _edge(shape):
