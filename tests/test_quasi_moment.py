@@ -239,10 +239,10 @@ def test_expect_linear_integrates_a_jump_exactly():
 
 
 def _stop_on_a_combination():
-    """The oscillator on a stop that engages at x + y / 2 = s, y an OU state that drives it:
+    """The oscillator on a stop that engages at x − y / 2 = s, y an OU state that drives it:
     the kink oblique to the grid of all three states."""
     a = np.array([[0.0, 1.0, 0.0], [-1.0, -C_STOP, 0.6], [0.0, 0.0, -1.5]])
-    ell = np.array([1.0, 0.0, 0.5])
+    ell = np.array([1.0, 0.0, -0.5])
 
     def force(x):
         return KB * np.maximum(x[:, :3] @ ell - STOP, 0.0)[:, None]
@@ -253,9 +253,9 @@ def _stop_on_a_combination():
 
 
 def test_a_ridge_force_is_integrated_exactly_along_its_combination():
-    """The stop's terms in the moment equations by Stein's identity along x + y / 2: the same
+    """The stop's terms in the moment equations by Stein's identity along x − y / 2: the same
     answer at 27 and 61 nodes to 1e-10, which the grid's rule (second order across the oblique
-    kink) approaches as its nodes grow: 3e-3 away at 27 nodes, 1e-6 at 61."""
+    kink) approaches as its nodes grow: 2e-4 away at 27 nodes, 6e-7 at 61."""
     system, ridge = _stop_on_a_combination()
     kw = dict(order=6, width=7.0, grid_states=3)
     exact = [quasi_moment_closure(*system, nodes=n, ridges=[ridge], **kw) for n in (27, 61)]
@@ -263,7 +263,7 @@ def test_a_ridge_force_is_integrated_exactly_along_its_combination():
     assert np.allclose(exact[0].covariance, exact[1].covariance, rtol=1e-10, atol=1e-14)
     grid = [quasi_moment_closure(*system, nodes=n, **kw) for n in (27, 61)]
     errors = [abs(r.mean[0] / exact[1].mean[0] - 1.0) for r in grid]
-    assert errors[0] > 1e-3 and errors[1] < 1e-5
+    assert errors[0] > 1e-4 and errors[1] < 1e-5
 
 
 def test_bad_breaks_and_combinations_are_named():

@@ -102,11 +102,11 @@ class QuasiMomentResult(MomentClosureResult):
             raise ParameterError("expect_grid: the function reads states beyond the grid states")
         return out
 
-    def expect_linear(self, combination, g, breaks=(), width=10.0, nodes=161):
+    def expect_linear(self, combination, g, breaks=()):
         """E[g(ℓ·x)] for a g of one linear combination ℓ·x of the grid states, exactly for the
         series: with ℓ·x = μ + σ v (v standard normal under the reference) and â the
-        combination's direction in the grid coordinates u, E_φ[ψ_b(u) g] = â^b / √b! ·
-        E[He_|b|(v) g(μ + σ v)] (Stein's identity), so only a 1D integral is needed, done on
+        combination's direction in the grid coordinates u, Stein's identity reduces the
+        Hermite moments of g to a 1D integral (:meth:`.SeriesTables.ridge_moments`), done on
         Gauss–Legendre panels split at ``breaks`` (values of ℓ·x where g has a kink or a jump).
 
         Parameters
@@ -133,23 +133,13 @@ class QuasiMomentResult(MomentClosureResult):
         if ell.shape != (tab.d,) or np.any(ell[k:] != 0.0):
             raise ParameterError(f"combination must have {tab.d} entries, zero beyond the "
                                  f"{k} grid states, got {combination!r}")  # fmt: skip
-        a = sol.s[:k, :k].T @ ell[:k]
-        sd = float(np.linalg.norm(a))
-        mu = float(ell @ sol.mean)
-        if sd == 0.0:
-            return float(np.asarray(g(np.array([mu])), dtype=float)[0])
-        moments = _line_moments(g, mu, sd, breaks, tab.order, nodes, width) * np.sqrt(
-            [math.factorial(n) for n in range(tab.order + 1)]
-        )  # E[He_n(v) g], n ≤ N
-        direction = a / sd
+        if not np.any(ell):
+            return float(np.asarray(g(np.zeros(1)), dtype=float)[0])
+        moments = _ridge_moments(tab, ell, g, breaks, sol.mean, sol.s)  # E[ψ_r(u) g]
         out = 0.0
         for be, j in tab.col.items():
-            if any(be[k:]):
-                continue  # a Hermite factor in the other states integrates to zero
-            b = be[:k]
-            coef = 1.0 if j == 0 else sol.c[j - 1]
-            out += coef * np.prod(direction**b) / math.sqrt(
-                math.prod(math.factorial(n) for n in b)) * moments[sum(b)]  # fmt: skip
+            if not any(be[k:]):  # a Hermite factor in the other states integrates to zero
+                out += (1.0 if j == 0 else sol.c[j - 1]) * moments[be[:k]]
         return float(out)
 
     @functools.cached_property
@@ -498,30 +488,24 @@ class _Solution:
         )  # fmt: skip
 
 
-def _line_moments(g, mu, sd, breaks, degree, nodes=161, width=10.0):
-    """E[ψ_n(v) g(μ + σ v)] for n = 0 … ``degree``, v standard normal: Gauss–Legendre panels
-    split at ``breaks`` (values of μ + σ v where g is not smooth)."""
-    rule = panel_rule(nodes, width, [(b - mu) / sd for b in breaks])
+def _ridge_moments(tab, ell, g, breaks, mean, s):
+    """E_φ[ψ_r(u) g(ℓ·x)] for every r < 2N per grid state, exactly: the 1D moments of g along
+    ℓ·x = μ + σ v on Gauss–Legendre panels split at ``breaks`` (301 nodes on ± 12 σ: at least
+    16 a panel, and the degree k (2N − 1) of the highest ψ in v), then Stein's identity."""
+    k = tab.k
+    a = s[:k, :k].T @ ell[:k]
+    sd, mu = float(np.linalg.norm(a)), float(ell @ mean)
+    rule = panel_rule(301, 12.0, [(b - mu) / sd for b in breaks])
     values = np.asarray(g(mu + sd * rule.axis), dtype=float)
-    return hermite_table(rule.axis, degree) @ (rule.weights * values)
+    line = hermite_table(rule.axis, k * (2 * tab.order - 1)) @ (rule.weights * values)
+    return tab.ridge_moments(a / sd, line)
 
 
 def _ridge_products(tab, ridges, mean, s):
     """Per force column, the exact Hermite moments of a ridge column (None for the others)."""
     if ridges is None:
         return None
-    k, out = tab.k, []
-    for ridge in ridges:
-        if ridge is None:
-            out.append(None)
-            continue
-        ell, g, breaks = ridge
-        a = s[:k, :k].T @ ell[:k]
-        sd = float(np.linalg.norm(a))
-        # a ridge of degree k (2N − 1) in v: 300 nodes (≥ 16 a panel) integrate it exactly
-        line = _line_moments(g, float(ell @ mean), sd, breaks, k * (2 * tab.order - 1), 301, 12.0)
-        out.append(tab.ridge_moments(a / sd, line))
-    return out
+    return [None if r is None else _ridge_moments(tab, *r, mean, s) for r in ridges]
 
 
 def _edge(shape):
