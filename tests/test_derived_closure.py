@@ -408,6 +408,16 @@ def test_a_series_far_from_a_density_is_refused_with_why(where, match):
     assert "far from a density" in str(got.value) and "closure='gaussian'" in str(got.value)
 
 
+def test_a_variance_that_is_not_positive_is_refused():
+    """A truncated series' variance can come out ≤ 0 (its E[F²] below E[F]²); the RMS of it
+    would be a math domain error. It is a ConvergenceError that names the response."""
+    res = derived_closure(st.HydropneumaticSuspension.paper(), st.ISO8608Road("C")).moments
+    qc._check_positive(res, body_acceleration=1.0, relative_dynamic_load=2.0)
+    with pytest.raises(st.ConvergenceError, match=r"relative_dynamic_load variance is -0\.5, "
+                                                  r"not positive.*far from a density"):  # fmt: skip
+        qc._check_positive(res, body_acceleration=1.0, relative_dynamic_load=-0.5)
+
+
 def test_a_negative_equivalent_tire_stiffness_is_refused(monkeypatch):
     s = dataclasses.replace(st.HydropneumaticSuspension.paper(), tire_contact="unilateral")
     road = st.ISO8608Road("D", speed=30.0)
