@@ -417,10 +417,11 @@ def breaks():
     print()
     print(
         "With three grid states the tire's clip is a kink (and the time off the road a "
-        "jump) along zt, which is oblique to the grid's coordinates; the time off the road "
-        "and the transmitted load are therefore integrated along zt alone, in closed form "
-        "(`QuasiMomentResult.expect_linear`). The time off the road by the grid's rule and "
-        "by the closed form:\n"
+        "jump) along zt, which is oblique to the grid's coordinates; the clip's terms in the "
+        "moment equations, the time off the road and the transmitted load are therefore "
+        "integrated along zt alone, by Stein's identity (`ridges` of quasi_moment_closure, "
+        "`QuasiMomentResult.expect_linear`). The time off the road of the same solution, as "
+        "the grid's rule integrates its indicator and in closed form:\n"
     )
     print("| design | Monte Carlo | grid 41 | grid 55 | closed form 41 | closed form 55 |")
     print("|---|---|---|---|---|---|")
