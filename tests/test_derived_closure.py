@@ -89,7 +89,7 @@ def test_the_tire_deflection_to_degree_four_solves_where_degree_two_has_no_solut
         quasi_moment_closure(a, b, force, g, order=8, nodes=41, width=7.0, grid_states=2,
                              reference=(res.moments.mean, res.moments.covariance),
                              hermite_degree=2, identities=qc._exact_identities,
-                             tol=1e-5)  # fmt: skip
+                             tol=1e-5, max_iter=100)  # fmt: skip
 
 
 def test_the_series_has_the_quasi_moments_theory_md_counts():
@@ -406,6 +406,31 @@ def test_a_series_far_from_a_density_is_refused_with_why(where, match):
     with pytest.raises(st.ConvergenceError, match=match) as got:
         st.linearize(s, road, closure="non-gaussian")
     assert "far from a density" in str(got.value) and "closure='gaussian'" in str(got.value)
+
+
+def test_a_reference_that_overshoots_is_settled_by_shorter_moves(monkeypatch):
+    """A heavy truck on class C at 26 m/s with bump stops at 1.5 σz and 1179 N of friction
+    (drawn like the test grid by a robustness sweep): the full reference moves alternate and
+    do not shrink (0.11 standard deviations after 100), so the closure had no answer. Halved
+    moves where they stop contracting reach the fixed point, whose moment equations hold; the
+    answer carries the stops' and the friction's warnings."""
+    import suspension_tf.linearization.quasi_moment as qm
+
+    s = st.HydropneumaticSuspension(
+        sprung_mass=5272.562842, unsprung_mass=870.55641, tire_stiffness=765146.243066,
+        piston_area=0.008364, gas_volume=0.00276, hydraulic_damping=66197.840431,
+        friction_force=1179.117238, bump_stop_compression=0.019675321,
+        bump_stop_extension=0.019675321, bump_stop_stiffness=2193782.998,
+        tire_contact="unilateral",
+    )  # fmt: skip
+    road = st.ISO8608Road("C", speed=25.796389)
+    res = derived_closure(s, road)
+    assert res.moments.moment_residual < 1e-8 * res.moments.moment_scale
+    codes = {w.code for w in st.linearize(s, road, closure="non-gaussian").warnings}
+    assert {"bump-stop-contact", "derived-friction-stick"} <= codes
+    monkeypatch.setattr(qm, "CONTRACTION", np.inf)  # always the full move
+    with pytest.raises(st.ConvergenceError, match="did not settle in 100 moves"):
+        derived_closure(s, road)
 
 
 def test_a_variance_that_is_not_positive_is_refused():

@@ -217,7 +217,9 @@ def derived_closure(suspension, road, *, method: str = "quasi-moment", order: in
         Half-width of the grid in standard deviations of the Gaussian closure.
     tol, max_iter : float, int, optional
         The series: the tolerance on the reference's move (relative, default 1e-5) and the
-        moves allowed (30). Maximum entropy: Newton's tolerance on the moment residual (1e-10)
+        moves allowed (100: shortened moves where the full ones do not contract, as
+        :data:`~suspension_tf.linearization.quasi_moment.MIN_STEP` says, can need that many).
+        Maximum entropy: Newton's tolerance on the moment residual (1e-10)
         and its iterations (60).
     family : {"auto", "full", "hermite-2"}, optional
         Maximum entropy only: the exponent's monomials (``"auto"``: full, then hermite-2).
@@ -281,7 +283,7 @@ def _derived_closure(s, road, method, order, nodes, hermite_nodes, width, tol, m
                   lead_degree=lead if k == 2 else None, breaks=_breaks(s.strut, k),
                   ridges=_ridges(s, system[0].shape[0]) if unilateral and k == 3 else None,
                   tol=1e-5 if tol is None else tol,
-                  max_iter=30 if max_iter is None else max_iter)  # fmt: skip
+                  max_iter=100 if max_iter is None else max_iter)  # fmt: skip
         try:
             res, lower = _quasi_moment(system, reference, order, kw)
         except ConvergenceError as err:

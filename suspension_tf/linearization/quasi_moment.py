@@ -52,6 +52,15 @@ from .moment_closure import MAX_POINTS, MomentClosureResult, _lyapunov_reference
 
 __all__ = ["QuasiMomentResult", "quasi_moment_closure", "quasi_moment_exponents"]
 
+CONTRACTION = 0.9
+"""A reference move longer than this share of the last one is taken as not contracting: the
+next moves are shortened (halved, down to :data:`MIN_STEP` of the full move). A fixed point of
+the full map is one of every shortened one, so only the path to it changes; where the full map
+overshoots (its moves alternate and do not shrink) the shortened map contracts."""
+
+MIN_STEP = 0.125
+"""The shortest reference move, as a share of the full one."""
+
 EXPECT_NODES = 5
 """Gauss–Hermite nodes per non-grid state in :meth:`QuasiMomentResult.expect` (exact for the
 series, of degree ≤ 2 there, times a function of degree ≤ 7 in those states)."""
@@ -209,7 +218,8 @@ def quasi_moment_closure(
         The fixed point's tolerance: the largest move of the reference's mean, in its own
         standard deviations, and of its standard deviations, relative.
     max_iter : int, optional
-        Reference moves allowed.
+        Reference moves allowed (a move that does not contract halves the next ones, down to
+        :data:`MIN_STEP` of the full move).
     identities : callable, optional
         ``(mean, covariance) -> (mean, covariance)`` applied to each new reference: moments
         that hold exactly in every stationary state (such as E[ż] = 0 for a position z), made
@@ -263,6 +273,7 @@ def quasi_moment_closure(
     mean, cov = _lyapunov_reference(a, g) if reference is None else reference
     mean, cov = np.array(mean, dtype=float), np.array(cov, dtype=float)
     lu = None  # the last factorization: the next reference's matrix is close to it
+    step, last = 1.0, np.inf
     for it in range(1, max_iter + 1):
         if identities is not None:
             mean, cov = identities(mean, cov)
@@ -276,7 +287,10 @@ def quasi_moment_closure(
                    np.max(np.abs(new_sd / sd - 1.0)))  # fmt: skip
         if move < tol:
             return sol.result(it)
-        mean, cov = new_mean, new_cov
+        if move > CONTRACTION * last:  # not contracting: a shorter step to the same fixed point
+            step = max(0.5 * step, MIN_STEP)
+        last = move
+        mean, cov = mean + step * (new_mean - mean), cov + step * (new_cov - cov)
     raise ConvergenceError(
         f"the quasi-moment closure's reference did not settle in {max_iter} moves (last move "
         f"{move:.1e} standard deviations, tolerance {tol:g})"
