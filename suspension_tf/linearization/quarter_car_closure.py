@@ -331,8 +331,8 @@ def _series_order(res):
 def _default_nodes(method, k):
     """Nodes per grid state: 41; 27 with three grid states. For the series the grid's rule is
     then split at the strut's kinks and the tire's clip integrated along zt (``breaks``,
-    ``ridges``), and its outputs at 27, 41 and 55 nodes agree to a few parts in 1e4 on the
-    lift-off designs (docs/derived-closure.md, section `quadrature`); on the uniform rule 27
+    ``ridges``), and its outputs at 27, 41 and 55 nodes agree to the printed 0.01 % on the
+    paper's truck on class E (docs/derived-closure.md, section `quadrature`); on the uniform rule 27
     had no solution on the paper's truck on class E at 20 m/s. Maximum entropy's
     Gauss–Hermite nodes multiply the grid."""
     return 27 if k == 3 else 41
