@@ -566,6 +566,59 @@ def orders():
     mixture_diagnostic(s, road, x)
 
 
+def _order_row(s, road, mc, order):
+    """(worst |RMS error|, mean error, meets the bar, largest order change, |mean change| over
+    the deflection's RMS) of ``derived_closure`` at ``order``; None where it raises."""
+    res, _ = _timed(lambda: derived_closure(s, road, order=order))
+    if isinstance(res, Exception):
+        return None
+    worst = max(abs(res.rms[n] / mc["rms"][n] - 1.0) for n in RMS)
+    mean = res.mean_deflection / mc["mean_deflection"] - 1.0
+    se = (res.mean_deflection - mc["mean_deflection"]) / mc["mean_deflection_stderr"]
+    meets = worst < 0.02 and (abs(mean) < 0.05 or abs(se) < 3.0)
+    mean_change = abs(res.mean_change) / res.rms["suspension_deflection"]
+    return worst, mean, meets, max(res.largest_order_change, mean_change)
+
+
+def order_ten():
+    """Orders 8 and 10 side by side on the development sets (not the test grid), and the
+    rule that takes order 10 where it solves and moved less from its order below than 8 did."""
+    print("## Order 10 beside order 8 (the development sets)\n")
+    print("`derived_closure(..., order=10)` (continued from orders 4, 6 and 8) against the "
+          "default order 8, on every development design; the test grid is left out, as it is "
+          "from every choice. 'Settling rule': order 10 where it solves and its largest change "
+          "from its order below (any RMS value, or the mean over the deflection's RMS) is "
+          "smaller than order 8's; order 8 otherwise. Medians over the designs that both "
+          "orders solve.\n")  # fmt: skip
+    print("| set | designs | solved: 8 / 10 | meet the bar: 8 / 10 / settling rule | "
+          "median worst RMS %: 8 / 10 | median abs mean %: 8 / 10 |")  # fmt: skip
+    print("|---" * 6 + "|")
+    sets = (("development grid", development), ("paper's truck", paper_truck),
+            ("real struts", real_struts), ("lift-off grid", liftoff_grid))  # fmt: skip
+    summary, medians = {}, {}
+    for name, designs in sets:
+        rows = [(_order_row(s, road, mc, 8), _order_row(s, road, mc, 10))
+                for _, s, road, mc in designs()]  # fmt: skip
+        both = [(a, b) for a, b in rows if a and b]
+        rule = [b if (a and b and b[3] < a[3]) else a for a, b in rows]
+        count = [sum(1 for r in col if r) for col in zip(*rows)]
+        meet = [sum(1 for r in col if r and r[2]) for col in (*zip(*rows), rule)]
+        med = [100 * np.median([r[i][k] if k == 0 else abs(r[i][k]) for r in both])
+               for k in (0, 1) for i in (0, 1)]  # fmt: skip
+        summary[name], medians[name] = meet, med
+        print(f"| {name} | {len(rows)} | {count[0]} / {count[1]} | {meet[0]} / {meet[1]} / "
+              f"{meet[2]} | {med[0]:.2f} / {med[1]:.2f} | {med[2]:.2f} / {med[3]:.2f} |")  # fmt: skip
+    gains = [n for n, (m8, _, mrule) in summary.items() if mrule > m8]
+    closer = [n for n, (r8, r10, a8, a10) in medians.items() if r10 < r8]
+    mean_worse = [n for n, (r8, r10, a8, a10) in medians.items() if a10 > a8]
+    print(f"\nOrder 10's median worst RMS error is smaller on {len(closer)} of the {len(sets)} "
+          f"sets; its median mean error is larger on {len(mean_worse)} "
+          f"({', '.join(mean_worse) or 'none'}). The settling rule meets the bar on more "
+          f"designs than order 8 on {len(gains)} set(s) ({', '.join(gains) or 'none'}). Solved "
+          "here counts what `derived_closure` returns; the tables above count what "
+          "`linearize(..., closure=\"non-gaussian\")` accepts.\n")  # fmt: skip
+
+
 def terminal_velocity(s, z2):
     """The extension velocity v < 0 (m/s) at which the strut's force vanishes at each
     deflection z2 (m): where its gas spring is balanced by the orifice (and friction), the
@@ -810,7 +863,7 @@ HEADERS = {
 
 
 SECTIONS = ("development", "paper", "struts", "liftoff", "test", "quadrature", "breaks",
-            "degree", "unsolved", "orders", "flights")  # fmt: skip
+            "degree", "unsolved", "orders", "order10", "flights")  # fmt: skip
 
 
 def main(sections):
@@ -855,6 +908,8 @@ def main(sections):
             quadrature()
         elif name == "orders":
             orders()
+        elif name == "order10":
+            order_ten()
         elif name == "breaks":
             breaks()
         elif name == "degree":
