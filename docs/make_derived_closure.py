@@ -704,6 +704,63 @@ def flights():
           "amplified by it.\n")  # fmt: skip
 
 
+def orifice():
+    """The lift-off development designs whose worst miss is the deflection's RMS while the
+    wheel is on the road 98 % of the time: the same design with the bilateral tire, by a
+    Monte Carlo of its own for either tire (ORIFICE_RUNS × ORIFICE_DURATION s, seed 2)."""
+    from suspension_tf.simulation import time_history
+
+    print("## The deflection's misses near the road: the tire is not the cause\n")
+    chosen = []
+    for label, s, road, mc in liftoff_grid():
+        res, _ = _timed(lambda s=s, road=road: derived_closure(s, road))
+        if isinstance(res, Exception) or mc["lift_off_fraction"] >= ORIFICE_LIFT:
+            continue
+        errs = {n: abs(res.rms[n] / mc["rms"][n] - 1.0) for n in RMS}
+        if max(errs.values()) > 0.02 and max(errs, key=errs.get) == "suspension_deflection":
+            chosen.append((label, s, road, mc))
+    print(f"The lift-off development designs off the road less than {100 * ORIFICE_LIFT:g} % of "
+          "the time whose closure misses the bar by the deflection's RMS, each with its own "
+          "unilateral tire and with the paper's bilateral one, against a Monte Carlo of that "
+          f"tire ({ORIFICE_RUNS} runs × {ORIFICE_DURATION:g} s, seed {ORIFICE_SEED}, the stored "
+          "time step; ± the standard error over the runs). Errors in %.\n")  # fmt: skip
+    print("| design | tire | MC z2 RMS, mm | MC ż2 kurtosis | closure: z2 | ż2 | mean | "
+          "order change | Gaussian linearization: z2 |")  # fmt: skip
+    print("|---" * 9 + "|")
+    pairs = []
+    for label, s0, road, mc in chosen:
+        row = {}
+        for contact in ("unilateral", "bilateral"):
+            s = dataclasses.replace(s0, tire_contact=contact)
+            runs = [time_history(s, road, duration=ORIFICE_DURATION, dt=mc["dt"], run=r,
+                                 seed=ORIFICE_SEED) for r in range(ORIFICE_RUNS)]  # fmt: skip
+            z = np.concatenate([h.suspension_deflection for h in runs])
+            v = np.concatenate([h.suspension_velocity for h in runs])
+            se = np.std([h.suspension_deflection.std() for h in runs]) / math.sqrt(len(runs))
+            kurt = np.mean(((v - v.mean()) / v.std()) ** 4)
+            res = derived_closure(s, road)
+            gauss = st.linearize(s, road).rms["suspension_deflection"]
+            row[contact] = res.rms["suspension_deflection"] / z.std() - 1.0
+            row.setdefault("kurtosis", []).append(kurt)
+            row.setdefault("gauss", []).append(100 * (gauss / z.std() - 1.0))
+            print(f"| {label} | {contact} | {1e3 * z.std():.2f} ± {1e3 * se:.2f} | {kurt:.2f} | "
+                  f"{_pct(row[contact])} | {_pct(res.rms['suspension_velocity'] / v.std() - 1)} "
+                  f"| {_pct(res.mean_deflection / z.mean() - 1)} | "
+                  f"{100 * res.largest_order_change:.2f} | {_pct(gauss / z.std() - 1)} |")  # fmt: skip
+        pairs.append(row)
+    moved = [100 * (r["bilateral"] - r["unilateral"]) for r in pairs]
+    kurts = [k for r in pairs for k in r["kurtosis"]]
+    gausses = [g for r in pairs for g in r["gauss"]]
+    print(f"\nWith the bilateral tire the deflection's error moves by {min(moved):+.2f} to "
+          f"{max(moved):+.2f} points on these {len(pairs)} designs: the tire's lift-off is not "
+          "what the series misses there. The velocity's density is flat (kurtosis "
+          f"{min(kurts):.2f}–{max(kurts):.2f} in Monte Carlo, a Gaussian's 3), the paper's "
+          f"Gaussian linearization misses the deflection by {min(gausses):.0f} to "
+          f"{max(gausses):.0f} %, and the series "
+          "has not settled in its order (the order change beside it; `derived-order-change` "
+          "warns): a strongly nonlinear strut, not the tire.\n")  # fmt: skip
+
+
 def _flight_row(label, s, road, mc):
     """One design's row of :func:`flights` (printed), and its numbers for the summary."""
     from suspension_tf.simulation import time_history
@@ -813,6 +870,10 @@ def _em(x, k, rng, iterations=200):
 
 
 ORDERS_DESIGN = 5
+ORIFICE_LIFT = 0.02
+ORIFICE_RUNS = 4
+ORIFICE_DURATION = 100.0
+ORIFICE_SEED = 2
 FLIGHT_BAND = 0.1
 ORDERS_SEED = 0
 
@@ -863,7 +924,7 @@ HEADERS = {
 
 
 SECTIONS = ("development", "paper", "struts", "liftoff", "test", "quadrature", "breaks",
-            "degree", "unsolved", "orders", "order10", "flights")  # fmt: skip
+            "degree", "unsolved", "orders", "order10", "flights", "orifice")  # fmt: skip
 
 
 def main(sections):
@@ -918,6 +979,8 @@ def main(sections):
             unsolved()
         elif name == "flights":
             flights()
+        elif name == "orifice":
+            orifice()
         else:
             title, designs = tables[name]
             table(title, [measure(*d) for d in designs()])
