@@ -23,6 +23,7 @@ import suspension_tf.linearization.quarter_car_closure as qc
 from suspension_tf.linearization.quarter_car_closure import derived_closure
 from suspension_tf.linearization.quasi_moment import quasi_moment_closure
 from suspension_tf.road import synthetic_profile
+from suspension_tf.simulation import simulate
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 GRID = json.loads((ROOT / "docs" / "validation_grid.json").read_text(encoding="utf-8"))
@@ -331,6 +332,36 @@ def test_no_solution_says_why_and_what_to_do_instead(monkeypatch):
                      closure="non-gaussian")  # fmt: skip
     assert "off the road" not in str(got.value)
     assert "closure='gaussian' gives the Gaussian linearization" in str(got.value)
+
+
+def test_an_exhausted_gas_volume_is_named_as_the_references_failure():
+    """A light truck with a 0.27 L gas volume on class D at 21 m/s (a design drawn like the
+    test grid's): the Gaussian linearization with the full gas law puts its 20-node rule
+    beyond V0/A = 79 mm, so the derived closure, which starts from it, cannot run; the error
+    says it is the reference's failure and that the Monte Carlo may still run, which here it
+    does (the nonlinear gas force keeps z2 inside). The Gaussian's own error is unchanged."""
+    s = st.HydropneumaticSuspension(sprung_mass=1257.0, unsprung_mass=118.0,
+                                    tire_stiffness=5.24e5, piston_area=3.42e-3,
+                                    gas_volume=2.7e-4, hydraulic_damping=5.26e4,
+                                    friction_force=127.0, tire_contact="unilateral")  # fmt: skip
+    road = st.ISO8608Road("D", speed=21.0)
+    prefix = r"^non-gaussian closure: its reference, the Gaussian linearization with the full gas"
+    for call in (lambda: st.linearize(s, road, closure="non-gaussian"),
+                 lambda: derived_closure(s, road)):  # fmt: skip
+        with pytest.raises(st.GasVolumeExhaustedError, match=prefix) as got:
+            call()
+        assert str(got.value).endswith("Monte Carlo (simulate) may still run: its gas force "
+                                       "keeps z2 below V0/A")  # fmt: skip
+    fields = ("sprung_mass", "unsprung_mass", "tire_stiffness", "piston_area", "gas_volume",
+              "hydraulic_damping", "friction_force")  # fmt: skip
+    batch = st.linearize_batch({**{k: getattr(s, k) for k in fields}, "road_class": "D",
+                                "speed": 21.0}, closure="non-gaussian",
+                               tire_contact="unilateral")  # fmt: skip
+    assert batch["error"][0].startswith("GasVolumeExhaustedError: non-gaussian closure: its ")
+    with pytest.raises(st.GasVolumeExhaustedError, match=r"^the gas volume V0 = 0\.00027 m"):
+        st.linearize(s, road, spring="gaussian")
+    mc = simulate(s, road, duration=10.0, runs=2, seed=1)
+    assert mc.rms["suspension_deflection"] < 0.2 * s.gas_limit_deflection
 
 
 def test_non_gaussian_warns_where_the_wheel_is_off_the_road_often():

@@ -13,7 +13,12 @@ import math
 
 import numpy as np
 
-from ..errors import ConvergenceError, ParameterError, UnstableSystemError
+from ..errors import (
+    ConvergenceError,
+    GasVolumeExhaustedError,
+    ParameterError,
+    UnstableSystemError,
+)
 from ..linear.damped_tire import damped_tire_variances
 from ..linear.metrics import RMS_NAMES, lift_off_probability, response_rms, stroke_metrics
 from ..linear.quadrature import tabulated_rms
@@ -291,6 +296,20 @@ def _check_closure_strut(flat, table, closure="fitted"):
         )
 
 
+def _name_the_reference(sol):
+    """Say that a failure of the Gaussian step is the derived closure's reference's: the
+    closure starts from that solution and cannot run without it. An exhausted gas volume is
+    then the Gaussian's quadrature reaching V0/A, not the nonlinear model's: its gas force
+    keeps z2 inside, and its Monte Carlo may still run."""
+    for i, err in enumerate(sol.error):
+        if err is None:
+            continue
+        note = ("; the nonlinear model's Monte Carlo (simulate) may still run: its gas force "
+                "keeps z2 below V0/A" if err is GasVolumeExhaustedError else "")  # fmt: skip
+        sol.message[i] = ("non-gaussian closure: its reference, the Gaussian linearization "
+                          f"with the full gas law, failed: {sol.message[i]}{note}")  # fmt: skip
+
+
 def _evaluate(flat, classes, spring, model, convention, cutoff, tol, max_iter, nodes, history,
               closure="gaussian", table=None, spectrum=None):  # fmt: skip
     intensity, a = road_arrays(flat, model, convention, cutoff)
@@ -304,6 +323,8 @@ def _evaluate(flat, classes, spring, model, convention, cutoff, tol, max_iter, n
                 flat[name] = np.where(undamped, 1.0, flat[name])
     problem = build_problem(flat, intensity, a, spring, nodes, table=table, spectrum=spectrum)
     sol = solve(problem, tol=tol, max_iter=max_iter, history=history)
+    if closure == "non-gaussian":
+        _name_the_reference(sol)
     shape = outside = None
     if is_fitted(closure):
         sol, shape, outside = _closure_solve(flat, problem, sol, tol, max_iter, history)

@@ -617,8 +617,8 @@ def _reference(s, road, a, b, g):
     (gas law), k z2 + λ ż2 about its mean deflection, as a linear car's Lyapunov solution."""
     cols, sol, error = evaluate(design_columns(s, road), None, "gaussian", road.model,
                                 road.convention, road.cutoff, 1e-10, 50, 20,
-                                table=s.damper_table)  # fmt: skip
-    if error[0] is not None:  # what linearize(s, road, spring="gaussian") raises
+                                closure="non-gaussian", table=s.damper_table)  # fmt: skip
+    if error[0] is not None:  # what linearize(s, road, closure="non-gaussian") raises
         if sol.error[0] is not None:
             sol.raise_for(0)
         raise error[0](cols["error"][0].split(": ", 1)[1])
