@@ -102,6 +102,39 @@ def test_grid():
     return _drawn_grid("test_grid.json")
 
 
+REPLICATES = ("test_grid_7001.json", "test_grid_7002.json")
+"""The test grid's draw from two other seeds (``docs/make_test_grid.py --seed``)."""
+
+
+def replicates():
+    """The test grid's draw repeated from other seeds: designs first drawn after the closure
+    was last changed, and, like the test grid, never used to choose anything. Their spread
+    against the test grid's counts is what a new draw of designs can be expected to give."""
+    print("## Replicate test grids (the same draw, other seeds)\n")
+    print("`docs/make_test_grid.py --seed N` draws and simulates designs exactly as the test "
+          "grid was (seed 2026), from another seed; these were drawn after the closure's last "
+          "change and are only measured. Each table is read like the test grid's.\n")  # fmt: skip
+    counts = []
+    for name in REPLICATES:
+        data = _load(name)
+        rows = [measure(*d) for d in _drawn_grid(name)]
+        table(f"Replicate, seed {data['seed']} (docs/{name})", rows)
+        counts.append((data["seed"], rows))
+    print("### The test grid and its replicates side by side\n")
+    print("| grid | designs | solved | meet the bar | on the road ≥ 99 %: meet / designs | "
+          "off the road > 1 %: solved / meet / designs |")  # fmt: skip
+    print("|---|---|---|---|---|---|")
+    for seed, rows in [(2026, [measure(*d) for d in test_grid()]), *counts]:
+        off = [r for r in rows if r["lift_mc"] > 0.01]
+        on = [r for r in rows if r["lift_mc"] <= 0.01]
+        print(f"| seed {seed} | {len(rows)} | {sum('error' not in r for r in rows)} | "
+              f"{sum(r.get('meets', False) for r in rows)} | "
+              f"{sum(r.get('meets', False) for r in on)} / {len(on)} | "
+              f"{sum('error' not in r for r in off)} / {sum(r.get('meets', False) for r in off)}"
+              f" / {len(off)} |")  # fmt: skip
+    print()
+
+
 def _timed(fn):
     t0 = time.perf_counter()
     try:
@@ -924,7 +957,8 @@ HEADERS = {
 
 
 SECTIONS = ("development", "paper", "struts", "liftoff", "test", "quadrature", "breaks",
-            "degree", "unsolved", "orders", "order10", "flights", "orifice")  # fmt: skip
+            "degree", "unsolved", "orders", "order10", "flights", "orifice",
+            "replicates")  # fmt: skip
 
 
 def main(sections):
@@ -981,6 +1015,8 @@ def main(sections):
             flights()
         elif name == "orifice":
             orifice()
+        elif name == "replicates":
+            replicates()
         else:
             title, designs = tables[name]
             table(title, [measure(*d) for d in designs()])

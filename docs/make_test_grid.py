@@ -1,6 +1,8 @@
 """Build docs/test_grid.json: a test grid drawn once, never used to choose anything.
 
 Run:  python docs/make_test_grid.py        (a few minutes on two cores)
+      python docs/make_test_grid.py --seed 7001 --out docs/test_grid_7001.json
+                                         (a replicate: the same draw from another seed)
 
 The validation grid of docs/validation_grid.json was also the development set on which the
 fitted closure's structure was chosen. This grid is drawn once from a fixed seed, far wider
@@ -16,6 +18,7 @@ after a 5 s transient, seeds fixed. docs/make_validation.py compares each closur
 
 from __future__ import annotations
 
+import argparse
 import json
 import math
 import pathlib
@@ -93,17 +96,17 @@ def record(d, s, road, seed, runs, duration, transient):
             "lift_off_fraction": mc.events["lift_off_fraction"]}  # fmt: skip
 
 
-def main():
+def main(seed=SEED, path=OUT):
     warnings.simplefilter("ignore", st.SuspensionTFWarning)
-    rng = np.random.default_rng(SEED)
+    rng = np.random.default_rng(seed)
     out = {"made_by": "python docs/make_test_grid.py", "suspension_tf": st.__version__,
            "python": platform.python_version(), "runs": RUNS, "duration": DURATION,
-           "transient": TRANSIENT, "seed": SEED, "designs": []}  # fmt: skip
+           "transient": TRANSIENT, "seed": seed, "designs": []}  # fmt: skip
     while len(out["designs"]) < COUNT:
         d = draw(rng)
         i = len(out["designs"])
         try:
-            rec = record(d, suspension_of(d), road_of(d), SEED + i, RUNS, DURATION, TRANSIENT)
+            rec = record(d, suspension_of(d), road_of(d), seed + i, RUNS, DURATION, TRANSIENT)
         except (st.LinearizationError, SimulationError, st.ParameterError) as exc:
             out.setdefault("refused", []).append({**d, "why": f"{type(exc).__name__}: {exc}"})
             continue
@@ -122,8 +125,14 @@ def main():
         checks.append({"design": out["designs"].index(d) + 1,
                        "relative_difference": chk.relative_difference})  # fmt: skip
     out["dt_checks"] = checks
-    OUT.write_text(json.dumps(out, indent=1, default=float) + "\n", encoding="utf-8")
+    if seed != SEED:
+        out["made_by"] = f"python docs/make_test_grid.py --seed {seed} --out {path}"
+    pathlib.Path(path).write_text(json.dumps(out, indent=1, default=float) + "\n", encoding="utf-8")
 
 
 if __name__ == "__main__":
-    main()
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--seed", type=int, default=SEED, help=f"the draw's seed (default {SEED})")
+    parser.add_argument("--out", default=str(OUT), help="the JSON file written")
+    args = parser.parse_args()
+    main(args.seed, args.out)
