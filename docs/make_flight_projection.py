@@ -1,0 +1,336 @@
+"""Regenerate docs/flight-projection.md: the series with its flight part put on the free-fall ridge.
+
+Run by hand (about ten minutes on two cores):
+    python docs/make_flight_projection.py > docs/flight-projection.md
+
+An experiment, not part of the package. In flight the tire carries nothing and the strut's
+velocity relaxes, in the orifice's time constant (about 2 ms), to the terminal velocity v*(z2)
+at which the strut's whole force vanishes: both masses then fall freely (docs/derived-closure.md,
+section `flights`). The quasi-moment series smears that ridge. The trial density here is the
+series p_s with its flight part moved onto the ridge,
+
+    p = p_s 1_C + P(p_s 1_F),   P: every flight point's ż2 replaced by v*(z2),
+
+so that E_p[g] = E_s[g] + E_s[1_F (g(x̂) − g(x))], x̂ = x with ż2 = v*(z2). That is linear in
+the series' coefficients, so the moment equations stay one linear solve about each reference,
+with the flight terms added to the series' own matrix; the reference then moves to the
+projected density's mean and covariance, to a fixed point. Nothing is fitted and there is no
+parameter beyond the series'. It is the limit of a strut that relaxes at once (time constant
+→ 0); the series alone is the other limit, a ridge it cannot hold.
+
+The flight terms are integrated on nodes of the flight half-space zt < −W/kt in the grid's
+coordinates rotated so that the first lies along zt (Gauss–Legendre in it up to the lift-off
+level, Gauss–Hermite across it and in the body's and road's states): on the series' own grid
+the oblique half-space's incomplete Hermite moments vary faster than its 27 nodes resolve
+(the flight mass came out 0.23 there against the exact 0.0964 on lift-off design 5; on these
+nodes 0.0963659, as the exact integral along zt).
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+import sys
+import time
+import warnings
+
+import numpy as np
+import scipy.linalg
+
+import suspension_tf as st
+import suspension_tf.linearization.quasi_moment as qm
+from suspension_tf.linearization import quarter_car_closure as qcc
+from suspension_tf.linearization.hermite_tables import hermite_table, tables
+
+sys.path.insert(0, str(__import__("pathlib").Path(__file__).resolve().parent))
+from make_derived_closure import RMS, SHORT, liftoff_grid, terminal_velocity
+
+ORDER, NODES, WIDTH = 8, 27, 7.0  # the series of derived_closure with three grid states
+ALONG, ACROSS, OTHER = 16, 24, 3  # flight nodes: along zt, across it, per other state
+
+
+class Projected:
+    """The series of ``derived_closure`` (three grid states) with its flight part projected."""
+
+    def __init__(self, s, road):
+        self.s = s
+        self.a, self.b, self.force, self.g = qcc._system(s, road, True)
+        self.breaks = qm._checked_breaks(qcc._breaks(s.strut, 3), 3)
+        self.ridges = qm._checked_ridges(qcc._ridges(s, 5), 2, 5, 3)
+        self.tab = tables(5, 3, ORDER, 2, NODES, WIDTH, None)
+        self.level = -(s.unsprung_mass + s.sprung_mass) * s.gravity / s.tire_stiffness
+        self.cols = sorted(self.tab.col, key=self.tab.col.get)
+
+    def solve(self, mean, cov):
+        """The projected series about one reference: its solution (a quasi_moment _Solution)."""
+        mean, cov = qcc._exact_identities(np.asarray(mean, float), np.asarray(cov, float))
+        tab, a, b, g = self.tab, self.a, self.b, self.g
+        s_ = qm._cholesky(cov)
+        sol = qm._Solution.__new__(qm._Solution)
+        sol.tab, sol.mean, sol.s = tab, mean, s_
+        sol.rules = tab.state_rules(qm._standardized_breaks(self.breaks, mean, s_, 3))
+        axes = [t for t, _, _ in sol.rules]
+        sol.u = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, 3)
+        sol.f = qm._force(self.force, mean + sol.u @ s_[:, :3].T, 2, s_, None)
+        s_inv = scipy.linalg.solve_triangular(s_, np.eye(5), lower=True)
+        products = tab.grid_products(sol.f, sol.rules,
+                                     qm._ridge_products(tab, self.ridges, mean, s_))  # fmt: skip
+        full = tab.matrix(s_inv @ a @ s_, s_inv @ (a @ mean), s_inv @ g @ g.T @ s_inv.T,
+                          s_inv @ b, products)  # fmt: skip
+        self.s_, self.s_inv, self.mean = s_, s_inv, mean
+        self._flight_nodes()
+        full = full + self._correction()
+        mat, rhs = full[:, 1:], -full[:, 0]
+        c = np.linalg.solve(mat, rhs)
+        sol.c, sol.residual, sol.scale, sol.lu = c, float(np.max(np.abs(mat @ c - rhs))), 1.0, None
+        return sol
+
+    def _flight_nodes(self):
+        s_, mean = self.s_, self.mean
+        ah = s_[2, :3] / np.linalg.norm(s_[2, :3])  # zt's direction in the grid coordinates
+        q, _ = np.linalg.qr(np.column_stack([ah, np.eye(3)[:, :2]]))
+        q[:, 0] *= np.sign(q[:, 0] @ ah)
+        top = min((self.level - mean[2]) / np.linalg.norm(s_[2, :3]), WIDTH + 1.0)
+        gl, glw = np.polynomial.legendre.leggauss(ALONG)
+        half = 0.5 * (top + WIDTH + 1.0)
+        w0 = -WIDTH - 1.0 + half * (gl + 1.0)
+        ww0 = half * glw * np.exp(-0.5 * w0**2) / math.sqrt(2.0 * math.pi)
+
+        def hermite(n):
+            x, w = np.polynomial.hermite_e.hermegauss(n)
+            return x, w / w.sum()
+
+        gh, ghw = hermite(ACROSS)
+        w = np.stack(np.meshgrid(w0, gh, gh, indexing="ij"), -1).reshape(-1, 3)
+        ww = functools.reduce(np.multiply.outer, [ww0, ghw, ghw]).ravel()
+        gy, gyw = hermite(OTHER)
+        yy = np.stack(np.meshgrid(gy, gy, indexing="ij"), -1).reshape(-1, 2)
+        z = np.concatenate([np.repeat(w @ q.T, len(yy), 0), np.tile(yy, (len(w), 1))], 1)
+        weight = np.multiply.outer(ww, np.multiply.outer(gyw, gyw).ravel()).ravel()
+        keep = weight > 1e-18 * weight.max()
+        self.fz, self.fw = z[keep], weight[keep]
+        self.fx = mean + self.fz @ s_.T
+        self.fxh = self.fx.copy()
+        self.fxh[:, 1] = terminal_velocity(
+            self.s, np.minimum(self.fx[:, 0], 0.999 * self.s.gas_limit_deflection)
+        )
+        self.ff, self.ffh = self.force(self.fx), self.force(self.fxh)
+
+    def _tables(self, z):
+        return [hermite_table(z[:, k], ORDER) for k in range(5)]
+
+    def _basis(self, tab_z, idx):
+        out = np.ones((len(idx), len(self.cols)))
+        for j, be in enumerate(self.cols):
+            for k in range(5):
+                if be[k]:
+                    out[:, j] *= tab_z[k][be[k]][idx]
+        return out
+
+    def _generator(self, tab_z, dz, dz2, idx):
+        """𝓛 ψ_α at the nodes idx for every α of the series (∂_j ψ_α = √α_j ψ_(α−e_j))."""
+        cache = {}
+
+        def psi(e):
+            if e not in cache:
+                t = np.ones(len(idx))
+                for k in range(5):
+                    if e[k]:
+                        t = t * tab_z[k][e[k]][idx]
+                cache[e] = t
+            return cache[e]
+
+        pairs = [(i, j) for i in range(5) for j in range(5) if dz2[i, j] != 0.0]
+        out = np.zeros((len(idx), len(self.tab.betas)))
+        for r, al in enumerate(self.tab.betas):
+            t = np.zeros(len(idx))
+            for j in range(5):
+                if al[j]:
+                    t += math.sqrt(al[j]) * psi((*al[:j], al[j] - 1, *al[j + 1 :])) * dz[idx, j]
+            for i, j in pairs:
+                e = list(al)
+                if e[i] == 0:
+                    continue
+                e[i] -= 1
+                if e[j] == 0:
+                    continue
+                cf = math.sqrt(al[i] * e[j])
+                e[j] -= 1
+                t += 0.5 * dz2[i, j] * cf * psi(tuple(e))
+            out[:, r] = t
+        return out
+
+    def _correction(self, chunk=6000):
+        """E_φ[ψ_β 1_F (𝓛ψ_α(x̂) − 𝓛ψ_α(x))] for every row α and column β."""
+        s_inv = self.s_inv
+        dz2 = s_inv @ self.g @ self.g.T @ s_inv.T
+        dz = (self.fx @ self.a.T + self.ff @ self.b.T) @ s_inv.T
+        dzh = (self.fxh @ self.a.T + self.ffh @ self.b.T) @ s_inv.T
+        tz, tzh = self._tables(self.fz), self._tables((self.fxh - self.mean) @ s_inv.T)
+        out = np.zeros((len(self.tab.betas), len(self.cols)))
+        for start in range(0, len(self.fz), chunk):
+            idx = np.arange(start, min(start + chunk, len(self.fz)))
+            basis = self._basis(tz, idx) * self.fw[idx, None]
+            out += (
+                self._generator(tzh, dzh, dz2, idx) - self._generator(tz, dz, dz2, idx)
+            ).T @ basis
+        return out
+
+    def flight_shift(self, c, g):
+        """E_s[1_F (g(x̂) − g(x))] for g(x, f) -> (n, k)."""
+        dens = np.zeros(len(self.fz))
+        tz = self._tables(self.fz)
+        for start in range(0, len(self.fz), 6000):
+            idx = np.arange(start, min(start + 6000, len(self.fz)))
+            dens[idx] = self._basis(tz, idx) @ np.concatenate([[1.0], c])
+        wd = dens * self.fw
+        return wd @ g(self.fxh, self.ffh) - wd @ g(self.fx, self.ff)
+
+    def moments(self, sol):
+        """The projected density's mean and covariance."""
+        m, cov = sol.moments()
+        second = cov + np.outer(m, m)
+        d = self.flight_shift(sol.c, lambda x, f: np.concatenate([x, x[:, 1:2] * x], 1))
+        m = m + d[:5]
+        second[1, :] += d[5:]
+        second[:, 1] += d[5:]
+        second[1, 1] -= d[6]
+        cov = second - np.outer(m, m)
+        return m, 0.5 * (cov + cov.T)
+
+
+def outputs(pr, sol):
+    """RMS values, mean deflection and time off the road of the projected density."""
+    s = pr.s
+    res = sol.result(0)
+    kt, weight = s.tire_stiffness, (s.unsprung_mass + s.sprung_mass) * s.gravity
+    ell = np.array([0.0, 0.0, 1.0, 0.0, 0.0])
+
+    def transmitted(z):
+        return np.maximum(kt * z, -weight)
+
+    tm = res.expect_linear(ell, transmitted, [pr.level])
+    t2 = res.expect_linear(ell, lambda z: transmitted(z) ** 2, [pr.level])
+    lift = res.expect_linear(ell, lambda z: (z < pr.level).astype(float), [pr.level])
+    m, cov = pr.moments(sol)
+    d = pr.flight_shift(sol.c, lambda x, f: np.stack([f[:, 0], f[:, 0] ** 2], -1))
+    fm, f2 = res.force_mean[0] + d[0], res.force_second_moment[0, 0] + d[1]
+    rms = dict(body_acceleration=math.sqrt(f2 - fm**2) / s.sprung_mass,
+               suspension_deflection=math.sqrt(cov[0, 0]),
+               suspension_velocity=math.sqrt(cov[1, 1]), tire_deflection=math.sqrt(cov[2, 2]),
+               relative_dynamic_load=math.sqrt(t2 - tm**2) / weight)  # fmt: skip
+    return rms, m[0], lift
+
+
+def projected_closure(s, road, max_iter=60, tol=1e-5):
+    """The fixed point from the product's own series: (outputs, reference moves)."""
+    base = qcc.derived_closure(s, road)
+    pr = Projected(s, road)
+    mean, cov = base.moments.mean, base.moments.covariance
+    step, last = 1.0, np.inf
+    for it in range(1, max_iter + 1):
+        sol = pr.solve(mean, cov)
+        new_mean, new_cov = pr.moments(sol)
+        ref = pr.s_ @ pr.s_.T
+        move = max(np.max(np.abs(np.linalg.solve(pr.s_, new_mean - pr.mean))),
+                   np.max(np.abs(np.sqrt(np.abs(np.diag(new_cov)) / np.diag(ref)) - 1.0)))  # fmt: skip
+        if move < tol:
+            return outputs(pr, sol), it
+        if move > 0.9 * last:  # as quasi_moment_closure: shorter moves where they overshoot
+            step = max(0.5 * step, 0.125)
+        last = move
+        mean, cov = pr.mean + step * (new_mean - pr.mean), ref + step * (new_cov - ref)
+        qm._cholesky(cov)  # a covariance that is not positive definite ends the solve
+    raise st.ConvergenceError(f"the projected series did not settle in {max_iter} moves")
+
+
+def _errors(rms, mean, mc):
+    e = [rms[n] / mc["rms"][n] - 1.0 for n in RMS]
+    em = mean / mc["mean_deflection"] - 1.0
+    se = (mean - mc["mean_deflection"]) / mc["mean_deflection_stderr"]
+    return e, em, max(map(abs, e)) < 0.02 and (abs(em) < 0.05 or abs(se) < 3.0)
+
+
+def main():
+    warnings.simplefilter("ignore", st.SuspensionTFWarning)
+    print("# The series with its flight on the free-fall ridge (an experiment)\n")
+    print("Made by `python docs/make_flight_projection.py` (run by hand, about ten minutes); "
+          "the method is in the script's docstring and docs/theory.md, section 9. Every "
+          "lift-off development design (docs/liftoff_grid.json; the test grid is left out, as "
+          "from every choice): the product's series (`derived_closure`) and the same series "
+          "with its flight part projected onto the ridge ż2 = v*(z2), errors against Monte "
+          "Carlo in %.\n")  # fmt: skip
+    print("| design | off road, MC | series: " + " | ".join(SHORT) + " | mean | projected: "
+          + " | ".join(SHORT) + " | mean | off road | moves | s |")  # fmt: skip
+    print("|---" * (2 * len(SHORT) + 7) + "|")
+    rows = []
+    for label, s, road, mc in liftoff_grid():
+        try:
+            base = qcc.derived_closure(s, road)
+        except st.SuspensionTFError as err:
+            print(f"| {label} | {mc['lift_off_fraction']:.3f} | {type(err).__name__} |"
+                  + " |" * (2 * len(SHORT) + 4))  # fmt: skip
+            continue
+        eb, mb, okb = _errors(base.rms, base.mean_deflection, mc)
+        t0 = time.perf_counter()
+        try:
+            (rms, mean, lift), moves = projected_closure(s, road)
+        except st.SuspensionTFError as err:
+            print(f"| {label} | {mc['lift_off_fraction']:.3f} | "
+                  + " | ".join(f"{100 * e:+.2f}" for e in eb) + f" | {100 * mb:+.1f} | "
+                  f"{type(err).__name__}: {str(err)[:40]} |" + " |" * (len(SHORT) + 3))  # fmt: skip
+            rows.append((mc, eb, mb, okb, None))
+            continue
+        ep, mp, okp = _errors(rms, mean, mc)
+        rows.append((mc, eb, mb, okb, (ep, mp, okp)))
+        print(f"| {label} | {mc['lift_off_fraction']:.3f} | "
+              + " | ".join(f"{100 * e:+.2f}" for e in eb) + f" | {100 * mb:+.1f} | "
+              + " | ".join(f"{100 * e:+.2f}" for e in ep) + f" | {100 * mp:+.1f} | "
+              f"{lift:.3f} | {moves} | {time.perf_counter() - t0:.0f} |")  # fmt: skip
+    both = [r for r in rows if r[4] is not None]
+    far = [r for r in both if r[2] > 0.2]
+    bracket = [r for r in far if r[4][1] < 0.0]
+    print(f"\nThe series solves {len(rows)} designs; the projected series solves "
+          f"{len(both)} of them. Meeting the bar (every RMS within 2 %, the mean within 5 % or 3 "
+          f"standard errors): the series {sum(r[3] for r in rows)}, the projected series "
+          f"{sum(r[4][2] for r in both)}.")  # fmt: skip
+    if far:
+        lo, hi = min(r[2] for r in far), max(r[2] for r in far)
+        plo, phi = min(r[4][1] for r in far), max(r[4][1] for r in far)
+        print(f"Where both solve and the series' mean deflection is more than 20 % too large "
+              f"({len(far)} designs: {100 * lo:+.0f} to {100 * hi:+.0f} %), the projected "
+              f"series' is too small on {len(bracket)} of them ({100 * plo:+.0f} to "
+              f"{100 * phi:+.0f} %): the two limits of the strut's relaxation bracket Monte "
+              "Carlo's mean.")  # fmt: skip
+    print()
+    flight_lengths()
+
+
+def flight_lengths(design=5, runs=2, duration=20.0):
+    """The Monte Carlo's flights at its stored time step and at a quarter of it."""
+    from suspension_tf.simulation import time_history
+
+    label, s, road, mc = list(liftoff_grid())[design]
+    weight = (s.unsprung_mass + s.sprung_mass) * s.gravity
+    out = []
+    for dt in (mc["dt"], mc["dt"] / 4.0):
+        hist = [time_history(s, road, duration=duration, dt=dt, run=r, seed=0)
+                for r in range(runs)]  # fmt: skip
+        flight = [s.tire_stiffness * h.tire_deflection < -weight for h in hist]
+        starts = sum(int(np.sum(f[1:] & ~f[:-1]) + f[0]) for f in flight)
+        off = np.concatenate(flight)
+        z2 = np.concatenate([h.suspension_deflection for h in hist])[off]
+        v = np.concatenate([h.suspension_velocity for h in hist])[off]
+        ridge = np.mean(np.abs(v / terminal_velocity(s, z2) - 1.0) < 0.1)
+        out.append((dt, off.mean(), off.sum() * dt / starts, ridge))
+    (dt0, off0, len0, r0), (_, off1, len1, r1) = out
+    print(f"The flights have no length of their own: on lift-off design {label} the Monte "
+          f"Carlo ({runs} runs × {duration:g} s) is off the road {off0:.3f} of the time at its "
+          f"stored step ({1e3 * dt0:.3g} ms) and {off1:.3f} at a quarter of it, with "
+          f"{100 * r0:.0f} and {100 * r1:.0f} % of the flight within 10 % of v_t, but its mean "
+          f"flight is {1e3 * len0:.1f} ms and then {1e3 * len1:.1f} ms: the road's velocity is "
+          "white noise, and the finer step resolves ever shorter flights.\n")  # fmt: skip
+
+
+if __name__ == "__main__":
+    main()
