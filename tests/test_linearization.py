@@ -360,3 +360,21 @@ def test_failures_quote_numbers_that_show_why(road, spring):
     with pytest.raises(LinearizationError) as info:
         linearize(susp, road, spring=spring)
     _check_failure(info.value, susp, spring)
+
+
+def test_a_convergence_failure_without_a_history_raises_its_own_error():
+    """The engine keeps no iterates unless asked (the batch, and the derived closure's
+    reference): a design that runs out of iterations still raises ConvergenceError, with an
+    empty history, not a TypeError."""
+    from suspension_tf.linearization.evaluation import design_columns
+    from suspension_tf.linearization.fixed_point import build_problem, solve
+    from suspension_tf.road.iso8608 import road_arrays
+
+    s, road = HydropneumaticSuspension.paper(), ISO8608Road("C", speed=20.0)
+    flat = design_columns(s, road)
+    intensity, cutoff = road_arrays(flat, road.model, road.convention, road.cutoff)
+    sol = solve(build_problem(flat, intensity, cutoff, "gaussian"), tol=1e-10, max_iter=1)
+    assert sol.history is None and sol.error[0] is ConvergenceError
+    with pytest.raises(ConvergenceError, match="did not converge in 1 iterations") as got:
+        sol.raise_for(0)
+    assert got.value.history == ()

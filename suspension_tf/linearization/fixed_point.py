@@ -142,7 +142,8 @@ class Solution:
         if err is None:
             return
         if err is ConvergenceError:
-            raise ConvergenceError(self.message[i], history=tuple(self.history[i] or ()))
+            steps = self.history[i] if self.history is not None else None
+            raise ConvergenceError(self.message[i], history=tuple(steps or ()))
         raise err(self.message[i])
 
 
