@@ -410,7 +410,7 @@ def breaks():
         "uniform 41 | uniform 161 | split 41 | split 41, sat(ż2/ε) |"
     )
     print("|---|---|---|---|---|---|---|---|---|---|")
-    above, below, stuck_max = [], [], 0.0
+    above, below, tails, stuck_max = [], [], [], 0.0
     limit = THRESHOLDS["derived-friction-stick"]
     for label, s, road, mc in development():
         inp = mc["inputs"]
@@ -420,7 +420,10 @@ def breaks():
             continue
         share = cols["derived_friction_share"]
         acc = cols["body_acceleration"] / mc["rms"]["body_acceleration"] - 1.0
-        (above if share > limit else below).append(acc)
+        if "derived-gas-tail" in cols["derived_warnings"]:  # the tail's error, not friction's
+            tails.append(acc)
+        else:
+            (above if share > limit else below).append(acc)
         if inp["road_class"] != "B" or inp["friction_force"] <= 500.0:
             continue
         eps = max(1e-4, 2.0 * inp["friction_force"] * mc["dt"]
@@ -444,8 +447,14 @@ def breaks():
         f"(`derived-friction-stick` beyond {limit:g}). Over the solved development designs "
         f"beyond {limit:g} ({len(above)}), the body acceleration's error is "
         f"{_pct(min(above))} to {_pct(max(above))} %; below it ({len(below)}), "
-        f"{_pct(min(below))} to {_pct(max(below))} %. The most stuck: "
-        f"{100 * stuck_max:.0f} % of the time."
+        f"{_pct(min(below))} to {_pct(max(below))} %"
+        + (
+            f" (beside {len(tails)} whose acceleration the series' tail toward the gas limit "
+            f"carries, `derived-gas-tail`: {', '.join(_pct(a) for a in tails)} %)"
+            if tails
+            else ""
+        )
+        + f". The most stuck: {100 * stuck_max:.0f} % of the time."
     )
     print()
     print(
@@ -959,9 +968,111 @@ HEADERS = {
 }  # fmt: skip
 
 
+GAS_RUNS, GAS_DURATION, GAS_SEED = 64, 120.0, 3
+"""The light truck's own Monte Carlo in section ``gas`` (it is in no stored grid)."""
+
+
+def _light_truck():
+    """The design of tests/test_derived_closure.py's coarser-rule test: a light truck drawn
+    like the test grid's, 0.27 L of gas, class D at 21 m/s, with its own Monte Carlo."""
+    from suspension_tf.simulation import simulate
+
+    s = st.HydropneumaticSuspension(sprung_mass=1257.0, unsprung_mass=118.0,
+                                    tire_stiffness=5.24e5, piston_area=3.42e-3,
+                                    gas_volume=2.7e-4, hydraulic_damping=5.26e4,
+                                    friction_force=127.0, tire_contact="unilateral")  # fmt: skip
+    road = st.ISO8608Road("D", speed=21.0)
+    mc = simulate(s, road, duration=GAS_DURATION, runs=GAS_RUNS, seed=GAS_SEED)
+    record = {"rms": mc.rms, "mean_deflection": mc.mean["suspension_deflection"],
+              "mean_deflection_stderr": mc.mean_stderr["suspension_deflection"],
+              "lift_off_fraction": mc.events["lift_off_fraction"]}  # fmt: skip
+    return "light truck 0.27 L, D 21 m/s", s, road, record
+
+
+def _first_rule(s, road):
+    """The most nodes (of 20 and the reference's coarser rules) on which the Gaussian with
+    the full gas law solves, or None."""
+    from suspension_tf.linearization.evaluation import REFERENCE_NODES
+
+    for n in (20, *REFERENCE_NODES):
+        try:
+            st.linearize(s, road, spring="gaussian", quadrature_nodes=n)
+            return n
+        except st.SuspensionTFError:  # as the reference's ladder, on to the next rule
+            continue
+    return None
+
+
+def gas():
+    """Designs whose reference leaves the 20-node rule (the gas limit within its reach), and
+    the share of E[F²] from beyond V0/(2A) (``derived-gas-tail``) over every stored set."""
+    from suspension_tf.linearization.evaluation import REFERENCE_NODES
+
+    print("## The gas limit: a coarser rule for the reference, and the series' tail\n")
+    print("The Gaussian linearization with the full gas law integrates it on a 20-node "
+          "Gauss–Hermite rule, whose top node lies 7.62 σ above the mean; where that passes "
+          "V0/A it refuses the design (GasVolumeExhaustedError), although the nonlinear "
+          "model's Monte Carlo runs. The derived closure only starts from that Gaussian (its "
+          "fixed point moves the reference to the density's own mean and covariance), so it "
+          f"starts from the rules of {', '.join(map(str, REFERENCE_NODES))} nodes in turn "
+          "instead. 'Rule': the most nodes on which the Gaussian solves; 'tail': the share of "
+          "E[F²] (the body acceleration's) from z2 > V0/(2A) under the closure's density. "
+          "The development designs and the test grid and replicates where the 20-node rule "
+          "refuses, and the light truck of the tests (its own Monte Carlo: "
+          f"{GAS_RUNS} runs × {GAS_DURATION:g} s, seed {GAS_SEED}).\n")  # fmt: skip
+    sets = {"development grid": development, "paper's truck": paper_truck,
+            "real struts": real_struts, "lift-off grid": liftoff_grid, "test grid": test_grid,
+            **{f"replicate {n.split('_')[-1].split('.')[0]}": (lambda n=n: _drawn_grid(n))
+               for n in REPLICATES}}  # fmt: skip
+    development_sets = ("development grid", "paper's truck", "real struts", "lift-off grid")
+    print("| set | design | rule | " + " | ".join(f"{s} %" for s in SHORT) + " | mean % (SE) | "
+          "tail | warnings |")  # fmt: skip
+    print("|---" * 11 + "|")
+    shares = {}
+    for name, gen in [*sets.items(), ("tests", lambda: [_light_truck()])]:
+        for design in gen():
+            label, s, road = design[:3]
+            row = measure(*design)
+            try:
+                share = derived_closure(s, road).gas_tail_share
+            except st.SuspensionTFError:
+                share = None
+            shares.setdefault(name, []).append((row, share))
+            rule = _first_rule(s, road)
+            if rule == 20:
+                continue
+            rule = "none" if rule is None else str(rule)
+            if "error" in row:
+                print(f"| {name} | {label} | {rule} | {row['error']} |" + " |" * 7)
+                continue
+            errs = " | ".join(_pct(e) for e in row["errors"])
+            tail = "–" if share is None else f"{share:+.3f}"
+            print(f"| {name} | {label} | {rule} | {errs} | {_pct(row['mean'])} "
+                  f"({row['mean_se']:+.1f}) | {tail} | {', '.join(row.get('warned', []))} |")  # fmt: skip
+    print()
+    dev = [x for n in development_sets for x in shares[n] if "error" not in x[0]]
+    met = [abs(sh) for r, sh in dev if r["meets"] and sh is not None]
+    big = [(r, sh) for r, sh in dev if sh is not None and abs(sh) > THRESHOLDS["derived-gas-tail"]]
+    print(f"- Over the {len(dev)} solved designs of the development sets (the first four) the "
+          f"tail's share is at most {max(met):.3f} in magnitude where the closure meets the bar "
+          f"({len(met)} designs); beyond {THRESHOLDS['derived-gas-tail']:g} "
+          f"(`derived-gas-tail`) on {len(big)}: "
+          + "; ".join(f"{r['label']}, {sh:+.2f}, body acceleration {_pct(r['errors'][0])} %, "
+                      f"the other RMS values within {100 * max(abs(e) for e in r['errors'][1:]):.2f} %"
+                      for r, sh in big) + ".")  # fmt: skip
+    for name in [n for n in shares if n not in development_sets]:
+        got = [(r, sh) for r, sh in shares[name] if "error" not in r and sh is not None]
+        over = [(r, sh) for r, sh in got if abs(sh) > THRESHOLDS["derived-gas-tail"]]
+        print(f"- {name.capitalize()}: the share beyond {THRESHOLDS['derived-gas-tail']:g} on "
+              f"{len(over)} of {len(got)} solved"
+              + "".join(f" ({r['label']}, {sh:+.2f}, body acceleration {_pct(r['errors'][0])} %)"
+                        for r, sh in over) + ".")  # fmt: skip
+    print()
+
+
 SECTIONS = ("development", "paper", "struts", "liftoff", "test", "quadrature", "breaks",
             "degree", "unsolved", "orders", "order10", "flights", "orifice",
-            "replicates")  # fmt: skip
+            "replicates", "gas")  # fmt: skip
 
 
 def main(sections):
@@ -1020,6 +1131,8 @@ def main(sections):
             orifice()
         elif name == "replicates":
             replicates()
+        elif name == "gas":
+            gas()
         else:
             title, designs = tables[name]
             table(title, [measure(*d) for d in designs()])

@@ -67,6 +67,15 @@ REASONS = {
         "high on the development designs beyond the threshold, against at most 1.1 % below it "
         "(docs/derived-closure.md, section `breaks`)",
     ),
+    "derived-gas-tail": (
+        '`closure="non-gaussian"`: more than {t:g} of E[F²] (the strut force\'s second moment, '
+        "the body acceleration's) from deflections beyond V0/(2A)",
+        "the true density vanishes toward V0/A, where the gas spring's potential diverges; a "
+        "truncated series' tail does not, and the gas force there is large, so the body "
+        "acceleration is the tail's; on the development sets the share is at most 0.02 where "
+        "the closure meets the accuracy bar, and 0.42 on the design whose body acceleration "
+        "came out 32 % high (docs/derived-closure.md, section `gas`)",
+    ),
     "bump-stop-contact": (
         "time on either bump stop > {t:g} (Gaussian deflection)",
         "a stop is a kink the Gaussian equivalent smooths over; with more contact the RMS "

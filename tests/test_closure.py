@@ -227,20 +227,24 @@ def test_extrapolated_features_warn():
 
 
 def test_closure_failures_say_so():
-    # a gas volume the Gaussian step survives but that cannot carry the road: either the
-    # Gaussian step fails (its own message) or the closure's step does, prefixed
+    """A 0.6 L gas volume on the paper's truck: on classes C and D the 20-node rule of the
+    Gaussian step reaches V0/A, the derived closure starts from a coarser one, and its own
+    series then fails, saying so; on E and F even the 8-node rule reaches it, and the error
+    names the closure's reference. A sweep marks each row with its own failure."""
     s = st.HydropneumaticSuspension.paper(gas_volume=6e-4)
-    for road_class in ("D", "E", "F"):
-        try:
+    for road_class in ("C", "D"):
+        with pytest.raises(st.GasVolumeExhaustedError):
+            st.linearize(s, st.ISO8608Road(road_class), spring="gaussian")
+        with pytest.raises(st.ConvergenceError, match=r"^the quasi-moment closure's"):
             st.linearize(s, st.ISO8608Road(road_class), closure="non-gaussian")
-        except st.GasVolumeExhaustedError as exc:
-            assert "gas volume" in str(exc) and "V0" in str(exc)
-            break
-    else:
-        pytest.fail("no road exhausted the gas volume")
+    for road_class in ("E", "F"):
+        with pytest.raises(st.GasVolumeExhaustedError, match=r"^non-gaussian closure: its") as e:
+            st.linearize(s, st.ISO8608Road(road_class), closure="non-gaussian")
+        assert "8-node" in str(e.value) and "V0" in str(e.value)
     rows = st.sweep({"gas_volume": [6e-4], "road_class": ["C", "F"]}, closure="non-gaussian")
-    errors = [e for e in np.ravel(rows["error"]) if e]
-    assert errors and all("GasVolumeExhaustedError" in e or "gas volume" in e for e in errors)
+    errors = list(np.ravel(rows["error"]))
+    assert errors[0].startswith("ConvergenceError: the quasi-moment closure's")
+    assert errors[1].startswith("GasVolumeExhaustedError: non-gaussian closure: its reference")
 
 
 def test_non_gaussian_is_the_derived_closure_and_fitted_the_fit():

@@ -334,34 +334,112 @@ def test_no_solution_says_why_and_what_to_do_instead(monkeypatch):
     assert "closure='gaussian' gives the Gaussian linearization" in str(got.value)
 
 
+def _light_truck(gas_volume):
+    """A light truck drawn like the test grid's designs, with a unilateral tire."""
+    return st.HydropneumaticSuspension(sprung_mass=1257.0, unsprung_mass=118.0,
+                                       tire_stiffness=5.24e5, piston_area=3.42e-3,
+                                       gas_volume=gas_volume, hydraulic_damping=5.26e4,
+                                       friction_force=127.0, tire_contact="unilateral")  # fmt: skip
+
+
+def _batch_of(s, road_class, speed):
+    fields = ("sprung_mass", "unsprung_mass", "tire_stiffness", "piston_area", "gas_volume",
+              "hydraulic_damping", "friction_force")  # fmt: skip
+    return st.linearize_batch({**{k: getattr(s, k) for k in fields}, "road_class": road_class,
+                               "speed": speed}, closure="non-gaussian",
+                              tire_contact="unilateral")  # fmt: skip
+
+
 def test_an_exhausted_gas_volume_is_named_as_the_references_failure():
-    """A light truck with a 0.27 L gas volume on class D at 21 m/s (a design drawn like the
-    test grid's): the Gaussian linearization with the full gas law puts its 20-node rule
-    beyond V0/A = 79 mm, so the derived closure, which starts from it, cannot run; the error
-    says it is the reference's failure and that the Monte Carlo may still run, which here it
-    does (the nonlinear gas force keeps z2 inside). The Gaussian's own error is unchanged."""
-    s = st.HydropneumaticSuspension(sprung_mass=1257.0, unsprung_mass=118.0,
-                                    tire_stiffness=5.24e5, piston_area=3.42e-3,
-                                    gas_volume=2.7e-4, hydraulic_damping=5.26e4,
-                                    friction_force=127.0, tire_contact="unilateral")  # fmt: skip
+    """The light truck with a 0.15 L gas volume on class D at 21 m/s: the Gaussian
+    linearization with the full gas law puts even the 8-node rule (4.14 σ) beyond
+    V0/A = 44 mm, so the derived closure, which starts from it, cannot run; the error says
+    it is the reference's failure, which rules were tried, and that the Monte Carlo may still
+    run, which here it does (the nonlinear gas force keeps z2 inside). The Gaussian's own
+    error is unchanged."""
+    s = _light_truck(1.5e-4)
     road = st.ISO8608Road("D", speed=21.0)
     prefix = r"^non-gaussian closure: its reference, the Gaussian linearization with the full gas"
     for call in (lambda: st.linearize(s, road, closure="non-gaussian"),
                  lambda: derived_closure(s, road)):  # fmt: skip
         with pytest.raises(st.GasVolumeExhaustedError, match=prefix) as got:
             call()
-        assert str(got.value).endswith("Monte Carlo (simulate) may still run: its gas force "
-                                       "keeps z2 below V0/A")  # fmt: skip
-    fields = ("sprung_mass", "unsprung_mass", "tire_stiffness", "piston_area", "gas_volume",
-              "hydraulic_damping", "friction_force")  # fmt: skip
-    batch = st.linearize_batch({**{k: getattr(s, k) for k in fields}, "road_class": "D",
-                                "speed": 21.0}, closure="non-gaussian",
-                               tire_contact="unilateral")  # fmt: skip
+        assert "8-node Gauss-Hermite rule" in str(got.value)
+        assert str(got.value).endswith("(rules of 20, 16, 12, 10, 8 nodes tried); the nonlinear "
+                                       "model's Monte Carlo (simulate) may still run: its gas "
+                                       "force keeps z2 below V0/A")  # fmt: skip
+    batch = _batch_of(s, "D", 21.0)
     assert batch["error"][0].startswith("GasVolumeExhaustedError: non-gaussian closure: its ")
-    with pytest.raises(st.GasVolumeExhaustedError, match=r"^the gas volume V0 = 0\.00027 m"):
+    with pytest.raises(st.GasVolumeExhaustedError, match=r"^the gas volume V0 = 0\.00015 m.*20-"):
         st.linearize(s, road, spring="gaussian")
     mc = simulate(s, road, duration=10.0, runs=2, seed=1)
-    assert mc.rms["suspension_deflection"] < 0.2 * s.gas_limit_deflection
+    assert mc.rms["suspension_deflection"] < 0.5 * s.gas_limit_deflection
+
+
+def test_a_reference_beyond_the_gas_limit_is_started_on_a_coarser_rule():
+    """The light truck with 0.27 L on class D at 21 m/s: the 20-node rule's top node (7.62 σ)
+    passes V0/A = 79 mm, so the Gaussian with the full gas law refuses it; the derived
+    closure starts on a coarser rule and solves, in the scalar call and in a batch alike.
+    Against the nonlinear model's Monte Carlo its deflection, velocity, tire deflection and
+    load are within 2 % and its mean deflection within 5 % (docs/derived-closure.md, section
+    `gas`, measures them). Its body acceleration, some 19 % low there, is carried by the
+    series' tail toward V0/A: the closure says so (``derived-gas-tail``)."""
+    s = _light_truck(2.7e-4)
+    road = st.ISO8608Road("D", speed=21.0)
+    with pytest.raises(st.GasVolumeExhaustedError, match="20-node"):
+        st.linearize(s, road, spring="gaussian")
+    with pytest.warns(st.SuspensionTFWarning, match="derived-gas-tail") as got:
+        lin = st.linearize(s, road, closure="non-gaussian")
+    tail = next(str(w.message) for w in got if "derived-gas-tail" in str(w.message))
+    assert "half the gas limit V0/(2A) contribute" in tail
+    batch = _batch_of(s, "D", 21.0)
+    assert "derived-gas-tail" in batch["warnings"][0].split(";")
+    for name in RMS:
+        assert batch[name][0] == pytest.approx(lin.rms[name], rel=1e-12)
+    mc = simulate(s, road, duration=120.0, runs=32, seed=3)
+    for name in ("suspension_deflection", "suspension_velocity", "tire_deflection",
+                 "relative_dynamic_load"):  # fmt: skip
+        assert lin.rms[name] == pytest.approx(mc.rms[name], rel=0.02), name
+    assert lin.mean_deflection == pytest.approx(mc.mean["suspension_deflection"], rel=0.05)
+    assert abs(lin.rms["body_acceleration"] / mc.rms["body_acceleration"] - 1.0) > 0.1
+
+
+def test_the_derived_closure_does_not_depend_on_its_references_rule(monkeypatch):
+    """The reference only starts the series, whose fixed point moves it to the density's own
+    mean and covariance: started from the Gaussian on a 2-node rule instead of 20 (its mean
+    deflection 1.5 % off), or from a reference moved by 0.3 of the deflection's standard
+    deviation and widened by 30 %, the paper's truck on class D at 20 m/s (either tire)
+    comes out the same to the fixed point's tolerance (a move of 1e-5 standard deviations)."""
+    paper = st.HydropneumaticSuspension.paper()
+    road = st.ISO8608Road("D", speed=20.0)
+    exact = qc._reference
+
+    def moved(s, road, a, b, g):
+        mean, cov = exact(s, road, a, b, g)
+        return mean + 0.3 * np.sqrt(cov[0, 0]) * np.eye(mean.size)[0], 1.3 * cov
+
+    for s in (paper, dataclasses.replace(paper, tire_contact="unilateral")):
+        fine = derived_closure(s, road)
+        starts = {}
+        for rule, reference in ((2, exact), (20, moved)):
+            monkeypatch.setattr(qc, "REFERENCE_RULE", rule)
+            monkeypatch.setattr(qc, "_reference", reference)
+            starts[rule] = qc._reference(s, road, *_abg(s, road))
+            other = derived_closure(s, road)
+            for name in RMS:
+                assert other.rms[name] == pytest.approx(fine.rms[name], rel=1e-6), name
+            assert other.mean_deflection == pytest.approx(fine.mean_deflection, rel=1e-6)
+        monkeypatch.setattr(qc, "REFERENCE_RULE", 20)
+        monkeypatch.setattr(qc, "_reference", exact)
+        start = qc._reference(s, road, *_abg(s, road))
+        # the starts differ by far more than the results do
+        assert abs(starts[2][0][0] / start[0][0] - 1.0) > 0.01
+        assert starts[20][1][0, 0] == pytest.approx(1.3 * start[1][0, 0], rel=1e-12)
+
+
+def _abg(s, road):
+    a, b, _, g = qc._system(s, road, s.tire_contact == "unilateral")
+    return a, b, g
 
 
 def test_non_gaussian_warns_where_the_wheel_is_off_the_road_often():

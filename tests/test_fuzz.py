@@ -105,3 +105,50 @@ def test_quarter_car_rms_finite_or_our_errors(values, model, method):
             return
     assert all(np.all(np.isfinite(v)) for v in out.values())
     assert _finite(ref)
+
+
+@st.composite
+def plausible_designs(draw):
+    """A quarter car drawn over the test grid's span and beyond (passenger car to heavy
+    truck, small and large gas volumes, asymmetric orifices, bump stops, either tire) on
+    roads of classes A–E at 5–40 m/s."""
+
+    def log_uniform(lo, hi):
+        return draw(st.floats(math.log(lo), math.log(hi)).map(math.exp))
+
+    m2 = log_uniform(250.0, 6000.0)
+    kw = dict(sprung_mass=m2, unsprung_mass=m2 / log_uniform(4.0, 18.0),
+              tire_stiffness=log_uniform(1.5e5, 2e6), piston_area=log_uniform(5e-4, 2e-2),
+              gas_volume=log_uniform(1e-4, 8e-3),
+              friction_force=draw(st.sampled_from([0.0, log_uniform(10.0, 1500.0)])),
+              tire_contact=draw(st.sampled_from(["bilateral", "unilateral"])))  # fmt: skip
+    orifice = log_uniform(5e3, 5e5)
+    if draw(st.booleans()):
+        kw.update(compression_damping=orifice, rebound_damping=orifice * log_uniform(1.0, 4.0))
+    else:
+        kw["hydraulic_damping"] = orifice
+    if draw(st.booleans()):
+        kw.update(bump_stop_compression=log_uniform(0.01, 0.1),
+                  bump_stop_extension=log_uniform(0.01, 0.1),
+                  bump_stop_stiffness=log_uniform(1e5, 5e6))  # fmt: skip
+    road = sttf.ISO8608Road(draw(st.sampled_from("ABCDE")), speed=log_uniform(5.0, 40.0))
+    return sttf.HydropneumaticSuspension(**kw), road
+
+
+@settings(max_examples=150, deadline=None)
+@given(plausible_designs())
+def test_the_derived_closure_gives_finite_results_or_our_errors(design):
+    """closure="non-gaussian" on plausible designs: finite, positive RMS values, or one of
+    the package's errors with a message (a ConvergenceError of the series, an exhausted gas
+    volume of its reference), never a stray exception from numpy or scipy."""
+    s, road = design
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", sttf.SuspensionTFWarning)
+        warnings.simplefilter("error", RuntimeWarning)
+        try:
+            res = sttf.linearize(s, road, closure="non-gaussian")
+        except sttf.SuspensionTFError as err:
+            assert str(err)
+            return
+    assert _finite(res.as_dict())
+    assert all(v > 0 for v in res.rms.values()) and math.isfinite(res.mean_deflection)

@@ -296,22 +296,66 @@ def _check_closure_strut(flat, table, closure="fitted"):
         )
 
 
-def _name_the_reference(sol):
+REFERENCE_NODES = (16, 12, 10, 8)
+"""Coarser Gauss–Hermite rules for the derived closure's reference, tried in turn where the
+rule asked for (20 nodes, reaching 7.62 σ) puts its top node at or beyond the gas limit V0/A,
+until one solves. The reference only starts the series: its fixed point moves the reference
+to the density's own mean and covariance, so the result does not depend on the rule it
+started from
+(tests/test_derived_closure.py::test_the_derived_closure_does_not_depend_on_its_references_rule).
+The 8-node rule reaches 4.14 σ and is exact for polynomials of degree 15."""
+
+
+def _name_the_reference(cols, sol, coarser, nodes):
     """Say that a failure of the Gaussian step is the derived closure's reference's: the
     closure starts from that solution and cannot run without it. An exhausted gas volume is
-    then the Gaussian's quadrature reaching V0/A, not the nonlinear model's: its gas force
-    keeps z2 inside, and its Monte Carlo may still run."""
+    the Gaussian's quadrature reaching V0/A, not the nonlinear model's (its gas force keeps
+    z2 inside, and its Monte Carlo may still run); ``coarser`` marks the designs whose
+    reference was tried on the coarser rules too."""
+    tried = ", ".join(str(n) for n in (nodes, *REFERENCE_NODES) if n <= nodes)
     for i, err in enumerate(sol.error):
         if err is None:
             continue
-        note = ("; the nonlinear model's Monte Carlo (simulate) may still run: its gas force "
-                "keeps z2 below V0/A" if err is GasVolumeExhaustedError else "")  # fmt: skip
+        note = f" (rules of {tried} nodes tried)" if coarser[i] else ""
+        if err is GasVolumeExhaustedError or coarser[i]:
+            note += ("; the nonlinear model's Monte Carlo (simulate) may still run: its gas "
+                     "force keeps z2 below V0/A")  # fmt: skip
         sol.message[i] = ("non-gaussian closure: its reference, the Gaussian linearization "
                           f"with the full gas law, failed: {sol.message[i]}{note}")  # fmt: skip
+        cols["error"][i] = f"{err.__name__}: {sol.message[i]}"
 
 
 def _evaluate(flat, classes, spring, model, convention, cutoff, tol, max_iter, nodes, history,
               closure="gaussian", table=None, spectrum=None):  # fmt: skip
+    def rule(columns, row_classes, n):
+        return _evaluate_rule(columns, row_classes, spring, model, convention, cutoff, tol,
+                              max_iter, n, history, closure, table, spectrum)  # fmt: skip
+
+    result = rule(flat, classes, nodes)
+    if closure != "non-gaussian":
+        return result
+    cols, sol, errors = result
+    coarser = np.array([e is GasVolumeExhaustedError for e in errors], dtype=bool)
+    if not any(r < nodes for r in REFERENCE_NODES):
+        coarser[:] = False
+    for n in (r for r in REFERENCE_NODES if r < nodes):
+        idx = np.flatnonzero(coarser & np.array([e is not None for e in errors]))
+        if idx.size == 0:
+            break
+        sub = {key: v[idx] for key, v in flat.items()}
+        part_cols, part, part_errors = rule(sub, None if classes is None else classes[idx], n)
+        for name, col in part_cols.items():
+            cols[name][idx] = col
+        sol.error[idx], sol.message[idx] = None, None
+        sol.merge(idx, part)
+        errors[idx] = part_errors
+    _name_the_reference(cols, sol, coarser, nodes)
+    return cols, sol, errors
+
+
+def _evaluate_rule(flat, classes, spring, model, convention, cutoff, tol, max_iter, nodes,
+                   history, closure="gaussian", table=None, spectrum=None):  # fmt: skip
+    """One pass of the engine and every column, the gas law on a ``nodes``-node rule."""
     intensity, a = road_arrays(flat, model, convention, cutoff)
     if is_fitted(closure):
         _check_closure_strut(flat, table, closure)
@@ -323,8 +367,6 @@ def _evaluate(flat, classes, spring, model, convention, cutoff, tol, max_iter, n
                 flat[name] = np.where(undamped, 1.0, flat[name])
     problem = build_problem(flat, intensity, a, spring, nodes, table=table, spectrum=spectrum)
     sol = solve(problem, tol=tol, max_iter=max_iter, history=history)
-    if closure == "non-gaussian":
-        _name_the_reference(sol)
     shape = outside = None
     if is_fitted(closure):
         sol, shape, outside = _closure_solve(flat, problem, sol, tol, max_iter, history)

@@ -145,6 +145,13 @@ class DerivedClosureResult:
         actual error).
     mean_change : float or None
         ``mean_deflection`` minus the lower order's, m.
+    gas_tail_share : float or None
+        The share of E[F²] (the strut force's second moment beyond the static load, which
+        gives the body acceleration) that comes from deflections beyond half the gas limit,
+        z2 > V0/(2A); None for a strut without a gas law's limit. Near V0/A the true density
+        vanishes (the gas spring's potential diverges there), a truncated series' tail does
+        not, and the force there is large: where this share is not small the body
+        acceleration is the tail's (``derived-gas-tail``).
     """
 
     rms: dict
@@ -158,6 +165,7 @@ class DerivedClosureResult:
     compared_order: int | None = None
     order_change: dict | None = None
     mean_change: float | None = None
+    gas_tail_share: float | None = None
 
     @property
     def largest_order_change(self) -> float | None:
@@ -612,11 +620,16 @@ def _row_design(flat, i, model, convention, cutoff, table):
     return s, road
 
 
+REFERENCE_RULE = 20
+"""Gauss–Hermite nodes of the reference's gas law (coarser rules where this one reaches V0/A:
+:data:`~suspension_tf.linearization.evaluation.REFERENCE_NODES`)."""
+
+
 def _reference(s, road, a, b, g):
     """The Gaussian that standardizes the first grid: the paper's statistical linearization
     (gas law), k z2 + λ ż2 about its mean deflection, as a linear car's Lyapunov solution."""
     cols, sol, error = evaluate(design_columns(s, road), None, "gaussian", road.model,
-                                road.convention, road.cutoff, 1e-10, 50, 20,
+                                road.convention, road.cutoff, 1e-10, 50, REFERENCE_RULE,
                                 closure="non-gaussian", table=s.damper_table)  # fmt: skip
     if error[0] is not None:  # what linearize(s, road, closure="non-gaussian") raises
         if sol.error[0] is not None:
@@ -643,7 +656,8 @@ def derived_columns(suspension, road) -> dict:
     largest relative change of the five RMS values from the order below (dimensionless) and
     ``order_mean_change`` that of the mean deflection (m); ``derived_warnings`` the validity
     codes of the closure's own result (``derived-order-change``, ``derived-lift-off``,
-    ``derived-friction-stick``), ``derived_friction_share`` the last one's measure.
+    ``derived-friction-stick``, ``derived-gas-tail``), ``derived_friction_share`` and
+    ``derived_gas_tail_share`` the measures of the last two.
 
     Examples
     --------
@@ -687,6 +701,9 @@ def derived_columns(suspension, road) -> dict:
     out["order_mean_change"] = math.nan if r.mean_change is None else r.mean_change
     if change is not None and not_settled(change, r.mean_change, out["deflection_std"]):
         out["derived_warnings"].append("derived-order-change")
+    out["derived_gas_tail_share"] = math.nan if r.gas_tail_share is None else r.gas_tail_share
+    if abs(out["derived_gas_tail_share"]) > THRESHOLDS["derived-gas-tail"]:
+        out["derived_warnings"].append("derived-gas-tail")
     out["derived_friction_share"] = friction_share(s.friction_force, out["velocity_std"], lam)
     if out["derived_friction_share"] > THRESHOLDS["derived-friction-stick"]:
         out["derived_warnings"].append("derived-friction-stick")
@@ -823,7 +840,22 @@ def _outputs(s, road, system, res, unilateral, family, method):
         raise ConvergenceError("the derived closure's moments are not finite")
     return DerivedClosureResult(rms=rms, mean_deflection=float(res.mean[0]),
                                 lift_off_fraction=lift, regression=c[:, 0].copy(),
-                                family=family, method=method, moments=res)  # fmt: skip
+                                family=family, method=method, moments=res,
+                                gas_tail_share=_gas_tail_share(s, system[2], res))  # fmt: skip
+
+
+def _gas_tail_share(s, force, res):
+    """E[F² 1(z2 > V0/(2A))] / E[F²] under the closure's density (F the strut's force)."""
+    limit = s.gas_limit_deflection
+    if not math.isfinite(limit):
+        return None
+    expect = getattr(res, "expect_grid", None) or res.expect
+
+    def square(x):
+        return force(x)[:, 0] ** 2
+
+    whole = float(expect(square))
+    return float(expect(lambda x: square(x) * (x[:, 0] > 0.5 * limit))) / whole
 
 
 def _negative_mass(res):

@@ -49,6 +49,15 @@ Each check has a code, a threshold and a reason (``docs/validity.md`` gives them
     time), mass on ż2 = 0 that a smooth series cannot hold; it counts the friction's whole
     ±Ff in the body acceleration, which came out 1.3–2.6 % high on the development designs
     beyond 0.4, against at most 1.1 % on those below (docs/derived-closure.md, section `breaks`).
+``derived-gas-tail``
+    (``closure="non-gaussian"``) more than 0.1 of E[F²], the strut force's second moment that
+    gives the body acceleration, comes from deflections beyond half the gas limit V0/(2A).
+    The true density vanishes toward V0/A, where the gas spring's potential diverges; a
+    truncated series' tail does not, and the gas force there is large, so the body
+    acceleration is the tail's. On the development sets the share is at most 0.02 where the
+    closure meets the accuracy bar; on development design 8 it is 0.42 and the body
+    acceleration 32 % high; the other responses are not affected (docs/derived-closure.md,
+    section `gas`).
 ``bump-stop-contact``
     The strut is on a bump stop more than 1 % of the time (Gaussian deflection). A stop is a
     kink the Gaussian equivalent smooths over; with more contact the response is far from
@@ -96,6 +105,7 @@ THRESHOLDS = {
     "derived-lift-off": 0.01,  # the derived closure's time off the road
     "derived-order-change": 0.02,  # RMS change order 6 -> 8 (relative), mean's (in σ_z2)
     "derived-friction-stick": 0.4,  # sqrt(2/π) Ff/σv over the derived equivalent damping
+    "derived-gas-tail": 0.1,  # share of E[F²] from z2 > V0/(2A) under the derived density
 }
 """The thresholds of the checks (see the module docstring for the reasons)."""
 
@@ -381,7 +391,20 @@ def _derived_friction_stick(v):
     )
 
 
+def _derived_gas_tail(v):
+    return (
+        f"the deflections beyond half the gas limit V0/(2A) contribute "
+        f"{v['derived_gas_tail_share']:+.2g} of the strut force's second moment (the body "
+        f"acceleration's), beyond ±{THRESHOLDS['derived-gas-tail']:g}: there the truncated "
+        "series' tail stands in for a density that vanishes toward V0/A, so its body "
+        "acceleration is not to be trusted (32 % high on a development design; "
+        "docs/derived-closure.md, section `gas`); the Monte Carlo of the nonlinear model "
+        "(simulate) measures it"
+    )
+
+
 _TEXTS = {
+    "derived-gas-tail": _derived_gas_tail,
     "derived-order-change": _derived_order_change,
     "derived-friction-stick": _derived_friction_stick,
     "derived-lift-off": _derived_lift_off,
