@@ -84,6 +84,28 @@ def liftoff():
     print(f"  ratio BLAS threads free/one thread:           {t_free / t_dc:8.1f}x")
 
 
+def grid_led():
+    """A design where order 8 has not settled and the grid-led series of order 14 is kept:
+    lift-off development design 4 (docs/liftoff_grid.json: a heavy truck with an asymmetric
+    orifice on class D at 23 m/s, the wheel off the road about 1 % of the time)."""
+    susp = st.HydropneumaticSuspension(
+        sprung_mass=3443.3, unsprung_mass=403.94, tire_stiffness=1.32644e6,
+        piston_area=4.2399e-3, gas_volume=2.8856e-3, friction_force=240.66,
+        compression_damping=78042.0, rebound_damping=244937.0, tire_contact="unilateral",
+    )  # fmt: skip
+    road = st.ISO8608Road("D", speed=22.898)
+    st.linearization.derived_closure(susp, road)  # the grid-led tables, built once
+    t_gl = best(lambda: st.linearize(susp, road, spring="gaussian"), 5)
+    t_8 = best(lambda: st.linearization.derived_closure(susp, road, order=8), 1)
+    t_dc = best(lambda: st.linearization.derived_closure(susp, road), 1)
+    family = st.linearization.derived_closure(susp, road).family
+    print(f"derived_closure where order 8 has not settled ({family}): {t_dc * 1e3:.0f} ms")
+    print(f"  order 8 alone:                                {t_8 * 1e3:8.1f} ms")
+    print(f"  Gaussian closure, same design:                {t_gl * 1e3:8.1f} ms")
+    print(f"  ratio derived/Gaussian closure (goal <= 20):  {t_dc / t_gl:8.1f}x")
+    print(f"  ratio order 8 alone/Gaussian closure:         {t_8 / t_gl:8.1f}x")
+
+
 def main():
     warnings.simplefilter("ignore", st.SuspensionTFWarning)
     susp = st.HydropneumaticSuspension.paper()
@@ -120,6 +142,7 @@ def main():
         f"(its batch: {t_gbatch * 1e6:.0f} us per design)"
     )
     liftoff()
+    grid_led()
     t_me = best(lambda: dc(susp, road, method="maximum-entropy"), 1)
     print(f"derived_closure (maximum entropy, order 4):    {t_me * 1e3:8.1f} ms")
     print(f"  ratio derived/Gaussian closure (goal <= 20):  {t_me / t_gl:8.0f}x")

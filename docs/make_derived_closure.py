@@ -31,6 +31,8 @@ import numpy as np
 import suspension_tf as st
 from suspension_tf.linearization import derived_closure, quarter_car_closure
 from suspension_tf.linearization.quarter_car_closure import (
+    DEFAULT_ORDER,
+    GRID_LED_ORDER,
     TIRE_DEGREE,
     derived_columns,
     not_settled,
@@ -216,7 +218,8 @@ def table(title, rows):
         miss = [r for r in solved if not r["meets"]]
         met = [r for r in solved if r["meets"]]
         print(f"The `derived-order-change` warning (marked !: an RMS value moved more than 2 % "
-              "from the series' order below (6, or 4 where 6 has no solution) to its last, or "
+              "from the series' order below (6, or 4 where 6 has no solution; 12 for the "
+              "grid-led series) to its last, or "
               "the mean more than 2 % of the "
               f"deflection's RMS) flags {sum(r['flag'] for r in miss)} of the {len(miss)} "
               f"solved designs that miss the bar, and {sum(r['flag'] for r in met)} of the "
@@ -274,8 +277,13 @@ def quadrature():
         s = dataclasses.replace(PAPER, tire_contact=contact)
         ref = mc[(road_class, speed, contact)]
         for label, kw in variants:
-            res, _ = _timed(lambda kw=kw, road=road, s=s: derived_closure(s, road, method=METHOD,
-                                                                          **kw))  # fmt: skip
+            # the series' own order (not led), unless the variant sets one
+            fixed = {"order": 8, **kw} if METHOD == "quasi-moment" else kw
+
+            def solve(fixed=fixed, road=road, s=s):
+                return derived_closure(s, road, method=METHOD, **fixed)
+
+            res, _ = _timed(solve)
             where = f"{road_class} {speed:g} m/s {contact}"
             if isinstance(res, Exception):
                 msg = f"{type(res).__name__}: {str(res)[:80]}"
@@ -373,7 +381,7 @@ def breaks():
             means = []
             for n in counts:
                 with _uniform_rule() if rule == "uniform" else contextlib.nullcontext():
-                    res = derived_closure(s, road, nodes=n)
+                    res = derived_closure(s, road, order=8, nodes=n)
                 acc = res.rms["body_acceleration"] / mc["rms"]["body_acceleration"] - 1.0
                 means.append(res.mean_deflection / mc["mean_deflection"] - 1.0)
                 cells.append(f"{_pct(acc)} / {_pct(means[-1])}")
@@ -433,7 +441,7 @@ def breaks():
             context = {"uniform": _uniform_rule, "split": contextlib.nullcontext,
                        "sat": lambda e=eps: _saturated_friction(e)}[rule]  # fmt: skip
             with context():
-                res = derived_closure(s, road, nodes=n)
+                res = derived_closure(s, road, order=8, nodes=n)
             cells.append(_pct(res.rms["body_acceleration"] / mc["rms"]["body_acceleration"] - 1))
         ratio = eps / mc["rms"]["suspension_velocity"]
         check = _pct(mc["dt_check"]["body_acceleration"])
@@ -472,7 +480,7 @@ def breaks():
     for label, s, road, mc in paper + lifts:
         grid, exact = [], []
         for n in (41, 55):
-            res = derived_closure(s, road, nodes=n)
+            res = derived_closure(s, road, order=8, nodes=n)
             grid.append(_grid_lift_off(s, res))
             exact.append(res.lift_off_fraction)
         cells = " | ".join(f"{v:.5f}" for v in grid + exact)
@@ -483,9 +491,9 @@ def breaks():
 def _degree_errors(s, road, mc, options):
     if options == "all":
         with _every_hermite_state(4):
-            res = derived_closure(s, road)
+            res = derived_closure(s, road, order=8)
     else:
-        res = derived_closure(s, road, **options)
+        res = derived_closure(s, road, order=8, **options)
     errs = [res.rms[n] / mc["rms"][n] - 1.0 for n in RMS]
     return errs, res.mean_deflection / mc["mean_deflection"] - 1.0
 
@@ -756,9 +764,11 @@ def orifice():
     from suspension_tf.simulation import time_history
 
     print("## The deflection's misses near the road: the tire is not the cause\n")
+    print("Order 8 (the series before the grid-led continuation, which meets the bar on these "
+          "designs: section `led`).\n")  # fmt: skip
     chosen = []
     for label, s, road, mc in liftoff_grid():
-        res, _ = _timed(lambda s=s, road=road: derived_closure(s, road))
+        res, _ = _timed(lambda s=s, road=road: derived_closure(s, road, order=8))
         if isinstance(res, Exception) or mc["lift_off_fraction"] >= ORIFICE_LIFT:
             continue
         errs = {n: abs(res.rms[n] / mc["rms"][n] - 1.0) for n in RMS}
@@ -783,7 +793,7 @@ def orifice():
             v = np.concatenate([h.suspension_velocity for h in runs])
             se = np.std([h.suspension_deflection.std() for h in runs]) / math.sqrt(len(runs))
             kurt = np.mean(((v - v.mean()) / v.std()) ** 4)
-            res = derived_closure(s, road)
+            res = derived_closure(s, road, order=8)
             gauss = st.linearize(s, road).rms["suspension_deflection"]
             row[contact] = res.rms["suspension_deflection"] / z.std() - 1.0
             row.setdefault("kurtosis", []).append(kurt)
@@ -867,7 +877,7 @@ def mixture_diagnostic(s, road, x):
     print("| density | E[ż2 abs(ż2)], 10⁻³ m²/s² | E[F] − m2 g, N | z2 RMS, mm |")
     print("|---|---|---|---|")
     print(f"| Monte Carlo | {sample_needs(x)}")
-    res = derived_closure(s, road)
+    res = derived_closure(s, road, order=8)
     e = res.moments.expect_grid
     f_mean = e(lambda y: s.strut.force(y[:, 0], y[:, 1], static))
     e_vv = e(lambda y: y[:, 1] * np.abs(y[:, 1]))
@@ -954,13 +964,14 @@ HEADERS = {
                     "(the section `breaks`); 27³ nodes with the tire "
                     "deflection on the grid too, "
                     "for a unilateral tire that the Gaussian lifts off the road more than 1e-6 "
-                    "of the time). The cost column is the closure's time over the paper's "
+                    "of the time; where order 8 has not settled, continued to the grid-led "
+                    "series of order 14, family `grid-led`: the section `led`). The cost column is the closure's time over the paper's "
                     "Gaussian linearization's, one call each, the series' fixed tables built "
                     "beforehand (once per process; the time it took is printed below). The "
                     "order change is the closure's own error estimate, measured on no Monte "
                     "Carlo: the largest relative change of the five RMS values from the "
-                    "series' order 6 (solved to the same tolerance; 4 where 6 has no solution) "
-                    "to its last",
+                    "series' order below (6, solved to the same tolerance, or 4 where 6 has "
+                    "no solution; 12 for the grid-led series) to its last",
     "maximum-entropy": "`derived_closure` with `method=\"maximum-entropy\"` and its defaults "
                        "(order 4, 41 × 41 trapezoid nodes on the deflection and its velocity, 5 "
                        "Gauss–Hermite nodes on each other state; 27³ × 5² for a unilateral tire "
@@ -1070,9 +1081,126 @@ def gas():
     print()
 
 
+LED_CANDIDATES = ((12, 12, 8), (12, 12, 12), (14, 12, 10))
+"""Grid-led families tried (the highest degree of a term with 0, 1, 2 Hermite factors; every
+term of order 8 kept); the last is GRID_LED_ORDER's."""
+
+LED_TRIAL = ("4", "28", "30")
+"""The lift-off development designs the families were tried on: on the road at least 98 % of
+the time, the deflection's RMS their worst miss (the `orifice` section)."""
+
+
+@contextlib.contextmanager
+def _led_family(degrees):
+    """Above order 8 the series keeps the terms with j Hermite factors up to ``degrees[j]``."""
+    from suspension_tf.linearization import hermite_tables as ht
+
+    kept = ht._kept
+
+    def led(y, degree, order, hermite_degree, lead_degree):
+        if order <= 8:
+            return kept(y, degree, order, hermite_degree, lead_degree)
+        if degree <= 8:
+            return kept(y, degree, 8, hermite_degree, lead_degree)
+        return sum(y) <= 2 and degree <= min(order, degrees[sum(y)])
+
+    ht._kept, _ = led, ht.tables.cache_clear()
+    try:
+        yield
+    finally:
+        ht._kept, _ = kept, ht.tables.cache_clear()
+
+
+def _led_row(s, road, mc, degrees=None):
+    """The errors and order change of order 8, or of the grid-led family ``degrees``
+    (continued from order 4: the same fixed point as from order 8)."""
+    context = contextlib.nullcontext() if degrees is None else _led_family(degrees)
+    with context:
+        try:
+            r = derived_closure(s, road, order=8 if degrees is None else max(degrees))
+        except st.SuspensionTFError as err:
+            return {"error": type(err).__name__}
+    errors = [r.rms[n] / mc["rms"][n] - 1.0 for n in RMS]
+    mean = r.mean_deflection / mc["mean_deflection"] - 1.0
+    se = (r.mean_deflection - mc["mean_deflection"]) / mc["mean_deflection_stderr"]
+    return {"errors": errors, "mean": mean, "se": se, "change": r.largest_order_change,
+            "flag": not_settled(r.largest_order_change, r.mean_change,
+                                r.rms["suspension_deflection"]),
+            "meets": max(abs(e) for e in errors) < 0.02 and (abs(mean) < 0.05 or abs(se) < 3)}  # fmt: skip
+
+
+def _led_cells(row):
+    if "error" in row:
+        return f"{row['error']} | | | | |"
+    worst = max(row["errors"], key=abs)
+    return (f"{_pct(row['errors'][1])} | {_pct(worst)} | {_pct(row['mean'])} | "
+            f"{100 * row['change']:.2f} | {'yes' if row['meets'] else 'no'} |")  # fmt: skip
+
+
+def led():
+    """The grid-led series: the families tried, and the rule that keeps it, on the
+    development sets (the test grid and its replicates only measured, in their tables)."""
+    print("## The grid-led series where order 8 has not settled (development sets)\n")
+    print("The forces act on the grid states alone, and the series' departure from Gaussian is "
+          "largest there. Where order 8 has not settled (`derived-order-change`), the series "
+          "is continued from its fixed point to a series that goes further in the grid states "
+          "than in the others: every term of order 8, and the terms with j Hermite factors up "
+          "to a degree that falls with j. Families tried (the highest degree with 0, 1, 2 "
+          "Hermite factors) on lift-off development designs "
+          f"{', '.join(LED_TRIAL)}, whose worst miss is the deflection's RMS (each cell: z2 % "
+          "| worst RMS % | mean % | order change % | meets the bar):\n")  # fmt: skip
+    trial = [d for d in liftoff_grid() if d[0].split(":")[0] in LED_TRIAL]
+    print("| design | order 8 | " + " | ".join(f"{a}/{b}/{c}" for a, b, c in LED_CANDIDATES)
+          + " |")  # fmt: skip
+    print("|---" * (2 + len(LED_CANDIDATES)) + "|")
+    for label, s, road, mc in trial:
+        cells = [_led_row(s, road, mc)] + [_led_row(s, road, mc, c) for c in LED_CANDIDATES]
+        print(f"| {label} | " + " | ".join(
+            f"{_pct(c['errors'][1])}, {_pct(max(c['errors'], key=abs))}, {_pct(c['mean'])}, "
+            f"{100 * c['change']:.2f}, {'meets' if c['meets'] else 'misses'}"
+            if "error" not in c else c["error"] for c in cells) + " |")  # fmt: skip
+    chosen = LED_CANDIDATES[-1]
+    print(f"\nThe family {'/'.join(map(str, chosen))} (degree 14 − 2 j: `GRID_LED_ORDER`) is "
+          "kept. On every development design where order 8 is flagged, order 8 beside it (each "
+          "cell: z2 % | worst RMS % | mean % | largest RMS change from the order below % | "
+          "meets the bar):\n")  # fmt: skip
+    print("| set | design | order 8: z2 | worst | mean | change | meets | grid-led: z2 | worst | "
+          "mean | change | meets |")  # fmt: skip
+    print("|---" * 12 + "|")
+    sets = {"development grid": development, "paper's truck": paper_truck,
+            "real struts": real_struts, "lift-off grid": liftoff_grid}  # fmt: skip
+    rules = {"always": lambda a, b: True,
+             "its change smaller (the rule kept)": lambda a, b: b["change"] < a["change"],
+             "itself settled": lambda a, b: not b["flag"]}  # fmt: skip
+    counts = {name: {rule: [0, 0] for rule in ("order 8", *rules)} for name in sets}
+    for name, gen in sets.items():
+        for label, s, road, mc in gen():
+            eight = _led_row(s, road, mc)
+            if "error" in eight:
+                continue
+            picks = {"order 8": eight}
+            if eight["flag"]:
+                grid = _led_row(s, road, mc, chosen)
+                print(f"| {name} | {label} | {_led_cells(eight)} {_led_cells(grid)}")
+                for rule, keep in rules.items():
+                    picks[rule] = grid if "error" not in grid and keep(eight, grid) else eight
+            for rule in counts[name]:
+                row = picks.get(rule, eight)
+                counts[name][rule][0] += 1
+                counts[name][rule][1] += row["meets"]
+    print("\nDesigns meeting the bar per set (of those order 8 solves), with the grid-led series "
+          "taken where order 8 is flagged and it solves, by rule:\n")  # fmt: skip
+    names = list(next(iter(counts.values())))
+    print("| set | " + " | ".join(names) + " |")
+    print("|---" * (1 + len(names)) + "|")
+    for name, per in counts.items():
+        print(f"| {name} | " + " | ".join(f"{per[r][1]} of {per[r][0]}" for r in names) + " |")
+    print()
+
+
 SECTIONS = ("development", "paper", "struts", "liftoff", "test", "quadrature", "breaks",
             "degree", "unsolved", "orders", "order10", "flights", "orifice",
-            "replicates", "gas")  # fmt: skip
+            "replicates", "gas", "led")  # fmt: skip
 
 
 def main(sections):
@@ -1087,12 +1215,16 @@ def main(sections):
             for order in (4, 6, 8):
                 tables(5, k, order, 2, nodes, 7.0, TIRE_DEGREE if k == 2 else None)
             built[k] = time.perf_counter() - t0
+            t0 = time.perf_counter()
+            for order in (GRID_LED_ORDER - 2, GRID_LED_ORDER):
+                tables(5, k, order, 2, nodes, 7.0, TIRE_DEGREE if k == 2 else None, DEFAULT_ORDER)
+            built[k, "led"] = time.perf_counter() - t0
     if sections[0] == SECTIONS[0]:
         title = {"quasi-moment": "", "maximum-entropy": " (maximum entropy)"}[METHOD]
         flag = "" if METHOD == "quasi-moment" else f" --method {METHOD}"
         print(f"# The derived closure of the quarter car against Monte Carlo{title}\n")
         how = (
-            "under two minutes"
+            "some ten minutes"
             if METHOD == "quasi-moment"
             else "it takes long; sections by "
             "name, e.g. `... development paper` then `... test quadrature`, concatenated"
@@ -1103,7 +1235,9 @@ def main(sections):
         if built:
             print(
                 f"The series' tables took {built[2]:.2f} s to build (two grid states, "
-                f"orders 4, 6, 8) and {built[3]:.2f} s (three), once for the run.\n"
+                f"orders 4, 6, 8) and {built[3]:.2f} s (three), and those of the grid-led "
+                f"series (orders {GRID_LED_ORDER - 2} and {GRID_LED_ORDER}) "
+                f"{built[2, 'led']:.2f} s and {built[3, 'led']:.2f} s, once for the run.\n"
             )
     tables = {"development": ("Development grid (the paper's bilateral tire)", development),
               "paper": ("The paper's truck, either tire", paper_truck),
@@ -1133,6 +1267,8 @@ def main(sections):
             replicates()
         elif name == "gas":
             gas()
+        elif name == "led":
+            led()
         else:
             title, designs = tables[name]
             table(title, [measure(*d) for d in designs()])

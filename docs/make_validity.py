@@ -53,8 +53,9 @@ REASONS = {
         "the density that the series smears",
     ),
     "derived-order-change": (
-        '`closure="non-gaussian"`: an RMS value moved > {pct:g} % from the series\' order 6 '
-        "to its order 8, or the mean deflection > {t:g} of the deflection's RMS",
+        '`closure="non-gaussian"`: an RMS value moved > {pct:g} % from the series\' order '
+        "below to its last (6 to 8; 12 to 14 for the grid-led series that continues an order 8 "
+        "not settled), or the mean deflection > {t:g} of the deflection's RMS",
         "the series has not settled in its order and its error is likely of that size: the "
         "truncation's own estimate, no Monte Carlo; docs/derived-closure.md counts the designs "
         "it flags among those that miss the accuracy bar and those that meet it",

@@ -626,7 +626,8 @@ def test_the_order_change_rule_on_either_side_of_each_threshold():
 def test_where_order_six_has_no_solution_order_eight_is_compared_with_order_four(monkeypatch):
     """Where order 6 has no solution (its reference does not settle: made so here, no
     development design does since the tire deflection went to degree 4), the estimate compares
-    order 8 with order 4, solved to the full tolerance: the same as order 4 on its own."""
+    order 8 with order 4, solved to the full tolerance: the same as order 4 on its own. (The
+    order is asked for: by default, a change this large continues to the grid-led series.)"""
     s, road = st.HydropneumaticSuspension.paper(), st.ISO8608Road("D", speed=20.0)
     series = qc.quasi_moment_closure
 
@@ -636,7 +637,7 @@ def test_where_order_six_has_no_solution_order_eight_is_compared_with_order_four
         return series(*args, **kw)
 
     monkeypatch.setattr(qc, "quasi_moment_closure", no_order_six)
-    r, r4 = derived_closure(s, road), derived_closure(s, road, order=4)
+    r, r4 = derived_closure(s, road, order=8), derived_closure(s, road, order=4)
     with pytest.raises(st.ConvergenceError, match="did not settle"):
         derived_closure(s, road, order=6)
     assert (r.order, r.compared_order) == (8, 4)
@@ -644,3 +645,43 @@ def test_where_order_six_has_no_solution_order_eight_is_compared_with_order_four
         assert r.order_change[name] == pytest.approx(r.rms[name] / r4.rms[name] - 1.0, abs=1e-6)
     assert r.mean_change == pytest.approx(r.mean_deflection - r4.mean_deflection,
                                           abs=1e-6 * r.rms["suspension_deflection"])  # fmt: skip
+
+
+def _liftoff_design(i):
+    import sys
+
+    sys.path.insert(0, str(ROOT / "docs"))
+    from make_test_grid import road_of, suspension_of
+
+    grid = json.loads((ROOT / "docs" / "liftoff_grid.json").read_text(encoding="utf-8"))
+    d = grid["designs"][i]
+    return suspension_of(d), road_of(d), d
+
+
+def _errors(r, mc):
+    return {name: r.rms[name] / mc["rms"][name] - 1.0 for name in RMS}
+
+
+def test_where_order_eight_has_not_settled_the_grid_led_series_continues_it():
+    """Lift-off development designs (docs/liftoff_grid.json, their stored Monte Carlo): on
+    design 4 (a heavy truck, class D at 23 m/s) order 8 moves 4.7 % from order 6 and misses
+    the deflection by 4.8 %; the default continues to the grid-led series of order 14, which
+    moves less from its order 12 and meets the bar (the deflection within 0.6 %), in the
+    scalar call, in linearize and in a batch alike. On design 2 the grid-led series moves
+    more from its order below than order 8 did, so order 8 is kept; the paper's truck, which
+    has settled at order 8, is not continued."""
+    s, road, mc = _liftoff_design(4)
+    eight, led = derived_closure(s, road, order=8), derived_closure(s, road)
+    assert (eight.order, eight.family) == (8, "hermite-2") and eight.largest_order_change > 0.04
+    assert abs(_errors(eight, mc)["suspension_deflection"]) > 0.04
+    assert (led.order, led.compared_order, led.family) == (14, 12, "grid-led")
+    assert led.largest_order_change < eight.largest_order_change
+    assert max(abs(e) for e in _errors(led, mc).values()) < 0.02
+    assert abs(led.mean_deflection / mc["mean_deflection"] - 1.0) < 0.05
+    lin = st.linearize(s, road, closure="non-gaussian")
+    assert lin.rms["suspension_deflection"] == led.rms["suspension_deflection"]
+    s2, road2, _ = _liftoff_design(2)
+    kept = derived_closure(s2, road2)
+    assert (kept.order, kept.family) == (8, "hermite-2") and kept.largest_order_change > 0.02
+    paper = derived_closure(st.HydropneumaticSuspension.paper(), st.ISO8608Road("D", speed=20.0))
+    assert paper.order == 8 and paper.largest_order_change < 0.02

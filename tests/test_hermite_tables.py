@@ -63,3 +63,24 @@ def test_the_series_keeps_its_degree_rule():
     assert all(1 <= sum(be) <= 6 and sum(be[2:]) <= 2 for be in tab.betas)
     assert (0, 0, 1, 1) in tab.betas and (0, 0, 3, 0) not in tab.betas
     assert tab.norms[tab.betas.index((2, 0, 1, 0)) - 0] == pytest.approx(math.sqrt(2.0))
+
+
+def test_the_grid_led_series_keeps_its_degree_rule():
+    """Above its base order the grid-led series keeps every term of the base series and the
+    terms with j Hermite factors up to degree order − 2 j: a downward-closed set (lowering any
+    index keeps a term in it), which the moment equations of quasi-moment neglect need."""
+    base = set(tables(5, 3, 8, 2, 11, 4.0).betas)
+    led = tables(5, 3, 14, 2, 11, 4.0, base=8).betas
+    assert base <= set(led)
+    for be in set(led) - base:
+        j = sum(be[3:])
+        assert j <= 2 and 8 < sum(be) <= 14 - 2 * j
+    assert (14, 0, 0, 0, 0) in led and (11, 0, 0, 1, 0) in led and (8, 0, 0, 1, 1) in led
+    assert (12, 0, 0, 1, 0) not in led and (10, 0, 0, 0, 2) not in led
+    kept = set(led)
+    for be in led:
+        for i, n in enumerate(be):
+            if n:
+                lower = (*be[:i], n - 1, *be[i + 1 :])
+                assert sum(lower) == 0 or lower in kept, (be, lower)
+    assert tables(5, 3, 8, 2, 11, 4.0, base=8).betas == tables(5, 3, 8, 2, 11, 4.0).betas

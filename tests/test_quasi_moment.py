@@ -291,3 +291,35 @@ def test_bad_input_is_named():
         quasi_moment_closure(*DUFFING, order=4, lead_degree=1)
     with pytest.raises(ConvergenceError, match="did not settle in 1 moves"):
         quasi_moment_closure(*DUFFING, order=4, max_iter=1)
+
+
+def test_the_grid_led_series_holds_its_moment_equations_and_the_linear_identity():
+    """The grid-led series (``base``): with a linear force every quasi-moment vanishes and the
+    covariance is Lyapunov's. Duffing's oscillator beside an independent OU state (the exact
+    displacement variance is Duffing's, from its Fokker–Planck density): led to order 8 from
+    base 4, the series gives it within 0.05 %, as the full order-8 series does with more
+    terms, where its base order misses by 2 %; its moment equations hold at the solution. A
+    base at or above the order is refused."""
+    a = np.array([[0.0, 1.0, 0.0], [-2.0, -0.3, 1.0], [0.0, 0.0, -1.5]])
+    b = np.array([[0.0], [-1.0], [0.0]])
+    gains = np.array([0.7, 0.2, 0.0])
+    g = np.array([[0.0], [0.3], [1.0]])
+    res = quasi_moment_closure(a, b, lambda x: x @ gains[:, None], g, order=8, base=4,
+                               grid_states=2, nodes=61)  # fmt: skip
+    p = scipy.linalg.solve_continuous_lyapunov(a + b @ gains[None, :], -g @ g.T)
+    assert np.allclose(res.covariance, p, rtol=0, atol=1e-10 * np.max(np.abs(p)))
+    assert np.max(np.abs(res.coefficients)) < 1e-9
+    beside = (np.array([[0.0, 1.0, 0.0], [-K, -C, 0.0], [0.0, 0.0, -2.0]]),
+              np.array([[0.0], [-K * EPS], [0.0]]), lambda x: x[:, :1] ** 3,
+              np.array([[0.0, 0.0], [G, 0.0], [0.0, 1.0]]))  # fmt: skip
+    exact = _duffing_variance()
+    four = quasi_moment_closure(*beside, order=4, grid_states=2)
+    full = quasi_moment_closure(*beside, order=8, grid_states=2)
+    led = quasi_moment_closure(*beside, order=8, base=4, grid_states=2)
+    assert led.moment_residual < 1e-10 and len(led.exponents) < len(full.exponents)
+    assert max(sum(be) for be in led.exponents if be[2]) == 6  # one Hermite factor: 8 − 2
+    assert abs(four.covariance[0, 0] / exact - 1.0) > 0.02
+    assert abs(led.covariance[0, 0] / exact - 1.0) < 5e-4
+    assert abs(full.covariance[0, 0] / exact - 1.0) < 5e-4
+    with pytest.raises(ParameterError, match=r"base must be an int in \[2, order\)"):
+        quasi_moment_closure(*beside, order=6, base=6, grid_states=2)

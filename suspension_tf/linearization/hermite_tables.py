@@ -80,6 +80,16 @@ def _kept(y, degree, order, hermite_degree, lead_degree):
             and sum(y[1:]) <= hermite_degree and degree <= order - 2)  # fmt: skip
 
 
+def _kept_led(y, degree, order, hermite_degree, lead_degree, base):
+    """The grid-led series of ``order`` above ``base``: every term of the series of order
+    ``base``, and the terms with j = Σy ≤ ``hermite_degree`` of degree up to order − 2 j (the
+    degree falls by two with each Hermite factor; downward closed, as lowering an index lowers
+    the degree by one and may raise the bound by two)."""
+    if degree <= base and _kept(y, degree, base, hermite_degree, lead_degree):
+        return True
+    return sum(y) <= hermite_degree and degree <= order - 2 * sum(y)
+
+
 def _lower(dim, degree):
     """Multi-indices of degree 0 … ``degree``, the zero first."""
     return [a for n in range(degree + 1)
@@ -103,10 +113,16 @@ class SeriesTables:
         weights h φ(t) on them (φ the standard normal density).
     """
 
-    def __init__(self, d, k, order, hermite_degree, nodes, width, lead_degree=None):
+    def __init__(self, d, k, order, hermite_degree, nodes, width, lead_degree=None,
+                 base=None):  # fmt: skip
         self.d, self.k, self.order = d, k, order
-        self.betas = [be for be in _lower(d, order)[1:]
-                      if _kept(be[k:], sum(be), order, hermite_degree, lead_degree)]  # fmt: skip
+
+        def kept(be):
+            if base is not None and order > base:
+                return _kept_led(be[k:], sum(be), order, hermite_degree, lead_degree, base)
+            return _kept(be[k:], sum(be), order, hermite_degree, lead_degree)
+
+        self.betas = [be for be in _lower(d, order)[1:] if kept(be)]
         cols = [(0,) * d, *self.betas]
         self.col = {be: j for j, be in enumerate(cols)}
         self.norms = np.array([math.sqrt(math.prod(math.factorial(n) for n in be))
@@ -295,12 +311,17 @@ class SeriesTables:
 
 
 @functools.lru_cache(maxsize=16)
-def tables(d, k, order, hermite_degree, nodes, width, lead_degree=None) -> SeriesTables:
-    """The cached :class:`SeriesTables` of one layout.
+def tables(d, k, order, hermite_degree, nodes, width, lead_degree=None,
+           base=None) -> SeriesTables:  # fmt: skip
+    """The cached :class:`SeriesTables` of one layout (``base``: the grid-led series of
+    :func:`_kept_led`, where ``order`` is above it).
 
     Examples
     --------
     >>> len(tables(2, 2, 4, 4, 21, 8.0).betas)  # degree 1 … 4 in two states
     14
+    >>> led = tables(3, 2, 6, 2, 21, 8.0, base=4).betas  # z3 is the Hermite state
+    >>> max(sum(b) for b in led if b[2] == 0), max(sum(b) for b in led if b[2] == 2)
+    (6, 4)
     """
-    return SeriesTables(d, k, order, hermite_degree, nodes, width, lead_degree)
+    return SeriesTables(d, k, order, hermite_degree, nodes, width, lead_degree, base)

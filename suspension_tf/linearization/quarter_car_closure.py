@@ -85,6 +85,16 @@ series also had no solution at order 6 on three development designs (class D, he
 friction), which it has now. With the tire deflection on the grid it has the full order
 already."""
 
+GRID_LED_ORDER = 14
+"""Where the default order has not settled (``derived-order-change``), the series is continued
+from its fixed point to the grid-led series of this order: every term of order 8, and the
+terms with j Hermite factors (j ≤ 2) up to degree 14 − 2 j, so that it goes furthest in the
+grid states, where the force acts (``base`` of
+:func:`~suspension_tf.linearization.quasi_moment.quasi_moment_closure`). It is kept where it
+solves and its largest RMS change from its order below (12) is smaller than order 8's from 6:
+docs/derived-closure.md, section `led`, chose the degrees and that rule on the development
+sets (docs/theory.md, section 9)."""
+
 INTERMEDIATE_TOL = 1e-2
 """The reference's tolerance at the series' intermediate orders below the one just under the
 last (order 4 by default): they only bring it near the next order's fixed point (a looser or
@@ -125,7 +135,8 @@ class DerivedClosureResult:
         The strut force's least-squares regression on the states (:data:`STATES`), N per unit.
     family : str
         The family that solved: ``"full"`` (every monomial of degree ≤ 4), ``"hermite-2"``
-        (degree ≤ 2 in the Gauss–Hermite states; the series always), or ``"gaussian"``
+        (degree ≤ 2 in the Gauss–Hermite states; the series), ``"grid-led"`` (the series of
+        :data:`GRID_LED_ORDER`, where the default order had not settled), or ``"gaussian"``
         (maximum entropy of order 2).
     method : str
         ``"quasi-moment"`` or ``"maximum-entropy"``.
@@ -312,11 +323,45 @@ def _derived_closure(s, road, method, order, nodes, hermite_nodes, width, tol, m
                                             family, kw)  # fmt: skip
     out = _outputs(s, road, system, res, unilateral and k == 3, used, method)
     if method == "quasi-moment":
-        out = _compared(out, lower, lambda r: _outputs(s, road, system, r, unilateral and k == 3,
-                                                       used, method))  # fmt: skip
+
+        def outputs(r, family=used):
+            return _outputs(s, road, system, r, unilateral and k == 3, family, method)
+
+        out = _compared(out, lower, outputs)
+        if order is None and _unsettled(out):
+            out = _grid_led(system, res, kw, out, outputs)
     if unilateral and k == 2:  # the clip is not on the grid: the Gaussian closure's share
         out = dataclasses.replace(out, lift_off_fraction=_gaussian_lift_off(s, gauss))
     return out
+
+
+def _unsettled(out):
+    change = out.largest_order_change
+    return change is not None and not_settled(change, out.mean_change,
+                                              out.rms["suspension_deflection"])  # fmt: skip
+
+
+def _grid_led(system, res, kw, out, outputs):
+    """``out`` (the default order, not settled) or the grid-led series of
+    :data:`GRID_LED_ORDER` continued from its fixed point ``res``, where that solves and its
+    largest RMS change from its order below is the smaller."""
+    a, b, force, g = system
+    reference, solved = (res.mean, res.covariance), []
+    try:
+        # the order below the last first, from order 8's fixed point: it is what the last is
+        # compared with, so without it the series is not continued
+        for n in (GRID_LED_ORDER - 2, GRID_LED_ORDER):
+            solved.append(quasi_moment_closure(a, b, force, g, order=n, reference=reference,
+                                               identities=_exact_identities,
+                                               base=DEFAULT_ORDER, **kw))  # fmt: skip
+            reference = (solved[-1].mean, solved[-1].covariance)
+        lower, top = solved
+        led = _compared(outputs(top, "grid-led"), lower, outputs)
+    except ConvergenceError:
+        return out
+    if led.order_change is None or led.largest_order_change >= out.largest_order_change:
+        return out
+    return led
 
 
 def _compared(out, lower, outputs):

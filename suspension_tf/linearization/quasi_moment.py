@@ -183,7 +183,7 @@ def quasi_moment_closure(
     drift_matrix, force_matrix, force, diffusion, *, order: int = 8, reference=None,
     nodes: int | None = None, width: float = 8.0, grid_states: int | None = None,
     hermite_degree: int = 2, lead_degree: int | None = None, tol: float = 1e-9,
-    max_iter: int = 30, identities=None, breaks=None, ridges=None,
+    max_iter: int = 30, identities=None, breaks=None, ridges=None, base: int | None = None,
 ) -> QuasiMomentResult:  # fmt: skip
     """Stationary statistics of ``dx = (A x + B f(x)) dt + G dW`` by quasi-moment neglect.
 
@@ -238,6 +238,12 @@ def quasi_moment_closure(
         exactly, by Stein's identity along ℓ (:meth:`.SeriesTables.ridge_moments`), where a
         kink oblique to the grid would leave the grid's rule second order; ``force`` must
         still return the column (the result's force statistics are the grid's).
+    base : int, optional
+        With ``order`` above it, the grid-led series: every term of the series of order
+        ``base``, and up to ``order`` − 2 j the terms with j ≤ ``hermite_degree`` of their
+        degree in the other states, so that the series goes furthest in the grid states, where
+        the force acts (docs/theory.md, section 9). Default None: the terms of degree ≤
+        ``order`` with at most ``hermite_degree`` in the other states.
 
     Returns
     -------
@@ -269,7 +275,9 @@ def quasi_moment_closure(
     nodes = _checked_grid(nodes, k, width)
     breaks = _checked_breaks(breaks, k)
     ridges = _checked_ridges(ridges, b.shape[1], a.shape[0], k)
-    tab = tables(a.shape[0], k, order, hermite_degree, nodes, float(width), lead_degree)
+    if base is not None and not (isinstance(base, int) and 2 <= base < order):
+        raise ParameterError(f"base must be an int in [2, order) = [2, {order}), got {base!r}")
+    tab = tables(a.shape[0], k, order, hermite_degree, nodes, float(width), lead_degree, base)
     mean, cov = _lyapunov_reference(a, g) if reference is None else reference
     mean, cov = np.array(mean, dtype=float), np.array(cov, dtype=float)
     lu = None  # the last factorization: the next reference's matrix is close to it

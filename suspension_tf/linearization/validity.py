@@ -38,10 +38,11 @@ Each check has a code, a threshold and a reason (``docs/validity.md`` gives them
     Hermite series about one Gaussian smears.
 ``derived-order-change``
     (``closure="non-gaussian"``) an RMS value of the derived closure moved by more than 2 %
-    from the series' order 6 to its order 8, or its mean deflection by more than 2 % of the
-    deflection's RMS: the series has not settled in its order, and its error is of that size
-    (the truncation's own estimate, no Monte Carlo; docs/derived-closure.md compares it with
-    the measured error).
+    from the series' order below to its last (6 to 8; 12 to 14 for the grid-led series that
+    continues an order 8 not settled, where that moves less), or its mean deflection by more
+    than 2 % of the deflection's RMS: the series has not settled in its order, and its error
+    is of that size (the truncation's own estimate, no Monte Carlo; docs/derived-closure.md
+    compares it with the measured error).
 ``derived-friction-stick``
     (``closure="non-gaussian"``) the Coulomb friction's Gaussian equivalent √(2/π) Ff/σ_ż2
     is more than 0.4 of the derived closure's equivalent damping: the strut sticks often (in
@@ -103,7 +104,7 @@ THRESHOLDS = {
     "implausible-gas-pressure": 50e6,  # Pa: static gas pressure m2 g / A
     "implausible-speed": 100.0,  # m/s (360 km/h)
     "derived-lift-off": 0.01,  # the derived closure's time off the road
-    "derived-order-change": 0.02,  # RMS change order 6 -> 8 (relative), mean's (in σ_z2)
+    "derived-order-change": 0.02,  # RMS change from the order below (relative), mean's (σ_z2)
     "derived-friction-stick": 0.4,  # sqrt(2/π) Ff/σv over the derived equivalent damping
     "derived-gas-tail": 0.1,  # share of E[F²] from z2 > V0/(2A) under the derived density
 }
