@@ -740,18 +740,7 @@ def derived_columns(suspension, road) -> dict:
         iterations=res.iterations, **r.rms,
         regression=dict(zip(STATES, (float(v) for v in r.regression))),
     )  # fmt: skip
-    out["derived_warnings"] = []
-    change = r.largest_order_change
-    out["order_change"] = math.nan if change is None else change
-    out["order_mean_change"] = math.nan if r.mean_change is None else r.mean_change
-    if change is not None and not_settled(change, r.mean_change, out["deflection_std"]):
-        out["derived_warnings"].append("derived-order-change")
-    out["derived_gas_tail_share"] = math.nan if r.gas_tail_share is None else r.gas_tail_share
-    if abs(out["derived_gas_tail_share"]) > THRESHOLDS["derived-gas-tail"]:
-        out["derived_warnings"].append("derived-gas-tail")
-    out["derived_friction_share"] = friction_share(s.friction_force, out["velocity_std"], lam)
-    if out["derived_friction_share"] > THRESHOLDS["derived-friction-stick"]:
-        out["derived_warnings"].append("derived-friction-stick")
+    _own_warnings(s, r, out)
     if s.tire_contact == "unilateral":
         lift = r.lift_off_fraction
         if lift > THRESHOLDS["derived-lift-off"] or lift < 0.0:
@@ -772,6 +761,24 @@ def derived_columns(suspension, road) -> dict:
     else:
         out["lift_off_probability"] = float(lift_off_probability(r.rms["relative_dynamic_load"]))
     return out
+
+
+def _own_warnings(s, r, out):
+    """The derived closure's own validity codes (``out["derived_warnings"]``) but the
+    lift-off's, and their measures, into ``out`` (the columns of :func:`derived_columns`)."""
+    codes = out["derived_warnings"] = []
+    change = r.largest_order_change
+    out["order_change"] = math.nan if change is None else change
+    out["order_mean_change"] = math.nan if r.mean_change is None else r.mean_change
+    if change is not None and not_settled(change, r.mean_change, out["deflection_std"]):
+        codes.append("derived-order-change")
+    out["derived_gas_tail_share"] = math.nan if r.gas_tail_share is None else r.gas_tail_share
+    if abs(out["derived_gas_tail_share"]) > THRESHOLDS["derived-gas-tail"]:
+        codes.append("derived-gas-tail")
+    out["derived_friction_share"] = friction_share(s.friction_force, out["velocity_std"],
+                                                   out["equivalent_damping"])  # fmt: skip
+    if out["derived_friction_share"] > THRESHOLDS["derived-friction-stick"]:
+        codes.append("derived-friction-stick")
 
 
 def friction_share(friction_force, velocity_std, equivalent_damping):
