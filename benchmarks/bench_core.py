@@ -106,6 +106,29 @@ def grid_led():
     print(f"  ratio order 8 alone/Gaussian closure:         {t_8 / t_gl:8.1f}x")
 
 
+def refinement():
+    """What a factorization of the series' matrix costs in refinement steps (one product and
+    one pair of triangular solves), on one BLAS thread as the closure runs: the budget of
+    ``quasi_moment._refinement_budget`` must stay below it."""
+    import scipy.linalg
+
+    from suspension_tf._threads import one_blas_thread
+    from suspension_tf.linearization.quasi_moment import _refinement_budget
+
+    rng = np.random.default_rng(0)
+    with one_blas_thread():
+        for n in (656, 1146, 1902):  # the series of order 8, and the grid-led ones of 12 and 14
+            m, r = rng.random((n, n)) + n * np.eye(n), rng.random(n)
+            lu = scipy.linalg.lu_factor(m)
+            t_lu = best(lambda m=m: scipy.linalg.lu_factor(m, check_finite=False), 3)
+            t_step = best(lambda m=m, r=r, lu=lu: scipy.linalg.lu_solve(lu, m @ r - r,
+                                                                         check_finite=False),
+                          20)  # fmt: skip
+            print(f"factorization of {n} unknowns: {t_lu * 1e3:6.1f} ms, a refinement step "
+                  f"{t_step * 1e3:5.2f} ms; ratio {t_lu / t_step:5.0f} steps (budget "
+                  f"{_refinement_budget(n)})")  # fmt: skip
+
+
 def main():
     warnings.simplefilter("ignore", st.SuspensionTFWarning)
     susp = st.HydropneumaticSuspension.paper()
@@ -143,6 +166,7 @@ def main():
     )
     liftoff()
     grid_led()
+    refinement()
     t_me = best(lambda: dc(susp, road, method="maximum-entropy"), 1)
     print(f"derived_closure (maximum entropy, order 4):    {t_me * 1e3:8.1f} ms")
     print(f"  ratio derived/Gaussian closure (goal <= 20):  {t_me / t_gl:8.0f}x")

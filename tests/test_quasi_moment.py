@@ -11,6 +11,7 @@ import pytest
 import scipy.linalg
 
 from suspension_tf.errors import ConvergenceError, ParameterError
+from suspension_tf.linearization import quasi_moment as qm
 from suspension_tf.linearization.quasi_moment import (
     quasi_moment_closure,
     quasi_moment_exponents,
@@ -323,3 +324,33 @@ def test_the_grid_led_series_holds_its_moment_equations_and_the_linear_identity(
     assert abs(full.covariance[0, 0] / exact - 1.0) < 5e-4
     with pytest.raises(ParameterError, match=r"base must be an int in \[2, order\)"):
         quasi_moment_closure(*beside, order=6, base=6, grid_states=2)
+
+
+@pytest.mark.parametrize("contraction", [0.05, 0.2, 0.5])
+def test_refinement_on_a_nearby_factorization_stops_when_it_would_outrun_its_budget(
+    monkeypatch, contraction
+):
+    """The last reference's factorization L U of M0 = M (1 + ρ) solves M c = r by refinement,
+    each step contracting the residual by ρ / (1 + ρ): within the budget of refinement steps a
+    factorization is worth (20 for 1280 unknowns) it reaches round-off (the old rule, eight
+    steps and each at most a quarter of the last, refused a contraction of 0.2); where it
+    would need more (0.5: some 40 steps) it gives up within its first steps, so the caller
+    factorizes M at the cost of a few products only."""
+    n = 1280
+    rng = np.random.default_rng(1)
+    mat = rng.standard_normal((n, n)) / np.sqrt(n) + 3.0 * np.eye(n)
+    rho = contraction / (1.0 - contraction)
+    lu = scipy.linalg.lu_factor(mat * (1.0 + rho))
+    rhs = rng.standard_normal(n)
+    target = 1e-12 * np.max(np.abs(rhs))
+    solves = []
+    real = scipy.linalg.lu_solve
+    monkeypatch.setattr(scipy.linalg, "lu_solve", lambda *a, **k: solves.append(1) or real(*a, **k))
+    assert qm._refinement_budget(n) == 20
+    c = qm._refined(lu, mat, rhs, target)
+    if contraction < 0.3:
+        assert np.max(np.abs(mat @ c - rhs)) <= target
+        assert len(solves) <= qm._refinement_budget(n) + 1
+    else:
+        assert c is None
+        assert len(solves) <= 3

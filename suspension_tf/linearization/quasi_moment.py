@@ -540,21 +540,34 @@ def _edge(shape):
     return edge
 
 
-def _refined(lu, mat, rhs, target, steps=8):
+def _refined(lu, mat, rhs, target):
     """Solve mat c = rhs by iterative refinement on the factorization of a nearby matrix, or
-    None if it does not contract fast (then the caller factorizes mat itself)."""
+    None if its contraction would not reach ``target`` (largest residual) within
+    :func:`_refinement_budget` steps (then the caller factorizes mat itself)."""
+    budget = _refinement_budget(len(rhs))
     c = scipy.linalg.lu_solve(lu, rhs, check_finite=False)
     last = np.inf
-    for _ in range(steps):
+    for used in range(budget):
         r = mat @ c - rhs
         norm = float(np.max(np.abs(r)))
         if norm <= target:
             return c
-        if norm > 0.25 * last:
+        ratio = norm / last  # 0 at the first step: nothing to judge by yet
+        if ratio >= 1.0 or (
+            ratio > 0.0 and used + math.log(norm / target) / -math.log(ratio) > budget
+        ):
             return None
         last = norm
         c -= scipy.linalg.lu_solve(lu, r, check_finite=False)
     return None
+
+
+def _refinement_budget(n):
+    """Refinement steps worth one factorization of n unknowns: a step (a product and two
+    triangular solves, O(n²)) against the factorization's O(n³). On one core a factorization
+X
+    (``benchmarks/bench_core.py``, ``refinement``); the budget stays well below that."""
+    return max(8, n // 64)
 
 
 def _force(force, x, m, s, check_k):
