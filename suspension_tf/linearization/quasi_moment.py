@@ -565,8 +565,8 @@ def _refined(lu, mat, rhs, target):
 def _refinement_budget(n):
     """Refinement steps worth one factorization of n unknowns: a step (a product and two
     triangular solves, O(n²)) against the factorization's O(n³). On one core a factorization
-X
-    (``benchmarks/bench_core.py``, ``refinement``); the budget stays well below that."""
+    of the series' sizes (656, 1146, 1902 unknowns) cost some 30-50 steps
+    (``benchmarks/bench_core.py``, ``refinement``); the budget stays below that."""
     return max(8, n // 64)
 
 
