@@ -94,7 +94,12 @@ def grid_led():
         compression_damping=78042.0, rebound_damping=244937.0, tire_contact="unilateral",
     )  # fmt: skip
     road = st.ISO8608Road("D", speed=22.898)
+    from suspension_tf.linearization.hermite_tables import tables
+
+    tables.cache_clear()
+    t0 = timeit.default_timer()
     st.linearization.derived_closure(susp, road)  # the grid-led tables, built once
+    t_first = timeit.default_timer() - t0
     t_gl = best(lambda: st.linearize(susp, road, spring="gaussian"), 5)
     t_8 = best(lambda: st.linearization.derived_closure(susp, road, order=8), 1)
     t_dc = best(lambda: st.linearization.derived_closure(susp, road), 1)
@@ -104,6 +109,8 @@ def grid_led():
     print(f"  Gaussian closure, same design:                {t_gl * 1e3:8.1f} ms")
     print(f"  ratio derived/Gaussian closure (goal <= 20):  {t_dc / t_gl:8.1f}x")
     print(f"  ratio order 8 alone/Gaussian closure:         {t_8 / t_gl:8.1f}x")
+    print(f"  first call of the process, tables built:      {t_first * 1e3:8.0f} ms "
+          f"({t_first / t_gl:.0f}x the Gaussian closure)")  # fmt: skip
 
 
 def refinement():

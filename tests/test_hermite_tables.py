@@ -1,12 +1,14 @@
 """linearization.hermite_tables: the series' Hermite algebra against numpy's Hermite_e module
 (an independent implementation: hermeval, hermemul) and direct quadrature."""
 
+import itertools
 import math
 
 import numpy as np
 import pytest
 from numpy.polynomial import hermite_e
 
+from suspension_tf.linearization import hermite_tables as ht
 from suspension_tf.linearization.hermite_tables import (
     hermite_table,
     product_coefficients,
@@ -84,3 +86,14 @@ def test_the_grid_led_series_keeps_its_degree_rule():
                 lower = (*be[:i], n - 1, *be[i + 1 :])
                 assert sum(lower) == 0 or lower in kept, (be, lower)
     assert tables(5, 3, 8, 2, 11, 4.0, base=8).betas == tables(5, 3, 8, 2, 11, 4.0).betas
+
+
+@pytest.mark.parametrize(("dim", "degree"), [(1, 5), (3, 6), (5, 4)])
+def test_the_multi_indices_are_each_degrees_all_in_reverse_lexicographic_order(dim, degree):
+    """The series' index set, built by compositions, is the brute-force one: every multi-index
+    of degree 0 … ``degree`` once, degree by degree, each degree's in reverse lexicographic
+    order (the columns' layout)."""
+    brute = [a for n in range(degree + 1)
+             for a in sorted((a for a in itertools.product(range(n + 1), repeat=dim)
+                              if sum(a) == n), reverse=True)]  # fmt: skip
+    assert ht._lower(dim, degree) == brute

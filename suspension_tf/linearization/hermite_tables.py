@@ -21,7 +21,6 @@ and every design (``tables``, cached).
 from __future__ import annotations
 
 import functools
-import itertools
 import math
 
 import numpy as np
@@ -91,10 +90,18 @@ def _kept_led(y, degree, order, hermite_degree, lead_degree, base):
 
 
 def _lower(dim, degree):
-    """Multi-indices of degree 0 … ``degree``, the zero first."""
-    return [a for n in range(degree + 1)
-            for a in sorted((a for a in itertools.product(range(n + 1), repeat=dim)
-                             if sum(a) == n), reverse=True)]  # fmt: skip
+    """Multi-indices of degree 0 … ``degree``, the zero first (each degree's in reverse
+    lexicographic order)."""
+    return [a for n in range(degree + 1) for a in _compositions(n, dim)]
+
+
+def _compositions(n, dim):
+    """The multi-indices of ``dim`` entries summing to n, in reverse lexicographic order."""
+    if dim == 1:
+        return [(n,)]
+    return [
+        (first, *rest) for first in range(n, -1, -1) for rest in _compositions(n - first, dim - 1)
+    ]
 
 
 class SeriesTables:
@@ -140,25 +147,29 @@ class SeriesTables:
     # --- the grid integral E[ψ_a(u) ψ_b(u) f(u)] from the Hermite moments E[f ψ_r(u)]
     def _product_map(self):
         # every (a, b) pair at once, one grid state at a time: each state multiplies the
-        # pair's terms by its 1D product rule ψ_p ψ_q = Σ_s l(p, q, s) ψ_(p+q−2s)
+        # pair's terms by its 1D product rule ψ_p ψ_q = Σ_s l(p, q, s) ψ_(p+q−2s), the
+        # min(p, q) + 1 terms of each pair laid out one after another
         k, top, n = self.k, 2 * self.order, self.order + 1
-        r1, c1 = np.full((n, n, n), -1), np.zeros((n, n, n))
+        c1 = np.zeros((n, n, n))
         for p in range(n):
             for q in range(n):
-                for s, (r, c) in enumerate(product_coefficients(p, q)):
-                    r1[p, q, s], c1[p, q, s] = r, c
+                for t, (_, c) in enumerate(product_coefficients(p, q)):
+                    c1[p, q, t] = c
         ua = np.array(self.ua, dtype=np.intp).reshape(-1, k)
         ub = np.array(self.ub, dtype=np.intp).reshape(-1, k)
         ia, ib = (m.ravel() for m in np.meshgrid(np.arange(len(ua)), np.arange(len(ub)),
                                                  indexing="ij"))  # fmt: skip
-        rows, a, b = ia * len(ub) + ib, ua[ia], ub[ib]
-        cols, vals = np.zeros(rows.size, dtype=np.intp), np.ones(rows.size)
+        pair = np.arange(ia.size)  # each term's (a, b) pair: row pair of the map
+        cols, vals = np.zeros(pair.size, dtype=np.intp), np.ones(pair.size)
         for i in range(k):
-            r, c = r1[a[:, i], b[:, i]], c1[a[:, i], b[:, i]]
-            term, s = np.nonzero(r >= 0)
-            rows, a, b = rows[term], a[term], b[term]
-            cols = cols[term] * top + r[term, s]
-            vals = vals[term] * c[term, s]
+            p, q = ua[ia[pair], i], ub[ib[pair], i]
+            count = np.minimum(p, q) + 1
+            term = np.repeat(np.arange(count.size), count)
+            s = np.arange(term.size) - np.repeat(np.cumsum(count) - count, count)
+            p, q, pair = p[term], q[term], pair[term]
+            cols = cols[term] * top + (p + q - 2 * s)
+            vals = vals[term] * c1[p, q, s]
+        rows = ia[pair] * len(ub) + ib[pair]
         self.product = scipy.sparse.csr_matrix(
             (vals, (rows, cols)), shape=(len(ua) * len(ub), top**k)
         )
@@ -215,28 +226,37 @@ class SeriesTables:
     # --- where each term of the moment equations lands in the matrix [column ψ_0 | c̃]
     def _force_indices(self):
         """Per state j: the flat matrix positions (α, β), the flat positions in the grid
-        products (a_u, β_u) and √α_j, for E[ψ_β ∂_j ψ_α f] = √α_j E[ψ_β ψ_(α−e_j) f]."""
-        k, ncol = self.k, len(self.col)
+        products (a_u, β_u) and √α_j, for E[ψ_β ∂_j ψ_α f] = √α_j E[ψ_β ψ_(α−e_j) f]: the
+        Kronecker delta in y pairs each α with every column β of y-part (α − e_j)_y."""
+        k, ncol, nub = self.k, len(self.col), len(self.ub)
         ua = {a: i for i, a in enumerate(self.ua)}
         ub = {b: i for i, b in enumerate(self.ub)}
         by_y = {}
         for be, j in self.col.items():
             by_y.setdefault(be[k:], []).append((j, ub[be[:k]]))
+        by_y = {y: np.array(v, dtype=np.intp).reshape(-1, 2) for y, v in by_y.items()}
+        alphas = np.array(self.betas, dtype=np.intp).reshape(-1, self.d)
         self.force_index = []
         for j in range(self.d):
             flat, gflat, coef = [], [], []
-            for row, al in enumerate(self.betas):
-                if not al[j]:
+            rows = np.flatnonzero(alphas[:, j])
+            lowered = alphas[rows].copy()
+            lowered[:, j] -= 1
+            groups = {}
+            for row, low in zip(rows, lowered):
+                groups.setdefault(tuple(low[k:]), []).append((row, ua[tuple(low[:k])]))
+            for y, members in groups.items():
+                cols = by_y.get(y)
+                if cols is None:
                     continue
-                a = list(al)
-                a[j] -= 1
-                ia = ua[tuple(a[:k])]
-                for col, ib in by_y.get(tuple(a[k:]), ()):
-                    flat.append(row * ncol + col)
-                    gflat.append(ia * len(self.ub) + ib)
-                    coef.append(math.sqrt(al[j]))
-            self.force_index.append((np.array(flat, dtype=np.intp),
-                                     np.array(gflat, dtype=np.intp), np.array(coef)))  # fmt: skip
+                members = np.array(members, dtype=np.intp)
+                flat.append((members[:, :1] * ncol + cols[:, 0]).ravel())
+                gflat.append((members[:, 1:] * nub + cols[:, 1]).ravel())
+                root = np.sqrt(alphas[members[:, 0], j].astype(float))
+                coef.append(np.repeat(root, len(cols)))
+            self.force_index.append(tuple(
+                np.concatenate(x) if x else np.zeros(0, dtype=dt)
+                for x, dt in ((flat, np.intp), (gflat, np.intp), (coef, float))))  # fmt: skip
 
     def _drift_indices(self):
         """Sparse entries of E[ψ_β 𝓛₀ ψ_α] for the linear drift C z + b and diffusion D:
