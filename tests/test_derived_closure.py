@@ -685,3 +685,19 @@ def test_where_order_eight_has_not_settled_the_grid_led_series_continues_it():
     assert (kept.order, kept.family) == (8, "hermite-2") and kept.largest_order_change > 0.02
     paper = derived_closure(st.HydropneumaticSuspension.paper(), st.ISO8608Road("D", speed=20.0))
     assert paper.order == 8 and paper.largest_order_change < 0.02
+
+
+def test_the_grid_led_continuation_gives_up_after_its_moves(monkeypatch):
+    """Each order of the grid-led continuation has ``GRID_LED_MOVES`` reference moves (40),
+    fewer than the series' own 100: lift-off development design 4 settles its orders 12 and
+    14 in about 6 and 11, so with 5 the continuation is given up and order 8 kept, and with the
+    default it is kept; the series' own ``max_iter`` bounds it too (9: orders 4-12 settle in
+    at most 7 moves, order 14 does not)."""
+    s, road, _ = _liftoff_design(4)
+    assert derived_closure(s, road).family == "grid-led"
+    monkeypatch.setattr(qc, "GRID_LED_MOVES", 5)
+    fallback = derived_closure(s, road)
+    assert (fallback.order, fallback.family) == (8, "hermite-2")
+    assert fallback.rms == derived_closure(s, road, order=8).rms
+    monkeypatch.setattr(qc, "GRID_LED_MOVES", 500)  # the series' own max_iter still bounds it
+    assert derived_closure(s, road, max_iter=9).family == "hermite-2"

@@ -95,6 +95,13 @@ solves and its largest RMS change from its order below (12) is smaller than orde
 docs/derived-closure.md, section `led`, chose the degrees and that rule on the development
 sets (docs/theory.md, section 9)."""
 
+GRID_LED_MOVES = 40
+"""The reference moves each order of the grid-led continuation is given (the series' own
+``max_iter`` where that is lower). On the development sets every grid-led series that was kept
+settled in at most 29 moves per order (order 12 on development design 14); the attempts that
+went on longer, to 85 moves or to the 100 allowed, all ended unsolved or not kept, and took
+most of their design's time (2-4 s on lift-off designs 13 and 19)."""
+
 INTERMEDIATE_TOL = 1e-2
 """The reference's tolerance at the series' intermediate orders below the one just under the
 last (order 4 by default): they only bring it near the next order's fixed point (a looser or
@@ -347,6 +354,7 @@ def _grid_led(system, res, kw, out, outputs):
     largest RMS change from its order below is the smaller."""
     a, b, force, g = system
     reference, solved = (res.mean, res.covariance), []
+    kw = dict(kw, max_iter=min(kw["max_iter"], GRID_LED_MOVES))
     try:
         # the order below the last first, from order 8's fixed point: it is what the last is
         # compared with, so without it the series is not continued
