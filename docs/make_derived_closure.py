@@ -104,32 +104,36 @@ def test_grid():
     return _drawn_grid("test_grid.json")
 
 
-REPLICATES = ("test_grid_7001.json", "test_grid_7002.json")
+REPLICATES = tuple(f"test_grid_{seed}.json" for seed in range(7001, 7011))
 """The test grid's draw from two other seeds (``docs/make_test_grid.py --seed``)."""
 
 
 def replicates():
-    """The test grid's draw repeated from other seeds: designs first drawn after the closure
-    was last changed, and, like the test grid, never used to choose anything. Their spread
-    against the test grid's counts is what a new draw of designs can be expected to give."""
+    """The test grid's draw repeated from other seeds: like the test grid, never used to choose
+    anything. Their spread against the test grid's counts is what a new draw of designs can be
+    expected to give."""
     print("## Replicate test grids (the same draw, other seeds)\n")
     print("`docs/make_test_grid.py --seed N` draws and simulates designs exactly as the test "
-          "grid was (seed 2026), from another seed; these were drawn after the closure's last "
-          "change and are only measured. Each table is read like the test grid's.\n")  # fmt: skip
+          "grid was (seed 2026), from another seed. Seeds 7001 and 7002 were drawn before the "
+          "grid-led series and the coarser reference rules, seeds 7003-7010 after the last "
+          "change to the closure's results; all are only measured. Each table is read like the "
+          "test grid's.\n")  # fmt: skip
     counts = []
     for name in REPLICATES:
         data = _load(name)
         rows = [measure(*d) for d in _drawn_grid(name)]
         table(f"Replicate, seed {data['seed']} (docs/{name})", rows)
-        counts.append((data["seed"], rows))
+        counts.append((f"seed {data['seed']}", rows))
     print("### The test grid and its replicates side by side\n")
     print("| grid | designs | solved | meet the bar | on the road ≥ 99 %: meet / designs | "
           "off the road > 1 %: solved / meet / designs |")  # fmt: skip
     print("|---|---|---|---|---|---|")
-    for seed, rows in [(2026, [measure(*d) for d in test_grid()]), *counts]:
+    together = [r for _, rows in counts for r in rows]
+    for label, rows in [("seed 2026 (the test grid)", [measure(*d) for d in test_grid()]),
+                        *counts, (f"the {len(counts)} replicates together", together)]:  # fmt: skip
         off = [r for r in rows if r["lift_mc"] > 0.01]
         on = [r for r in rows if r["lift_mc"] <= 0.01]
-        print(f"| seed {seed} | {len(rows)} | {sum('error' not in r for r in rows)} | "
+        print(f"| {label} | {len(rows)} | {sum('error' not in r for r in rows)} | "
               f"{sum(r.get('meets', False) for r in rows)} | "
               f"{sum(r.get('meets', False) for r in on)} / {len(on)} | "
               f"{sum('error' not in r for r in off)} / {sum(r.get('meets', False) for r in off)}"
