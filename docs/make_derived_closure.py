@@ -1228,7 +1228,7 @@ def main(sections):
         flag = "" if METHOD == "quasi-moment" else f" --method {METHOD}"
         print(f"# The derived closure of the quarter car against Monte Carlo{title}\n")
         how = (
-            "some ten minutes"
+            "some twenty minutes on two cores"
             if METHOD == "quasi-moment"
             else "it takes long; sections by "
             "name, e.g. `... development paper` then `... test quadrature`, concatenated"
