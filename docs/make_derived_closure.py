@@ -105,7 +105,9 @@ def test_grid():
 
 
 REPLICATES = tuple(f"test_grid_{seed}.json" for seed in range(7001, 7011))
-"""The test grid's draw from two other seeds (``docs/make_test_grid.py --seed``)."""
+"""The test grid's draw from ten other seeds (``docs/make_test_grid.py --seed``): 7001 and
+7002 drawn before the grid-led series and the coarser reference rules, 7003-7010 after the
+last change to the closure's results; all only measured, never used to choose."""
 
 
 def replicates():
