@@ -784,6 +784,166 @@ for n in names:
 ]
 
 
+NOTEBOOKS["09_tire_lift_off"] = [
+    md("""
+# When the wheel leaves the road: the unilateral tire and the derived closure's limits
+
+The paper's tire pulls the wheel down as readily as it pushes it up. A real tire only pushes:
+`tire_contact="unilateral"` clips its force at zero, and on rough roads the wheel then spends
+part of the time in the air. Here two passenger-car corners on a class D road (both from the
+lift-off development grid of docs/derived-closure.md, rounded): one off the road under 2 % of the
+time, one about 8 %. Each runs in Monte Carlo (the nonlinear car with the clipped tire), through
+the paper's Gaussian linearization with the full gas law, and through the derived closure
+(`closure="non-gaussian"`, docs/theory.md section 9), whose warnings say where its accuracy has
+not been shown. The Monte Carlo runs are short unless `SUSPENSION_TF_FULL=1` is set.
+"""),
+    code(
+        SETUP
+        + """
+import os
+import matplotlib.pyplot as plt
+from suspension_tf.simulation import simulate, time_history, max_time_step
+FULL = os.environ.get("SUSPENSION_TF_FULL") == "1"
+RUNS, DURATION = (128, 240.0) if FULL else (32, 60.0)
+designs = {
+    "8 % off the road": (st.HydropneumaticSuspension(
+        sprung_mass=409.2, unsprung_mass=46.06, tire_stiffness=2.895e5, piston_area=5.476e-4,
+        gas_volume=2.424e-4, hydraulic_damping=26605.0, friction_force=78.68,
+        tire_contact="unilateral"), st.ISO8608Road("D", speed=22.15)),
+    "2 % off the road": (st.HydropneumaticSuspension(
+        sprung_mass=307.3, unsprung_mass=56.69, tire_stiffness=2.090e5, piston_area=5.652e-4,
+        gas_volume=3.280e-4, compression_damping=3457.7, rebound_damping=6951.8,
+        friction_force=82.39, tire_contact="unilateral"), st.ISO8608Road("D", speed=15.65)),
+}
+print(f"{RUNS} runs x {DURATION:g} s of Monte Carlo per design")
+"""
+    ),
+    md("""
+### Monte Carlo, the Gaussian linearization and the derived closure
+
+Errors against Monte Carlo in %, with the Monte Carlo's standard error; the mean deflection
+(m) is the strut's mean extension under the ride, the time off the road a fraction. The
+warnings are what `linearize` attaches to its result (docs/validity.md).
+"""),
+    code("""
+rows = {}
+for name, (susp, road) in designs.items():
+    dt = min(1e-3, 0.5 * max_time_step(susp, road))
+    with warnings.catch_warnings():
+        # expected: these light corners lie outside the paper's truck's box, and the warnings
+        # the derived closure attaches to its result are printed below
+        warnings.simplefilter("ignore", st.SuspensionTFWarning)
+        mc = simulate(susp, road, duration=DURATION, runs=RUNS, dt=dt, seed=5)
+        gauss = st.linearize(susp, road, spring="gaussian")
+        derived = st.linearize(susp, road, closure="non-gaussian")
+    rows[name] = (mc, gauss, derived)
+    print(f"{name}: Monte Carlo off the road {mc.events['lift_off_fraction']:.4f}, "
+          f"the derived closure {derived.lift_off_fraction:.4f}")
+    print(f"  {'response':24s} {'SE %':>6s} {'Gaussian %':>11s} {'derived %':>10s}")
+    for n in st.RESPONSES:
+        print(f"  {n:24s} {100 * mc.rms_stderr[n] / mc.rms[n]:6.2f} "
+              f"{100 * (gauss.rms[n] / mc.rms[n] - 1):+11.2f} "
+              f"{100 * (derived.rms[n] / mc.rms[n] - 1):+10.2f}")
+    print(f"  mean deflection: Monte Carlo {mc.mean_deflection:+.5f} ± "
+          f"{mc.mean_stderr['suspension_deflection']:.1e} m, Gaussian {gauss.mean_deflection:+.5f} m, "
+          f"derived {derived.mean_deflection:+.5f} m")
+    print("  the derived closure warns:", ", ".join(w.code for w in derived.warnings))
+"""),
+    code("""
+fig, axes = plt.subplots(1, 2, figsize=(11, 3.6), sharey=True)
+labels = [n.replace("_", " ") for n in st.RESPONSES] + ["mean deflection"]
+x = np.arange(len(labels))
+for ax, (name, (mc, gauss, derived)) in zip(axes, rows.items()):
+    for shift, res, label in ((-0.2, gauss, "Gaussian linearization"),
+                              (0.2, derived, "derived closure")):
+        err = [100 * (res.rms[n] / mc.rms[n] - 1) for n in st.RESPONSES]
+        err.append(100 * (res.mean_deflection / mc.mean_deflection - 1))
+        ax.bar(x + shift, np.clip(err, -60, 60), width=0.4, label=label)
+        for xi, e in zip(x + shift, err):
+            if abs(e) > 60:  # the clipped bars carry their value
+                ax.text(xi, 52 * np.sign(e), f"{e:+.0f} %", ha="center", va="center",
+                        fontsize=8, rotation=90, color="w")
+    ax.axhspan(-2, 2, color="0.85", zorder=0, label="the 2 % bar (RMS)")
+    ax.set_xticks(x, labels, rotation=35, ha="right")
+    ax.set_title(name)
+    ax.set_ylim(-60, 60)
+axes[0].set_ylabel("error against Monte Carlo, % (clipped at ±60)")
+axes[0].legend(fontsize=8)
+fig.tight_layout()
+"""),
+    md("""
+On the design that stays on the road 98 % of the time the derived closure meets the bar on every
+output, the mean deflection included, where the Gaussian linearization misses the deflection by
+more than a tenth. With the wheel off the road 8 % of the time its RMS values stay within a few
+per cent, but its mean deflection is about twice Monte Carlo's; it says so (`derived-lift-off`,
+`derived-order-change`). The next cell shows why.
+
+### The flight: a ridge in the density
+
+In the air the tire carries nothing, so both masses fall freely and the strut's whole force
+vanishes: its gas spring is balanced by the orifice, and the strut extends at the terminal
+velocity v_t(z2) at which that balance holds, reached within the orifice's time constant (about
+2 ms here). The Monte Carlo samples in flight lie on that curve: a ridge of the joint density
+that a smooth series about one Gaussian smears, and with it the orifice's mean force, which sets
+the mean deflection.
+"""),
+    code("""
+susp, road = designs["8 % off the road"]
+h = time_history(susp, road, duration=10.0, dt=min(1e-3, 0.5 * max_time_step(susp, road)), seed=3)
+weight = (susp.sprung_mass + susp.unsprung_mass) * susp.gravity
+flight = susp.tire_stiffness * h.tire_deflection < -weight
+z2, v = h.suspension_deflection, h.suspension_velocity
+
+
+def terminal_velocity(deflection):
+    # bisection on the extension velocity at which the strut's whole force is zero
+    static = susp.sprung_mass * susp.gravity
+    lo, hi = np.full_like(deflection, -50.0), np.zeros_like(deflection)
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        below = susp.strut.force(deflection, mid, static) < -static
+        lo, hi = np.where(below, mid, lo), np.where(below, hi, mid)
+    return 0.5 * (lo + hi)
+
+
+on_ridge = np.mean(np.abs(v[flight] / terminal_velocity(z2[flight]) - 1) < 0.1)
+grid = np.linspace(z2.min(), z2.max(), 200)
+fig, ax = plt.subplots(figsize=(6.5, 4.2))
+ax.plot(1e3 * z2[~flight], v[~flight], ".", ms=1, color="0.7", label="on the road")
+ax.plot(1e3 * z2[flight], v[flight], ".", ms=2, color="tab:red", label="in the air")
+ax.plot(1e3 * grid, terminal_velocity(grid), color="k", lw=1.2, label="terminal velocity v_t(z2)")
+ax.set_xlabel("suspension deflection z2, mm")
+ax.set_ylabel("suspension velocity dz2/dt, m/s")
+ax.set_title("8 % off the road: 10 s of one Monte Carlo run")
+ax.legend(markerscale=6, fontsize=8)
+print(f"off the road {flight.mean():.3f} of these 10 s; {100 * on_ridge:.0f} % of the flight "
+      "samples within 10 % of v_t")
+"""),
+    md("""
+### Claims of this notebook
+On the design off the road 2 % of the time the derived closure puts every RMS value within 2 %
+and the mean deflection within 5 % of Monte Carlo (each plus three standard errors), and the time
+off the road within a fifth, where the Gaussian linearization misses the deflection by more than
+10 %; on the design off the road 8 % of the time its mean deflection is more than 50 % too large
+and it warns `derived-lift-off` and `derived-order-change`; there at least 85 % of the flight
+samples lie within 10 % of the terminal velocity.
+"""),
+    code("""
+mc, gauss, derived = rows["2 % off the road"]
+for n in st.RESPONSES:
+    assert abs(derived.rms[n] / mc.rms[n] - 1) < 0.02 + 3 * mc.rms_stderr[n] / mc.rms[n], n
+se = mc.mean_stderr["suspension_deflection"]
+assert abs(derived.mean_deflection - mc.mean_deflection) < 0.05 * abs(mc.mean_deflection) + 3 * se
+assert abs(derived.lift_off_fraction / mc.events["lift_off_fraction"] - 1) < 0.2
+assert gauss.rms["suspension_deflection"] / mc.rms["suspension_deflection"] - 1 < -0.10
+mc, gauss, derived = rows["8 % off the road"]
+assert derived.mean_deflection / mc.mean_deflection - 1 > 0.5
+assert {"derived-lift-off", "derived-order-change"} <= {w.code for w in derived.warnings}
+assert on_ridge >= 0.85
+"""),
+]
+
+
 def main():
     OUT.mkdir(exist_ok=True)
     for name, cells in NOTEBOOKS.items():
