@@ -678,14 +678,8 @@ def order_ten():
 def terminal_velocity(s, z2):
     """The extension velocity v < 0 (m/s) at which the strut's force vanishes at each
     deflection z2 (m): where its gas spring is balanced by the orifice (and friction), the
-    velocity a wheel in free flight is held at."""
-    static = s.sprung_mass * s.gravity
-    lo, hi = np.full_like(z2, -50.0), np.zeros_like(z2)
-    for _ in range(60):  # bisection: the force rises with the velocity
-        mid = 0.5 * (lo + hi)
-        neg = s.strut.force(z2, mid, static) < -static  # beyond the static load: the whole is 0
-        lo, hi = np.where(neg, mid, lo), np.where(neg, hi, mid)
-    return 0.5 * (lo + hi)
+    velocity a wheel in free flight is held at (``HydropneumaticSuspension.terminal_velocity``)."""
+    return s.terminal_velocity(z2)
 
 
 def flight_diagnostic(s, x):

@@ -894,24 +894,13 @@ weight = (susp.sprung_mass + susp.unsprung_mass) * susp.gravity
 flight = susp.tire_stiffness * h.tire_deflection < -weight
 z2, v = h.suspension_deflection, h.suspension_velocity
 
-
-def terminal_velocity(deflection):
-    # bisection on the extension velocity at which the strut's whole force is zero
-    static = susp.sprung_mass * susp.gravity
-    lo, hi = np.full_like(deflection, -50.0), np.zeros_like(deflection)
-    for _ in range(60):
-        mid = 0.5 * (lo + hi)
-        below = susp.strut.force(deflection, mid, static) < -static
-        lo, hi = np.where(below, mid, lo), np.where(below, hi, mid)
-    return 0.5 * (lo + hi)
-
-
-on_ridge = np.mean(np.abs(v[flight] / terminal_velocity(z2[flight]) - 1) < 0.1)
+# the strut's extension velocity where its whole force vanishes, m/s
+on_ridge = np.mean(np.abs(v[flight] / susp.terminal_velocity(z2[flight]) - 1) < 0.1)
 grid = np.linspace(z2.min(), z2.max(), 200)
 fig, ax = plt.subplots(figsize=(6.5, 4.2))
 ax.plot(1e3 * z2[~flight], v[~flight], ".", ms=1, color="0.7", label="on the road")
 ax.plot(1e3 * z2[flight], v[flight], ".", ms=2, color="tab:red", label="in the air")
-ax.plot(1e3 * grid, terminal_velocity(grid), color="k", lw=1.2, label="terminal velocity v_t(z2)")
+ax.plot(1e3 * grid, susp.terminal_velocity(grid), color="k", lw=1.2, label="terminal velocity v_t(z2)")
 ax.set_xlabel("suspension deflection z2, mm")
 ax.set_ylabel("suspension velocity dz2/dt, m/s")
 ax.set_title("8 % off the road: 10 s of one Monte Carlo run")

@@ -135,3 +135,39 @@ def test_force_element_seam_takes_a_strut_or_arrays():
     cols["compression_damping"] = np.array([1e5])
     problem = build_problem(cols, np.array([1e-3]), np.array([1.0]), "gaussian")
     assert problem.k1[0] == one.k1
+
+
+def test_terminal_velocity_is_where_the_whole_force_vanishes_in_closed_form():
+    """Rebound orifice Rr, friction Ff, an extension stop kb beyond se: in extension the
+    strut's whole force is W + F_k(z2) + F_stop(z2) − Rr v² − Ff, zero at
+    v_t = −√((W + F_k + F_stop − Ff) / Rr); 0 where the force at rest is already ≤ 0; −inf at
+    the gas limit, where no velocity balances the spring."""
+    s = Strut.paper(friction_force=400.0, compression_damping=9e4, rebound_damping=2.6e5,
+                    bump_stop_extension=0.03, bump_stop_stiffness=4e6)  # fmt: skip
+    z = np.array([-0.05, -0.02, 0.0, 0.04, 0.12])
+    lim = 0.002 / 0.0123
+    stop = np.where(z < -0.03, 4e6 * (z + 0.03), 0.0)
+    whole = PAPER_LOAD * (1 - z / lim) ** -1.4 + stop - 400.0  # at rest, just extending
+    expected = np.where(whole > 0, -np.sqrt(np.maximum(whole, 0) / 2.6e5), 0.0)
+    np.testing.assert_allclose(s.terminal_velocity(z, PAPER_LOAD), expected, rtol=1e-12,
+                               atol=1e-15)  # fmt: skip
+    assert expected[0] == 0.0 and np.all(expected[1:] < 0)  # the stop unloads the first
+    assert s.terminal_velocity(lim, PAPER_LOAD) == -math.inf
+    car = HydropneumaticSuspension.paper(friction_force=400.0, rebound_damping=2.6e5)
+    assert car.terminal_velocity(0.0) == pytest.approx(
+        -math.sqrt((car.static_load - 400.0) / 2.6e5), rel=1e-12
+    )
+
+
+def test_terminal_velocity_balances_a_damper_table_too():
+    """With a tabulated damper the closed form is gone: the whole force at v_t is zero to
+    the bisection's resolution, and it rises through zero there."""
+    table = st.DamperTable(velocity=[-1.0, -0.1, 0.0, 0.1, 1.0],
+                           force=[-6e3, -2.5e3, 0.0, 1e3, 3e3])  # fmt: skip
+    s = Strut.paper(damper_table=table, friction_force=150.0)
+    z = np.linspace(-0.06, 0.08, 8)
+    v = s.terminal_velocity(z, PAPER_LOAD)
+    whole = s.force(z, v, PAPER_LOAD) + PAPER_LOAD
+    assert np.all(np.abs(whole) < 1e-6 * PAPER_LOAD)
+    assert np.all(s.force(z, v * (1 + 1e-6), PAPER_LOAD) + PAPER_LOAD < 0)
+    assert np.all(s.force(z, v * (1 - 1e-6), PAPER_LOAD) + PAPER_LOAD > 0)

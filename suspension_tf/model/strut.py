@@ -258,6 +258,46 @@ class Strut:
         return (self.spring_force(deflection, static_load) + self.bump_stop_force(deflection)
                 + self.damper_force(velocity))  # fmt: skip
 
+    def terminal_velocity(self, deflection, static_load):
+        """The extension velocity at which the strut's whole force vanishes, m/s (≤ 0).
+
+        Off the road the tire carries nothing: both masses fall freely and the strut's whole
+        force, the static load W included, relaxes to zero within the orifice's time constant,
+        so the strut extends at the velocity v_t(z2) < 0 where its gas spring and stops are
+        balanced by the damper (docs/theory.md, section 9). Found by bisection, the force
+        rising with the velocity; 0 where the force at rest is already at or below zero, and
+        ``-inf`` where no extension velocity up to 1000 m/s balances it (at or beyond the gas
+        limit, or a damper without rebound force).
+
+        Parameters
+        ----------
+        deflection : array_like
+            z2, m (positive in compression).
+        static_load : float
+            The load W the strut carries at rest, N.
+
+        Examples
+        --------
+        >>> strut = Strut(piston_area=0.0123, gas_volume=0.002, hydraulic_damping=1.7e5)
+        >>> round(float(strut.terminal_velocity(0.0, 3250.0 * 9.80665)), 5)
+        -0.43299
+        """
+        z = np.asarray(deflection, dtype=float)
+        lo, hi = np.full(z.shape, -1.0), np.zeros(z.shape)
+
+        def unloaded(v):  # the whole force (static load included) below zero
+            return self.force(z, v, static_load) < -static_load
+
+        for _ in range(10):  # widen the bracket: 1, 2, 4, ... 1024 m/s
+            lo = np.where(unloaded(lo), lo, 2.0 * lo)
+        found = unloaded(lo)
+        for _ in range(60):
+            mid = 0.5 * (lo + hi)
+            below = unloaded(mid)
+            lo, hi = np.where(below, mid, lo), np.where(below, hi, mid)
+        out = np.where(found, 0.5 * (lo + hi), -np.inf)
+        return out if out.ndim else float(out)
+
     def orifice_area(self, oil_density: float = 880.0, flow_coefficient: float = 0.65) -> float:
         """Orifice cross-section Ac that gives ``hydraulic_damping`` (Eq. 5 inverted), m².
 

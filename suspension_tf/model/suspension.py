@@ -304,6 +304,20 @@ class HydropneumaticSuspension:
         """Tangent stiffness dF_k/dz2 of the gas spring, N/m; ``inf`` at the gas-volume limit."""
         return self.strut.spring_stiffness(deflection, self.static_load)
 
+    def terminal_velocity(self, deflection):
+        """The strut's extension velocity in flight at ``deflection`` z2 (m), m/s (≤ 0).
+
+        Where the tire is off the road the strut's whole force, the static load m2 g
+        included, vanishes and the strut extends at this velocity
+        (:meth:`~suspension_tf.model.strut.Strut.terminal_velocity`).
+
+        Examples
+        --------
+        >>> round(float(HydropneumaticSuspension.paper().terminal_velocity(0.0)), 5)
+        -0.43299
+        """
+        return self.strut.terminal_velocity(deflection, self.static_load)
+
     @property
     def paper_pressure_discrepancy(self) -> float:
         """Ratio of the paper's printed p0 = 5 MPa to the p0 = m2 g / A that Eq. 6 implies."""
