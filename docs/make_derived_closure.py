@@ -737,7 +737,7 @@ def flights():
           f"{min(off):.2f} to {max(off):.2f} of one: there a flight often ends before the strut "
           "gets to v_t. (The mean flight is the Monte Carlo's at its stored step; it shortens "
           "with the step, while the time off the road and the share on the ridge hardly move: "
-          "docs/flight-projection.md, its last paragraph.) A flight is short (the road's "
+          "docs/flight-projection.md, its paragraph on flight lengths.) A flight is short (the road's "
           "white-noise velocity makes the tire "
           "deflection cross the lift-off level in bursts), but the strut's extension is capped "
           "at v_t in contact too: the velocity's lowest percentile is close to it (the design 5 "

@@ -1,6 +1,6 @@
 """Regenerate docs/flight-projection.md: the series with its flight part put on the free-fall ridge.
 
-Run by hand (about ten minutes on two cores):
+Run by hand (about a quarter of an hour on two cores):
     python docs/make_flight_projection.py > docs/flight-projection.md
 
 An experiment, not part of the package. In flight the tire carries nothing and the strut's
@@ -24,6 +24,10 @@ level, Gauss–Hermite across it and in the body's and road's states): on the se
 the oblique half-space's incomplete Hermite moments vary faster than its 27 nodes resolve
 (the flight mass came out 0.23 there against the exact 0.0964 on lift-off design 5; on these
 nodes 0.0963659, as the exact integral along zt).
+
+Its last section asks how long a point in flight has been off the road, in Monte Carlo and in a
+model that needs only the series (``excursion_model``), and tries the flight moved only part of
+the way to the ridge (``PartlyRelaxed``).
 """
 
 from __future__ import annotations
@@ -199,6 +203,20 @@ class Projected:
         return m, 0.5 * (cov + cov.T)
 
 
+class PartlyRelaxed(Projected):
+    """The flight part moved only part of the way to the ridge: ż2 → v* + A (ż2 − v*), the
+    exponential relaxation's memory e^(−age/τ) replaced by one number A (A = 0: the
+    projection above, A = 1: the series alone)."""
+
+    memory = 0.0
+
+    def _flight_nodes(self):
+        super()._flight_nodes()
+        v_star = self.fxh[:, 1]
+        self.fxh[:, 1] = v_star + self.memory * (self.fx[:, 1] - v_star)
+        self.ffh = self.force(self.fxh)
+
+
 def outputs(pr, sol):
     """RMS values, mean deflection and time off the road of the projected density."""
     s = pr.s
@@ -222,10 +240,15 @@ def outputs(pr, sol):
     return rms, m[0], lift
 
 
-def projected_closure(s, road, max_iter=60, tol=1e-5):
-    """The fixed point from the product's own series: (outputs, reference moves)."""
+def projected_closure(s, road, max_iter=60, tol=1e-5, memory=None):
+    """The fixed point from the product's own series: (outputs, reference moves); with
+    ``memory`` A, the partly relaxed flight (:class:`PartlyRelaxed`)."""
     base = qcc.derived_closure(s, road)
-    pr = Projected(s, road)
+    if memory is None:
+        pr = Projected(s, road)
+    else:
+        pr = PartlyRelaxed(s, road)
+        pr.memory = memory
     mean, cov = base.moments.mean, base.moments.covariance
     step, last = 1.0, np.inf
     for it in range(1, max_iter + 1):
@@ -254,7 +277,7 @@ def _errors(rms, mean, mc):
 def main():
     warnings.simplefilter("ignore", st.SuspensionTFWarning)
     print("# The series with its flight on the free-fall ridge (an experiment)\n")
-    print("Made by `python docs/make_flight_projection.py` (run by hand, about ten minutes); "
+    print("Made by `python docs/make_flight_projection.py` (run by hand, about a quarter of an hour); "
           "the method is in the script's docstring and docs/theory.md, section 9. Every "
           "lift-off development design (docs/liftoff_grid.json; the test grid is left out, as "
           "from every choice): the product's series (`derived_closure`) and the same series "
@@ -304,6 +327,7 @@ def main():
               "Carlo's mean.")  # fmt: skip
     print()
     flight_lengths()
+    flight_ages()
 
 
 def flight_lengths(design=5, runs=2, duration=20.0):
@@ -330,6 +354,124 @@ def flight_lengths(design=5, runs=2, duration=20.0):
           f"{100 * r0:.0f} and {100 * r1:.0f} % of the flight within 10 % of v_t, but its mean "
           f"flight is {1e3 * len0:.1f} ms and then {1e3 * len1:.1f} ms: the road's velocity is "
           "white noise, and the finer step resolves ever shorter flights.\n")  # fmt: skip
+
+
+AGE_DESIGNS = (5, 13)  # the lift-off development designs of the partly relaxed trial
+MEMORIES = (0.1, 0.2, 0.3)
+
+
+def _flight_ages(s, road, dt, runs=2, duration=20.0):
+    """Monte Carlo: every flight sample's age (time since its flight began, counted from the
+    first sample off the road: at least dt) and the orifice's time constant there."""
+    from suspension_tf.simulation import time_history
+
+    m1, m2 = s.unsprung_mass, s.sprung_mass
+    weight = (m1 + m2) * s.gravity
+    ages, taus = [], []
+    for r in range(runs):
+        h = time_history(s, road, duration=duration, dt=dt, run=r, seed=0)
+        flight = s.tire_stiffness * h.tire_deflection < -weight
+        pos = np.arange(len(flight))
+        start = flight & ~np.concatenate([[False], flight[:-1]])
+        began = np.maximum.accumulate(np.where(start, pos, 0))
+        ages.append(((pos - began + 1) * dt)[flight])
+        z2 = h.suspension_deflection[flight]
+        taus.append(_time_constant(s, z2))
+    return np.concatenate(ages), np.concatenate(taus)
+
+
+def _time_constant(s, z2):
+    """m1 m2 / (m1 + m2) / (∂F/∂ż2) at the terminal velocity, s."""
+    m1, m2 = s.unsprung_mass, s.sprung_mass
+    vt = s.terminal_velocity(z2)
+    h = 1e-4 * np.abs(vt)
+    slope = (s.strut.force(z2, vt + h, m2 * s.gravity)
+             - s.strut.force(z2, vt - h, m2 * s.gravity)) / (2 * h)  # fmt: skip
+    return m1 * m2 / (m1 + m2) / slope
+
+
+def excursion_model(s, road, res):
+    """The flight's ages from the series alone, no Monte Carlo: (mean age s, E[e^(−age/τ)],
+    τ s). Below the lift-off level the tire deflection zt is taken as a Brownian motion of the
+    road's velocity intensity q with a constant drift μ back to the road, so its density in
+    flight is p0 e^(2 μ ζ / q) (ζ the depth below the level) and the time off the road
+    P_F = p0 q / (2 μ): μ from the series' own p0 and P_F. A flight is then an excursion of
+    that motion, of length ℓ with measure ∝ ℓ^(−3/2) e^(−λ ℓ), λ = μ² / (2 q); a point in
+    flight has age t with density ∝ n(L > t), of mean 1 / (4 λ), and
+    E[e^(−age/τ)] = 2 (√(1 + r) − 1) / r with r = 1 / (λ τ)."""
+    weight = (s.unsprung_mass + s.sprung_mass) * s.gravity
+    level = -weight / s.tire_stiffness
+    ell = np.array([0.0, 0.0, 1.0, 0.0, 0.0])
+    band = 0.02 * math.sqrt(res.moments.covariance[2, 2])
+    inside = res.moments.expect_linear(
+        ell, lambda z: (np.abs(z - level) < band).astype(float), [level - band, level + band]
+    )
+    p0, off = inside / (2 * band), res.lift_off_fraction
+    q = road.velocity_intensity
+    lam = (p0 * q / (2 * off)) ** 2 / (2 * q)
+    tau = float(np.ravel(_time_constant(s, np.array([res.mean_deflection])))[0])
+    r = 1.0 / (lam * tau)
+    return 1.0 / (4 * lam), 2 * (math.sqrt(1 + r) - 1) / r, tau
+
+
+def flight_ages():
+    """How long points in flight have been there: Monte Carlo against the excursion model,
+    and the series with its flight partly relaxed."""
+    print("## How long the flight has lasted: Monte Carlo against an excursion model\n")
+    print("Between the two limits lies the strut's relaxation, which depends on how long a "
+          "point in flight has been off the road (its age) against the orifice's time constant "
+          "τ. Here, on every lift-off development design the series solves with the tire "
+          "deflection on its grid, the Monte Carlo's ages (2 runs × 20 s at the stored step, "
+          "each flight sample's time since its flight began, time-weighted) against the model "
+          "of `excursion_model` (the script's docstring), which takes only the series' "
+          "density at the lift-off level and its time off the road: the mean age, and the "
+          "relaxation's mean memory E[e^(−age/τ)] (Monte Carlo at each sample's τ, the model "
+          "at the series' mean deflection).\n")  # fmt: skip
+    print("| design | mean age, ms: MC | model | τ, ms | E[e^(−age/τ)]: MC | model |")
+    print("|---|---|---|---|---|---|")
+    rows = []
+    for i, (label, s, road, mc) in enumerate(liftoff_grid()):
+        try:
+            res = qcc.derived_closure(s, road)
+        except st.SuspensionTFError:
+            continue
+        try:
+            mean_age, memory, tau_model = excursion_model(s, road, res)
+        except st.ParameterError:  # zt is not on the series' grid (two grid states)
+            continue
+        age, tau = _flight_ages(s, road, mc["dt"])
+        if age.size == 0:
+            continue
+        mc_memory = float(np.mean(np.exp(-age / tau)))
+        rows.append((i, age.mean(), mean_age, mc_memory, memory))
+        print(f"| {label} | {1e3 * age.mean():.1f} | {1e3 * mean_age:.1f} | "
+              f"{1e3 * tau_model:.2f} | {mc_memory:.3f} | {memory:.3f} |")  # fmt: skip
+    near = [r for r in rows if abs(r[2] / r[1] - 1) < 0.25]
+    ratio = [r[4] / r[3] for r in rows]
+    print(f"\nThe model's mean age is within 25 % of Monte Carlo's on {len(near)} of "
+          f"{len(rows)} designs (designs {', '.join(str(r[0]) for r in near)}); its memory is "
+          f"{min(ratio):.2f}–{max(ratio):.2f} times Monte Carlo's (median "
+          f"{np.median(ratio):.2f}). The Monte Carlo counts an age from its first sample off "
+          "the road and misses contacts shorter than its step, both of which age it.\n")  # fmt: skip
+    print("One number for that memory, the flight part moved only part of the way to the "
+          "ridge (ż2 → v* + A (ż2 − v*), `PartlyRelaxed`; A = 0 is the projection above, "
+          "A = 1 the series): errors against Monte Carlo in %.\n")  # fmt: skip
+    print("| design | A | acc | z2 | ż2 | tire | load | mean | moves |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    designs = list(liftoff_grid())
+    for i in AGE_DESIGNS:
+        label, s, road, mc = designs[i]
+        for memory in MEMORIES:
+            try:
+                (rms, mean, _), moves = projected_closure(s, road, memory=memory)
+            except st.SuspensionTFError as err:
+                print(f"| {label} | {memory:g} | {type(err).__name__}: {str(err)[:60]} |"
+                      + " |" * 6)  # fmt: skip
+                continue
+            e, em, _ = _errors(rms, mean, mc)
+            print(f"| {label} | {memory:g} | " + " | ".join(f"{100 * x:+.2f}" for x in e)
+                  + f" | {100 * em:+.1f} | {moves} |")  # fmt: skip
+    print()
 
 
 if __name__ == "__main__":
