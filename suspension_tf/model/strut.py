@@ -265,9 +265,9 @@ class Strut:
         force, the static load W included, relaxes to zero within the orifice's time constant,
         so the strut extends at the velocity v_t(z2) < 0 where its gas spring and stops are
         balanced by the damper (docs/theory.md, section 9). Found by bisection, the force
-        rising with the velocity; 0 where the force at rest is already at or below zero, and
-        ``-inf`` where no extension velocity up to 1000 m/s balances it (at or beyond the gas
-        limit, or a damper without rebound force).
+        rising with the velocity; 0 (to the bisection's resolution) where the force at rest is
+        already at or below zero, and ``-inf`` where no extension velocity up to 1024 m/s
+        balances it (at or beyond the gas limit, or a damper without rebound force).
 
         Parameters
         ----------
