@@ -69,6 +69,14 @@ _PYTHON_TO_FLAGS = (
         lambda m: f"--{m.group(1).replace('_', '-')} {m.group(2)}",
     ),
     (re.compile(r"\bgive stroke=$"), "give --stroke"),
+    (
+        re.compile(
+            r"derived_closure\(\.\.\., order=(\d+)\), "
+            r"linearize\(\.\.\., closure_order=\d+\)"
+        ),
+        r"--closure-order \1",
+    ),
+    (re.compile(r"\bclosure_order( =| must)"), r"--closure-order\1"),
 )
 
 
@@ -298,6 +306,16 @@ def _add_road_arguments(p, sweep=False):
     )
 
 
+def _closure_order(text):
+    """--closure-order: an int (the library checks its range and the closure)."""
+    try:
+        return int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(
+            f"must be an even integer in [2, 10], got {text!r}"
+        ) from None
+
+
 def _add_closure(p, what="the linearization"):
     p.add_argument(
         "--closure",
@@ -307,6 +325,15 @@ def _add_closure(p, what="the linearization"):
         "non-gaussian = derived from the moment equations over the whole state, nothing "
         "fitted, any strut and either tire (docs/derived-closure.md); fitted = the "
         "semi-empirical closure for the paper's strut (docs/validation.md) (default gaussian)",
+    )
+    p.add_argument(
+        "--closure-order",
+        type=_closure_order,
+        default=None,
+        metavar="N",
+        help="with --closure non-gaussian: the series' order, an even integer 2-10 (default 8, "
+        "continued to the grid-led 14 where 8 has not settled); a lower order is a coarser "
+        "truncation, for a design whose order 8 has no solution",
     )
 
 
@@ -449,10 +476,13 @@ def _analyze(args) -> int:
                           "no wheelbase delay)")  # fmt: skip
     _check_plot_folder(args.plots)
     susp, road = _suspension(args), _road(args)
-    res = linearize(susp, road, spring=args.spring, stroke=args.stroke, closure=args.closure)
+    res = linearize(susp, road, spring=args.spring, stroke=args.stroke, closure=args.closure,
+                    closure_order=args.closure_order)  # fmt: skip
     if args.plots:
         _write_plots(res, args.plots)
     extra = {"stroke": args.stroke} if args.stroke is not None else {}
+    if args.closure_order is not None:
+        extra["closure_order"] = args.closure_order
     if args.json:
         print(json.dumps(analyze_json(res, **extra), indent=2))
     else:
@@ -550,6 +580,7 @@ def _simulate(args) -> int:
         max_steps=args.max_steps,
         closure=args.closure,
         loop=args.loop_profile,
+        closure_order=args.closure_order,
     )
     if args.plots:
         _write_simulation_plots(res, args)
@@ -557,6 +588,8 @@ def _simulate(args) -> int:
 
     prediction = default_spring(args.prediction, args.closure)
     extra = dict(spring=args.spring, prediction=prediction, closure=args.closure)
+    if args.closure_order is not None:
+        extra["closure_order"] = args.closure_order
     if args.stroke is not None:
         extra["stroke"] = args.stroke
     if args.json:
@@ -660,6 +693,7 @@ def _sweep(args) -> int:
         closure=args.closure,
         damper_table=_table_of(args),
         tire_contact=args.tire_contact,
+        closure_order=args.closure_order,
     )
     if args.json:
         text = json.dumps(res.to_json(), indent=1, allow_nan=False)
@@ -705,12 +739,15 @@ def _match(args) -> int:
         frequency_ratio=args.frequency_ratio,
         spring=args.spring,
         closure=args.closure,
+        closure_order=args.closure_order,
     )
-    res = linearize(design, road, spring=args.spring, stroke=args.stroke, closure=args.closure)
+    res = linearize(design, road, spring=args.spring, stroke=args.stroke, closure=args.closure,
+                    closure_order=args.closure_order)  # fmt: skip
     ac = design.orifice_area()
     if args.json:
+        given = {} if args.closure_order is None else {"closure_order": args.closure_order}
         out = analyze_json(
-            res, damping_ratio=args.damping_ratio, frequency_ratio=args.frequency_ratio
+            res, damping_ratio=args.damping_ratio, frequency_ratio=args.frequency_ratio, **given
         )
         out["matched"] = {
             "hydraulic_damping": design.hydraulic_damping,

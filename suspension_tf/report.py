@@ -239,7 +239,8 @@ def analyze_text(res, version: str = "") -> str:
         "fitted, docs/derived-closure.md)",
     }[res.closure]
     solved = (
-        f"the series' reference settled in {res.iterations} moves, moment residual "
+        f"the series of order {res.closure_order}: its reference settled in {res.iterations} "
+        "moves, moment residual "
         f"{res.residual:.1e} of the imbalance"
         + (
             ""
@@ -350,6 +351,7 @@ _EXTRA_UNITS = {
     "lift_off_fraction": "1",
     "order_change": "1",
     "order_mean_change": "m",
+    "closure_order": "1",
     "equivalent_tire_stiffness": "N/m",
     "tire_mean_deflection": "m",
     "tire_contact": "",

@@ -101,3 +101,68 @@ def test_user_errors_exit_2_defects_exit_1(capsys, monkeypatch):
     assert err.count("\n") == 1 and "Traceback" not in err
     code, _, err = run(capsys, "analyze", "--debug")
     assert code == 1 and "Traceback" in err
+
+
+def test_closure_order_reaches_every_command_that_takes_a_closure(capsys):
+    """--closure-order is the series' order of --closure non-gaussian in analyze, match,
+    simulate and sweep (each run compared with the library at that order), and refused
+    where it would be ignored."""
+    import warnings
+
+    import suspension_tf as st
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", st.SuspensionTFWarning)
+        want = st.linearize(st.HydropneumaticSuspension.paper(), closure="non-gaussian",
+                            closure_order=4)  # fmt: skip
+    assert want.closure_order == 4
+    code, out, _ = run(capsys, "analyze", "--closure", "non-gaussian", "--closure-order", "4",
+                       "--json")  # fmt: skip
+    res = json.loads(out)
+    assert code == 0 and res["closure_order"] == 4 and res["inputs"]["closure_order"] == 4
+    assert res["units"]["closure_order"] == "1"
+    assert res["rms"]["body_acceleration"] == pytest.approx(want.rms["body_acceleration"], 1e-12)
+    code, out, _ = run(capsys, "analyze", "--closure", "non-gaussian")
+    assert code == 0 and "the series of order 8:" in out
+    code, out, _ = run(capsys, "sweep", "--closure", "non-gaussian", "--closure-order", "4",
+                       "--json")  # fmt: skip
+    table = json.loads(out)
+    assert code == 0 and table["rows"][0]["closure_order"] == 4
+    assert table["settings"]["closure_order"] == 4
+    assert table["rows"][0]["body_acceleration"] == pytest.approx(
+        want.rms["body_acceleration"], 1e-12)  # fmt: skip
+    code, out, _ = run(capsys, "simulate", "--closure", "non-gaussian", "--closure-order", "4",
+                       "--runs", "2", "--duration", "2", "--transient", "1", "--json")  # fmt: skip
+    sim = json.loads(out)
+    assert code == 0 and sim["inputs"]["closure_order"] == 4
+    assert sim["prediction"]["body_acceleration"] == pytest.approx(
+        want.rms["body_acceleration"], 1e-12)  # fmt: skip
+    code, out, _ = run(capsys, "match", "--damping-ratio", "0.3", "--frequency-ratio", "0.25",
+                       "--closure", "non-gaussian", "--closure-order", "4", "--json")  # fmt: skip
+    matched = json.loads(out)
+    assert code == 0 and matched["closure_order"] == 4
+    assert matched["damping_ratio"] == pytest.approx(0.3, rel=1e-8)
+    for bad, needle in ((["--closure-order", "6"], "--closure-order = 6 applies to --closure "
+                         "non-gaussian"),
+                        (["--closure", "non-gaussian", "--closure-order", "7"],
+                         "--closure-order must be an even int in [2, 10]"),
+                        (["--closure", "non-gaussian", "--closure-order", "12"],
+                         "--closure-order must be an even int in [2, 10]"),
+                        (["--closure", "non-gaussian", "--closure-order", "six"],
+                         "--closure-order: must be an even integer")):  # fmt: skip
+        code, out, err = run(capsys, "analyze", *bad)
+        assert code == 2 and out == "" and needle in err and err.count("\n") == 1, err
+
+
+def test_no_solution_hint_is_a_flag_on_the_command_line(capsys):
+    """The paper's truck on class E at 30 m/s with a unilateral tire has no order-8 series
+    (docs/derived-closure.md, 'Where order 8 has no solution'); the one-line error names the
+    flag that gets order 6, and that flag then solves it."""
+    args = ("analyze", "--closure", "non-gaussian", "--tire-contact", "unilateral",
+            "--road-class", "E", "--speed", "30")  # fmt: skip
+    code, out, err = run(capsys, *args)
+    assert code == 2 and out == "" and err.count("\n") == 1
+    assert "order 6 has a solution, a coarser truncation (--closure-order 6;" in err
+    assert "derived_closure(" not in err and "closure_order=" not in err
+    code, out, _ = run(capsys, *args, "--closure-order", "6", "--json")
+    assert code == 0 and json.loads(out)["closure_order"] == 6

@@ -20,6 +20,7 @@ import scipy.special
 
 import suspension_tf as st
 import suspension_tf.linearization.quarter_car_closure as qc
+from suspension_tf.design import match
 from suspension_tf.linearization.quarter_car_closure import derived_closure
 from suspension_tf.linearization.quasi_moment import quasi_moment_closure
 from suspension_tf.road import synthetic_profile
@@ -313,9 +314,27 @@ def test_no_solution_says_why_and_what_to_do_instead(monkeypatch):
     text = str(got.value)
     assert "off the road 0.13 of the time" in text and "terminal velocity" in text
     assert "closure='gaussian' gives the Gaussian linearization" in text and "simulate" in text
-    # order 6 solves there, and the error says so; with a 3x orifice neither order does
-    assert "order 6 has a solution (derived_closure(..., order=6))" in text
-    assert derived_closure(s, road, order=6).order == 6
+    # order 6 has a stationary series there, but its equivalent car has a negative
+    # stiffness, so the error offers no coarser order; with a 3x orifice order 6 has none
+    assert "order 6 has a stationary solution but no physical equivalent car" in text
+    assert "closure_order" not in text
+    assert derived_closure(s, road, order=6).regression[0] < 0.0
+    with pytest.raises(st.ConvergenceError, match="equivalent stiffness -"):
+        st.linearize(s, road, closure="non-gaussian", closure_order=6)
+    # on class E at 30 m/s (the paper's strut) order 6 gives a car: the hint is one the
+    # caller can follow, linearize at that order being the series of order 6
+    road30 = st.ISO8608Road("E", speed=30.0)
+    paper = st.HydropneumaticSuspension.paper(tire_contact="unilateral")
+    with pytest.raises(st.ConvergenceError) as got:
+        st.linearize(paper, road30, closure="non-gaussian")
+    text = str(got.value)
+    assert "order 6 has a solution" in text and "derived_closure(..., order=6)" in text
+    assert "linearize(..., closure_order=6)" in text
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", st.SuspensionTFWarning)
+        lower = st.linearize(paper, road30, closure="non-gaussian", closure_order=6)
+    assert lower.closure_order == 6 and lower.as_dict()["closure_order"] == 6
+    assert lower.rms == pytest.approx(derived_closure(paper, road30, order=6).rms, rel=1e-12)
     rougher = dataclasses.replace(s, hydraulic_damping=5e5)
     with pytest.raises(st.ConvergenceError) as got:
         derived_closure(rougher, road)
@@ -680,6 +699,10 @@ def test_where_order_eight_has_not_settled_the_grid_led_series_continues_it():
     assert abs(led.mean_deflection / mc["mean_deflection"] - 1.0) < 0.05
     lin = st.linearize(s, road, closure="non-gaussian")
     assert lin.rms["suspension_deflection"] == led.rms["suspension_deflection"]
+    assert lin.closure_order == 14  # the result says which series it is of
+    asked = st.linearize(s, road, closure="non-gaussian", closure_order=8)  # not continued
+    assert asked.closure_order == 8
+    assert asked.rms["suspension_deflection"] == eight.rms["suspension_deflection"]
     s2, road2, _ = _liftoff_design(2)
     kept = derived_closure(s2, road2)
     assert (kept.order, kept.family) == (8, "hermite-2") and kept.largest_order_change > 0.02
@@ -701,3 +724,47 @@ def test_the_grid_led_continuation_gives_up_after_its_moves(monkeypatch):
     assert fallback.rms == derived_closure(s, road, order=8).rms
     monkeypatch.setattr(qc, "GRID_LED_MOVES", 500)  # the series' own max_iter still bounds it
     assert derived_closure(s, road, max_iter=9).family == "hermite-2"
+
+
+@pytest.mark.parametrize("bad", [7, 0, 12, -2, 6.0, True, "6"])
+def test_closure_order_is_checked_before_any_work(bad):
+    """``closure_order`` is an even int in [2, 10], for the non-Gaussian closure only: each
+    bad value is refused with its name, its value and the valid range, by linearize,
+    linearize_batch, sweep, simulate and match alike."""
+    s, road = st.HydropneumaticSuspension.paper(), st.ISO8608Road("C")
+    calls = (lambda o: st.linearize(s, road, closure="non-gaussian", closure_order=o),
+             lambda o: st.linearize_batch({"speed": [20.0]}, closure="non-gaussian",
+                                          closure_order=o),
+             lambda o: st.sweep({"speed": [20.0]}, closure="non-gaussian", closure_order=o),
+             lambda o: simulate(s, road, closure="non-gaussian", closure_order=o),
+             lambda o: match(s, road, damping_ratio=0.3, frequency_ratio=0.25,
+                             closure="non-gaussian", closure_order=o))  # fmt: skip
+    for call in calls:
+        with pytest.raises(st.ParameterError, match=r"closure_order must be an even int in "
+                           rf"\[2, 10\].*got {bad!r}"):  # fmt: skip
+            call(bad)
+    with pytest.raises(st.ParameterError, match=r"closure_order = 6 applies to "
+                       r"closure='non-gaussian'.*not to closure='gaussian'"):  # fmt: skip
+        st.linearize(s, road, closure_order=6)
+    with pytest.raises(st.ParameterError, match="closure_order = 6 does not apply to a Vehicle"):
+        st.linearize(st.Vehicle.half_car(1300.0, 2000.0, 1.1, 1.5, st.Strut.paper(), 38.0,
+                                          2.0e5), road, closure_order=6)  # fmt: skip
+
+
+def test_closure_order_in_a_batch_is_the_scalar_series_of_that_order():
+    """A batch at ``closure_order`` equals derived_closure of that order row by row, and every
+    column of the non-Gaussian batch with a unilateral tire has its SI unit."""
+    s = dataclasses.replace(st.HydropneumaticSuspension.paper(), tire_contact="unilateral")
+    batch = st.linearize_batch({"road_class": ["C", "D"]}, closure="non-gaussian",
+                               tire_contact="unilateral", closure_order=4)  # fmt: skip
+    assert list(batch["closure_order"]) == [4.0, 4.0]
+    for i, c in enumerate("CD"):
+        ref = derived_closure(s, st.ISO8608Road(c), order=4)
+        for name in RMS:
+            assert batch[name][i] == pytest.approx(ref.rms[name], rel=1e-12)
+    assert batch.settings()["closure_order"] == 4
+    units = batch.units()
+    labels = ("warnings", "converged", "error", "road_class")  # not quantities
+    missing = [n for n, u in units.items() if u == "" and n not in labels]
+    assert missing == []
+    assert units["closure_order"] == "1" and units["order_mean_change"] == "m"

@@ -25,7 +25,7 @@ from ..errors import (
     check_positive,
 )
 from ..linear.closed_forms import SQRT_2_OVER_PI, SQRT_8_OVER_PI, deflection_variances
-from ..linearization.closure import check_closure, default_spring
+from ..linearization.closure import check_closure, check_closure_order, default_spring
 from ..linearization.elements import GaussianGasSpring
 from ..linearization.quarter_car import _check_options, linearize
 from ..model.suspension import HydropneumaticSuspension
@@ -50,6 +50,7 @@ def match(
     spring: str | None = None,
     quadrature_nodes: int = 20,
     closure: str = "gaussian",
+    closure_order: int | None = None,
 ) -> HydropneumaticSuspension:
     """The suspension with ``hydraulic_damping`` and ``gas_volume`` set to hit (ξe, γ).
 
@@ -72,6 +73,10 @@ def match(
         The closure of the linearization that must hit the target. The Gaussian closure is
         inverted in closed form; for the non-Gaussian one that design is the start of Newton's
         method on (log R, log V0), each step a linearization with that closure.
+    closure_order : int, optional
+        ``closure="non-gaussian"``: the series' order, as for :func:`~suspension_tf.linearize`.
+        A fixed order keeps Newton's residual smooth where the default would switch a trial
+        design between order 8 and the grid-led series.
 
     Returns
     -------
@@ -107,6 +112,7 @@ def match(
             "stops); for this strut use optimize over its parameters"
         )
     check_closure(closure)
+    closure_order = check_closure_order(closure_order, closure)
     spring = default_spring(spring, closure)
     _check_options(spring, 1e-10, 50, quadrature_nodes)
     xi = _number("damping_ratio", damping_ratio)
@@ -114,7 +120,7 @@ def match(
     design = _gaussian_match(suspension, road, xi, gam, spring, quadrature_nodes)
     if closure == "gaussian":
         return design
-    return _closure_match(design, road, xi, gam, spring, closure)
+    return _closure_match(design, road, xi, gam, spring, closure, closure_order)
 
 
 def _gaussian_match(s, road, xi, gam, spring, quadrature_nodes):
@@ -165,7 +171,7 @@ def _gaussian_match(s, road, xi, gam, spring, quadrature_nodes):
     return dataclasses.replace(s, hydraulic_damping=r, gas_volume=volume)
 
 
-def _closure_match(design, road, xi, gam, spring, closure, tol=1e-9, max_iter=30):
+def _closure_match(design, road, xi, gam, spring, closure, order=None, tol=1e-9, max_iter=30):
     """Newton on x = (log R, log V0) until the closure's linearization hits (ξe, γ)."""
     target = np.log([xi, gam])
 
@@ -174,7 +180,7 @@ def _closure_match(design, road, xi, gam, spring, closure, tol=1e-9, max_iter=30
                                     gas_volume=math.exp(x[1]))  # fmt: skip
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", SuspensionTFWarning)
-            res = linearize(trial, road, spring=spring, closure=closure)
+            res = linearize(trial, road, spring=spring, closure=closure, closure_order=order)
         return np.log([res.damping_ratio, res.frequency_ratio]) - target
 
     x = np.log([design.hydraulic_damping, design.gas_volume])

@@ -24,7 +24,7 @@ from ..model.suspension import TIRE_CONTACTS, HydropneumaticSuspension
 from ..progress import _Silent as _SilentBar
 from ..progress import progress_bar
 from ..road.iso8608 import _CONVENTIONS, _MODELS, ROAD_CLASSES
-from .closure import check_closure, default_spring
+from .closure import check_closure, check_closure_order, default_spring
 from .evaluation import STOP_COLUMNS, STRUT_COLUMNS, STRUT_FIELDS, SUSPENSION_FIELDS, evaluate
 from .quarter_car import _check_options
 from .quarter_car_closure import derived_rows
@@ -110,6 +110,12 @@ UNITS = {
     "compression_stop_fraction": "1",
     "extension_stop_fraction": "1",
     "bump_stop_mean_force": "N",
+    "lift_off_fraction": "1",
+    "equivalent_tire_stiffness": "N/m",
+    "tire_mean_deflection": "m",
+    "order_change": "1",
+    "order_mean_change": "m",
+    "closure_order": "1",
 }
 """SI unit of every column ("1": dimensionless; "": not a quantity)."""
 
@@ -205,6 +211,7 @@ class BatchResult:
         return {
             "suspension_tf": __version__,
             "closure": self.options.get("closure", "gaussian"),
+            "closure_order": self.options.get("closure_order"),
             "spring": self.options.get("spring"),
             "tire_contact": self.options.get("tire_contact", "bilateral"),
             "road_model": self.options.get("model", "filtered"),
@@ -447,6 +454,7 @@ def linearize_batch(
     closure: str = "gaussian",
     damper_table: DamperTable | None = None,
     tire_contact: str = "bilateral",
+    closure_order: int | None = None,
 ) -> BatchResult:
     """Statistical linearization of many designs, one row each.
 
@@ -479,8 +487,10 @@ def linearize_batch(
         and ``stroke_exceedance_probability``.
     chunk_size : int, optional
         Designs per chunk (bounds the memory).
-    tol, max_iter, quadrature_nodes, closure
-        As for :func:`~suspension_tf.linearize`.
+    tol, max_iter, quadrature_nodes, closure, closure_order
+        As for :func:`~suspension_tf.linearize`; with ``closure="non-gaussian"`` the result
+        adds ``order_change``, ``order_mean_change`` and ``closure_order`` (the series' order
+        of each row).
     damper_table : DamperTable, optional
         A tabulated damper added to every design's orifice.
     tire_contact : {"bilateral", "unilateral"}, optional
@@ -500,6 +510,7 @@ def linearize_batch(
     ((3,), [0.362, 0.515, 0.751])
     """
     check_closure(closure)
+    closure_order = check_closure_order(closure_order, closure)
     spring = default_spring(spring, closure)
     _check_batch_options(spring, model, convention, cutoff, tol, max_iter, quadrature_nodes)
     chunk_size = _check_chunk(chunk_size)
@@ -511,7 +522,8 @@ def linearize_batch(
     n = int(np.prod(shape, dtype=np.int64))
     _tire_contact(flat, n, tire_contact)
     opts = dict(spring=spring, model=model, convention=convention, cutoff=float(cutoff),
-                closure=closure, damper_table=damper_table, tire_contact=tire_contact)  # fmt: skip
+                closure=closure, damper_table=damper_table, tire_contact=tire_contact,
+                closure_order=closure_order)  # fmt: skip
     bounds = [(i, min(i + chunk_size, n)) for i in range(0, n, chunk_size)] or [(0, 0)]
     args = (spring, model, convention, float(cutoff), tol, max_iter, quadrature_nodes)
 
@@ -520,7 +532,8 @@ def linearize_batch(
         cols, _, errors = evaluate(sub, None if classes is None else classes[lo:hi], *args,
                                    closure=closure, table=damper_table)  # fmt: skip
         if closure == "non-gaussian":  # the derived closure, row by row from the Gaussian one
-            derived_rows(sub, cols, errors, model, convention, float(cutoff), damper_table)
+            derived_rows(sub, cols, errors, model, convention, float(cutoff), damper_table,
+                         closure_order)  # fmt: skip
         for name in _SAME_AS_RMS:
             del cols[name]
         return cols
@@ -638,7 +651,8 @@ def sweep(grid: dict, *, chunk_size: int = 50_000, executor=None, progress=None,
     **options
         ``spring``, ``model``, ``convention``, ``cutoff``, ``stroke``, ``tol``, ``max_iter``,
         ``quadrature_nodes``, ``closure`` (a value here applies to every row; in ``grid`` it
-        varies), ``damper_table`` and ``tire_contact`` (one for the whole sweep).
+        varies), ``damper_table``, ``tire_contact`` and ``closure_order`` (one for the whole
+        sweep).
 
     Returns
     -------
@@ -671,6 +685,7 @@ def sweep(grid: dict, *, chunk_size: int = 50_000, executor=None, progress=None,
         "closure": options.get("closure", "gaussian"),
         "damper_table": options.get("damper_table"),
         "tire_contact": options.get("tire_contact", "bilateral"),
+        "closure_order": options.get("closure_order"),
     }
     return BatchResult(cols, shape, opts)
 
@@ -713,13 +728,14 @@ def _sweep_options(grid, options):
     stroke = options.pop("stroke", None)
     extra = set(options) - {"spring", "model", "convention", "cutoff", "tol", "max_iter",
                             "quadrature_nodes", "closure", "damper_table",
-                            "tire_contact"}  # fmt: skip
+                            "tire_contact", "closure_order"}  # fmt: skip
     if extra:
         raise ParameterError(f"unknown sweep option(s): {', '.join(sorted(extra))}")
     for name in ("stroke", "cutoff"):
         if name in grid and (stroke if name == "stroke" else options.get(name)) is not None:
             raise ParameterError(f"{name} is in the grid and given as an option: give it once")
     check_closure(options.get("closure", "gaussian"))
+    check_closure_order(options.get("closure_order"), options.get("closure", "gaussian"))
     options["spring"] = default_spring(options.get("spring"), options.get("closure", "gaussian"))
     _check_batch_options(
         options["spring"], options.get("model", "filtered"),

@@ -95,6 +95,38 @@ def check_closure(closure):
     return closure
 
 
+def check_closure_order(closure_order, closure):
+    """``closure_order`` after checking it: None (the derived closure's own order, 8 continued
+    to the grid-led 14 where 8 has not settled), or an even int in [2, 10] with
+    ``closure="non-gaussian"`` (2 is the Gaussian closure with the gas law; above 10 the
+    full series has too many quasi-moments to solve in seconds).
+
+    Examples
+    --------
+    >>> check_closure_order(6, "non-gaussian"), check_closure_order(None, "gaussian")
+    (6, None)
+    """
+    if closure_order is None:
+        return None
+    if check_closure(closure) != "non-gaussian":
+        raise ParameterError(
+            f"closure_order = {closure_order!r} applies to closure='non-gaussian' (the series' "
+            f"order), not to closure={closure!r}"
+        )
+    if (
+        not isinstance(closure_order, (int, np.integer))
+        or isinstance(closure_order, bool)
+        or closure_order < 2
+        or closure_order % 2
+        or closure_order > 10
+    ):
+        raise ParameterError(
+            f"closure_order must be an even int in [2, 10] (the series' order; default 8), "
+            f"got {closure_order!r}"
+        )
+    return int(closure_order)
+
+
 def is_fitted(closure) -> bool:
     """Whether ``closure`` names this module's fitted closure (after :func:`check_closure`).
 

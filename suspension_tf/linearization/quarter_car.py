@@ -42,7 +42,7 @@ from ..model.suspension import HydropneumaticSuspension
 from ..model.vehicle import Vehicle
 from ..road.iso8608 import ISO8608Road
 from ..road.measured import MeasuredRoad
-from .closure import check_closure, default_spring
+from .closure import check_closure, check_closure_order, default_spring
 from .evaluation import design_columns, evaluate
 from .quarter_car_closure import derived_columns, gaussian_only
 from .validity import messages, statics, table_outside
@@ -137,6 +137,10 @@ class LinearizationResult:
         (dimensionless), and the change of the mean deflection (m), from the series' order
         below to its last (6 to 8 by default): the closure's own estimate of its truncation
         error (the ``derived-order-change`` warning beyond 2 %); None otherwise.
+    closure_order : int or None
+        ``closure="non-gaussian"``: the order of the series the result is of (8, 14 where
+        the grid-led series continued an order 8 that had not settled, or the
+        ``closure_order`` asked for); None otherwise.
     """
 
     suspension: HydropneumaticSuspension
@@ -174,6 +178,7 @@ class LinearizationResult:
     regression: dict | None = None
     order_change: float | None = None
     order_mean_change: float | None = None
+    closure_order: int | None = None
 
     @property
     def system(self):
@@ -219,7 +224,8 @@ class LinearizationResult:
         }
         for name in ("damper_mean_force", "asymmetry_mean_shift", "bump_stop_contact_fraction",
                      "compression_stop_fraction", "extension_stop_fraction",
-                     "bump_stop_mean_force", "order_change", "order_mean_change"):  # fmt: skip
+                     "bump_stop_mean_force", "order_change", "order_mean_change",
+                     "closure_order"):  # fmt: skip
             if getattr(self, name) is not None:
                 out[name] = getattr(self, name)
         if self.regression is not None:  # the derived closure's force regression, SI
@@ -266,6 +272,7 @@ def linearize(
     closure: str = "gaussian",
     method: str = "exact",
     pade_order: int = 10,
+    closure_order: int | None = None,
 ) -> LinearizationResult:
     """Equivalent linear suspension of ``suspension`` on ``road`` (the paper's method).
 
@@ -304,6 +311,11 @@ def linearize(
         the quasi-moment series of order 8; docs/theory.md, section 9): any strut, either
         tire; k and λ are then the strut force's regression on z2 and ż2, ``regression``
         its regression on every state, and the RMS values are the closed density's.
+    closure_order : int, optional
+        ``closure="non-gaussian"`` only: the series' order, an even int in [2, 10]. Default:
+        8, continued to the grid-led series of order 14 where 8 has not settled. A lower order
+        is a coarser truncation, for a design whose order 8 has no solution (the error says
+        which order has); 2 is the Gaussian closure with the gas law.
 
     Returns
     -------
@@ -331,7 +343,7 @@ def linearize(
     """
     if isinstance(suspension, Vehicle):  # every strut of a vehicle at once
         return _vehicle(suspension, road, spring, tol, max_iter, quadrature_nodes, stroke,
-                        closure, method, pade_order)  # fmt: skip
+                        closure, method, pade_order, closure_order)  # fmt: skip
     if method != "exact":
         raise ParameterError(
             f"method = {method!r}: a quarter car has no wheelbase delay; method applies to a "
@@ -339,6 +351,7 @@ def linearize(
         )
     road, spring, stroke = _checked(suspension, road, spring, tol, max_iter, quadrature_nodes,
                                     stroke, closure)  # fmt: skip
+    closure_order = check_closure_order(closure_order, closure)
     s = suspension
     # The scalar call is the batch of one (evaluation.evaluate): one engine, and a batch row
     # equals this result bit for bit. It costs about 0.6 ms, most of it numpy's per-call
@@ -359,17 +372,18 @@ def linearize(
     found = _validity_warnings(s, row, road, closure)
     if closure == "non-gaussian":  # the derived closure, from the Gaussian one just solved
         found = tuple(w for w in found if not gaussian_only(w.code, s))
-        found += _derived(s, road, row, found)
+        found += _derived(s, road, row, found, closure_order)
     for w in found:
         warnings.warn(SuspensionTFWarning(str(w)), stacklevel=2)
     return _result(s, road, spring, closure, stroke, row, tuple(sol.history[0]), found)
 
 
-def _derived(s, road, row, found):
-    """Overwrite ``row`` with the derived closure's columns; its own validity warnings. A
-    failure outside the validated box says where the design lies."""
+def _derived(s, road, row, found, order=None):
+    """Overwrite ``row`` with the derived closure's columns (the series of ``order``, None:
+    the default); its own validity warnings. A failure outside the validated box says where
+    the design lies."""
     try:
-        row.update(derived_columns(s, road))
+        row.update(derived_columns(s, road, order))
     except ConvergenceError as err:
         outside = [w for w in found if w.code == "outside-validated-domain"]
         if not outside:
@@ -378,11 +392,13 @@ def _derived(s, road, row, found):
     return tuple(messages(row.pop("derived_warnings"), row))
 
 
-def _vehicle(vehicle, road, spring, tol, max_iter, nodes, stroke, closure, method, pade_order):
+def _vehicle(vehicle, road, spring, tol, max_iter, nodes, stroke, closure, method, pade_order,
+             closure_order):  # fmt: skip
     """:func:`~.vehicle.linearize_vehicle`, refusing the quarter car's own options."""
     from .vehicle import linearize_vehicle
 
-    for name, value, default in (("stroke", stroke, None), ("closure", closure, "gaussian")):
+    for name, value, default in (("stroke", stroke, None), ("closure", closure, "gaussian"),
+                                 ("closure_order", closure_order, None)):  # fmt: skip
         if value != default:
             raise ParameterError(
                 f"{name} = {value!r} does not apply to a Vehicle (the Gaussian closure; "
@@ -447,6 +463,7 @@ def _result(s, road, spring, closure, stroke, row, history, found):
                 "extension_stop_fraction", "bump_stop_mean_force", "lift_off_fraction",
                 "equivalent_tire_stiffness", "tire_mean_deflection", "regression",
                 "order_change", "order_mean_change")  # fmt: skip
+    order = row.get("closure_order")
     return LinearizationResult(
         suspension=s,
         road=road,
@@ -469,6 +486,7 @@ def _result(s, road, spring, closure, stroke, row, history, found):
         stroke=stroke,
         warnings=found,
         closure=closure,
+        closure_order=None if order is None or math.isnan(order) else int(order),
         **{name: _none_if_nan(row.get(name)) for name in optional},
     )
 

@@ -453,15 +453,35 @@ def _quasi_moment(system, reference, order, kw):
                 continue
             if lower is None or loose_order is not None:
                 raise
+            low = _series_order(lower)
+            if not _equivalent_car(system, lower):
+                raise ConvergenceError(
+                    f"{err}; order {low} has a stationary solution but no physical equivalent "
+                    "car (the strut force's regression on z2 and ż2, or the tire's on its "
+                    "deflection, is not > 0, or the car it makes is unstable)"
+                ) from None
             raise ConvergenceError(
-                f"{err}; order {_series_order(lower)} has a solution "
-                f"(derived_closure(..., order={_series_order(lower)})), a coarser truncation "
-                "(docs/derived-closure.md, section `unsolved`)"
+                f"{err}; order {low} has a solution, a coarser truncation (derived_closure(..., "
+                f"order={low}), linearize(..., closure_order={low}); docs/derived-closure.md, "
+                "section `unsolved`)"
             ) from None
         if final:
             return res, _tightened(system, lower, loose_order, kw)
         lower, loose_order = res, (n if loose else None)
         reference = (res.mean, res.covariance)
+
+
+def _equivalent_car(system, res):
+    """Whether the series ``res`` gives an equivalent linear car (what ``closure="non-gaussian"``
+    needs of it): the strut's regression on z2 and ż2 and the tire's stiffness kt plus its
+    clip's regression all > 0, and the car with the force regressed on every state stable."""
+    a, b = system[0], system[1]
+    c = res.force_regression
+    kt = a[1, 2] / b[1, 1]  # a[1, 2] = kt/m1, b[1, 1] = 1/m1 (_system)
+    tire = kt + (c[2, 1] if c.shape[1] > 1 else 0.0)
+    if not (c[0, 0] > 0.0 and c[1, 0] > 0.0 and tire > 0.0):
+        return False
+    return bool(np.all(np.linalg.eigvals(a + b @ c.T).real < 0.0))
 
 
 def _tightened(system, lower, loose_order, kw):
@@ -603,7 +623,7 @@ def gaussian_only(code, suspension) -> bool:
     return code in GAUSSIAN_ONLY and suspension.damper_table is None
 
 
-def derived_rows(flat, cols, errors, model, convention, cutoff, table=None):
+def derived_rows(flat, cols, errors, model, convention, cutoff, table=None, order=None):
     """Replace the solved rows of the engine's ``cols`` (the Gaussian closure with the gas
     law) by :func:`derived_columns`, in place; a row the derived closure refuses is marked
     failed with its error, as the engine marks its own. ``errors`` (per row, the exception
@@ -613,7 +633,7 @@ def derived_rows(flat, cols, errors, model, convention, cutoff, table=None):
     for i in np.flatnonzero(cols["converged"]):
         s, road = _row_design(flat, i, model, convention, cutoff, table)
         try:
-            got = derived_columns(s, road)
+            got = derived_columns(s, road, order)
         except SuspensionTFError as err:
             cols["converged"][i] = False
             outside = "outside-validated-domain" in cols["warnings"][i].split(";")
@@ -645,10 +665,10 @@ _DERIVED_COLUMNS = ("equivalent_damping", "equivalent_stiffness", "mean_deflecti
                     "tire_deflection", "relative_dynamic_load", "weighted_body_acceleration",
                     "lift_off_probability", "lift_off_fraction", "equivalent_tire_stiffness",
                     "tire_mean_deflection", "mass_ratio", "order_change",
-                    "order_mean_change")  # fmt: skip
+                    "order_mean_change", "closure_order")  # fmt: skip
 
 
-_ORDER_COLUMNS = ("order_change", "order_mean_change")
+_ORDER_COLUMNS = ("order_change", "order_mean_change", "closure_order")
 """The derived closure's own columns, beside the engine's (NaN where a row did not solve)."""
 
 
@@ -697,19 +717,22 @@ def _reference(s, road, a, b, g):
     return mean, 0.5 * (p + p.T)
 
 
-def derived_columns(suspension, road) -> dict:
+def derived_columns(suspension, road, order=None) -> dict:
     """One design's engine columns (:data:`~suspension_tf.batch.BATCH_COLUMNS` names) from
-    the default derived closure: what ``closure="non-gaussian"`` reports.
+    the derived closure of the series' ``order`` (None: the default, 8 continued to the
+    grid-led series where 8 has not settled): what ``closure="non-gaussian"`` reports.
 
     The equivalent stiffness and damping are the strut force's regression on z2 and ż2 (N/m,
     N·s/m; the full regression on every state is ``regression``, keyed by :data:`STATES`);
     the closure does not split the damping into the orifice's and the friction's parts
     (those columns are NaN). ``residual`` is the moment residual relative to the imbalance it
     corrects, ``iterations`` the reference's moves at the last order; ``order_change`` the
-    largest relative change of the five RMS values from the order below (dimensionless) and
-    ``order_mean_change`` that of the mean deflection (m); ``derived_warnings`` the validity
-    codes of the closure's own result (``derived-order-change``, ``derived-lift-off``,
-    ``derived-friction-stick``, ``derived-gas-tail``), ``derived_friction_share`` and
+    largest relative change of the five RMS values from the order below (dimensionless),
+    ``order_mean_change`` that of the mean deflection (m) and ``closure_order`` the series'
+    order the result is of (8, 14 for the grid-led series, or ``order``);
+    ``derived_warnings`` the validity codes of the closure's own result
+    (``derived-order-change``, ``derived-lift-off``, ``derived-friction-stick``,
+    ``derived-gas-tail``), ``derived_friction_share`` and
     ``derived_gas_tail_share`` the measures of the last two.
 
     Examples
@@ -721,7 +744,7 @@ def derived_columns(suspension, road) -> dict:
     """
     s = suspension
     try:
-        r = derived_closure(s, road)
+        r = derived_closure(s, road, order=order)
     except ConvergenceError as err:  # what a caller of closure="non-gaussian" can do instead
         raise ConvergenceError(
             f"{err}; closure='gaussian' gives the Gaussian linearization, and simulate the "
@@ -778,6 +801,7 @@ def _own_warnings(s, r, out):
     change = r.largest_order_change
     out["order_change"] = math.nan if change is None else change
     out["order_mean_change"] = math.nan if r.mean_change is None else r.mean_change
+    out["closure_order"] = float(r.order)
     if change is not None and not_settled(change, r.mean_change, out["deflection_std"]):
         codes.append("derived-order-change")
     out["derived_gas_tail_share"] = math.nan if r.gas_tail_share is None else r.gas_tail_share

@@ -43,7 +43,7 @@ from ..errors import (
 )
 from ..linear.quarter_car import RESPONSES, QuarterCar
 from ..linear.spectra import rms_lyapunov
-from ..linearization.closure import check_closure, default_spring
+from ..linearization.closure import check_closure, check_closure_order, default_spring
 from ..linearization.quarter_car import linearize
 from ..linearization.validity import ValidityWarning, monte_carlo_warnings
 from ..model.suspension import HydropneumaticSuspension
@@ -537,7 +537,7 @@ def _moments(acc):
     }
 
 
-def _prediction(system, road, prediction, stroke=None, closure="gaussian"):
+def _prediction(system, road, prediction, stroke=None, closure="gaussian", closure_order=None):
     """(RMS dict, mean deflection, note, event metrics) of the linear prediction."""
     if isinstance(system, QuarterCar):
         from ..linear.metrics import lift_off_probability, stroke_metrics
@@ -551,11 +551,13 @@ def _prediction(system, road, prediction, stroke=None, closure="gaussian"):
             events.update(bump_stop_rate=float(rate), stroke_exceedance_probability=float(exceed))
         return pred, 0.0, "linear system, Lyapunov equation", events
     try:
-        res = linearize(system, road, spring=prediction, stroke=stroke, closure=closure)
+        res = linearize(system, road, spring=prediction, stroke=stroke, closure=closure,
+                        closure_order=closure_order)  # fmt: skip
     except LinearizationError as exc:
         return None, None, f"no linearization: {exc}", None
     except ParameterError as exc:  # a stroke inside the mean deflection
-        res = linearize(system, road, spring=prediction, closure=closure)
+        res = linearize(system, road, spring=prediction, closure=closure,
+                        closure_order=closure_order)  # fmt: skip
         stroke_note = f" ({exc})"
     else:
         stroke_note = ""
@@ -570,7 +572,9 @@ def _prediction(system, road, prediction, stroke=None, closure="gaussian"):
     if res.stroke is not None:
         events.update(bump_stop_rate=res.bump_stop_rate,
                       stroke_exceedance_probability=res.stroke_exceedance_probability)  # fmt: skip
-    note = f"statistical linearization, {prediction} spring, {closure} closure{stroke_note}"
+    order = "" if res.closure_order is None else f" of order {res.closure_order}"
+    note = (f"statistical linearization, {prediction} spring, {closure} closure{order}"
+            f"{stroke_note}")  # fmt: skip
     return pred, res.mean_deflection, note, events
 
 
@@ -592,6 +596,7 @@ def simulate(
     max_steps: float = DEFAULT_MAX_STEPS,
     closure: str = "gaussian",
     loop: bool = False,
+    closure_order: int | None = None,
 ) -> MonteCarloResult:
     """Monte Carlo ensemble of the nonlinear quarter car on ``road``.
 
@@ -636,6 +641,8 @@ def simulate(
         beyond ±S (``events``), beside the linearization's Rice prediction.
     closure : {"gaussian", "fitted", "non-gaussian"}, optional
         Closure of the linearization reported beside the Monte Carlo values.
+    closure_order : int, optional
+        ``closure="non-gaussian"``: the series' order, as for :func:`~suspension_tf.linearize`.
     max_steps : float, optional
         Largest number of trajectory-steps (runs × steps per run, transient included) that
         the call may take; the default, 2e11, is about an hour and a half on two cores.
@@ -662,22 +669,25 @@ def simulate(
         return _simulate_vehicle(system, road, duration=duration, dt=dt, runs=runs, seed=seed,
                                  transient=transient, spring=spring, prediction=prediction,
                                  executor=executor, chunk_size=chunk_size, max_steps=max_steps,
-                                 stroke=stroke, closure=closure, loop=loop)  # fmt: skip
+                                 stroke=stroke, closure=closure, loop=loop,
+                                 closure_order=closure_order)  # fmt: skip
     return _simulate_quarter_car(
         system, road, duration=duration, dt=dt, runs=runs, seed=seed, transient=transient,
         spring=spring, prediction=prediction, executor=executor, chunk_size=chunk_size,
         progress=progress, max_steps=max_steps, stroke=stroke, closure=closure, loop=loop,
+        closure_order=closure_order,
     )  # fmt: skip
 
 
 def _simulate_quarter_car(system, road, *, duration, dt, runs, seed, transient, spring,
                           prediction, executor, chunk_size, progress, max_steps, stroke, closure,
-                          loop):  # fmt: skip
+                          loop, closure_order):  # fmt: skip
     """:func:`simulate` of a quarter car, its arguments as given."""
     with one_blas_thread():  # BLAS's idle threads would take the cores from the kernel's
         road, duration, dt, transient, runs, prediction, stroke = _checked(
             road, duration, dt, transient, runs, prediction, stroke, max_steps, closure
         )
+        closure_order = check_closure_order(closure_order, closure)
         spec = _spec(system, road, spring, dt, duration, transient, stroke=stroke, runs=runs,
                      loop=bool(loop))  # fmt: skip
         # the |F| histogram's bins, now that the inputs are known to be valid
@@ -688,15 +698,18 @@ def _simulate_quarter_car(system, road, *, duration, dt, runs, seed, transient, 
         _raise_failures(status, dt)
         return _result(system, road, spec, acc, spring=spring, prediction=prediction,
                        closure=closure, stroke=stroke, runs=runs, duration=duration, dt=dt,
-                       transient=transient, seed=seed, elapsed=elapsed)  # fmt: skip
+                       transient=transient, seed=seed, elapsed=elapsed,
+                       closure_order=closure_order)  # fmt: skip
 
 
-def _simulate_vehicle(vehicle, road, *, stroke, closure, loop, prediction, **options):
+def _simulate_vehicle(vehicle, road, *, stroke, closure, loop, prediction, closure_order,
+                      **options):  # fmt: skip
     """A whole vehicle: :func:`~.vehicle.simulate_vehicle`, refusing the quarter car's options."""
     from .vehicle import simulate_vehicle
 
     for name, value, default in (("stroke", stroke, None), ("closure", closure, "gaussian"),
-                                 ("loop", loop, False)):  # fmt: skip
+                                 ("loop", loop, False),
+                                 ("closure_order", closure_order, None)):  # fmt: skip
         if value != default:
             raise ParameterError(
                 f"{name} = {value!r} does not apply to a Vehicle (the Gaussian closure on an "
@@ -724,13 +737,13 @@ def _checked(road, duration, dt, transient, runs, prediction, stroke, max_steps,
 
 
 def _result(system, road, spec, acc, *, spring, prediction, closure, stroke, runs, duration, dt,
-            transient, seed, elapsed):  # fmt: skip
+            transient, seed, elapsed, closure_order=None):  # fmt: skip
     """The :class:`MonteCarloResult` of the accumulators, with the prediction and warnings."""
     m, ms, mean, rms, rms_se, mean_se = _statistics(acc)
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", SuspensionTFWarning)
         pred, pred_mean, note, pred_events = _prediction(system, road, prediction, stroke,
-                                                         closure)  # fmt: skip
+                                                         closure, closure_order)  # fmt: skip
     found = [w.message for w in caught if isinstance(w.message, SuspensionTFWarning)]
     stops = isinstance(system, HydropneumaticSuspension) and system.bump_stop_stiffness > 0
     events, events_se = _events(acc, dt, road.speed, stroke, stops)
