@@ -276,3 +276,23 @@ def test_progress_moves_within_a_chunk_and_logs_lines_off_a_terminal(monkeypatch
     line = progress.LineProgress(100, unit="design", desc="sweep", every=0.0, stream=stream)
     line.update(40)
     assert stream.getvalue().startswith("sweep: 40/100 designs (40 %)")
+
+
+def test_jupyter_shows_the_batch_size_its_failures_and_its_ranges():
+    """A notebook cell shows how many designs, failed and warned, and each RMS response's
+    range over the solved designs, in SI units; not thousands of array entries."""
+    from IPython.lib.pretty import pretty
+
+    res = linearize_batch({"speed": [10.0, 20.0, 30.0], "road_class": [["C"], ["H"]]})
+    text = pretty(res)
+    failed = int(np.count_nonzero(res.failed))
+    assert failed >= 1 and not res.failed.all()
+    assert text.startswith("BatchResult (6 designs, shape (2, 3), ")
+    assert f"{failed} without a linearization" in text
+    ok = ~res.failed
+    for name in RMS_NAMES:
+        line = next(row for row in text.splitlines() if row.split()[:1] == [name])
+        low, high = np.min(res[name][ok]), np.max(res[name][ok])
+        assert f"{low:.4g} … {high:.4g}" in line
+    big = linearize_batch({"speed": np.linspace(10.0, 30.0, 2000)})
+    assert len(pretty(big)) < 1200

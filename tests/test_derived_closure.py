@@ -763,6 +763,7 @@ def test_closure_order_in_a_batch_is_the_scalar_series_of_that_order():
         for name in RMS:
             assert batch[name][i] == pytest.approx(ref.rms[name], rel=1e-12)
     assert batch.settings()["closure_order"] == 4
+    assert "closure_order" not in st.linearize_batch({"speed": [20.0]}).settings()
     units = batch.units()
     labels = ("warnings", "converged", "error", "road_class")  # not quantities
     missing = [n for n, u in units.items() if u == "" and n not in labels]

@@ -378,3 +378,28 @@ def test_a_convergence_failure_without_a_history_raises_its_own_error():
     with pytest.raises(ConvergenceError, match="did not converge in 1 iterations") as got:
         sol.raise_for(0)
     assert got.value.history == ()
+
+
+def test_jupyter_shows_the_equivalent_car_its_rms_and_its_warnings():
+    """IPython's pretty printer (what a notebook cell shows) gives a short summary in SI
+    units, built from the result's own fields; ``repr`` still has every field."""
+    from IPython.lib.pretty import pretty
+
+    res = linearize(HydropneumaticSuspension.paper(), ISO8608Road("C"))
+    text = pretty(res)
+    head = "LinearizationResult (gaussian closure, taylor spring; converged, 2 iterations)"
+    assert text.splitlines()[0] == head
+    assert f"{res.equivalent_stiffness:.4g} N/m" in text and "N*s/m" in text
+    for name in RMS_NAMES:
+        line = next(row for row in text.splitlines() if row.split()[:1] == [name])
+        assert f"{res.rms[name]:.4g}" in line
+    assert "m/s^2" in next(r for r in text.splitlines() if "body_acceleration" in r)
+    assert text.endswith("warnings: none") and len(text) < len(repr(res)) / 1.5
+    assert "history=" not in repr(res) and "equivalent_damping=" in repr(res)
+    with pytest.warns(Warning):
+        rough = linearize(HydropneumaticSuspension.paper(tire_contact="unilateral"),
+                          ISO8608Road("E"), closure="non-gaussian")  # fmt: skip
+    text = pretty(rough)
+    assert "the series of order 8" in text.splitlines()[0]
+    assert f"lift_off_fraction {rough.lift_off_fraction:.4g}" in text
+    assert text.endswith("warnings: " + ", ".join(w.code for w in rough.warnings))

@@ -250,3 +250,20 @@ def test_missing_numba_is_a_clear_error(monkeypatch):
     monkeypatch.setattr(_kernels, "HAVE_NUMBA", False)
     with pytest.raises(MissingDependencyError, match=r"pip install 'suspension-tf\[simulation\]'"):
         simulate(PAPER, duration=1.0)
+
+
+def test_jupyter_shows_each_rms_with_its_error_and_the_prediction():
+    """A notebook cell shows the Monte Carlo's RMS ± standard error, the prediction's
+    relative error and the mean deflection, from the result's own fields, in SI units."""
+    from IPython.lib.pretty import pretty
+
+    mc = simulate(PAPER, ISO8608Road("C"), duration=3.0, runs=2, transient=1.0, seed=3)
+    text = pretty(mc)
+    assert text.startswith("MonteCarloResult (2 runs × 3 s, dt 0.001 s, exact spring;")
+    for name in RESPONSES:
+        line = next(row for row in text.splitlines() if row.split()[:1] == [name])
+        assert f"{mc.rms[name]:.4g} ± {mc.rms_stderr[name]:.2g}" in line
+        assert f"(prediction {100 * mc.relative_error[name]:+.2f} %)" in line
+    line = next(row for row in text.splitlines() if row.split()[:1] == ["mean_deflection"])
+    assert f"{mc.mean_deflection:.4g} ± " in line and line.rstrip().endswith(" m")
+    assert f"prediction: {mc.prediction_note}" in text

@@ -27,6 +27,7 @@ __all__ = [
     "METRIC_UNITS",
     "RMS_NAMES",
     "lift_off_probability",
+    "quantity_lines",
     "response_rms",
     "stroke_metrics",
     "weighted_acceleration_variance",
@@ -53,6 +54,29 @@ METRIC_UNITS = {
     "bump_stop_rate": "1/km",
     "stroke_exceedance_probability": "1",
 }
+
+
+def quantity_lines(values, units=None, indent="  "):
+    """Aligned ``name  value unit`` lines of a dict of numbers (the short text of a result in
+    Jupyter); ``units`` maps names to SI units (default :data:`METRIC_UNITS`; "1",
+    dimensionless, is not printed), a value may be a string (printed as is).
+
+    Examples
+    --------
+    >>> print(quantity_lines({"body_acceleration": 1.2543, "suspension_deflection": 0.00792}))
+      body_acceleration          1.254 m/s^2
+      suspension_deflection    0.00792 m
+    """
+    units = METRIC_UNITS if units is None else units
+    width = max((len(name) for name in values), default=0)
+    lines = []
+    for name, v in values.items():
+        text = v if isinstance(v, str) else f"{v:10.4g}"
+        unit = units.get(name, "")
+        # dimensionless ("1") values carry no unit
+        lines.append(f"{indent}{name:<{width}} {text}" + (f" {unit}" if unit != "1" and unit
+                                                            else ""))  # fmt: skip
+    return "\n".join(lines)
 
 
 def weighted_acceleration_variance(m1, m2, kt, k, lam, intensity, cutoff, filtered=True):

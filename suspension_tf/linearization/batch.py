@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..errors import MissingDependencyError, ParameterError
-from ..linear.metrics import METRIC_UNITS, RMS_NAMES
+from ..linear.metrics import METRIC_UNITS, RMS_NAMES, quantity_lines
 from ..model.damper_table import DamperTable
 from ..model.strut import orifice_coefficient
 from ..model.suspension import TIRE_CONTACTS, HydropneumaticSuspension
@@ -175,6 +175,26 @@ class BatchResult:
     def keys(self):
         return self.columns.keys()
 
+    def _repr_pretty_(self, p, cycle):
+        """What Jupyter shows: the size, the settings, how many designs failed or are warned,
+        and the range of each RMS response over the solved ones (``repr`` keeps every
+        column; ``to_pandas()`` gives the table)."""
+        n, failed = len(self), int(np.count_nonzero(self.failed))
+        warned = int(np.count_nonzero(np.asarray(self.columns["warnings"], dtype=str) != ""))
+        ok = ~self.failed
+        ranges = {name: f"{np.min(self[name][ok]):10.4g} … {np.max(self[name][ok]):.4g}"
+                  + ("" if UNITS[name] == "1" else f" {UNITS[name]}")
+                  for name in RMS_NAMES if name in self.columns and ok.any()}  # fmt: skip
+        settings = self.settings()
+        lines = [f"BatchResult ({n} designs, shape {self.shape}, {len(self.columns)} columns; "
+                 f"{settings['closure']} closure, {settings['spring']} spring, "
+                 f"{settings['tire_contact']} tire)",
+                 f"{failed} without a linearization (the error column), {warned} with validity "
+                 "warnings (the warnings column)"]  # fmt: skip
+        if ranges:
+            lines += ["RMS over the solved designs", *quantity_lines(ranges, {}).splitlines()]
+        p.text("\n".join(lines))
+
     @property
     def failed(self) -> np.ndarray:
         """Boolean mask of the designs whose linearization failed."""
@@ -203,15 +223,18 @@ class BatchResult:
         return pd.DataFrame(self.columns)
 
     def settings(self) -> dict:
-        """The run's settings (closure, spring, tire, road model, cutoff, convention, damper
-        table), so that a table read a year later says how it was made."""
+        """The run's settings (closure and, for the non-Gaussian one, its series' order asked
+        for, None: the default; spring, tire, road model, cutoff, convention, damper table),
+        so that a table read a year later says how it was made."""
         table = self.options.get("damper_table")
         from .. import __version__
 
+        closure = self.options.get("closure", "gaussian")
+        order = {"closure_order": self.options.get("closure_order")}
         return {
             "suspension_tf": __version__,
-            "closure": self.options.get("closure", "gaussian"),
-            "closure_order": self.options.get("closure_order"),
+            "closure": closure,
+            **(order if closure == "non-gaussian" else {}),
             "spring": self.options.get("spring"),
             "tire_contact": self.options.get("tire_contact", "bilateral"),
             "road_model": self.options.get("model", "filtered"),

@@ -36,7 +36,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..errors import ConvergenceError, ParameterError, SuspensionTFWarning, check_positive
-from ..linear.metrics import RMS_NAMES
+from ..linear.metrics import METRIC_UNITS, RMS_NAMES, quantity_lines
 from ..linear.quarter_car import QuarterCar
 from ..model.suspension import HydropneumaticSuspension
 from ..model.vehicle import Vehicle
@@ -204,6 +204,25 @@ class LinearizationResult:
     def body_frequency(self) -> float:
         """ω0 = sqrt(k / m2), rad/s."""
         return math.sqrt(self.equivalent_stiffness / self.suspension.sprung_mass)
+
+    def _repr_pretty_(self, p, cycle):
+        """What Jupyter shows: the equivalent car, the RMS responses and the warnings' codes,
+        SI units (``repr`` keeps every field)."""
+        how = (f"the series of order {self.closure_order}" if self.closure_order is not None
+               else f"{self.iterations} iterations")  # fmt: skip
+        head = (f"LinearizationResult ({self.closure} closure, {self.spring} spring; "
+                f"{'converged' if self.converged else 'not converged'}, {how})")  # fmt: skip
+        car = {"equivalent_stiffness": self.equivalent_stiffness,
+               "equivalent_damping": self.equivalent_damping,
+               "mean_deflection": self.mean_deflection, "damping_ratio": self.damping_ratio,
+               "frequency_ratio": self.frequency_ratio}  # fmt: skip
+        units = dict(METRIC_UNITS, equivalent_stiffness="N/m", equivalent_damping="N*s/m",
+                     mean_deflection="m", damping_ratio="1", frequency_ratio="1")  # fmt: skip
+        codes = ", ".join(w.code for w in self.warnings) or "none"
+        off = ("" if self.lift_off_fraction is None  # a unilateral tire's time off the road
+               else f"lift_off_fraction {self.lift_off_fraction:.4g}\n")  # fmt: skip
+        p.text(f"{head}\n{quantity_lines(car, units)}\nRMS\n{quantity_lines(self.rms)}\n"
+               f"{off}warnings: {codes}")  # fmt: skip
 
     def as_dict(self) -> dict:
         """Plain SI numbers, the keys of ``suspension-tf analyze --json``."""

@@ -319,7 +319,8 @@ def _derived_closure(s, road, method, order, nodes, hermite_nodes, width, tol, m
             raise ConvergenceError(
                 f"{err}; the Gaussian closure puts the wheel off the road {lift:.2g} of the "
                 "time, where the series often has no solution: in flight the strut extends at "
-                "its terminal velocity, a ridge of the density (docs/derived-closure.md)"
+                "its terminal velocity, a ridge of the density (docs/derived-closure.md, section "
+                "`flights`)"
             ) from None
         used, gauss = "hermite-2", reference
     else:

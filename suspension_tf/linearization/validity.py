@@ -357,7 +357,8 @@ def _derived_lift_off(v):
     lift = v["lift_off_fraction"]
     text = (f"the derived closure puts the wheel off the road {lift:.3g} of the time; beyond "
             f"{THRESHOLDS['derived-lift-off']:g} its accuracy is not established (see the "
-            "lift-off development grid of docs/derived-closure.md for how far it misses, the "
+            "lift-off development grid, docs/derived-closure.md, section `liftoff`, for how far "
+            "it misses, the "
             "mean deflection most): in flight the strut extends at the velocity where its "
             "orifice balances its gas spring, a ridge of the density that the series smears; "
             "the Monte Carlo of the nonlinear model (simulate) measures it")  # fmt: skip

@@ -41,6 +41,7 @@ from ..errors import (
     SuspensionTFWarning,
     check_positive,
 )
+from ..linear.metrics import METRIC_UNITS, quantity_lines
 from ..linear.quarter_car import RESPONSES, QuarterCar
 from ..linear.spectra import rms_lyapunov
 from ..linearization.closure import check_closure, check_closure_order, default_spring
@@ -394,6 +395,29 @@ class MonteCarloResult:
         if self.prediction is None:
             return {}
         return {k: self.prediction[k] / self.rms[k] - 1.0 for k in RESPONSES}
+
+    def _repr_pretty_(self, p, cycle):
+        """What Jupyter shows: each RMS with its standard error and the prediction's error,
+        the mean deflection, and the warnings' codes, SI units (``repr`` keeps every field)."""
+        err = self.relative_error
+        units = dict(METRIC_UNITS, mean_deflection="m")
+
+        def value(v, se, name):
+            unit = "" if units[name] == "1" else f" {units[name]}"
+            return f"{v:10.4g} ± {se:.2g}{unit}"
+
+        rows = {name: value(self.rms[name], self.rms_stderr[name], name)
+                + (f"  (prediction {100 * err[name]:+.2f} %)" if err else "")
+                for name in RESPONSES}  # fmt: skip
+        rows["mean_deflection"] = value(self.mean_deflection,
+                                        self.mean_stderr["suspension_deflection"],
+                                        "mean_deflection")  # fmt: skip
+        lines = [f"MonteCarloResult ({self.runs} runs × {self.duration:g} s, dt {self.dt:g} s, "
+                 f"{self.spring} spring; {self.elapsed:.3g} s)",
+                 "RMS ± standard error", *quantity_lines(rows, {}).splitlines(),
+                 f"prediction: {self.prediction_note}",
+                 "warnings: " + (", ".join(w.code for w in self.warnings) or "none")]  # fmt: skip
+        p.text("\n".join(lines))
 
     def as_dict(self) -> dict:
         """Plain numbers in SI units (the keys of ``suspension-tf simulate --json``)."""
