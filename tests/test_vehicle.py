@@ -226,3 +226,29 @@ def test_half_car_and_full_car_conveniences_build_the_same_vehicles():
                             tire_contact="unilateral")  # fmt: skip
     assert [a.track_width for a in full.axles] == [2.0, 1.8] and full.roll_inertia == 4e3
     assert {w.tire_contact for w in full.wheels} == {"unilateral"}
+
+
+def test_jupyter_shows_a_row_per_wheel_and_the_body():
+    """A notebook cell shows each wheel's equivalent strut and RMS responses in a row and
+    the body's RMS below, from the result's own fields, in SI units."""
+    from IPython.lib.pretty import pretty
+
+    car = Vehicle.full_car(1300.0, 2000.0, 480.0, 1.1, 1.5, 1.5, Strut.paper(), 38.0, 2.0e5,
+                           points={"driver": (0.3, 0.4)})  # fmt: skip
+    res = st.linearize(car, ROAD)
+    lines = pretty(res).splitlines()
+    assert (
+        lines[0] == f"VehicleLinearizationResult (4 wheels, {res.iterations} iterations, "
+        "wheelbase delay exact)"
+    )
+    for wheel in car.wheel_names:
+        row = next(line.split() for line in lines if line.split()[:1] == [wheel])
+        want = (res.equivalent_stiffness[wheel], res.equivalent_damping[wheel],
+                res.mean_deflection[wheel], res.rms[f"{wheel}.suspension_deflection"],
+                res.rms[f"{wheel}.suspension_velocity"], res.rms[f"{wheel}.tire_deflection"],
+                res.rms[f"{wheel}.relative_dynamic_load"])  # fmt: skip
+        assert row[1:] == [f"{v:.4g}" for v in want]
+    body = {line.split()[0]: line.split()[1:] for line in lines[lines.index("body") + 1 :]}
+    assert body["pitch_acceleration"] == [f"{res.rms['pitch_acceleration']:.4g}", "rad/s^2"]
+    assert body["driver.weighted_acceleration"][1] == "m/s^2"
+    assert set(body) == {k for k in res.rms if k.split(".")[0] not in car.wheel_names}

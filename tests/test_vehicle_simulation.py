@@ -181,3 +181,23 @@ def test_a_truck_with_tires_that_only_push_leaves_the_road():
         assert 0.03 < off < 0.2 and abs(pred / off - 1.0) < 0.15, wheel
         key = f"{wheel}.relative_dynamic_load"
         assert uni.rms[key] < 0.97 * bi.rms[key]
+
+
+def test_jupyter_shows_each_vehicle_rms_with_its_error_and_unit():
+    """A notebook cell shows every output's RMS ± standard error, its SI unit (pitch in
+    rad/s²) and the prediction's error, from the result's own fields."""
+    from IPython.lib.pretty import pretty
+
+    car = Vehicle.half_car(1300.0, 2000.0, 1.1, 1.5, Strut.paper(), 38.0, 2.0e5)
+    mc = simulate(car, st.ISO8608Road("C"), runs=2, duration=2.0, transient=0.5, dt=3e-4)
+    lines = pretty(mc).splitlines()
+    assert lines[0].startswith("VehicleMonteCarloResult (2 runs × 2 s, dt 0.0003 s,")
+    units = {"heave_acceleration": "m/s^2", "pitch_acceleration": "rad/s^2",
+             "front.suspension_velocity": "m/s", "rear.tire_deflection": "m"}  # fmt: skip
+    for name, value in mc.rms.items():
+        line = next(row for row in lines if row.split()[:1] == [name])
+        text = f"{value:.4g} ± {mc.rms_stderr[name]:.2g}"
+        assert text in line and f"(prediction {100 * mc.relative_error[name]:+.2f} %)" in line
+        if name in units:
+            assert f"{text} {units[name]} " in line
+    assert lines[-1] == f"prediction: {mc.prediction_note}"

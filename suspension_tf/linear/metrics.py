@@ -26,7 +26,9 @@ from .weighting import weighted_variance
 __all__ = [
     "METRIC_UNITS",
     "RMS_NAMES",
+    "estimate_lines",
     "lift_off_probability",
+    "output_unit",
     "quantity_lines",
     "response_rms",
     "stroke_metrics",
@@ -77,6 +79,44 @@ def quantity_lines(values, units=None, indent="  "):
         lines.append(f"{indent}{name:<{width}} {text}" + (f" {unit}" if unit != "1" and unit
                                                             else ""))  # fmt: skip
     return "\n".join(lines)
+
+
+def estimate_lines(values, stderr, units, relative_error=None, indent="  "):
+    """:func:`quantity_lines` of estimates: ``value ± standard error unit`` per name, and the
+    prediction's relative error beside it where ``relative_error`` has the name.
+
+    Examples
+    --------
+    >>> print(estimate_lines({"tire_deflection": 0.0065}, {"tire_deflection": 0.0006},
+    ...                      METRIC_UNITS, {"tire_deflection": -0.02}))
+      tire_deflection     0.0065 ± 0.0006 m  (prediction -2.00 %)
+    """
+    rows = {}
+    for name, v in values.items():
+        unit = units.get(name, "")
+        rows[name] = f"{v:10.4g} ± {stderr[name]:.2g}" + (f" {unit}" if unit not in ("", "1")
+                                                          else "")  # fmt: skip
+        if relative_error and name in relative_error:
+            rows[name] += f"  (prediction {100 * relative_error[name]:+.2f} %)"
+    return quantity_lines(rows, {}, indent)
+
+
+def output_unit(name):
+    """The SI unit of a quarter car's or a vehicle's output by name (a vehicle's are
+    ``heave_acceleration``, ``pitch_acceleration``, ``<wheel>.suspension_deflection``,
+    ``<point>.acceleration``, …; "1": dimensionless).
+
+    Examples
+    --------
+    >>> output_unit("pitch_acceleration"), output_unit("rear.suspension_velocity")
+    ('rad/s^2', 'm/s')
+    """
+    last = name.rsplit(".", 1)[-1]
+    if last in ("pitch_acceleration", "roll_acceleration"):
+        return "rad/s^2"
+    if last in ("heave_acceleration", "acceleration", "weighted_acceleration"):
+        return "m/s^2"
+    return METRIC_UNITS.get(last, "")
 
 
 def weighted_acceleration_variance(m1, m2, kt, k, lam, intensity, cutoff, filtered=True):

@@ -22,6 +22,7 @@ from scipy.special import ndtr
 
 from .._threads import one_blas_thread
 from ..errors import ConvergenceError, ParameterError
+from ..linear.metrics import output_unit, quantity_lines
 from ..linear.weighting import weighting_matrices
 from ..model.vehicle import Vehicle
 from ..road.iso8608 import ISO8608Road
@@ -85,6 +86,27 @@ class VehicleLinearizationResult:
     pade_error: float | None = None
     equivalent_tire_stiffness: dict | None = None
     tire_mean_deflection: dict | None = None
+
+    def _repr_pretty_(self, p, cycle):
+        """What Jupyter shows: a row per wheel (the equivalent strut and its RMS responses)
+        and the body's RMS, SI units (``repr`` keeps every field)."""
+        names = self.vehicle.wheel_names
+        width = max(len("wheel"), *(len(n) for n in names))
+        head = ("k N/m", "lambda N*s/m", "mean z2 m", "RMS z2 m", "RMS z2_dot m/s",
+                "RMS tire m", "RMS load")  # fmt: skip
+        per = ("suspension_deflection", "suspension_velocity", "tire_deflection",
+               "relative_dynamic_load")  # fmt: skip
+        lines = [f"VehicleLinearizationResult ({len(names)} wheels, {self.iterations} "
+                 f"iterations, wheelbase delay {self.method})",
+                 f"{'wheel':<{width}}" + "".join(f"{h:>15}" for h in head)]  # fmt: skip
+        for n in names:
+            values = (self.equivalent_stiffness[n], self.equivalent_damping[n],
+                      self.mean_deflection[n], *(self.rms[f"{n}.{r}"] for r in per))  # fmt: skip
+            lines.append(f"{n:<{width}}" + "".join(f"{v:15.4g}" for v in values))
+        body = {k: v for k, v in self.rms.items() if k.split(".")[0] not in names}
+        units = {k: output_unit(k) for k in body}
+        lines += ["body", *quantity_lines(body, units).splitlines()]
+        p.text("\n".join(lines))
 
     def _vectors(self):
         names = self.vehicle.wheel_names

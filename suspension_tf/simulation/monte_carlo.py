@@ -41,7 +41,7 @@ from ..errors import (
     SuspensionTFWarning,
     check_positive,
 )
-from ..linear.metrics import METRIC_UNITS, quantity_lines
+from ..linear.metrics import METRIC_UNITS, estimate_lines
 from ..linear.quarter_car import RESPONSES, QuarterCar
 from ..linear.spectra import rms_lyapunov
 from ..linearization.closure import check_closure, check_closure_order, default_spring
@@ -399,22 +399,15 @@ class MonteCarloResult:
     def _repr_pretty_(self, p, cycle):
         """What Jupyter shows: each RMS with its standard error and the prediction's error,
         the mean deflection, and the warnings' codes, SI units (``repr`` keeps every field)."""
-        err = self.relative_error
-        units = dict(METRIC_UNITS, mean_deflection="m")
-
-        def value(v, se, name):
-            unit = "" if units[name] == "1" else f" {units[name]}"
-            return f"{v:10.4g} ± {se:.2g}{unit}"
-
-        rows = {name: value(self.rms[name], self.rms_stderr[name], name)
-                + (f"  (prediction {100 * err[name]:+.2f} %)" if err else "")
-                for name in RESPONSES}  # fmt: skip
-        rows["mean_deflection"] = value(self.mean_deflection,
-                                        self.mean_stderr["suspension_deflection"],
-                                        "mean_deflection")  # fmt: skip
+        values = {name: self.rms[name] for name in RESPONSES}
+        stderr = {name: self.rms_stderr[name] for name in RESPONSES}
+        values["mean_deflection"] = self.mean_deflection
+        stderr["mean_deflection"] = self.mean_stderr["suspension_deflection"]
+        rows = estimate_lines(values, stderr, dict(METRIC_UNITS, mean_deflection="m"),
+                              self.relative_error)  # fmt: skip
         lines = [f"MonteCarloResult ({self.runs} runs × {self.duration:g} s, dt {self.dt:g} s, "
                  f"{self.spring} spring; {self.elapsed:.3g} s)",
-                 "RMS ± standard error", *quantity_lines(rows, {}).splitlines(),
+                 "RMS ± standard error", *rows.splitlines(),
                  f"prediction: {self.prediction_note}",
                  "warnings: " + (", ".join(w.code for w in self.warnings) or "none")]  # fmt: skip
         p.text("\n".join(lines))

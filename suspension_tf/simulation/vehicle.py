@@ -20,6 +20,7 @@ import numpy as np
 
 from .._threads import one_blas_thread
 from ..errors import LinearizationError, MissingDependencyError, ParameterError
+from ..linear.metrics import estimate_lines, output_unit
 from ..linearization.vehicle import linearize_vehicle
 from ..model.vehicle import Vehicle
 from ..road.iso8608 import ISO8608Road
@@ -96,6 +97,18 @@ class VehicleMonteCarloResult:
         if self.prediction is None:
             return {}
         return {k: self.prediction[k] / v - 1.0 for k, v in self.rms.items() if v > 0.0}
+
+    def _repr_pretty_(self, p, cycle):
+        """What Jupyter shows: each RMS with its standard error and the prediction's error,
+        SI units (``repr`` keeps every field)."""
+        units = {k: output_unit(k) for k in self.rms}
+        lines = [f"VehicleMonteCarloResult ({self.runs} runs × {self.duration:g} s, dt "
+                 f"{self.dt:g} s, {self.spring} spring; {self.elapsed:.3g} s)",
+                 "RMS ± standard error",
+                 *estimate_lines(self.rms, self.rms_stderr, units,
+                                 self.relative_error).splitlines(),
+                 f"prediction: {self.prediction_note}"]  # fmt: skip
+        p.text("\n".join(lines))
 
     def as_dict(self) -> dict:
         """Plain numbers in SI units (the keys of ``suspension-tf simulate --vehicle --json``)."""
