@@ -114,7 +114,7 @@ def replicates():
     """The test grid's draw repeated from other seeds: like the test grid, never used to choose
     anything. Their spread against the test grid's counts is what a new draw of designs can be
     expected to give."""
-    print("## Replicate test grids (the same draw, other seeds)\n")
+    heading("Replicate test grids (the same draw, other seeds)", "replicates")
     print("`docs/make_test_grid.py --seed N` draws and simulates designs exactly as the test "
           "grid was (seed 2026), from another seed. Seeds 7001 and 7002 were drawn before the "
           "grid-led series and the coarser reference rules, seeds 7003-7010 after the last "
@@ -191,8 +191,14 @@ def _pct(x):
     return f"{100.0 * x:+.2f}"
 
 
-def table(title, rows):
-    print(f"## {title}\n")
+def heading(title, section=None):
+    """A section's heading, with the name that messages and docs cite it by (and that this
+    script takes to make it alone); a part of a section has none."""
+    print(f"## {title}" + ("" if section is None else f" (section `{section}`)") + "\n")
+
+
+def table(title, rows, section=None):
+    heading(title, section)
     print("| design | family | " + " | ".join(f"{s} %" for s in SHORT) + " | mean % (SE) | "
           "off road: closure / MC | order change % | Gaussian's worst RMS % | "
           "cost × Gaussian |")  # fmt: skip
@@ -268,7 +274,7 @@ def _warned_summary(miss, met):
 def quadrature():
     """The paper's truck with its quadrature varied: bilateral (two grid states) and
     unilateral on class E (the tire deflection on the grid too)."""
-    print("## The quadrature varied (the paper's truck)\n")
+    heading("The quadrature varied (the paper's truck)", "quadrature")
     print("Errors against Monte Carlo (the tables above). " + QUADRATURE_NOTE[METHOD] + "\n")
     print("| road | quadrature | family | " + " | ".join(f"{s} %" for s in SHORT) + " | off road: "
           "closure / MC |")  # fmt: skip
@@ -365,7 +371,7 @@ def _grid_lift_off(s, res):
 
 def breaks():
     """The grid's rule at the strut's kinks, and the time off the road in closed form."""
-    print("## The grid's rule at the strut's kinks (`breaks`)\n")
+    heading("The grid's rule at the strut's kinks", "breaks")
     print(
         "A bump stop's contact is a kink of the force in z2 and the damper's change of law "
         "at ż2 = 0 (friction's jump, the orifice's branches) one in ż2. The uniform "
@@ -507,7 +513,7 @@ def _degree_errors(s, road, mc, options):
 def degree():
     """The series' degree in the Hermite states (the tire deflection, the body's velocity and
     the road, with two grid states) varied on the real struts and the paper's bilateral truck."""
-    print("## The series' degree in the tire deflection (two grid states)\n")
+    heading("The series' degree in the tire deflection (two grid states)", "degree")
     print("With the tire deflection off the grid, the series carries it to degree 4 (at most 2 "
           "of that in the body's velocity and the road, up to total degree 6) and the body's "
           "velocity and the road to degree 2 (`TIRE_DEGREE`). Each entry: the tire "
@@ -554,15 +560,18 @@ def degree():
 def unsolved():
     """Order 6 against the paper's Gaussian linearization on the development designs where
     the default order 8 has no solution and order 6 has one (its error message says so)."""
-    print("## Where order 8 has no solution (the development sets)\n")
+    heading("Where order 8 has no solution (the development sets)", "unsolved")
     print("The development designs (the paper's truck, the lift-off grid) on which "
           "`derived_closure` raises at its default order 8 while order 6 solves (the error "
           "says so): order 6's errors against Monte Carlo, and the paper's Gaussian "
-          "linearization's beside them, in %.\n")  # fmt: skip
-    print("| design | off road, MC | order 6: " + " | ".join(SHORT) + " | mean | Gaussian: "
-          + " | ".join(SHORT) + " | mean |")  # fmt: skip
-    print("|---" * (2 * len(SHORT) + 4) + "|")
-    worst6, worstg = [], []
+          "linearization's beside them, in %. `linearize` takes order 6 "
+          "(`closure_order=6`, `--closure-order 6`) where its equivalent car is physical "
+          "(the strut force's regression on z2 and ż2 and the tire's stiffness > 0): the "
+          "column `car`.\n")  # fmt: skip
+    print("| design | off road, MC | car | order 6: " + " | ".join(SHORT) + " | mean | "
+          "Gaussian: " + " | ".join(SHORT) + " | mean |")  # fmt: skip
+    print("|---" * (2 * len(SHORT) + 5) + "|")
+    worst6, worstg, cars = [], [], 0
     for label, s, road, mc in [*paper_truck(), *liftoff_grid()]:
         try:
             derived_closure(s, road)
@@ -579,21 +588,28 @@ def unsolved():
         mg = g.mean_deflection / mc["mean_deflection"] - 1.0
         worst6.append(max(map(abs, e6)))
         worstg.append(max(map(abs, eg)))
-        print(f"| {label} | {mc.get('lift_off_fraction', 0.0):.3f} | "
+        try:
+            st.linearize(s, road, closure="non-gaussian", closure_order=6)
+            car = "yes"
+        except st.ConvergenceError:
+            car = "no"
+        cars += car == "yes"
+        print(f"| {label} | {mc.get('lift_off_fraction', 0.0):.3f} | {car} | "
               + " | ".join(_pct(e) for e in e6) + f" | {_pct(m6)} | "
               + " | ".join(_pct(e) for e in eg) + f" | {_pct(mg)} |")  # fmt: skip
     if worst6:
         print(f"\nWorst RMS error per design: order 6 {100 * min(worst6):.1f}–"
               f"{100 * max(worst6):.1f} %, the Gaussian linearization "
               f"{100 * min(worstg):.1f}–{100 * max(worstg):.1f} %; every RMS within 2 % on "
-              f"{sum(w < 0.02 for w in worst6)} of the {len(worst6)} at order 6.\n")  # fmt: skip
+              f"{sum(w < 0.02 for w in worst6)} of the {len(worst6)} at order 6; a physical "
+              f"equivalent car at order 6 on {cars} of the {len(worst6)}.\n")  # fmt: skip
 
 
 def orders():
     """The series' order varied on lift-off development design 5 (a passenger car on class D
     at 22 m/s, off the road 8 % of the time), and the shape of its Monte Carlo velocity."""
     label, s, road, mc = list(liftoff_grid())[ORDERS_DESIGN]
-    print(f"## The order varied where the wheel leaves the road (lift-off design {label})\n")
+    heading(f"The order varied where the wheel leaves the road (lift-off design {label})", "orders")
     print("Monte Carlo mean deflection "
           f"{1e3 * mc['mean_deflection']:+.3f} ± {1e3 * mc['mean_deflection_stderr']:.3f} mm, "
           f"off the road {mc['lift_off_fraction']:.3g} of the time.\n")  # fmt: skip
@@ -639,7 +655,7 @@ def _order_row(s, road, mc, order):
 def order_ten():
     """Orders 8 and 10 side by side on the development sets (not the test grid), and the
     rule that takes order 10 where it solves and moved less from its order below than 8 did."""
-    print("## Order 10 beside order 8 (the development sets)\n")
+    heading("Order 10 beside order 8 (the development sets)", "order10")
     print("`derived_closure(..., order=10)` (continued from orders 4, 6 and 8) against the "
           "default order 8, on every development design; the test grid is left out, as it is "
           "from every choice. 'Settling rule': order 10 where it solves and its largest change "
@@ -714,7 +730,7 @@ def flight_diagnostic(s, x):
 def flights():
     """Every lift-off development design: how much of its flight sits on the terminal-velocity
     ridge, from a short Monte Carlo of its own (FLIGHT_RUNS × FLIGHT_DURATION s, seed 0)."""
-    print("## The flight on every lift-off development design\n")
+    heading("The flight on every lift-off development design", "flights")
     print(f"Monte Carlo of each design ({FLIGHT_RUNS} runs × {FLIGHT_DURATION:g} s, seed 0, its "
           "stored time step): the share of the time off the road; the share of those samples "
           f"whose ż2 lies within {100 * FLIGHT_BAND:.0f} % of the terminal velocity v_t(z2) (where "
@@ -763,7 +779,7 @@ def orifice():
     Monte Carlo of its own for either tire (ORIFICE_RUNS × ORIFICE_DURATION s, seed 2)."""
     from suspension_tf.simulation import time_history
 
-    print("## The deflection's misses near the road: the tire is not the cause\n")
+    heading("The deflection's misses near the road: the tire is not the cause", "orifice")
     print("Order 8 (the series before the grid-led continuation, which meets the bar on these "
           "designs: section `led`).\n")  # fmt: skip
     chosen = []
@@ -1019,7 +1035,7 @@ def gas():
     the share of E[F²] from beyond V0/(2A) (``derived-gas-tail``) over every stored set."""
     from suspension_tf.linearization.evaluation import REFERENCE_NODES
 
-    print("## The gas limit: a coarser rule for the reference, and the series' tail\n")
+    heading("The gas limit: a coarser rule for the reference, and the series' tail", "gas")
     print("The Gaussian linearization with the full gas law integrates it on a 20-node "
           "Gauss–Hermite rule, whose top node lies 7.62 σ above the mean; where that passes "
           "V0/A it refuses the design (GasVolumeExhaustedError), although the nonlinear "
@@ -1140,7 +1156,7 @@ def _led_cells(row):
 def led():
     """The grid-led series: the families tried, and the rule that keeps it, on the
     development sets (the test grid and its replicates only measured, in their tables)."""
-    print("## The grid-led series where order 8 has not settled (development sets)\n")
+    heading("The grid-led series where order 8 has not settled (development sets)", "led")
     print("The forces act on the grid states alone, and the series' departure from Gaussian is "
           "largest there. Where order 8 has not settled (`derived-order-change`), the series "
           "is continued from its fixed point to a series that goes further in the grid states "
@@ -1271,7 +1287,7 @@ def main(sections):
             led()
         else:
             title, designs = tables[name]
-            table(title, [measure(*d) for d in designs()])
+            table(title, [measure(*d) for d in designs()], name)
 
 
 if __name__ == "__main__":

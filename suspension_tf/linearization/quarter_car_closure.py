@@ -457,9 +457,11 @@ def _quasi_moment(system, reference, order, kw):
             low = _series_order(lower)
             if not _equivalent_car(system, lower):
                 raise ConvergenceError(
-                    f"{err}; order {low} has a stationary solution but no physical equivalent "
-                    "car (the strut force's regression on z2 and ż2, or the tire's on its "
-                    "deflection, is not > 0, or the car it makes is unstable)"
+                    f"{err}; order {low} has a solution, a coarser truncation "
+                    f"(derived_closure(..., order={low}); docs/derived-closure.md, section "
+                    "`unsolved`), but no physical equivalent car (the strut force's regression "
+                    "on z2 and ż2, or the tire's on its deflection, is not > 0, or the car it "
+                    "makes is unstable), so linearize cannot take it"
                 ) from None
             raise ConvergenceError(
                 f"{err}; order {low} has a solution, a coarser truncation (derived_closure(..., "
