@@ -499,7 +499,8 @@ def _vehicle_of(args):
 
     given = [flag for flag, field, _, _ in _SUSPENSION_FLAGS if getattr(args, field) is not None]
     given += [f"--{n.replace('_', '-')}" for n in ("hydraulic_damping", "orifice_area",
-              "friction", "stroke", "plots") if getattr(args, n, None) is not None]  # fmt: skip
+              "friction", "stroke", "plots", "closure_order")
+              if getattr(args, n, None) is not None]  # fmt: skip
     if getattr(args, "loop_profile", False):
         given.append("--loop-profile")
     if getattr(args, "tire_contact", "bilateral") != "bilateral":
