@@ -770,3 +770,24 @@ def test_closure_order_in_a_batch_is_the_scalar_series_of_that_order():
     missing = [n for n, u in units.items() if u == "" and n not in labels]
     assert missing == []
     assert units["closure_order"] == "1" and units["order_mean_change"] == "m"
+
+
+def test_jupyter_shows_the_series_its_estimate_and_the_regression():
+    """A notebook cell shows the series' order and own error estimate, the RMS responses,
+    the mean and the force's regression per state with its unit, not the density's arrays."""
+    from IPython.lib.pretty import pretty
+
+    r = derived_closure(st.HydropneumaticSuspension.paper(), st.ISO8608Road("C"))
+    lines = pretty(r).splitlines()
+    moved = f"RMS moved up to {100 * r.largest_order_change:.2g} % from order 6"
+    assert lines[0] == f"DerivedClosureResult (quasi-moment of order 8, family hermite-2; {moved})"
+    cut = lines.index("the strut force's regression on each state")
+    rows = {line.split()[0]: line.split()[1:] for line in lines[1:cut]}
+    for name in RMS:
+        assert rows[name][0] == f"{r.rms[name]:.4g}"
+    assert rows["mean_deflection"] == [f"{r.mean_deflection:.4g}", "m"]
+    rows = {line.split()[0]: line.split()[1:] for line in lines[cut + 1 :]}
+    assert list(rows) == list(qc.STATES)
+    assert rows["suspension_velocity"] == [f"{r.regression[1]:.4g}", "N*s/m"]
+    assert rows["road_displacement"] == [f"{r.regression[4]:.4g}", "N/m"]
+    assert len(pretty(r)) < len(repr(r)) / 10

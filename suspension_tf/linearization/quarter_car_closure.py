@@ -47,7 +47,7 @@ import scipy.special
 
 from .._threads import one_blas_thread
 from ..errors import ConvergenceError, ParameterError
-from ..linear.metrics import lift_off_probability
+from ..linear.metrics import METRIC_UNITS, lift_off_probability, quantity_lines
 from ..linear.weighting import weighting_matrices
 from ..road.iso8608 import ISO8608Road
 from .evaluation import design_columns, evaluate
@@ -184,6 +184,24 @@ class DerivedClosureResult:
     order_change: dict | None = None
     mean_change: float | None = None
     gas_tail_share: float | None = None
+
+    def _repr_pretty_(self, p, cycle):
+        """What Jupyter shows: the series, its own error estimate, the RMS responses, the
+        mean deflection and the strut force's regression, SI units (``repr`` keeps every
+        field, the closure's density among them)."""
+        order = "" if self.order is None else f" of order {self.order}"
+        head = f"DerivedClosureResult ({self.method}{order}, family {self.family}"
+        if self.largest_order_change is not None:
+            head += (f"; RMS moved up to {100 * self.largest_order_change:.2g} % from order "
+                     f"{self.compared_order}")  # fmt: skip
+        units = ("N/m", "N*s/m", "N/m", "N*s/m", "N/m")  # of STATES, in order
+        regression = {name: f"{v:10.4g} {u}" for name, v, u in zip(STATES, self.regression,
+                                                                      units)}  # fmt: skip
+        values = dict(self.rms, mean_deflection=self.mean_deflection,
+                      lift_off_fraction=self.lift_off_fraction)  # fmt: skip
+        units_of = dict(METRIC_UNITS, mean_deflection="m")
+        p.text(f"{head})\n{quantity_lines(values, units_of)}\nthe strut force's regression "
+               f"on each state\n{quantity_lines(regression, {})}")  # fmt: skip
 
     @property
     def largest_order_change(self) -> float | None:
