@@ -564,10 +564,11 @@ def unsolved():
     print("The development designs (the paper's truck, the lift-off grid) on which "
           "`derived_closure` raises at its default order 8 while order 6 solves (the error "
           "says so): order 6's errors against Monte Carlo, and the paper's Gaussian "
-          "linearization's beside them, in %. `linearize` takes order 6 "
-          "(`closure_order=6`, `--closure-order 6`) where its equivalent car is physical "
-          "(the strut force's regression on z2 and ż2 and the tire's stiffness > 0): the "
-          "column `car`.\n")  # fmt: skip
+          "linearization's beside them, in %. The column `car`: whether `linearize` takes "
+          "order 6 (`closure_order=6`, `--closure-order 6`), which needs a physical "
+          "equivalent car (the strut force's regression on z2 and ż2 and the tire's stiffness "
+          "> 0, the car stable, its variances positive); the error says which, having tried "
+          "it.\n")  # fmt: skip
     print("| design | off road, MC | car | order 6: " + " | ".join(SHORT) + " | mean | "
           "Gaussian: " + " | ".join(SHORT) + " | mean |")  # fmt: skip
     print("|---" * (2 * len(SHORT) + 5) + "|")

@@ -69,13 +69,8 @@ _PYTHON_TO_FLAGS = (
         lambda m: f"--{m.group(1).replace('_', '-')} {m.group(2)}",
     ),
     (re.compile(r"\bgive stroke=$"), "give --stroke"),
-    (
-        re.compile(
-            r"derived_closure\(\.\.\., order=(\d+)\), "
-            r"linearize\(\.\.\., closure_order=\d+\)"
-        ),
-        r"--closure-order \1",
-    ),
+    (re.compile(r"derived_closure\(\.\.\., order=\d+\); "), ""),
+    (re.compile(r"linearize\(\.\.\., closure_order=(\d+)\)"), r"--closure-order \1"),
     (re.compile(r"\bclosure_order( =| must)"), r"--closure-order\1"),
 )
 

@@ -162,7 +162,8 @@ def test_no_solution_hint_is_a_flag_on_the_command_line(capsys):
             "--road-class", "E", "--speed", "30")  # fmt: skip
     code, out, err = run(capsys, *args)
     assert code == 2 and out == "" and err.count("\n") == 1
-    assert "order 6 has a solution, a coarser truncation (--closure-order 6;" in err
+    assert "order 6 has a solution, a coarser truncation (docs/derived-closure.md" in err
+    assert "--closure-order 6 gives that series" in err
     assert "derived_closure(" not in err and "closure_order=" not in err
     code, out, _ = run(capsys, *args, "--closure-order", "6", "--json")
     assert code == 0 and json.loads(out)["closure_order"] == 6

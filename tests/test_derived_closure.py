@@ -314,11 +314,12 @@ def test_no_solution_says_why_and_what_to_do_instead(monkeypatch):
     text = str(got.value)
     assert "off the road 0.13 of the time" in text and "terminal velocity" in text
     assert "closure='gaussian' gives the Gaussian linearization" in text and "simulate" in text
-    # order 6 has a series there, but its equivalent car has a negative stiffness, so the
-    # error offers it to derived_closure, not to linearize; with a 3x orifice order 6 has none
+    # order 6 has a series there, but its equivalent car has a negative stiffness: the error
+    # offers it to derived_closure and says why linearize fails at it too; with a 3x orifice
+    # order 6 has none
     assert "order 6 has a solution" in text and "derived_closure(..., order=6)" in text
-    assert "but no physical equivalent car" in text and "linearize cannot take it" in text
-    assert "closure_order" not in text
+    assert ("linearize(..., closure_order=6) fails too (the derived closure's equivalent "
+            "stiffness -") in text  # fmt: skip
     assert derived_closure(s, road, order=6).regression[0] < 0.0
     with pytest.raises(st.ConvergenceError, match="equivalent stiffness -"):
         st.linearize(s, road, closure="non-gaussian", closure_order=6)
@@ -330,7 +331,7 @@ def test_no_solution_says_why_and_what_to_do_instead(monkeypatch):
         st.linearize(paper, road30, closure="non-gaussian")
     text = str(got.value)
     assert "order 6 has a solution" in text and "derived_closure(..., order=6)" in text
-    assert "linearize(..., closure_order=6)" in text
+    assert "linearize(..., closure_order=6) gives that series" in text
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", st.SuspensionTFWarning)
         lower = st.linearize(paper, road30, closure="non-gaussian", closure_order=6)

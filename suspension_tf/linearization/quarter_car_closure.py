@@ -334,12 +334,11 @@ def _derived_closure(s, road, method, order, nodes, hermite_nodes, width, tol, m
             lift = _gaussian_lift_off(s, reference) if unilateral else 0.0
             if lift <= THRESHOLDS["derived-lift-off"]:
                 raise
-            raise ConvergenceError(
-                f"{err}; the Gaussian closure puts the wheel off the road {lift:.2g} of the "
-                "time, where the series often has no solution: in flight the strut extends at "
-                "its terminal velocity, a ridge of the density (docs/derived-closure.md, section "
-                "`flights`)"
-            ) from None
+            why = (f"{err}; the Gaussian closure puts the wheel off the road {lift:.2g} of the "
+                   "time, where the series often has no solution: in flight the strut extends "
+                   "at its terminal velocity, a ridge of the density (docs/derived-closure.md, "
+                   "section `flights`)")  # fmt: skip
+            raise _with_lower(ConvergenceError(why), getattr(err, "lower_order", None)) from None
         used, gauss = "hermite-2", reference
     else:
         kw = dict(nodes=nodes, width=width, tol=1e-10 if tol is None else tol,
@@ -473,36 +472,21 @@ def _quasi_moment(system, reference, order, kw):
             if lower is None or loose_order is not None:
                 raise
             low = _series_order(lower)
-            if not _equivalent_car(system, lower):
-                raise ConvergenceError(
-                    f"{err}; order {low} has a solution, a coarser truncation "
-                    f"(derived_closure(..., order={low}); docs/derived-closure.md, section "
-                    "`unsolved`), but no physical equivalent car (the strut force's regression "
-                    "on z2 and ż2, or the tire's on its deflection, is not > 0, or the car it "
-                    "makes is unstable), so linearize cannot take it"
-                ) from None
-            raise ConvergenceError(
-                f"{err}; order {low} has a solution, a coarser truncation (derived_closure(..., "
-                f"order={low}), linearize(..., closure_order={low}); docs/derived-closure.md, "
-                "section `unsolved`)"
-            ) from None
+            why = (f"{err}; order {low} has a solution, a coarser truncation "
+                   f"(derived_closure(..., order={low}); docs/derived-closure.md, section "
+                   "`unsolved`)")  # fmt: skip
+            raise _with_lower(ConvergenceError(why), low) from None
         if final:
             return res, _tightened(system, lower, loose_order, kw)
         lower, loose_order = res, (n if loose else None)
         reference = (res.mean, res.covariance)
 
 
-def _equivalent_car(system, res):
-    """Whether the series ``res`` gives an equivalent linear car (what ``closure="non-gaussian"``
-    needs of it): the strut's regression on z2 and ż2 and the tire's stiffness kt plus its
-    clip's regression all > 0, and the car with the force regressed on every state stable."""
-    a, b = system[0], system[1]
-    c = res.force_regression
-    kt = a[1, 2] / b[1, 1]  # a[1, 2] = kt/m1, b[1, 1] = 1/m1 (_system)
-    tire = kt + (c[2, 1] if c.shape[1] > 1 else 0.0)
-    if not (c[0, 0] > 0.0 and c[1, 0] > 0.0 and tire > 0.0):
-        return False
-    return bool(np.all(np.linalg.eigvals(a + b @ c.T).real < 0.0))
+def _with_lower(err, order):
+    """``err`` carrying ``lower_order``: the lower series order that solved (None: none did),
+    which :func:`derived_columns` tries before it offers it to ``linearize``."""
+    err.lower_order = order
+    return err
 
 
 def _tightened(system, lower, loose_order, kw):
@@ -768,8 +752,9 @@ def derived_columns(suspension, road, order=None) -> dict:
         r = derived_closure(s, road, order=order)
     except ConvergenceError as err:  # what a caller of closure="non-gaussian" can do instead
         raise ConvergenceError(
-            f"{err}; closure='gaussian' gives the Gaussian linearization, and simulate the "
-            "Monte Carlo of the nonlinear model"
+            f"{err}{_lower_hint(s, road, getattr(err, 'lower_order', None))}; "
+            "closure='gaussian' gives the Gaussian linearization, and simulate the Monte Carlo "
+            "of the nonlinear model"
         ) from None
     k, lam = float(r.regression[0]), float(r.regression[1])
     if not (k > 0.0 and lam > 0.0):
@@ -813,6 +798,18 @@ def derived_columns(suspension, road, order=None) -> dict:
     else:
         out["lift_off_probability"] = float(lift_off_probability(r.rms["relative_dynamic_load"]))
     return out
+
+
+def _lower_hint(s, road, low):
+    """Whether ``closure_order=low`` gives a linearization, found by trying it ("" where no
+    lower order solved)."""
+    if low is None:
+        return ""
+    try:
+        derived_columns(s, road, low)
+    except ConvergenceError as err:
+        return f"; linearize(..., closure_order={low}) fails too ({str(err).split('; ')[0]})"
+    return f"; linearize(..., closure_order={low}) gives that series"
 
 
 def _own_warnings(s, r, out):
