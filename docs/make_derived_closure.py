@@ -1215,9 +1215,59 @@ def led():
     print()
 
 
+def lower():
+    """On the test grid and its replicates, the designs ``closure="non-gaussian"`` refuses:
+    what the error offers (a lower order that solved) and what ``closure_order=6`` gives.
+    Only measured: nothing is chosen on these sets."""
+    heading("Where the default has no solution: order 6 on the test grids", "lower")
+    print("The designs of the test grid and its ten replicates on which "
+          "`linearize(..., closure=\"non-gaussian\")` raises, and, where its error says order "
+          "6 solved on the way and that `closure_order=6` gives a linearization (it tries it), "
+          "that linearization's errors against Monte Carlo beside the paper's Gaussian "
+          "linearization's worst RMS error, in %. Only measured: nothing was chosen on these "
+          "sets.\n")  # fmt: skip
+    print("| design | off road, MC | order 6: " + " | ".join(SHORT) + " | mean % (SE) | "
+          "meets the bar | Gaussian's worst RMS % |")  # fmt: skip
+    print("|---" * (len(SHORT) + 5) + "|")
+    refused, offered, worse, worst6, gauss_worst, meets, better = 0, 0, 0, [], [], 0, 0
+    sets = [("test", test_grid())] + [(n.split("_")[-1][:4], _drawn_grid(n)) for n in REPLICATES]
+    for seed, designs in sets:
+        for label, s, road, mc in designs:
+            try:
+                st.linearize(s, road, closure="non-gaussian")
+                continue
+            except st.SuspensionTFError as err:
+                text = str(err)
+            refused += 1
+            offered += "order 6 has a solution" in text
+            if "closure_order=6) gives that series" not in text:
+                worse += "closure_order=6) fails too" in text
+                continue
+            r = st.linearize(s, road, closure="non-gaussian", closure_order=6)
+            e6 = [r.rms[n] / mc["rms"][n] - 1.0 for n in RMS]
+            m6 = r.mean_deflection / mc["mean_deflection"] - 1.0
+            se = (r.mean_deflection - mc["mean_deflection"]) / mc["mean_deflection_stderr"]
+            ok = max(map(abs, e6)) < 0.02 and (abs(m6) < 0.05 or abs(se) < 3.0)
+            g = st.linearize(s, road)
+            gw = max(abs(g.rms[n] / mc["rms"][n] - 1.0) for n in RMS)
+            worst6.append(max(map(abs, e6)))
+            gauss_worst.append(gw)
+            meets += ok
+            better += worst6[-1] < gw
+            print(f"| {seed} {label} | {mc.get('lift_off_fraction', 0.0):.3f} | "
+                  + " | ".join(_pct(e) for e in e6) + f" | {_pct(m6)} ({se:+.1f}) | "
+                  f"{'yes' if ok else 'no'} | {100 * gw:.1f} |")  # fmt: skip
+    print(f"\n{refused} designs refused; the error offers order 6 on {offered}; "
+          f"`closure_order=6` gives a linearization on {len(worst6)} (on {worse} it fails too). "
+          f"Of those {len(worst6)}, the bar is met on {meets}; the worst RMS error is "
+          f"{100 * min(worst6):.1f}–{100 * max(worst6):.1f} %, below the Gaussian "
+          f"linearization's ({100 * min(gauss_worst):.1f}–{100 * max(gauss_worst):.1f} %) on "
+          f"{better}.\n")  # fmt: skip
+
+
 SECTIONS = ("development", "paper", "struts", "liftoff", "test", "quadrature", "breaks",
             "degree", "unsolved", "orders", "order10", "flights", "orifice",
-            "replicates", "gas", "led")  # fmt: skip
+            "replicates", "gas", "led", "lower")  # fmt: skip
 
 
 def main(sections):
@@ -1286,6 +1336,8 @@ def main(sections):
             gas()
         elif name == "led":
             led()
+        elif name == "lower":
+            lower()
         else:
             title, designs = tables[name]
             table(title, [measure(*d) for d in designs()], name)
