@@ -128,9 +128,11 @@ def _values(text):
 def _add_suspension_arguments(p, sweep=False):
     conv = _values if sweep else _number
     metavar = "V[,V...|A:B:N]" if sweep else None
+    # argparse does not wrap a group's title, only its description
     g = p.add_argument_group(
-        "suspension (defaults: the paper's Table 2, with the sprung mass 3250 kg and the "
-        "unsprung 650 kg, which the table prints the other way round)"
+        "suspension",
+        "Defaults: the paper's Table 2, with the sprung mass 3250 kg and the unsprung 650 kg, "
+        "which the table prints the other way round.",
     )
     for flag, field, unit, text in _SUSPENSION_FLAGS:
         g.add_argument(
@@ -236,13 +238,14 @@ def _add_road_arguments(p, sweep=False):
             default=None,
             type=str.upper,
             choices=list(ROAD_CLASSES),
-            help="ISO 8608 class at its geometric-mean roughness, either case (default C)",
+            metavar="{A-H}",  # the usage line cannot wrap inside the group: keep it short
+            help="ISO 8608 class A-H at its geometric-mean roughness, either case (default C)",
         )
     which.add_argument(
         "--road-roughness",
         type=conv,
         default=None,
-        metavar=metavar,
+        metavar=metavar or "GD",
         help="roughness Gd(n0) at n0 = 0.1 cycles/m, m^3, one-sided spatial PSD "
         "(default: the class's)",
     )

@@ -19,6 +19,16 @@ def test_bare_command_prints_usage(capsys):
     assert code == 2 and "usage: suspension-tf" in out and "analyze" in out and err == ""
 
 
+@pytest.mark.parametrize("command", ["analyze", "simulate", "sweep", "match", "road"])
+def test_every_help_fits_a_100_column_terminal(capsys, command):
+    """argparse wraps help texts but not group titles nor a mutually exclusive group in the
+    usage line: those are kept short."""
+    with pytest.raises(SystemExit):
+        main([command, "--help"])
+    out = capsys.readouterr().out
+    assert max(len(line) for line in out.splitlines()) <= 100, max(out.splitlines(), key=len)
+
+
 def test_top_level_description_wraps(capsys):
     with pytest.raises(SystemExit):
         main(["--help"])
