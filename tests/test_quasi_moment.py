@@ -354,3 +354,24 @@ def test_refinement_on_a_nearby_factorization_stops_when_it_would_outrun_its_bud
     else:
         assert c is None
         assert len(solves) <= 3
+
+
+def test_refinement_stops_at_the_residuals_round_off_where_the_target_lies_below_it():
+    """A residual cannot be computed below ε max(|M| |c| + |r|) (Oettli–Prager): where the
+    solution's terms cancel, as in the grid-led series' moment equations (1902 unknowns, the
+    round-off some 8e-10 against a target of 1.3e-10), refinement on a nearby factorization
+    stalls there. It must then return the refined solution, as accurate as a fresh
+    factorization's, instead of giving up and costing a factorization on every reference move.
+    """
+    n = 400
+    rng = np.random.default_rng(3)
+    mat = 1e3 * (rng.standard_normal((n, n)) / np.sqrt(n) + 3.0 * np.eye(n))
+    exact = 1e3 * rng.standard_normal(n)
+    rhs = mat @ exact
+    floor = qm.ROUND_OFF_UNITS * qm._round_off(mat, exact, rhs)
+    fresh = scipy.linalg.lu_solve(scipy.linalg.lu_factor(mat), rhs)
+    assert np.max(np.abs(mat @ fresh - rhs)) <= floor  # no solve does better
+    c = qm._refined(scipy.linalg.lu_factor(mat * 1.001), mat, rhs, 0.1 * floor)
+    assert c is not None
+    assert np.max(np.abs(mat @ c - rhs)) <= floor
+    assert np.max(np.abs(c - exact)) <= 10.0 * max(np.max(np.abs(fresh - exact)), 1e-12)

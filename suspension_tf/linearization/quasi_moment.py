@@ -61,6 +61,12 @@ overshoots (its moves alternate and do not shrink) the shortened map contracts."
 MIN_STEP = 0.125
 """The shortest reference move, as a share of the full one."""
 
+ROUND_OFF_UNITS = 2.0
+"""Refinement on a nearby factorization is done at this many units of the residual's
+round-off (:func:`_round_off`). A fresh factorization's own residual lay at 0.25-0.9 of one
+unit on the grid-led series (1902 unknowns, test design 44) and at 1.5 on a random matrix of
+400 (``tests/test_quasi_moment.py``), while refinement there reached 0.2-1.0."""
+
 EXPECT_NODES = 5
 """Gauss–Hermite nodes per non-grid state in :meth:`QuasiMomentResult.expect` (exact for the
 series, of degree ≤ 2 there, times a function of degree ≤ 7 in those states)."""
@@ -543,9 +549,14 @@ def _edge(shape):
 def _refined(lu, mat, rhs, target):
     """Solve mat c = rhs by iterative refinement on the factorization of a nearby matrix, or
     None if its contraction would not reach ``target`` (largest residual) within
-    :func:`_refinement_budget` steps (then the caller factorizes mat itself)."""
+    :func:`_refinement_budget` steps (then the caller factorizes mat itself). A target below
+    the residual's round-off (:func:`_round_off`) is raised to it: no solve gets below that, a
+    fresh factorization included, and at the grid-led series' 1902 unknowns it lies above
+    1e-12 of the imbalance, where a move that refinement had solved was then factorized anew
+    (every move of order 14 on test design 44)."""
     budget = _refinement_budget(len(rhs))
     c = scipy.linalg.lu_solve(lu, rhs, check_finite=False)
+    target = max(target, ROUND_OFF_UNITS * _round_off(mat, c, rhs))
     last = np.inf
     for used in range(budget):
         r = mat @ c - rhs
@@ -560,6 +571,12 @@ def _refined(lu, mat, rhs, target):
         last = norm
         c -= scipy.linalg.lu_solve(lu, r, check_finite=False)
     return None
+
+
+def _round_off(mat, c, rhs):
+    """The residual's round-off: ε max(|mat| |c| + |rhs|), a componentwise backward error of
+    one unit in the last place (Oettli–Prager), the scale below which mat c − rhs is noise."""
+    return float(np.finfo(float).eps * np.max(np.abs(mat) @ np.abs(c) + np.abs(rhs)))
 
 
 def _refinement_budget(n):
