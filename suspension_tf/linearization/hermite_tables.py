@@ -146,9 +146,12 @@ class SeriesTables:
 
     # --- the grid integral E[ψ_a(u) ψ_b(u) f(u)] from the Hermite moments E[f ψ_r(u)]
     def _product_map(self):
-        # every (a, b) pair at once, one grid state at a time: each state multiplies the
-        # pair's terms by its 1D product rule ψ_p ψ_q = Σ_s l(p, q, s) ψ_(p+q−2s), the
-        # min(p, q) + 1 terms of each pair laid out one after another
+        # E[ψ_a ψ_b f] = Σ_s Π_i l(a_i, b_i, s_i) E[ψ_(a+b−2s) f] (the 1D product rule
+        # ψ_p ψ_q = Σ_s l(p, q, s) ψ_(p+q−2s) per grid state), contracted one state at a time:
+        # stage i maps the moments' axis of state i, for each distinct prefix (a, b)[:i] of the
+        # pairs, to the prefixes (a, b)[:i + 1]. One map over all pairs and every moment at
+        # once held 6.2e6 terms at the grid-led series' order 14 (76 MB, 1.8 s to build, 15 ms
+        # a product of two force columns); the stages hold 1.1e6 (15 MB, 0.16 s, 6 ms)
         k, top, n = self.k, 2 * self.order, self.order + 1
         c1 = np.zeros((n, n, n))
         for p in range(n):
@@ -159,20 +162,36 @@ class SeriesTables:
         ub = np.array(self.ub, dtype=np.intp).reshape(-1, k)
         ia, ib = (m.ravel() for m in np.meshgrid(np.arange(len(ua)), np.arange(len(ub)),
                                                  indexing="ij"))  # fmt: skip
-        pair = np.arange(ia.size)  # each term's (a, b) pair: row pair of the map
-        cols, vals = np.zeros(pair.size, dtype=np.intp), np.ones(pair.size)
+        pairs = np.concatenate([ua[ia], ub[ib]], axis=1)  # (a_0 … a_(k−1), b_0 … b_(k−1))
+        before = np.zeros(len(pairs), dtype=np.intp)  # each pair's prefix index at this stage
+        count_before = 1
+        self.stages = []
         for i in range(k):
-            p, q = ua[ia[pair], i], ub[ib[pair], i]
+            if i == k - 1:  # the last stage lands on the pairs themselves, in row order
+                prefix, after = np.arange(len(pairs)), np.arange(len(pairs))
+            else:
+                key = pairs[:, np.r_[0 : i + 1, k : k + i + 1]] @ n ** np.arange(2 * i + 2)
+                prefix, after = np.unique(key, return_index=True, return_inverse=True)[1:]
+            p, q, src = ua[ia[prefix], i], ub[ib[prefix], i], before[prefix]
             count = np.minimum(p, q) + 1
             term = np.repeat(np.arange(count.size), count)
             s = np.arange(term.size) - np.repeat(np.cumsum(count) - count, count)
-            p, q, pair = p[term], q[term], pair[term]
-            cols = cols[term] * top + (p + q - 2 * s)
-            vals = vals[term] * c1[p, q, s]
-        rows = ia[pair] * len(ub) + ib[pair]
-        self.product = scipy.sparse.csr_matrix(
-            (vals, (rows, cols)), shape=(len(ua) * len(ub), top**k)
-        )
+            p, q = p[term], q[term]
+            self.stages.append(scipy.sparse.csr_matrix(
+                (c1[p, q, s], (term, src[term] * top + (p + q - 2 * s))),
+                shape=(count.size, count_before * top)))  # fmt: skip
+            before, count_before = after, count.size
+
+    def _pair_moments(self, moments):
+        """E[ψ_a ψ_b f] for every (a, b) pair (rows a · len(ub) + b) and column of
+        ``moments`` (top**k, m): the stages of :meth:`_product_map` in turn."""
+        top = 2 * self.order
+        t = moments.reshape(top, -1)  # state 0's degree leading, the other states' behind
+        for i, stage in enumerate(self.stages):
+            t = stage @ t  # (prefixes to state i, the later states' degrees × columns)
+            if i < self.k - 1:
+                t = t.reshape(-1, t.shape[1] // top)  # the next state's degree joins the rows
+        return t
 
     def state_rules(self, breaks=None):
         """Per grid state, (nodes, weights, ψ_r at the nodes for r ≤ 2N): the uniform trapezoid
@@ -208,7 +227,7 @@ class SeriesTables:
         moments = np.stack([
             (self.hermite_moments(col, rules) if exact is None or exact[j] is None
              else exact[j]).ravel() for j, col in enumerate(f.T)], axis=1)  # fmt: skip
-        return (self.product @ moments).T.reshape(f.shape[1], len(self.ua), len(self.ub))
+        return self._pair_moments(moments).T.reshape(f.shape[1], len(self.ua), len(self.ub))
 
     def ridge_moments(self, direction, line_moments):
         """E[f ψ_r(u)] (r < 2N per grid state, shape (2N,)·k) of a ridge function
