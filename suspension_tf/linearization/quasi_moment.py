@@ -549,14 +549,13 @@ def _edge(shape):
 def _refined(lu, mat, rhs, target):
     """Solve mat c = rhs by iterative refinement on the factorization of a nearby matrix, or
     None if its contraction would not reach ``target`` (largest residual) within
-    :func:`_refinement_budget` steps (then the caller factorizes mat itself). A target below
-    the residual's round-off (:func:`_round_off`) is raised to it: no solve gets below that, a
-    fresh factorization included, and at the grid-led series' 1902 unknowns it lies above
-    1e-12 of the imbalance, where a move that refinement had solved was then factorized anew
-    (every move of order 14 on test design 44)."""
+    :func:`_refinement_budget` steps (then the caller factorizes mat itself). Where it stalls
+    at the residual's round-off (:func:`_round_off`), above the target, the solution is as good
+    as a fresh factorization's and is kept: at the grid-led series' 1902 unknowns the round-off
+    lies above 1e-12 of the imbalance, and a move that refinement had solved was then
+    factorized anew (every move of order 14 on test design 44)."""
     budget = _refinement_budget(len(rhs))
     c = scipy.linalg.lu_solve(lu, rhs, check_finite=False)
-    target = max(target, ROUND_OFF_UNITS * _round_off(mat, c, rhs))
     last = np.inf
     for used in range(budget):
         r = mat @ c - rhs
@@ -566,8 +565,8 @@ def _refined(lu, mat, rhs, target):
         ratio = norm / last  # 0 at the first step: nothing to judge by yet
         if ratio >= 1.0 or (
             ratio > 0.0 and used + math.log(norm / target) / -math.log(ratio) > budget
-        ):
-            return None
+        ):  # the round-off (a pass over |mat|) only here, where it is needed
+            return c if norm <= ROUND_OFF_UNITS * _round_off(mat, c, rhs) else None
         last = norm
         c -= scipy.linalg.lu_solve(lu, r, check_finite=False)
     return None
