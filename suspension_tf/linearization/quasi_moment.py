@@ -62,8 +62,8 @@ MIN_STEP = 0.125
 """The shortest reference move, as a share of the full one."""
 
 ROUND_OFF_UNITS = 2.0
-"""Refinement on a nearby factorization is done at this many units of the residual's
-round-off (:func:`_round_off`). A fresh factorization's own residual lay at 0.25-0.85 of one
+"""Refinement on a nearby factorization that stalls within this many units of the residual's
+round-off (:func:`_round_off`) keeps its solution. A fresh factorization's own residual lay at 0.25-0.85 of one
 unit on the grid-led series (1902 unknowns, test design 44) and at 1.5 on a random matrix of
 400 (``tests/test_quasi_moment.py``), while refinement there reached 0.2-1.0."""
 
