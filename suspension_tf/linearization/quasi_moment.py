@@ -63,9 +63,10 @@ MIN_STEP = 0.125
 
 ROUND_OFF_UNITS = 2.0
 """Refinement on a nearby factorization that stalls within this many units of the residual's
-round-off (:func:`_round_off`) keeps its solution. A fresh factorization's own residual lay at 0.25-0.85 of one
-unit on the grid-led series (1902 unknowns, test design 44) and at 1.5 on a random matrix of
-400 (``tests/test_quasi_moment.py``), while refinement there reached 0.2-1.0."""
+round-off (:func:`_round_off`) keeps its solution. A fresh factorization's own residual lay
+at 0.25-0.85 of one unit on the grid-led series (1902 unknowns, test design 44) and at 1.5 on
+a random matrix of 400 (``tests/test_quasi_moment.py``), while refinement there reached
+0.2-1.0."""
 
 EXPECT_NODES = 5
 """Gauss–Hermite nodes per non-grid state in :meth:`QuasiMomentResult.expect` (exact for the
