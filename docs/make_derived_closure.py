@@ -739,12 +739,15 @@ def flights():
           "v_t, the orifice's time constant m1 m2 / (m1 + m2) / (∂F/∂ż2) at it and the mean "
           "length of a flight; the velocity's RMS; the damper's mean force (orifice and "
           "friction: the strut's force beyond its spring's), split into its shares in contact "
-          "and in flight; and the closure's error in the mean deflection (the lift-off "
-          "table).\n")  # fmt: skip
+          "and in flight; the bar on the mean deflection (5 % of Monte Carlo's or 3 of its "
+          "standard errors, the larger) as a force: times the spring's mean stiffness "
+          "E[∂F/∂z2] over the samples (gas and stops), the error in the damper's mean force "
+          "that moves the mean deflection by the bar, to first order; and the closure's error "
+          "in the mean deflection (the lift-off table).\n")  # fmt: skip
     print("| design | off road | on the ridge | median v_t, m/s | time constant, ms | mean flight, "
           "ms | ż2 RMS, m/s | damper's mean force, N: in contact / in flight / whole | "
-          "closure's mean % |")  # fmt: skip
-    print("|---" * 9 + "|")
+          "the mean's bar, N | closure's mean % |")  # fmt: skip
+    print("|---" * 10 + "|")
     rows = [_flight_row(*d) for d in liftoff_grid()]
     on = [r["ratio"] for r in rows if r["share"] >= FLIGHT_RIDGE]
     off = [r["ratio"] for r in rows if r["share"] < FLIGHT_RIDGE]
@@ -771,7 +774,25 @@ def flights():
               f"({len(group)} designs, {len(errs)} solved), the closure's mean deflection misses "
               f"by {min(errs):+.0f} to {max(errs):+.0f} %.", end=" ")  # fmt: skip
     print("The mean's error follows the cancellation: the series' error in the two shares, "
-          "amplified by it.\n")  # fmt: skip
+          "amplified by it.", end=" ")  # fmt: skip
+    ratio = [100 * r["bar"] / abs(r["contact"]) for r in rows if r["contact"] != 0.0]
+    near = [r for r in rows if abs(r["contact"] / r["whole"]) > CANCEL]
+    tight = [100 * r["bar"] / abs(r["contact"]) for r in near]
+    print(f"The bar on the mean asks the damper's mean force to within "
+          f"{min(r['bar'] for r in rows):.1f}–{max(r['bar'] for r in rows):.0f} N, "
+          f"{min(ratio):.2f}–{max(ratio):.1f} % of its share in contact; on the {len(near)} "
+          f"designs where the shares nearly cancel, {min(tight):.2f}–{max(tight):.1f} % (median "
+          f"{np.median(tight):.2f} %): a closure meets the mean there only if it gets the "
+          "damper's force in contact and in flight each to about a per cent.", end=" ")  # fmt: skip
+    big = [r["first_order"] for r in rows if r["error"] is not None and abs(r["error"]) > 0.2]
+    close = [b for b in big if abs(b - 1.0) <= 0.3]
+    print(f"That holds where the deflection's spread is right: E[F_spring] = −E[damper] in any "
+          f"stationary density, so a closure's error ΔD in the damper's mean force is exactly "
+          f"its error in the spring's mean force, which the mean's miss times the spring's mean "
+          f"stiffness accounts for to first order, and the spread's miss times the spring's "
+          f"curvature for the rest. Where the closure's mean misses by more than 20 % "
+          f"({len(big)} designs), ΔD is {min(big):.2f}–{max(big):.2f} times the first term "
+          f"(median {np.median(big):.2f}; within 30 % of it on {len(close)}).\n")  # fmt: skip
 
 
 def orifice():
@@ -856,14 +877,31 @@ def _flight_row(label, s, road, mc):
     mean_flight = np.sum(fl) * mc["dt"] / max(starts, 1)
     damper = s.strut.force(z2, v, static) - s.strut.force(z2, np.zeros_like(v), static)
     contact, airborne = damper[~fl].sum() / v.size, damper[fl].sum() / v.size
+    # to first order a closure whose damper's mean force is off by ΔD puts the mean
+    # deflection off by ΔD over the spring's mean stiffness: the bar on the mean, as a force
+    dz = 1e-6
+    rest = np.zeros_like(z2)
+    stiffness = np.mean(s.strut.force(z2 + dz, rest, static)
+                        - s.strut.force(z2 - dz, rest, static)) / (2 * dz)  # fmt: skip
+    bar = stiffness * max(0.05 * abs(mc["mean_deflection"]), 3.0 * mc["mean_deflection_stderr"])
     res, _ = _timed(lambda: derived_closure(s, road))
     error = None if isinstance(res, Exception) else res.mean_deflection / mc["mean_deflection"] - 1
+    first_order = None  # the closure's error in the damper's mean force over its prediction
+    if error is not None:
+
+        def damper_of(x):
+            return (s.strut.force(x[:, 0], x[:, 1], static)
+                    - s.strut.force(x[:, 0], np.zeros(len(x)), static))  # fmt: skip
+
+        miss = float(res.moments.expect_grid(damper_of)) - (contact + airborne)
+        first_order = miss / (-stiffness * (res.mean_deflection - mc["mean_deflection"]))
     print(f"| {label} | {np.mean(fl):.3f} | {share:.2f} | {np.median(vt):+.3f} | "
           f"{1e3 * tau:.1f} | {1e3 * mean_flight:.0f} | {v.std():.3f} | "
-          f"{contact:+.0f} / {airborne:+.0f} / {contact + airborne:+.0f} | "
+          f"{contact:+.0f} / {airborne:+.0f} / {contact + airborne:+.0f} | {bar:.1f} | "
           f"{'–' if error is None else _pct(error)} |")  # fmt: skip
     return {"share": share, "ratio": tau / mean_flight, "contact": contact,
-            "whole": contact + airborne, "error": error}  # fmt: skip
+            "whole": contact + airborne, "error": error, "bar": bar,
+            "first_order": first_order}  # fmt: skip
 
 
 FLIGHT_RUNS = 4
