@@ -1,6 +1,6 @@
 """Regenerate docs/flight-projection.md: the series with its flight part put on the free-fall ridge.
 
-Run by hand (about a quarter of an hour on two cores):
+Run by hand (about twenty minutes on two cores):
     python docs/make_flight_projection.py > docs/flight-projection.md
 
 An experiment, not part of the package. In flight the tire carries nothing and the strut's
@@ -25,9 +25,10 @@ the oblique half-space's incomplete Hermite moments vary faster than its 27 node
 (the flight mass came out 0.23 there against the exact 0.0964 on lift-off design 5; on these
 nodes 0.0963659, as the exact integral along zt).
 
-Its last section asks how long a point in flight has been off the road, in Monte Carlo and in a
-model that needs only the series (``excursion_model``), and tries the flight moved only part of
-the way to the ridge (``PartlyRelaxed``).
+Its later sections ask how long a point in flight has been off the road, in Monte Carlo and in
+a model that needs only the series (``excursion_model``), try the flight moved only part of the
+way to the ridge (``PartlyRelaxed``), and relax each flight point by its own depth below the
+lift-off level, as that model's ages at that depth give it (``DepthRelaxed``).
 """
 
 from __future__ import annotations
@@ -217,6 +218,63 @@ class PartlyRelaxed(Projected):
         self.ffh = self.force(self.fxh)
 
 
+class DepthRelaxed(Projected):
+    """The flight part relaxed by its depth: ż2 → v* + e^(−κ d) (ż2 − v*), d the point's depth
+    below the lift-off level. In the excursion model (:func:`excursion_model`) a point at depth
+    d has been off the road for the first-passage time of a Brownian motion with drift μ from
+    d (the motion is reversible), an inverse Gaussian of mean d/μ and shape d²/q, whose
+    Laplace transform at 1/τ is e^(−κ d) with κ = (μ/q)(√(1 + 2q/(μ²τ)) − 1); averaged over
+    the depths it is the model's mean memory. With ``ages`` J > 1 each point carries J ages
+    instead, the inverse Gaussian's quantiles at (j + ½)/J, each relaxed as e^(−age/τ):
+    the flight's spread of velocities at one depth. μ, q and τ come from the product's
+    series, nothing from Monte Carlo."""
+
+    drift = intensity = tau = None
+    ages = 1
+
+    def _flight_nodes(self):
+        super()._flight_nodes()
+        v_star = self.fxh[:, 1].copy()
+        depth = np.maximum(self.level - self.fx[:, 2], 1e-12)
+        mu, q, j = self.drift, self.intensity, self.ages
+        if j == 1:
+            kappa = (mu / q) * (math.sqrt(1.0 + 2.0 * q / (mu**2 * self.tau)) - 1.0)
+            memory = np.exp(-kappa * depth)[None, :]
+        else:
+            phi = depth * mu / q  # the age over its mean is an inverse Gaussian of shape φ
+            age = np.stack([_inverse_gaussian_quantile((i + 0.5) / j, phi)
+                            for i in range(j)]) * (depth / mu)  # fmt: skip
+            memory = np.exp(-age / self.tau)
+        self.fz, self.fw = np.tile(self.fz, (j, 1)), np.tile(self.fw / j, j)
+        self.fx, self.ff = np.tile(self.fx, (j, 1)), np.tile(self.ff, (j, 1))
+        self.fxh = self.fx.copy()
+        v_star = np.tile(v_star, j)
+        self.fxh[:, 1] = v_star + memory.ravel() * (self.fx[:, 1] - v_star)
+        self.ffh = self.force(self.fxh)
+
+
+def _inverse_gaussian_quantile(u, phi):
+    """The u-quantile of the inverse Gaussian of mean 1 and shape φ (an array), checked
+    against its CDF; where scipy's quantile misses it (extreme shapes), bisection on the CDF."""
+    import scipy.stats
+
+    def cdf(x):
+        return scipy.stats.invgauss.cdf(x, 1.0 / phi, scale=phi)
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)  # checked below
+        x = scipy.stats.invgauss.ppf(u, 1.0 / phi, scale=phi)
+    bad = ~np.isfinite(x) | (np.abs(cdf(np.where(np.isfinite(x), x, 1.0)) - u) > 1e-9)
+    if np.any(bad):
+        lo, hi = np.full(bad.sum(), -40.0), np.full(bad.sum(), 15.0)  # log x
+        for _ in range(80):
+            mid = 0.5 * (lo + hi)
+            below = scipy.stats.invgauss.cdf(np.exp(mid), 1.0 / phi[bad], scale=phi[bad]) < u
+            lo, hi = np.where(below, mid, lo), np.where(below, hi, mid)
+        x[bad] = np.exp(0.5 * (lo + hi))
+    return x
+
+
 def outputs(pr, sol):
     """RMS values, mean deflection and time off the road of the projected density."""
     s = pr.s
@@ -240,11 +298,16 @@ def outputs(pr, sol):
     return rms, m[0], lift
 
 
-def projected_closure(s, road, max_iter=60, tol=1e-5, memory=None):
+def projected_closure(s, road, max_iter=60, tol=1e-5, memory=None, ages=None):
     """The fixed point from the product's own series: (outputs, reference moves); with
-    ``memory`` A, the partly relaxed flight (:class:`PartlyRelaxed`)."""
+    ``memory`` A, the partly relaxed flight (:class:`PartlyRelaxed`); with ``ages`` J, the
+    flight relaxed by its depth (:class:`DepthRelaxed`)."""
     base = qcc.derived_closure(s, road)
-    if memory is None:
+    if ages is not None:
+        pr = DepthRelaxed(s, road)
+        pr.drift, pr.intensity, pr.tau = _excursion(s, road, base)
+        pr.ages = ages
+    elif memory is None:
         pr = Projected(s, road)
     else:
         pr = PartlyRelaxed(s, road)
@@ -277,7 +340,7 @@ def _errors(rms, mean, mc):
 def main():
     warnings.simplefilter("ignore", st.SuspensionTFWarning)
     print("# The series with its flight on the free-fall ridge (an experiment)\n")
-    print("Made by `python docs/make_flight_projection.py` (run by hand, about a quarter of an hour); "
+    print("Made by `python docs/make_flight_projection.py` (run by hand, about twenty minutes); "
           "the method is in the script's docstring and docs/theory.md, section 9. Every "
           "lift-off development design (docs/liftoff_grid.json; the test grid is left out, as "
           "from every choice): the product's series (`derived_closure`) and the same series "
@@ -328,6 +391,7 @@ def main():
     print()
     flight_lengths()
     flight_ages()
+    depth_relaxed()
 
 
 def flight_lengths(design=5, runs=2, duration=20.0):
@@ -399,6 +463,15 @@ def excursion_model(s, road, res):
     that motion, of length ℓ with measure ∝ ℓ^(−3/2) e^(−λ ℓ), λ = μ² / (2 q); a point in
     flight has age t with density ∝ n(L > t), of mean 1 / (4 λ), and
     E[e^(−age/τ)] = 2 (√(1 + r) − 1) / r with r = 1 / (λ τ)."""
+    mu, q, tau = _excursion(s, road, res)
+    lam = mu**2 / (2 * q)
+    r = 1.0 / (lam * tau)
+    return 1.0 / (4 * lam), 2 * (math.sqrt(1 + r) - 1) / r, tau
+
+
+def _excursion(s, road, res):
+    """(μ m/s, q m²/s, τ s) of :func:`excursion_model`: the drift back to the road, the
+    road's velocity intensity and the orifice's time constant at the series' mean deflection."""
     weight = (s.unsprung_mass + s.sprung_mass) * s.gravity
     level = -weight / s.tire_stiffness
     ell = np.array([0.0, 0.0, 1.0, 0.0, 0.0])
@@ -408,10 +481,8 @@ def excursion_model(s, road, res):
     )
     p0, off = inside / (2 * band), res.lift_off_fraction
     q = road.velocity_intensity
-    lam = (p0 * q / (2 * off)) ** 2 / (2 * q)
     tau = float(np.ravel(_time_constant(s, np.array([res.mean_deflection])))[0])
-    r = 1.0 / (lam * tau)
-    return 1.0 / (4 * lam), 2 * (math.sqrt(1 + r) - 1) / r, tau
+    return p0 * q / (2 * off), q, tau
 
 
 def flight_ages():
@@ -471,6 +542,77 @@ def flight_ages():
             e, em, _ = _errors(rms, mean, mc)
             print(f"| {label} | {memory:g} | " + " | ".join(f"{100 * x:+.2f}" for x in e)
                   + f" | {100 * em:+.1f} | {moves} |")  # fmt: skip
+    print()
+
+
+def depth_relaxed():
+    """The flight relaxed by its depth (:class:`DepthRelaxed`), on every lift-off development
+    design whose series has the tire deflection on its grid; three ages on AGE_DESIGNS."""
+    print("## The flight relaxed by its depth\n")
+    print("The excursion model gives more than a mean memory: a point at depth d below the "
+          "lift-off level has been off the road for the first-passage time from d of its "
+          "Brownian motion with drift μ, an inverse Gaussian (mean d/μ, shape d²/q), so its "
+          "velocity keeps e^(−κ d) of its departure from the ridge on average, "
+          "κ = (μ/q)(√(1 + 2q/(μ²τ)) − 1) (`DepthRelaxed`: shallow points hardly relaxed, deep "
+          "ones on the ridge; μ, q and τ from the product's series, nothing from Monte Carlo). "
+          "Errors against Monte Carlo in %, beside the product's series (grid-led where order 8 "
+          "has not settled; the relaxed flight is added to the series of order 8).\n")  # fmt: skip
+    print("| design | off road, MC | 1/κ, mm | series: worst RMS | mean | relaxed: "
+          + " | ".join(SHORT) + " | mean (SE) | moves | s |")  # fmt: skip
+    print("|---" * (len(SHORT) + 8) + "|")
+    rows = []
+    for label, s, road, mc in liftoff_grid():
+        try:
+            base = qcc.derived_closure(s, road)
+            mu, q, tau = _excursion(s, road, base)
+        except st.SuspensionTFError:  # no series, or zt not on its grid (two grid states)
+            continue
+        kappa = (mu / q) * (math.sqrt(1.0 + 2.0 * q / (mu**2 * tau)) - 1.0)
+        eb, mb, okb = _errors(base.rms, base.mean_deflection, mc)
+        worst = max(eb, key=abs)
+        t0 = time.perf_counter()
+        try:
+            (rms, mean, _), moves = projected_closure(s, road, ages=1)
+        except st.SuspensionTFError as err:
+            print(f"| {label} | {mc['lift_off_fraction']:.3f} | {1e3 / kappa:.1f} | "
+                  f"{100 * worst:+.2f} | {100 * mb:+.1f} | {type(err).__name__}: "
+                  f"{str(err)[:40]} |" + " |" * (len(SHORT) + 2))  # fmt: skip
+            rows.append((eb, mb, okb, None))
+            continue
+        e, em, ok = _errors(rms, mean, mc)
+        se = (mean - mc["mean_deflection"]) / mc["mean_deflection_stderr"]
+        rows.append((eb, mb, okb, (e, em, ok)))
+        print(f"| {label} | {mc['lift_off_fraction']:.3f} | {1e3 / kappa:.1f} | "
+              f"{100 * worst:+.2f} | {100 * mb:+.1f} | "
+              + " | ".join(f"{100 * x:+.2f}" for x in e)
+              + f" | {100 * em:+.1f} ({se:+.1f}) | {moves} | {time.perf_counter() - t0:.0f} |")  # fmt: skip
+    both = [r for r in rows if r[3] is not None]
+
+    def within(e):
+        return max(map(abs, e)) < 0.02
+
+    print(f"\nOf the {len(rows)} designs, the relaxed flight solves {len(both)}. Every RMS "
+          f"within 2 %: the series on {sum(within(r[0]) for r in both)} of them, the relaxed "
+          f"flight on {sum(within(r[3][0]) for r in both)}. Meeting the bar: the series "
+          f"{sum(r[2] for r in both)}, the relaxed flight {sum(r[3][2] for r in both)}. Where "
+          "the series' mean is more than 20 % too large, the relaxed flight's mean: "
+          + ", ".join(f"{100 * r[3][1]:+.0f}" for r in both if r[1] > 0.2)
+          + " %.\n")  # fmt: skip
+    print("Each point given three ages instead (the inverse Gaussian's quantiles at 1/6, 1/2 "
+          "and 5/6, each relaxed as e^(−age/τ)), errors in %:\n")  # fmt: skip
+    print("| design | " + " | ".join(SHORT) + " | mean | moves |")
+    print("|---" * (len(SHORT) + 3) + "|")
+    designs = list(liftoff_grid())
+    for i in AGE_DESIGNS:
+        label, s, road, mc = designs[i]
+        try:
+            (rms, mean, _), moves = projected_closure(s, road, ages=3)
+        except st.SuspensionTFError as err:
+            print(f"| {label} | {type(err).__name__}: {str(err)[:60]} |" + " |" * len(SHORT))
+            continue
+        e, em, _ = _errors(rms, mean, mc)
+        print(f"| {label} | " + " | ".join(f"{100 * x:+.2f}" for x in e)
+              + f" | {100 * em:+.1f} | {moves} |")  # fmt: skip
     print()
 
 
