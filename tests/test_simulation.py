@@ -57,6 +57,31 @@ def test_rms_converged_to_half_a_percent_at_default_dt(susp, model):
         assert abs(check.relative_difference[name]) < 0.005, (name, check.relative_difference)
 
 
+def test_the_time_step_check_pairs_its_fine_run_with_simulate_and_cancels_the_road_noise():
+    """The fine run is simulate's at dt/factor (same seed, same road paths), and the coarse
+    one sees that road: the paired difference of the mean deflection has a standard error far
+    below the mean's own, and the time off the road of a flying wheel converges with dt."""
+    s, road = HydropneumaticSuspension.paper(tire_contact="unilateral"), ISO8608Road("E")
+    kw = dict(duration=20.0, runs=4, seed=5)
+    chk = check_time_step(s, road, dt=8e-4, factor=4, **kw)
+    mc = simulate(s, road, dt=2e-4, **kw)
+    assert chk.factor == 4
+    assert chk.mean_deflection_fine == pytest.approx(mc.mean_deflection, rel=1e-12)
+    assert chk.lift_off_fraction_fine == pytest.approx(mc.events["lift_off_fraction"], rel=1e-12)
+    assert chk.rms_half == pytest.approx(mc.rms, rel=1e-12)
+    assert chk.mean_difference == chk.mean_deflection - chk.mean_deflection_fine
+    assert 0 < chk.mean_difference_stderr < 0.02 * mc.mean_stderr["suspension_deflection"]
+    assert 0.05 < chk.lift_off_fraction_fine < 0.15  # off the road, about 9 % of the time
+    assert abs(chk.lift_off_fraction / chk.lift_off_fraction_fine - 1) < 0.01
+    assert abs(chk.mean_difference) < 0.01 * abs(chk.mean_deflection_fine)
+
+
+@pytest.mark.parametrize("factor", [1, 17, 2.5, True, "4"])
+def test_the_time_step_check_refuses_a_factor_outside_its_range(factor):
+    with pytest.raises(ParameterError, match=r"factor must be an int in 2.16.*got"):
+        check_time_step(PAPER, dt=1e-3, duration=1.0, runs=2, factor=factor)
+
+
 def test_same_seed_same_numbers_however_chunked():
     kw = dict(duration=3.0, transient=0.5, runs=5, seed=123)
     ref = simulate(PAPER, **kw)

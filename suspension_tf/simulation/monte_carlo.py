@@ -916,11 +916,18 @@ def time_history(
 
 
 # --- integrator error ---------------------------------------------------------------------------
+MAX_STEP_FACTOR = 16  # the fine run's cost grows with it; 16 already resolves 4 halvings
+
+
 @dataclass(frozen=True)
 class TimeStepCheck:
-    """RMS at dt and at dt/2 on the same road paths (common random numbers).
+    """The same runs at dt and at dt/``factor`` on the same road paths (common random numbers).
 
-    ``relative_difference[name] = rms(dt) / rms(dt/2) - 1`` with its jackknife standard error.
+    ``relative_difference[name] = rms(dt) / rms(dt/factor) - 1`` with its jackknife standard
+    error ``stderr[name]``; the mean deflection (m) and the time off the road (the fraction of
+    time the relative dynamic load is below −1) at either step, and the mean's difference
+    with the standard error of the paired per-run differences (m). ``rms_half`` is the RMS at
+    the fine step (dt/2 with the default ``factor``; the name is kept from before ``factor``).
     """
 
     dt: float
@@ -928,6 +935,17 @@ class TimeStepCheck:
     rms_half: dict
     relative_difference: dict
     stderr: dict
+    factor: int = 2
+    mean_deflection: float = math.nan
+    mean_deflection_fine: float = math.nan
+    mean_difference_stderr: float = math.nan
+    lift_off_fraction: float = math.nan
+    lift_off_fraction_fine: float = math.nan
+
+    @property
+    def mean_difference(self) -> float:
+        """Mean deflection at dt minus that at dt/``factor``, m."""
+        return self.mean_deflection - self.mean_deflection_fine
 
 
 def check_time_step(
@@ -940,24 +958,72 @@ def check_time_step(
     seed: int = 0,
     transient: float = 5.0,
     spring: str = "exact",
+    factor: int = 2,
 ) -> TimeStepCheck:
-    """Integrator error: the same runs at dt and dt/2, driven by the same road paths.
+    """Integrator error: the same runs at dt and at dt/``factor``, on the same road paths.
 
-    The run at dt takes each road step from two fine draws combined exactly (the sum of two
-    half-steps of the exact recursion), so both runs see one realisation of the road.
+    The run at dt takes each road step from ``factor`` fine draws combined exactly (the sum of
+    ``factor`` steps of the road's exact recursion), so both runs see one realisation of the
+    road, and their difference is the integrator's alone, with far less noise than two
+    independent Monte Carlo runs would have.
+
+    Parameters
+    ----------
+    system : HydropneumaticSuspension or QuarterCar
+        The car, either tire.
+    road : ISO8608Road, optional
+        An ISO 8608 road (one-sided displacement PSD); default class C at 20 m/s.
+    dt : float, optional
+        The coarse time step, s (the fine one is dt/``factor``).
+    duration, transient : float, optional
+        Recorded time per run and the transient discarded before it, s.
+    runs : int, optional
+        Independent runs (≥ 2), each with its own seeded road.
+    seed : int, optional
+        Seed of the runs' streams.
+    spring : {"exact", "taylor"}, optional
+        The gas law in the simulation.
+    factor : int, optional
+        The step's refinement, an int in 2–16 (default 2).
+
+    Returns
+    -------
+    TimeStepCheck
+
+    Raises
+    ------
+    ParameterError
+        A ``factor`` outside 2–16, or what :func:`simulate` refuses.
+
+    Examples
+    --------
+    >>> from suspension_tf import HydropneumaticSuspension, ISO8608Road
+    >>> chk = check_time_step(HydropneumaticSuspension.paper(), ISO8608Road("C", speed=20.0),
+    ...                       dt=1e-3, duration=10.0, runs=2, factor=4)
+    >>> abs(chk.relative_difference["body_acceleration"]) < 0.01  # dt = 1 ms against 0.25 ms
+    True
+    >>> abs(chk.mean_difference) < 1e-4  # m
+    True
     """
     road = ISO8608Road("C", speed=20.0) if road is None else road
     duration, dt, transient, runs = _validate(duration, dt, transient, runs)
-    _check_step_count(3 * runs, duration, transient, dt, DEFAULT_MAX_STEPS)  # dt and dt/2
-    coarse = _spec(system, road, spring, dt, duration, transient, substeps=2)
-    fine = _spec(system, road, spring, dt / 2, duration, transient, substeps=1)
+    if (isinstance(factor, bool) or not isinstance(factor, (int, np.integer))
+            or not 2 <= factor <= MAX_STEP_FACTOR):  # fmt: skip
+        raise ParameterError(
+            f"factor must be an int in 2–{MAX_STEP_FACTOR} (the fine step is dt/factor), "
+            f"got {factor!r}"
+        )
+    factor = int(factor)
+    _check_step_count((1 + factor) * runs, duration, transient, dt, DEFAULT_MAX_STEPS)
+    coarse = _spec(system, road, spring, dt, duration, transient, substeps=factor)
+    fine = _spec(system, road, spring, dt / factor, duration, transient, substeps=1)
     states = _seed_states(seed, runs)
     acc_c, st_c, _ = _run_chunk(coarse, states)
     acc_f, st_f, _ = _run_chunk(fine, states)
     _raise_failures(st_c, dt)
-    _raise_failures(st_f, dt / 2)
-    *_, rms_c, _, _ = _statistics(acc_c)
-    *_, rms_f, _, _ = _statistics(acc_f)
+    _raise_failures(st_f, dt / factor)
+    m_c, _, mean_c, rms_c, _, _ = _statistics(acc_c)
+    m_f, _, mean_f, rms_f, _, _ = _statistics(acc_f)
     # jackknife of the ratio over runs
     ratios = []
     for i in range(runs):
@@ -966,10 +1032,20 @@ def check_time_step(
     ratios = np.array(ratios)
     se = np.sqrt((runs - 1) / runs * ((ratios - ratios.mean(axis=0)) ** 2).sum(axis=0))
     names = list(RESPONSES)
+    z2 = names.index("suspension_deflection")
+    paired = m_c[:, z2] - m_f[:, z2]  # per run: the same road, so most of the noise cancels
+    lift_c = acc_c[:, _kernels.A_LIFT] / acc_c[:, _kernels.A_COUNT]
+    lift_f = acc_f[:, _kernels.A_LIFT] / acc_f[:, _kernels.A_COUNT]
     return TimeStepCheck(
         dt=dt,
         rms=dict(zip(names, rms_c.tolist())),
         rms_half=dict(zip(names, rms_f.tolist())),
         relative_difference=dict(zip(names, (rms_c / rms_f - 1.0).tolist())),
         stderr=dict(zip(names, se.tolist())),
+        factor=factor,
+        mean_deflection=float(mean_c[z2]),
+        mean_deflection_fine=float(mean_f[z2]),
+        mean_difference_stderr=float(paired.std(ddof=1) / math.sqrt(runs)),
+        lift_off_fraction=float(lift_c.mean()),
+        lift_off_fraction_fine=float(lift_f.mean()),
     )
