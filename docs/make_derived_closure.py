@@ -854,6 +854,62 @@ def orifice():
           "warns): a strongly nonlinear strut, not the tire.\n")  # fmt: skip
 
 
+STEP_FACTOR = 4
+STEP_RUNS = 16
+STEP_DURATION = 60.0
+STEP_SEED = 11
+STEP_LIFT = 1e-3
+
+
+def timestep():
+    """The Monte Carlo's own time step where the wheel leaves the road: each stored design at
+    its dt against dt/STEP_FACTOR on the same road paths (``check_time_step``)."""
+    from suspension_tf.simulation import check_time_step
+
+    heading("The reference's time step where the wheel leaves the road", "timestep")
+    designs = [(f"lift-off {label}", s, road, mc) for label, s, road, mc in liftoff_grid()]
+    designs += [(f"test {label}", s, road, mc) for label, s, road, mc in test_grid()
+                if mc["lift_off_fraction"] > STEP_LIFT]  # fmt: skip
+    print(f"Every lift-off development design, and every test-grid design off the road more "
+          f"than {100 * STEP_LIFT:g} % of the time in its Monte Carlo: {STEP_RUNS} runs × "
+          f"{STEP_DURATION:g} s (seed {STEP_SEED}) at the stored time step dt and at "
+          f"dt/{STEP_FACTOR}, on the same road paths (`check_time_step`, factor "
+          f"{STEP_FACTOR}: the coarse run takes each road step from the fine run's draws), so "
+          "their difference is the integrator's, nearly free of the road's noise. The mean "
+          "deflection's difference is in % of the fine run's mean, ± the standard error of "
+          "the paired per-run differences, and as a share of the bar on the mean (5 % of the "
+          "stored Monte Carlo's mean or 3 of its standard errors, whichever is larger); the "
+          "RMS difference is the largest of the five, rms(dt)/rms(dt/"
+          f"{STEP_FACTOR}) − 1.\n")  # fmt: skip
+    print(f"| design | dt, ms | off road: dt / dt/{STEP_FACTOR} | mean, mm: dt / dt/"
+          f"{STEP_FACTOR} | mean difference, % (SE) | share of the bar | worst RMS "
+          "difference, % |")  # fmt: skip
+    print("|---" * 7 + "|")
+    lifts, means, shares, worst = [], [], [], []
+    for label, s, road, mc in designs:
+        chk = check_time_step(s, road, dt=mc["dt"], duration=STEP_DURATION, runs=STEP_RUNS,
+                              seed=STEP_SEED, factor=STEP_FACTOR)  # fmt: skip
+        fine = chk.mean_deflection_fine
+        bar = max(0.05 * abs(mc["mean_deflection"]), 3 * mc["mean_deflection_stderr"])
+        rel = {n: chk.relative_difference[n] for n in RMS}
+        name = max(rel, key=lambda n: abs(rel[n]))
+        lifts.append(chk.lift_off_fraction / chk.lift_off_fraction_fine - 1.0)
+        means.append(chk.mean_difference / abs(fine))
+        shares.append(abs(chk.mean_difference) / bar)
+        worst.append(abs(rel[name]))
+        print(f"| {label} | {1e3 * mc['dt']:.3f} | {chk.lift_off_fraction:.4f} / "
+              f"{chk.lift_off_fraction_fine:.4f} | {1e3 * chk.mean_deflection:+.4f} / "
+              f"{1e3 * fine:+.4f} | {_pct(chk.mean_difference / abs(fine))} "
+              f"({100 * chk.mean_difference_stderr / abs(fine):.2f}) | {shares[-1]:.3f} | "
+              f"{_pct(rel[name])} ({SHORT[RMS.index(name)]}) |")  # fmt: skip
+    print(f"\nOver these {len(designs)} designs, the time off the road at dt is "
+          f"{_pct(min(lifts))} to {_pct(max(lifts))} % of that at dt/{STEP_FACTOR}; the mean "
+          f"deflection {_pct(min(means))} to {_pct(max(means))} % (at most "
+          f"{max(shares):.3f} of the bar on the mean); every RMS value within "
+          f"{100 * max(worst):.2f} %. The stored references are converged in their step "
+          "where the wheel leaves the road: what the closure misses there is its own.\n")  # fmt: skip
+
+
 def _flight_row(label, s, road, mc):
     """One design's row of :func:`flights` (printed), and its numbers for the summary."""
     from suspension_tf.simulation import time_history
@@ -1304,7 +1360,7 @@ def lower():
 
 
 SECTIONS = ("development", "paper", "struts", "liftoff", "test", "quadrature", "breaks",
-            "degree", "unsolved", "orders", "order10", "flights", "orifice",
+            "degree", "unsolved", "orders", "order10", "flights", "timestep", "orifice",
             "replicates", "gas", "led", "lower")  # fmt: skip
 
 
@@ -1366,6 +1422,8 @@ def main(sections):
             unsolved()
         elif name == "flights":
             flights()
+        elif name == "timestep":
+            timestep()
         elif name == "orifice":
             orifice()
         elif name == "replicates":
