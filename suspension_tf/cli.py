@@ -585,7 +585,7 @@ def _simulate(args) -> int:
         _write_simulation_plots(res, args)
     from .linearization.closure import default_spring
 
-    prediction = default_spring(args.prediction, args.closure)
+    prediction = default_spring(args.prediction, args.closure, simulated=args.spring)
     extra = dict(spring=args.spring, prediction=prediction, closure=args.closure)
     if args.closure_order is not None:
         extra["closure_order"] = args.closure_order
@@ -868,7 +868,8 @@ def _add_simulate(sub):
         choices=["taylor", "gaussian"],
         default=None,
         help="spring of the linearization shown beside the Monte Carlo values (default "
-        "taylor with --closure gaussian, gaussian with non-gaussian)",
+        "taylor with --closure gaussian; with non-gaussian the simulated --spring's law, "
+        "gaussian for exact; gaussian with fitted)",
     )
     _add_stroke(s)
     _add_closure(s, "the linearization shown beside the Monte Carlo")

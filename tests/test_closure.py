@@ -63,10 +63,8 @@ def test_each_closure_takes_its_default_spring():
     assert default_spring(None, "non-gaussian") == "gaussian"
     assert default_spring(None, "fitted") == "gaussian"
     assert default_spring("taylor", "fitted") == "taylor"
-    with pytest.raises(st.ParameterError, match="spring = 'taylor' does not apply to closure"):
-        default_spring("taylor", "non-gaussian")
-    with pytest.raises(st.ParameterError, match="spring = 'taylor' does not apply to closure"):
-        st.linearize(PAPER, spring="taylor", closure="non-gaussian")
+    assert default_spring("taylor", "non-gaussian") == "taylor"  # the Taylor car, closed
+    assert st.linearize(PAPER, spring="taylor", closure="non-gaussian").spring == "taylor"
     assert st.linearize(PAPER).spring == "taylor"
     assert st.linearize(PAPER, closure="non-gaussian").spring == "gaussian"
 

@@ -435,8 +435,8 @@ def test_the_derived_closure_does_not_depend_on_its_references_rule(monkeypatch)
     road = st.ISO8608Road("D", speed=20.0)
     exact = qc._reference
 
-    def moved(s, road, a, b, g):
-        mean, cov = exact(s, road, a, b, g)
+    def moved(s, road, a, b, g, spring="gaussian"):
+        mean, cov = exact(s, road, a, b, g, spring)
         return mean + 0.3 * np.sqrt(cov[0, 0]) * np.eye(mean.size)[0], 1.3 * cov
 
     for s in (paper, dataclasses.replace(paper, tire_contact="unilateral")):
@@ -792,3 +792,37 @@ def test_jupyter_shows_the_series_its_estimate_and_the_regression():
     assert rows["suspension_velocity"] == [f"{r.regression[1]:.4g}", "N*s/m"]
     assert rows["road_displacement"] == [f"{r.regression[4]:.4g}", "N/m"]
     assert len(pretty(r)) < len(repr(r)) / 10
+
+
+def test_the_taylor_spring_is_closed_as_its_own_model():
+    """spring="taylor": the car with the paper's two-term Taylor spring, closed by the series,
+    against that car's own Monte Carlo (simulate(..., spring="taylor")). A small gas volume
+    on class D, where the two laws' mean deflections differ by some 7 %: the closure follows
+    the Taylor car, not the gas law's, and where the paper's Gaussian linearization of the same
+    spring misses the deflection by more than 4 %, it is within 2 % on every RMS value."""
+    s = st.HydropneumaticSuspension.paper(gas_volume=1.2e-3)
+    road = st.ISO8608Road("D", speed=20.0)
+    mc = simulate(s, road, spring="taylor", duration=200.0, runs=64, seed=3)
+    se = mc.mean_stderr["suspension_deflection"]
+    taylor = derived_closure(s, road, spring="taylor")
+    gas = derived_closure(s, road)
+    for name in RMS:
+        assert abs(taylor.rms[name] / mc.rms[name] - 1.0) < 0.02, name
+    assert abs(taylor.mean_deflection - mc.mean_deflection) < max(0.05 * abs(mc.mean_deflection),
+                                                                   3 * se)  # fmt: skip
+    assert abs(gas.mean_deflection - mc.mean_deflection) > 5 * se  # the other law's car
+    paper = st.linearize(s, road, spring="taylor")
+    assert paper.rms["suspension_deflection"] / mc.rms["suspension_deflection"] - 1.0 < -0.04
+    # linearize and the batch close the same model
+    lin = st.linearize(s, road, spring="taylor", closure="non-gaussian")
+    assert lin.spring == "taylor"
+    assert lin.rms["suspension_deflection"] == pytest.approx(taylor.rms["suspension_deflection"],
+                                                             rel=1e-12)  # fmt: skip
+    batch = st.linearize_batch({"gas_volume": [1.2e-3], "road_class": "D", "speed": 20.0},
+                               spring="taylor", closure="non-gaussian")  # fmt: skip
+    assert float(batch["mean_deflection"][0]) == pytest.approx(taylor.mean_deflection, rel=1e-9)
+
+
+def test_the_derived_closure_refuses_an_unknown_spring():
+    with pytest.raises(st.ParameterError, match=r"spring must be one of .*got 'exact'"):
+        derived_closure(st.HydropneumaticSuspension.paper(), st.ISO8608Road("C"), spring="exact")

@@ -76,6 +76,17 @@ def test_the_time_step_check_pairs_its_fine_run_with_simulate_and_cancels_the_ro
     assert abs(chk.mean_difference) < 0.01 * abs(chk.mean_deflection_fine)
 
 
+def test_the_derived_closure_beside_a_taylor_monte_carlo_closes_the_taylor_car():
+    kw = dict(duration=2.0, transient=0.5, runs=2, closure="non-gaussian")
+    taylor = simulate(PAPER, spring="taylor", **kw)
+    assert "taylor spring, non-gaussian" in taylor.prediction_note
+    lin = linearize(PAPER, spring="taylor", closure="non-gaussian")
+    assert taylor.prediction == {name: lin.rms[name] for name in RESPONSES}
+    assert "gaussian spring" in simulate(PAPER, **kw).prediction_note  # the exact gas law
+    named = simulate(PAPER, spring="taylor", prediction="gaussian", **kw)
+    assert "gaussian spring" in named.prediction_note
+
+
 @pytest.mark.parametrize("factor", [1, 17, 2.5, True, "4"])
 def test_the_time_step_check_refuses_a_factor_outside_its_range(factor):
     with pytest.raises(ParameterError, match=r"factor must be an int in 2.16.*got"):

@@ -556,7 +556,7 @@ def linearize_batch(
                                    closure=closure, table=damper_table)  # fmt: skip
         if closure == "non-gaussian":  # the derived closure, row by row from the Gaussian one
             derived_rows(sub, cols, errors, model, convention, float(cutoff), damper_table,
-                         closure_order)  # fmt: skip
+                         closure_order, spring)  # fmt: skip
         for name in _SAME_AS_RMS:
             del cols[name]
         return cols

@@ -138,22 +138,21 @@ def is_fitted(closure) -> bool:
     return check_closure(closure) in FITTED_CLOSURES
 
 
-def default_spring(spring, closure):
-    """The spring a closure uses when none is named.
+def default_spring(spring, closure, simulated=None):
+    """The spring a closure uses when none is named (``simulated``: the spring of the Monte
+    Carlo it is shown beside, "exact" or "taylor", which the derived closure follows).
 
-    The Gaussian closure is the paper's method, with its Taylor spring. The non-Gaussian one
-    takes the full gas law: it models the deflection's skewness and kurtosis, which the
+    The Gaussian closure is the paper's method, with its Taylor spring. The other two take the
+    full gas law: the fitted one models the deflection's skewness and kurtosis, which the
     two-term Taylor series cannot carry (its cubic term is missing), and with the Taylor spring
-    its tire-load error on the validation grid is larger (docs/validation.md).
+    its tire-load error on the validation grid is larger (docs/validation.md); the derived one
+    closes the model whose spring it is given, the gas law by default, or with ``"taylor"``
+    the car with the paper's two-term Taylor spring (``simulate(..., spring="taylor")``).
     """
     if spring is not None:
-        if spring == "taylor" and check_closure(closure) == "non-gaussian":
-            raise ParameterError(
-                "spring = 'taylor' does not apply to closure='non-gaussian': the derived "
-                "closure closes the strut's own force law (the exact gas law); use "
-                "spring='gaussian' (its default), or closure='gaussian' or closure='fitted'"
-            )
         return spring
+    if check_closure(closure) == "non-gaussian" and simulated == "taylor":
+        return "taylor"  # the same car as the Monte Carlo's
     return "taylor" if check_closure(closure) == "gaussian" else "gaussian"
 
 

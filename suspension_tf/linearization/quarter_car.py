@@ -309,7 +309,10 @@ def linearize(
     spring : {"taylor", "gaussian"}, optional
         Two-term Taylor gas spring (the paper) or the full gas law linearized in the Gaussian
         sense. Default: ``"taylor"`` for ``closure="gaussian"`` (the paper's method),
-        ``"gaussian"`` (the gas law) for ``closure="fitted"`` or ``"non-gaussian"``.
+        ``"gaussian"`` (the gas law) for ``closure="fitted"`` or ``"non-gaussian"``. With
+        ``closure="non-gaussian"`` it is the law of the model the derived closure closes:
+        ``"taylor"`` the car with the Taylor spring, whose Monte Carlo is
+        ``simulate(..., spring="taylor")``.
     tol : float, optional
         Relative tolerance on λ and k (the returned point satisfies its equations to it).
     max_iter : int, optional
@@ -391,18 +394,18 @@ def linearize(
     found = _validity_warnings(s, row, road, closure)
     if closure == "non-gaussian":  # the derived closure, from the Gaussian one just solved
         found = tuple(w for w in found if not gaussian_only(w.code, s))
-        found += _derived(s, road, row, found, closure_order)
+        found += _derived(s, road, row, found, closure_order, spring)
     for w in found:
         warnings.warn(SuspensionTFWarning(str(w)), stacklevel=2)
     return _result(s, road, spring, closure, stroke, row, tuple(sol.history[0]), found)
 
 
-def _derived(s, road, row, found, order=None):
+def _derived(s, road, row, found, order=None, spring="gaussian"):
     """Overwrite ``row`` with the derived closure's columns (the series of ``order``, None:
     the default); its own validity warnings. A failure outside the validated box says where
     the design lies."""
     try:
-        row.update(derived_columns(s, road, order))
+        row.update(derived_columns(s, road, order, spring))
     except ConvergenceError as err:
         outside = [w for w in found if w.code == "outside-validated-domain"]
         if not outside:

@@ -70,6 +70,9 @@ above its order neglected (a linear solve per reference), or the maximum-entropy
 FAMILIES = ("auto", "full", "hermite-2")
 """The exponent families ``derived_closure`` accepts (``"auto"``: full, then hermite-2)."""
 
+SPRINGS = ("gaussian", "taylor")
+"""The gas spring's laws the derived closure takes (``spring`` of :func:`derived_closure`)."""
+
 DEFAULT_ORDER = 8
 """The series' order by default."""
 
@@ -225,7 +228,7 @@ def derived_closure(suspension, road, *, method: str = "quasi-moment", order: in
                     nodes: int | None = None, hermite_nodes: int | None = None,
                     width: float = 7.0, tol: float | None = None, max_iter: int | None = None,
                     family: str = "auto", grid_states: int | None = None,
-                    tire_degree: int | None = None,
+                    tire_degree: int | None = None, spring: str = "gaussian",
                     ) -> DerivedClosureResult:  # fmt: skip
     """Close the nonlinear quarter car on an ISO 8608 road over its whole state.
 
@@ -259,6 +262,14 @@ def derived_closure(suspension, road, *, method: str = "quasi-moment", order: in
         degree). With three grid states it has the full order and the argument has no effect.
     width : float, optional
         Half-width of the grid in standard deviations of the Gaussian closure.
+    spring : {"gaussian", "taylor"}, optional
+        The gas spring's law in the model that is closed: ``"gaussian"`` (the default) the
+        exact gas law (named as ``linearize``'s ``spring``, whose Gaussian linearization of
+        it is the reference), ``"taylor"`` the paper's two-term Taylor spring
+        k1 z2 + k2 z2² (Eq. 17; ``simulate(..., spring="taylor")`` is its Monte Carlo), with
+        the Gaussian linearization of that spring as the reference. The Taylor spring has no
+        gas limit: its force falls again beyond z2 = −k1/(2 k2) in extension, where the
+        Gaussian reference refuses a design whose deflection's spread reaches it.
     tol, max_iter : float, int, optional
         The series: the tolerance on the reference's move (relative, default 1e-5) and the
         moves allowed (100: shortened moves where the full ones do not contract, as
@@ -303,18 +314,19 @@ def derived_closure(suspension, road, *, method: str = "quasi-moment", order: in
     # BLAS on one thread: its spinning workers slowed the series' solves 2.5-3x on two cores
     with one_blas_thread():
         return _derived_closure(suspension, road, method, order, nodes, hermite_nodes, width,
-                                tol, max_iter, family, grid_states, tire_degree)  # fmt: skip
+                                tol, max_iter, family, grid_states, tire_degree,
+                                spring)  # fmt: skip
 
 
 def _derived_closure(s, road, method, order, nodes, hermite_nodes, width, tol, max_iter, family,
-                     grid_states, tire_degree):  # fmt: skip
-    _check_inputs(s, road, family, method, tire_degree)
+                     grid_states, tire_degree, spring="gaussian"):  # fmt: skip
+    _check_inputs(s, road, family, method, tire_degree, spring)
     unilateral = s.tire_contact == "unilateral"
-    a, b, _, g = _system(s, road, unilateral)
-    reference = _reference(s, road, a, b, g)
+    a, b, _, g = _system(s, road, unilateral, spring)
+    reference = _reference(s, road, a, b, g, spring)
     k = _grid_states(s, unilateral, grid_states, reference)
     # the clip acts in the closure only where zt is on the grid
-    system = _system(s, road, unilateral and k == 3)
+    system = _system(s, road, unilateral and k == 3, spring)
     nodes = _default_nodes(method, k) if nodes is None else nodes
     if method == "quasi-moment":
         if hermite_nodes is not None:
@@ -504,8 +516,13 @@ def _tightened(system, lower, loose_order, kw):
         return lower
 
 
-def _check_inputs(s, road, family, method, tire_degree=None):
+def _check_inputs(s, road, family, method, tire_degree=None, spring="gaussian"):
     """A ParameterError that names the input the closure cannot take, before any work."""
+    if spring not in SPRINGS:
+        raise ParameterError(
+            f"spring must be one of {SPRINGS} (the exact gas law, or the paper's two-term "
+            f"Taylor spring), got {spring!r}"
+        )
     if getattr(s, "tire_damping", 0.0) > 0.0:
         raise ParameterError(
             f"tire_damping = {s.tire_damping:g} N*s/m: the derived closure is for an undamped "
@@ -628,7 +645,8 @@ def gaussian_only(code, suspension) -> bool:
     return code in GAUSSIAN_ONLY and suspension.damper_table is None
 
 
-def derived_rows(flat, cols, errors, model, convention, cutoff, table=None, order=None):
+def derived_rows(flat, cols, errors, model, convention, cutoff, table=None, order=None,
+                 spring="gaussian"):  # fmt: skip
     """Replace the solved rows of the engine's ``cols`` (the Gaussian closure with the gas
     law) by :func:`derived_columns`, in place; a row the derived closure refuses is marked
     failed with its error, as the engine marks its own. ``errors`` (per row, the exception
@@ -638,7 +656,7 @@ def derived_rows(flat, cols, errors, model, convention, cutoff, table=None, orde
     for i in np.flatnonzero(cols["converged"]):
         s, road = _row_design(flat, i, model, convention, cutoff, table)
         try:
-            got = derived_columns(s, road, order)
+            got = derived_columns(s, road, order, spring)
         except SuspensionTFError as err:
             cols["converged"][i] = False
             outside = "outside-validated-domain" in cols["warnings"][i].split(";")
@@ -703,10 +721,11 @@ REFERENCE_RULE = 20
 :data:`~suspension_tf.linearization.evaluation.REFERENCE_NODES`)."""
 
 
-def _reference(s, road, a, b, g):
+def _reference(s, road, a, b, g, spring="gaussian"):
     """The Gaussian that standardizes the first grid: the paper's statistical linearization
-    (gas law), k z2 + λ ż2 about its mean deflection, as a linear car's Lyapunov solution."""
-    cols, sol, error = evaluate(design_columns(s, road), None, "gaussian", road.model,
+    (of the model's spring: the gas law, or the Taylor spring), k z2 + λ ż2 about its mean
+    deflection, as a linear car's Lyapunov solution."""
+    cols, sol, error = evaluate(design_columns(s, road), None, spring, road.model,
                                 road.convention, road.cutoff, 1e-10, 50, REFERENCE_RULE,
                                 closure="non-gaussian", table=s.damper_table)  # fmt: skip
     if error[0] is not None:  # what linearize(s, road, closure="non-gaussian") raises
@@ -722,7 +741,7 @@ def _reference(s, road, a, b, g):
     return mean, 0.5 * (p + p.T)
 
 
-def derived_columns(suspension, road, order=None) -> dict:
+def derived_columns(suspension, road, order=None, spring="gaussian") -> dict:
     """One design's engine columns (:data:`~suspension_tf.batch.BATCH_COLUMNS` names) from
     the derived closure of the series' ``order`` (None: the default, 8 continued to the
     grid-led series where 8 has not settled): what ``closure="non-gaussian"`` reports.
@@ -749,10 +768,10 @@ def derived_columns(suspension, road, order=None) -> dict:
     """
     s = suspension
     try:
-        r = derived_closure(s, road, order=order)
+        r = derived_closure(s, road, order=order, spring=spring)
     except ConvergenceError as err:  # what a caller of closure="non-gaussian" can do instead
         raise ConvergenceError(
-            f"{err}{_lower_hint(s, road, getattr(err, 'lower_order', None))}; "
+            f"{err}{_lower_hint(s, road, getattr(err, 'lower_order', None), spring)}; "
             "closure='gaussian' gives the Gaussian linearization, and simulate the Monte Carlo "
             "of the nonlinear model"
         ) from None
@@ -800,13 +819,13 @@ def derived_columns(suspension, road, order=None) -> dict:
     return out
 
 
-def _lower_hint(s, road, low):
+def _lower_hint(s, road, low, spring="gaussian"):
     """Whether ``closure_order=low`` gives a linearization, found by trying it ("" where no
     lower order solved)."""
     if low is None:
         return ""
     try:
-        derived_columns(s, road, low)
+        derived_columns(s, road, low, spring)
     except ConvergenceError as err:
         return f"; linearize(..., closure_order={low}) fails too ({str(err).split('; ')[0]})"
     return f"; linearize(..., closure_order={low}) gives that series"
@@ -860,8 +879,9 @@ def not_settled(order_change, mean_change, deflection_std):
     return bool(order_change > limit or abs(mean_change) > limit * deflection_std)
 
 
-def _system(s, road, unilateral):
-    """(A, B, force, G) of the quarter car in the states of :data:`STATES`."""
+def _system(s, road, unilateral, spring="gaussian"):
+    """(A, B, force, G) of the quarter car in the states of :data:`STATES`, its gas spring
+    the exact law (``spring="gaussian"``) or the two-term Taylor spring (``"taylor"``)."""
     m1, m2, kt = s.unsprung_mass, s.sprung_mass, s.tire_stiffness
     weight = (m1 + m2) * s.gravity
     static = m2 * s.gravity
@@ -885,15 +905,24 @@ def _system(s, road, unilateral):
     if filtered:
         g[4, 0] = sigma
 
+    k1, k2, _ = s.taylor_coefficients
+
     def force(x):
-        # nodes beyond the gas limit (weightless where the density lives inside it; the
-        # Gaussian linearization of the reference already refuses an exhausted volume) take
-        # the force at 99.9 % of V0/A: large and finite, so that weight × drift stays zero
-        strut = s.strut.force(np.minimum(x[:, 0], cap), x[:, 1], static)
+        if spring == "taylor":  # Eq. 17's two terms, as simulate(..., spring="taylor") has it
+            z = x[:, 0]
+            strut = (k1 * z + k2 * z * z + s.strut.bump_stop_force(z)
+                     + s.strut.damper_force(x[:, 1]))  # fmt: skip
+        else:
+            # nodes beyond the gas limit (weightless where the density lives inside it; the
+            # Gaussian linearization of the reference already refuses an exhausted volume)
+            # take the force at 99.9 % of V0/A: large and finite, so that weight × drift
+            # stays zero
+            strut = s.strut.force(np.minimum(x[:, 0], cap), x[:, 1], static)
         tire = kt * x[:, 2]
         clip = np.maximum(tire, -weight) - tire if unilateral else np.zeros_like(tire)
         return np.column_stack([strut, clip])
 
+    force.spring = spring
     return a, b, force, g
 
 
@@ -947,9 +976,10 @@ def _outputs(s, road, system, res, unilateral, family, method):
 
 
 def _gas_tail_share(s, force, res):
-    """E[F² 1(z2 > V0/(2A))] / E[F²] under the closure's density (F the strut's force)."""
+    """E[F² 1(z2 > V0/(2A))] / E[F²] under the closure's density (F the strut's force); None
+    for the Taylor spring, which has no gas limit."""
     limit = s.gas_limit_deflection
-    if not math.isfinite(limit):
+    if force.spring == "taylor" or not math.isfinite(limit):
         return None
     expect = getattr(res, "expect_grid", None) or res.expect
 

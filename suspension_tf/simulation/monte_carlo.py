@@ -642,7 +642,9 @@ def simulate(
         Gas law, or its two-term Taylor series (ignored for a QuarterCar).
     prediction : {"taylor", "gaussian"}, optional
         Spring of the statistical linearization reported beside the Monte Carlo values
-        (default by ``closure``, as for :func:`~suspension_tf.linearize`).
+        (default by ``closure``, as for :func:`~suspension_tf.linearize`; with
+        ``closure="non-gaussian"`` and ``spring="taylor"``, the Taylor car the Monte Carlo
+        runs).
     executor : concurrent.futures.Executor, optional
         Run chunks of runs on it (a Dask ``Client.get_executor()``, or a process pool made with
         ``mp_context=multiprocessing.get_context("spawn")``: numba's OpenMP threads do not
@@ -702,7 +704,7 @@ def _simulate_quarter_car(system, road, *, duration, dt, runs, seed, transient, 
     """:func:`simulate` of a quarter car, its arguments as given."""
     with one_blas_thread():  # BLAS's idle threads would take the cores from the kernel's
         road, duration, dt, transient, runs, prediction, stroke = _checked(
-            road, duration, dt, transient, runs, prediction, stroke, max_steps, closure
+            road, duration, dt, transient, runs, prediction, stroke, max_steps, closure, spring
         )
         closure_order = check_closure_order(closure_order, closure)
         spec = _spec(system, road, spring, dt, duration, transient, stroke=stroke, runs=runs,
@@ -735,7 +737,8 @@ def _simulate_vehicle(vehicle, road, *, stroke, closure, loop, prediction, closu
     return simulate_vehicle(vehicle, road, prediction=prediction or "taylor", **options)
 
 
-def _checked(road, duration, dt, transient, runs, prediction, stroke, max_steps, closure):
+def _checked(road, duration, dt, transient, runs, prediction, stroke, max_steps, closure,
+             spring="exact"):  # fmt: skip
     """The inputs of :func:`simulate`, checked, with the defaults filled in."""
     road = ISO8608Road("C", speed=20.0) if road is None else road
     if not isinstance(road, (ISO8608Road, MeasuredRoad)):
@@ -744,7 +747,7 @@ def _checked(road, duration, dt, transient, runs, prediction, stroke, max_steps,
         )
     duration, dt, transient, runs = _validate(duration, dt, transient, runs)
     check_closure(closure)
-    prediction = default_spring(prediction, closure)
+    prediction = default_spring(prediction, closure, simulated=spring)
     if prediction not in ("taylor", "gaussian"):
         raise ParameterError(f"prediction must be 'taylor' or 'gaussian', got {prediction!r}")
     if stroke is not None:
@@ -999,7 +1002,7 @@ def check_time_step(
     --------
     >>> from suspension_tf import HydropneumaticSuspension, ISO8608Road
     >>> chk = check_time_step(HydropneumaticSuspension.paper(), ISO8608Road("C", speed=20.0),
-    ...                       dt=1e-3, duration=10.0, runs=2, factor=4)
+    ...                       dt=1e-3, duration=10.0, runs=3, factor=4)
     >>> abs(chk.relative_difference["body_acceleration"]) < 0.01  # dt = 1 ms against 0.25 ms
     True
     >>> abs(chk.mean_difference) < 1e-4  # m
