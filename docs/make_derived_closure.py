@@ -854,6 +854,84 @@ def orifice():
           "warns): a strongly nonlinear strut, not the tire.\n")  # fmt: skip
 
 
+TAYLOR_RUNS = 64
+TAYLOR_DURATION = 200.0
+TAYLOR_SEED = 5
+TAYLOR_DESIGNS = (("the paper's truck, B 20 m/s", {}, "B"), ("the paper's truck, C 20 m/s", {}, "C"),
+                  ("the paper's truck, D 20 m/s", {}, "D"),
+                  ("the paper's truck, E 20 m/s", {}, "E"),
+                  ("V0 1.2 L, D 20 m/s", {"gas_volume": 1.2e-3}, "D"),
+                  ("R 3.4e5 N·s²/m², D 20 m/s", {"hydraulic_damping": 3.4e5}, "D"),
+                  ("Ff 500 N, C 20 m/s", {"friction_force": 500.0}, "C"))  # fmt: skip
+
+
+def taylor():
+    """The paper's own model, its two-term Taylor spring: the closure with ``spring="taylor"``
+    against a Monte Carlo of that car (``simulate(..., spring="taylor")``, made here)."""
+    from suspension_tf.simulation import simulate
+
+    heading("The paper's own model: the two-term Taylor spring", "taylor")
+    print("The paper linearizes the car with the Taylor spring k1 z2 + k2 z2² (Eq. 17). The "
+          "derived closure takes that spring as the model's law (`spring=\"taylor\"`), and a "
+          f"Monte Carlo of the same car ({TAYLOR_RUNS} runs × {TAYLOR_DURATION:g} s, seed "
+          f"{TAYLOR_SEED}, `simulate(..., spring=\"taylor\")`, made here; bilateral tire) is "
+          "its reference. Beside it, the paper's method (the Gaussian linearization of the "
+          "same spring) and the derived closure of the exact gas law, each against the same "
+          "Monte Carlo. Errors in %; the mean's in standard errors too.\n")  # fmt: skip
+    print("| design | MC z2 RMS, mm | MC mean, mm | family | acc % | z2 % | ż2 % | tire % | "
+          "load % | mean % (SE) | paper's method: worst RMS %, mean % | gas-law closure: worst "
+          "RMS %, mean % |")  # fmt: skip
+    print("|---" * 12 + "|")
+    worst, means, paper_worst, paper_means, gas_means, meets = [], [], [], [], [], 0
+    for label, changes, cls in TAYLOR_DESIGNS:
+        s = st.HydropneumaticSuspension.paper(**changes)
+        road = st.ISO8608Road(cls, speed=20.0)
+        mc = simulate(s, road, spring="taylor", duration=TAYLOR_DURATION, runs=TAYLOR_RUNS,
+                      seed=TAYLOR_SEED)  # fmt: skip
+        se = mc.mean_stderr["suspension_deflection"]
+
+        def errors(rms, mean, mc=mc, se=se):
+            errs = {n: rms[n] / mc.rms[n] - 1.0 for n in RMS}
+            return errs, mean / mc.mean_deflection - 1.0, (mean - mc.mean_deflection) / se
+
+        def short(res, mc=mc):
+            if isinstance(res, Exception):
+                return f"{type(res).__name__}"
+            errs, me, _ = errors(res.rms, res.mean_deflection)
+            return f"{100 * max(map(abs, errs.values())):.2f}, {_pct(me)}"
+
+        res, _ = _timed(lambda s=s, road=road: derived_closure(s, road, spring="taylor"))
+        paper, _ = _timed(lambda s=s, road=road: st.linearize(s, road, spring="taylor"))
+        gas, _ = _timed(lambda s=s, road=road: derived_closure(s, road))
+        head = (f"| {label} | {1e3 * mc.rms['suspension_deflection']:.3f} | "
+                f"{1e3 * mc.mean_deflection:+.3f} ± {1e3 * se:.3f} |")  # fmt: skip
+        if isinstance(res, Exception):
+            print(f"{head} {type(res).__name__}: {str(res)[:90]} | | | | | | | "
+                  f"{short(paper)} | {short(gas)} |")  # fmt: skip
+            continue
+        errs, me, mse = errors(res.rms, res.mean_deflection)
+        worst.append(max(map(abs, errs.values())))
+        means.append(me)
+        meets += worst[-1] <= 0.02 and (abs(me) <= 0.05 or abs(mse) <= 3.0)
+        if not isinstance(paper, Exception):
+            p_errs, p_me, _ = errors(paper.rms, paper.mean_deflection)
+            paper_worst.append(max(map(abs, p_errs.values())))
+            paper_means.append(p_me)
+        if not isinstance(gas, Exception):
+            gas_means.append(errors(gas.rms, gas.mean_deflection)[2])
+        print(f"{head} {res.family} | " + " | ".join(_pct(errs[n]) for n in RMS)
+              + f" | {_pct(me)} ({mse:+.1f}) | {short(paper)} | {short(gas)} |")  # fmt: skip
+    print(f"\nThe closure solves {len(worst)} of {len(TAYLOR_DESIGNS)} designs and meets the bar "
+          f"on {meets}: its worst RMS error {100 * min(worst):.2f}–{100 * max(worst):.2f} %, its "
+          f"mean {_pct(min(means))} to {_pct(max(means))} %. The paper's method on the same "
+          f"car: worst RMS error {100 * min(paper_worst):.1f}–{100 * max(paper_worst):.1f} %, "
+          f"mean {_pct(min(paper_means))} to {_pct(max(paper_means))} %. The gas law's "
+          f"closure is {min(map(abs, gas_means)):.1f}–{max(map(abs, gas_means)):.1f} standard "
+          "errors from this car's mean: the two laws are two cars, and the closure follows "
+          "the one it is given (`tests/test_derived_closure.py::"
+          "test_the_taylor_spring_is_closed_as_its_own_model`).\n")  # fmt: skip
+
+
 STEP_FACTOR = 4
 STEP_RUNS = 16
 STEP_DURATION = 60.0
@@ -1360,8 +1438,8 @@ def lower():
 
 
 SECTIONS = ("development", "paper", "struts", "liftoff", "test", "quadrature", "breaks",
-            "degree", "unsolved", "orders", "order10", "flights", "timestep", "orifice",
-            "replicates", "gas", "led", "lower")  # fmt: skip
+            "degree", "unsolved", "orders", "order10", "flights", "timestep", "taylor",
+            "orifice", "replicates", "gas", "led", "lower")  # fmt: skip
 
 
 def main(sections):
@@ -1424,6 +1502,8 @@ def main(sections):
             flights()
         elif name == "timestep":
             timestep()
+        elif name == "taylor":
+            taylor()
         elif name == "orifice":
             orifice()
         elif name == "replicates":
