@@ -265,8 +265,6 @@ def test_a_unilateral_tire_that_never_lifts_is_closed_like_the_bilateral_one():
 
 def test_bad_input_is_named():
     s, road = st.HydropneumaticSuspension.paper(), st.ISO8608Road("C", speed=20.0)
-    with pytest.raises(st.ParameterError, match="tire_damping = 500"):
-        derived_closure(dataclasses.replace(s, tire_damping=500.0), road)
     with pytest.raises(st.ParameterError, match="family must be one of"):
         derived_closure(s, road, family="cubic")
     with pytest.raises(st.ParameterError, match="method must be one of"):
@@ -826,3 +824,54 @@ def test_the_taylor_spring_is_closed_as_its_own_model():
 def test_the_derived_closure_refuses_an_unknown_spring():
     with pytest.raises(st.ParameterError, match=r"spring must be one of .*got 'exact'"):
         derived_closure(st.HydropneumaticSuspension.paper(), st.ISO8608Road("C"), spring="exact")
+
+
+@pytest.mark.parametrize("model", ["filtered", "white"])
+def test_with_linear_forces_a_damped_tire_closes_to_the_linear_cars_lyapunov(model):
+    """The damped tire's terms in the closure's system (ct żt on the wheel, the road's white
+    velocity a noise on ż2): with a linear strut k z2 + c ż2 the series is the Lyapunov
+    Gaussian of the linear car, here against the independent state space of
+    ``QuarterCar(..., tire_damping=ct)`` (``rms_lyapunov``)."""
+    from suspension_tf.linear.spectra import rms_lyapunov
+
+    ct, k, c = 4000.0, 2.6e5, 3.0e4
+    s = st.HydropneumaticSuspension.paper(tire_damping=ct)
+    road = st.ISO8608Road("D", speed=20.0, model=model)
+    a, b, _, g = qc._system(s, road, False)
+
+    def linear(x):
+        return np.column_stack([k * x[:, 0] + c * x[:, 1], np.zeros(len(x))])
+
+    res = quasi_moment_closure(a, b, linear, g, order=4, nodes=41, width=7.0, grid_states=2,
+                               hermite_degree=2, tol=1e-10)  # fmt: skip
+    car = st.QuarterCar(sprung_mass=s.sprung_mass, unsprung_mass=s.unsprung_mass,
+                        tire_stiffness=s.tire_stiffness, stiffness=k, damping=c,
+                        tire_damping=ct)  # fmt: skip
+    ref = rms_lyapunov(car, road)
+    got = dict(zip(("suspension_deflection", "suspension_velocity", "tire_deflection"),
+                   np.sqrt(np.diag(res.covariance)[:3])))  # fmt: skip
+    for name, value in got.items():
+        assert value == pytest.approx(ref[name], rel=1e-8), name
+    acc = np.sqrt(res.force_second_moment[0, 0] - res.force_mean[0] ** 2) / s.sprung_mass
+    assert acc == pytest.approx(ref["body_acceleration"], rel=1e-8)
+
+
+def test_a_damped_tire_is_closed_against_its_monte_carlo():
+    """A damped tire (3000 N·s/m on the paper's truck, class D): every RMS value within 2 % of
+    the Monte Carlo of the nonlinear car (which takes the tire's impulse ct Δzr exactly) and the
+    mean within its bar, where the Gaussian linearization misses the deflection by > 4 %."""
+    s = st.HydropneumaticSuspension.paper(tire_damping=3000.0)
+    road = st.ISO8608Road("D", speed=20.0)
+    mc = simulate(s, road, duration=200.0, runs=64, seed=3)
+    res = derived_closure(s, road)
+    for name in RMS:
+        assert abs(res.rms[name] / mc.rms[name] - 1.0) < 0.02, name
+    se = mc.mean_stderr["suspension_deflection"]
+    assert abs(res.mean_deflection - mc.mean_deflection) < max(0.05 * abs(mc.mean_deflection),
+                                                               3 * se)  # fmt: skip
+    gauss = st.linearize(s, road)
+    assert gauss.rms["suspension_deflection"] / mc.rms["suspension_deflection"] - 1.0 < -0.04
+    lin = st.linearize(s, road, closure="non-gaussian")
+    assert lin.rms["tire_deflection"] == pytest.approx(res.rms["tire_deflection"], rel=1e-12)
+    undamped = derived_closure(st.HydropneumaticSuspension.paper(), road)
+    assert res.rms["tire_deflection"] < 0.99 * undamped.rms["tire_deflection"]

@@ -102,15 +102,22 @@ def test_linearization_with_a_damped_tire_batch_scalar_and_monte_carlo():
         assert abs(err) < tol, (name, err)
 
 
-def test_non_gaussian_closure_refuses_a_damped_tire_and_the_cli_takes_it(capsys):
-    with pytest.raises(ParameterError, match="undamped tire"):
-        st.linearize(st.HydropneumaticSuspension.paper(tire_damping=CT), ROAD,
-                     closure="non-gaussian")  # fmt: skip
-    assert main(["analyze", "--tire-damping", "3000", "--json"]) == 0
+def test_the_fitted_closure_refuses_a_damped_tire_the_derived_one_and_the_cli_take_it(capsys):
     import json
 
+    damped = st.HydropneumaticSuspension.paper(tire_damping=CT)
+    with pytest.raises(ParameterError, match="undamped tire"):
+        st.linearize(damped, ROAD, closure="fitted")
+    derived = st.linearize(damped, ROAD, closure="non-gaussian")
+    closed = st.linearization.derived_closure(damped, ROAD)
+    assert derived.rms["tire_deflection"] == closed.rms["tire_deflection"]
+    assert all(np.isfinite(v) for v in derived.rms.values())
+    assert main(["analyze", "--tire-damping", "3000", "--json"]) == 0
     out = json.loads(capsys.readouterr().out)
     assert out["inputs"]["tire_damping"] == 3000.0
     ref = st.linearize(st.HydropneumaticSuspension.paper(tire_damping=3000.0))
     assert out["rms"]["body_acceleration"] == ref.rms["body_acceleration"]
     assert np.isfinite(out["rms"]["relative_dynamic_load"])
+    assert main(["analyze", "--tire-damping", str(CT), "--closure", "non-gaussian", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["rms"]["suspension_deflection"] == derived.rms["suspension_deflection"]

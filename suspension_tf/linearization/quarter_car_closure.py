@@ -235,8 +235,11 @@ def derived_closure(suspension, road, *, method: str = "quasi-moment", order: in
     Parameters
     ----------
     suspension : HydropneumaticSuspension
-        Any strut (gas law, asymmetric orifice, damper table, friction, bump stops) and either
-        ``tire_contact``; ``tire_damping`` must be 0.
+        Any strut (gas law, asymmetric orifice, damper table, friction, bump stops), either
+        ``tire_contact``, and a damped tire (``tire_damping`` > 0, bilateral: its force
+        ct żt takes the road's white velocity straight to the wheel, a noise on ż2; the
+        relative dynamic load is then the elastic part kt zt, as in the Gaussian
+        linearization, docs/theory.md section 7).
     road : ISO8608Road
         The road, filtered or white model (one-sided ISO 8608 displacement PSD).
     method : {"quasi-moment", "maximum-entropy"}, optional
@@ -286,7 +289,7 @@ def derived_closure(suspension, road, *, method: str = "quasi-moment", order: in
     Raises
     ------
     ParameterError
-        A damped tire, a road without a rational spectrum, an unknown method or family, a
+        A road without a rational spectrum, an unknown method or family, a
         ``tire_degree`` below 2 or given to maximum entropy.
     GasVolumeExhaustedError
         The Gaussian linearization (the closure's reference) finds the gas volume exhausted.
@@ -522,11 +525,6 @@ def _check_inputs(s, road, family, method, tire_degree=None, spring="gaussian"):
         raise ParameterError(
             f"spring must be one of {SPRINGS} (the exact gas law, or the paper's two-term "
             f"Taylor spring), got {spring!r}"
-        )
-    if getattr(s, "tire_damping", 0.0) > 0.0:
-        raise ParameterError(
-            f"tire_damping = {s.tire_damping:g} N*s/m: the derived closure is for an undamped "
-            "tire (0); use closure='gaussian' for a damped one"
         )
     if not isinstance(road, ISO8608Road):
         raise ParameterError(
@@ -904,6 +902,13 @@ def _system(s, road, unilateral, spring="gaussian"):
     g[2, 0] = sigma
     if filtered:
         g[4, 0] = sigma
+    ct = float(getattr(s, "tire_damping", 0.0))
+    if ct > 0.0:  # ct żt on the wheel, żt = ẇ − ż2 − żs: the road's velocity drives it directly
+        a[1, 1] -= ct / m1
+        a[1, 3] -= ct / m1
+        if filtered:
+            a[1, 4] -= ct * pole / m1
+        g[1, 0] = ct * sigma / m1
 
     k1, k2, _ = s.taylor_coefficients
 
