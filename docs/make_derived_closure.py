@@ -854,82 +854,195 @@ def orifice():
           "warns): a strongly nonlinear strut, not the tire.\n")  # fmt: skip
 
 
-TAYLOR_RUNS = 64
-TAYLOR_DURATION = 200.0
-TAYLOR_SEED = 5
+OWN_RUNS = 64
+OWN_DURATION = 200.0
+OWN_SEED = 5
 TAYLOR_DESIGNS = (("the paper's truck, B 20 m/s", {}, "B"), ("the paper's truck, C 20 m/s", {}, "C"),
                   ("the paper's truck, D 20 m/s", {}, "D"),
                   ("the paper's truck, E 20 m/s", {}, "E"),
                   ("V0 1.2 L, D 20 m/s", {"gas_volume": 1.2e-3}, "D"),
                   ("R 3.4e5 N·s²/m², D 20 m/s", {"hydraulic_damping": 3.4e5}, "D"),
                   ("Ff 500 N, C 20 m/s", {"friction_force": 500.0}, "C"))  # fmt: skip
+DAMPED_DESIGNS = (("ct 1000 N·s/m, D 20 m/s", {"tire_damping": 1000.0}, "D"),
+                  ("ct 3000 N·s/m, C 20 m/s", {"tire_damping": 3000.0}, "C"),
+                  ("ct 3000 N·s/m, D 20 m/s", {"tire_damping": 3000.0}, "D"),
+                  ("ct 3000 N·s/m, E 20 m/s", {"tire_damping": 3000.0}, "E"),
+                  ("ct 8000 N·s/m, D 20 m/s", {"tire_damping": 8000.0}, "D"),
+                  ("ct 3000 N·s/m, Ff 500 N, C 20 m/s",
+                   {"tire_damping": 3000.0, "friction_force": 500.0}, "C"))  # fmt: skip
+
+
+def _tabled_orifice(coefficient=1.7e5, top=1.5, rows=31):
+    """The quadratic orifice R ż2|ż2| sampled on ``rows`` velocities over ±``top`` m/s."""
+    v = np.linspace(-top, top, rows)
+    return st.DamperTable(velocity=tuple(v), force=tuple(coefficient * v * np.abs(v)))
+
+
+def _digressive(slope=6e4, knee=0.08, after=0.25, rebound=3.0):
+    """A digressive damper (``slope`` N·s/m up to ``knee`` m/s, ``after`` of it beyond), its
+    rebound side ``rebound`` times its compression side."""
+    v = np.array([-1.5, -knee, 0.0, knee, 1.5])
+    f = np.where(np.abs(v) <= knee, slope * v,
+                 np.sign(v) * slope * (knee + after * (np.abs(v) - knee)))  # fmt: skip
+    f = np.where(v < 0, rebound * f, f)
+    return st.DamperTable(velocity=tuple(v), force=tuple(f))
+
+
+DIGRESSIVE = (
+    (2e4, 0.08, 0.5, 1.0),
+    (3e4, 0.1, 0.3, 2.0),
+    (2e4, 0.08, 0.25, 3.0),
+    (6e4, 0.08, 0.25, 3.0),
+)
+"""(slope N·s/m, knee m/s, the slope's share beyond the knee, rebound/compression) of the
+digressive tables measured."""
+TABLE_DESIGNS = tuple(
+    [(f"the orifice tabled (31 rows), {c} 20 m/s",
+      {"hydraulic_damping": 0.0, "damper_table": _tabled_orifice()}, c) for c in "CE"]
+    + [(f"digressive {p[0] / 1e3:g} kN·s/m to {p[1]:g} m/s, then ×{p[2]:g}, rebound ×{p[3]:g}, "
+        f"{c} 20 m/s", {"hydraulic_damping": 0.0, "damper_table": _digressive(*p)}, c)
+       for p in DIGRESSIVE for c in "CD"]
+)  # fmt: skip
+
+
+def _against_own_monte_carlo(designs, closure, paper, other, other_title, simulated="exact"):
+    """Rows of the closure (``closure(s, road)``) against a Monte Carlo of the same car made
+    here (OWN_RUNS × OWN_DURATION s, seed OWN_SEED, ``simulate(..., spring=simulated)``),
+    beside ``paper(s, road)`` and ``other(s, road)`` against the same Monte Carlo; printed,
+    with the numbers for the summary."""
+    from suspension_tf.simulation import simulate
+
+    print("| design | MC z2 RMS, mm | MC mean, mm | family | acc % | z2 % | ż2 % | tire % | "
+          f"load % | mean % (SE) | paper's method: worst RMS %, mean % | {other_title}: "
+          "worst RMS %, mean % |")  # fmt: skip
+    print("|---" * 12 + "|")
+    out = {"worst": [], "means": [], "paper_worst": [], "paper_means": [], "other_se": [],
+           "meets": 0, "rows": []}  # fmt: skip
+    for label, changes, cls in designs:
+        s = st.HydropneumaticSuspension.paper(**changes)
+        road = st.ISO8608Road(cls, speed=20.0)
+        mc = simulate(s, road, spring=simulated, duration=OWN_DURATION, runs=OWN_RUNS,
+                      seed=OWN_SEED)  # fmt: skip
+        se = mc.mean_stderr["suspension_deflection"]
+
+        def errors(res, mc=mc, se=se):
+            errs = {n: res.rms[n] / mc.rms[n] - 1.0 for n in RMS}
+            mean = res.mean_deflection
+            return errs, mean / mc.mean_deflection - 1.0, (mean - mc.mean_deflection) / se
+
+        def short(res):
+            if isinstance(res, Exception):
+                return f"{type(res).__name__}"
+            errs, me, _ = errors(res)
+            return f"{100 * max(map(abs, errs.values())):.2f}, {_pct(me)}"
+
+        res, _ = _timed(lambda s=s, road=road: closure(s, road))
+        ref, _ = _timed(lambda s=s, road=road: paper(s, road))
+        alt, _ = _timed(lambda s=s, road=road: other(s, road))
+        head = (f"| {label} | {1e3 * mc.rms['suspension_deflection']:.3f} | "
+                f"{1e3 * mc.mean_deflection:+.3f} ± {1e3 * se:.3f} |")  # fmt: skip
+        if isinstance(res, Exception):
+            print(f"{head} {type(res).__name__}: {str(res)[:90]} | | | | | | | {short(ref)} | "
+                  f"{short(alt)} |")  # fmt: skip
+            out["rows"].append((label, None, False))
+            continue
+        errs, me, mse = errors(res)
+        out["worst"].append(max(map(abs, errs.values())))
+        out["means"].append(me)
+        meets = out["worst"][-1] <= 0.02 and (abs(me) <= 0.05 or abs(mse) <= 3.0)
+        out["meets"] += meets
+        out["rows"].append((label, out["worst"][-1], meets))
+        if not isinstance(ref, Exception):
+            r_errs, r_me, _ = errors(ref)
+            out["paper_worst"].append(max(map(abs, r_errs.values())))
+            out["paper_means"].append(r_me)
+        if not isinstance(alt, Exception):
+            out["other_se"].append(abs(errors(alt)[2]))
+        print(f"{head} {res.family} | " + " | ".join(_pct(errs[n]) for n in RMS)
+              + f" | {_pct(me)} ({mse:+.1f}) | {short(ref)} | {short(alt)} |")  # fmt: skip
+    return out
+
+
+def _own_summary(out, count):
+    return (f"The closure solves {len(out['worst'])} of {count} designs and meets the bar on "
+            f"{out['meets']}: its worst RMS error {100 * min(out['worst']):.2f}–"
+            f"{100 * max(out['worst']):.2f} %, its mean {_pct(min(out['means']))} to "
+            f"{_pct(max(out['means']))} %. The paper's method on the same car: worst RMS error "
+            f"{100 * min(out['paper_worst']):.1f}–{100 * max(out['paper_worst']):.1f} %, mean "
+            f"{_pct(min(out['paper_means']))} to {_pct(max(out['paper_means']))} %.")  # fmt: skip
 
 
 def taylor():
     """The paper's own model, its two-term Taylor spring: the closure with ``spring="taylor"``
     against a Monte Carlo of that car (``simulate(..., spring="taylor")``, made here)."""
-    from suspension_tf.simulation import simulate
-
     heading("The paper's own model: the two-term Taylor spring", "taylor")
     print("The paper linearizes the car with the Taylor spring k1 z2 + k2 z2² (Eq. 17). The "
           "derived closure takes that spring as the model's law (`spring=\"taylor\"`), and a "
-          f"Monte Carlo of the same car ({TAYLOR_RUNS} runs × {TAYLOR_DURATION:g} s, seed "
-          f"{TAYLOR_SEED}, `simulate(..., spring=\"taylor\")`, made here; bilateral tire) is "
+          f"Monte Carlo of the same car ({OWN_RUNS} runs × {OWN_DURATION:g} s, seed "
+          f"{OWN_SEED}, `simulate(..., spring=\"taylor\")`, made here; bilateral tire) is "
           "its reference. Beside it, the paper's method (the Gaussian linearization of the "
           "same spring) and the derived closure of the exact gas law, each against the same "
           "Monte Carlo. Errors in %; the mean's in standard errors too.\n")  # fmt: skip
-    print("| design | MC z2 RMS, mm | MC mean, mm | family | acc % | z2 % | ż2 % | tire % | "
-          "load % | mean % (SE) | paper's method: worst RMS %, mean % | gas-law closure: worst "
-          "RMS %, mean % |")  # fmt: skip
-    print("|---" * 12 + "|")
-    worst, means, paper_worst, paper_means, gas_means, meets = [], [], [], [], [], 0
-    for label, changes, cls in TAYLOR_DESIGNS:
-        s = st.HydropneumaticSuspension.paper(**changes)
-        road = st.ISO8608Road(cls, speed=20.0)
-        mc = simulate(s, road, spring="taylor", duration=TAYLOR_DURATION, runs=TAYLOR_RUNS,
-                      seed=TAYLOR_SEED)  # fmt: skip
-        se = mc.mean_stderr["suspension_deflection"]
+    out = _against_own_monte_carlo(
+        TAYLOR_DESIGNS, lambda s, road: derived_closure(s, road, spring="taylor"),
+        lambda s, road: st.linearize(s, road, spring="taylor"),
+        lambda s, road: derived_closure(s, road), "gas-law closure", simulated="taylor")  # fmt: skip
+    print(f"\n{_own_summary(out, len(TAYLOR_DESIGNS))} The gas law's closure is "
+          f"{min(out['other_se']):.1f}–{max(out['other_se']):.1f} standard errors from this "
+          "car's mean: the two laws are two cars, and the closure follows the one it is given "
+          "(`tests/test_derived_closure.py::test_the_taylor_spring_is_closed_as_its_own_model`)."
+          "\n")  # fmt: skip
 
-        def errors(rms, mean, mc=mc, se=se):
-            errs = {n: rms[n] / mc.rms[n] - 1.0 for n in RMS}
-            return errs, mean / mc.mean_deflection - 1.0, (mean - mc.mean_deflection) / se
 
-        def short(res, mc=mc):
-            if isinstance(res, Exception):
-                return f"{type(res).__name__}"
-            errs, me, _ = errors(res.rms, res.mean_deflection)
-            return f"{100 * max(map(abs, errs.values())):.2f}, {_pct(me)}"
+def damper_tables():
+    """Damper tables (``DamperTable``: piecewise linear, extended with the end slopes) against
+    their own Monte Carlo."""
+    heading("Damper tables", "tables")
+    print("A measured damper is a force–velocity table, piecewise linear; the grid's rule is "
+          "split at its rows (the section `breaks`). The paper's truck with the orifice tabled "
+          "(its law R ż2|ż2| on 31 rows over ±1.5 m/s) and with digressive dampers (a slope up "
+          "to a knee velocity, a share of it beyond, the rebound side a multiple of the "
+          "compression side: five rows over ±1.5 m/s), against "
+          f"a Monte Carlo of each ({OWN_RUNS} runs × {OWN_DURATION:g} s, seed {OWN_SEED}, made "
+          "here), beside the paper's method (the Gaussian linearization, Taylor spring) and "
+          "the derived closure of the paper's own orifice (R = 1.7e5 N·s²/m², untabled). "
+          "Errors in %; the mean's in standard errors too.\n")  # fmt: skip
 
-        res, _ = _timed(lambda s=s, road=road: derived_closure(s, road, spring="taylor"))
-        paper, _ = _timed(lambda s=s, road=road: st.linearize(s, road, spring="taylor"))
-        gas, _ = _timed(lambda s=s, road=road: derived_closure(s, road))
-        head = (f"| {label} | {1e3 * mc.rms['suspension_deflection']:.3f} | "
-                f"{1e3 * mc.mean_deflection:+.3f} ± {1e3 * se:.3f} |")  # fmt: skip
-        if isinstance(res, Exception):
-            print(f"{head} {type(res).__name__}: {str(res)[:90]} | | | | | | | "
-                  f"{short(paper)} | {short(gas)} |")  # fmt: skip
-            continue
-        errs, me, mse = errors(res.rms, res.mean_deflection)
-        worst.append(max(map(abs, errs.values())))
-        means.append(me)
-        meets += worst[-1] <= 0.02 and (abs(me) <= 0.05 or abs(mse) <= 3.0)
-        if not isinstance(paper, Exception):
-            p_errs, p_me, _ = errors(paper.rms, paper.mean_deflection)
-            paper_worst.append(max(map(abs, p_errs.values())))
-            paper_means.append(p_me)
-        if not isinstance(gas, Exception):
-            gas_means.append(errors(gas.rms, gas.mean_deflection)[2])
-        print(f"{head} {res.family} | " + " | ".join(_pct(errs[n]) for n in RMS)
-              + f" | {_pct(me)} ({mse:+.1f}) | {short(paper)} | {short(gas)} |")  # fmt: skip
-    print(f"\nThe closure solves {len(worst)} of {len(TAYLOR_DESIGNS)} designs and meets the bar "
-          f"on {meets}: its worst RMS error {100 * min(worst):.2f}–{100 * max(worst):.2f} %, its "
-          f"mean {_pct(min(means))} to {_pct(max(means))} %. The paper's method on the same "
-          f"car: worst RMS error {100 * min(paper_worst):.1f}–{100 * max(paper_worst):.1f} %, "
-          f"mean {_pct(min(paper_means))} to {_pct(max(paper_means))} %. The gas law's "
-          f"closure is {min(map(abs, gas_means)):.1f}–{max(map(abs, gas_means)):.1f} standard "
-          "errors from this car's mean: the two laws are two cars, and the closure follows "
-          "the one it is given (`tests/test_derived_closure.py::"
-          "test_the_taylor_spring_is_closed_as_its_own_model`).\n")  # fmt: skip
+    def orifice(s, road):
+        return derived_closure(dataclasses.replace(s, damper_table=None, hydraulic_damping=1.7e5),
+                               road)  # fmt: skip
+
+    out = _against_own_monte_carlo(TABLE_DESIGNS, derived_closure, st.linearize, orifice,
+                                   "the paper's orifice's closure")  # fmt: skip
+    digressive = [row for row in out["rows"] if row[0].startswith("digressive")]
+    solved = [row for row in digressive if row[1] is not None]
+    print(f"\n{_own_summary(out, len(TABLE_DESIGNS))} On the {len(digressive)} digressive "
+          f"tables it solves {len(solved)} and meets the bar on "
+          f"{sum(row[2] for row in solved)}; where it has no solution it says so "
+          "(`ConvergenceError`), and the Gaussian linearization is then the only one, with the "
+          "errors of its column.\n")  # fmt: skip
+
+
+def damped():
+    """A damped tire (``tire_damping`` > 0, bilateral) against its own Monte Carlo."""
+    heading("A damped tire", "damped")
+    print("The tire's damping ct żt takes the road's white velocity straight to the wheel: a "
+          "noise on ż2 in the closure's system (docs/theory.md, section 7). The paper's truck "
+          f"with a damped tire against a Monte Carlo of it ({OWN_RUNS} runs × "
+          f"{OWN_DURATION:g} s, seed {OWN_SEED}, made here; the tire's impulse ct Δzr exact), "
+          "beside the paper's method (the Gaussian linearization, Taylor spring) and the "
+          "derived closure of the same car with the undamped tire. Errors in %; the mean's in "
+          "standard errors too; the relative dynamic load is the tire's elastic part.\n")  # fmt: skip
+
+    def undamped(s, road):
+        return derived_closure(dataclasses.replace(s, tire_damping=0.0), road)
+
+    out = _against_own_monte_carlo(DAMPED_DESIGNS, derived_closure, st.linearize, undamped,
+                                   "undamped tire's closure")  # fmt: skip
+    print(f"\n{_own_summary(out, len(DAMPED_DESIGNS))} Tests: "
+          "`tests/test_derived_closure.py::test_a_damped_tire_is_closed_against_its_monte_carlo`, "
+          "`tests/test_derived_closure.py::"
+          "test_with_linear_forces_a_damped_tire_closes_to_the_linear_cars_lyapunov`.\n")  # fmt: skip
 
 
 STEP_FACTOR = 4
@@ -1439,7 +1552,7 @@ def lower():
 
 SECTIONS = ("development", "paper", "struts", "liftoff", "test", "quadrature", "breaks",
             "degree", "unsolved", "orders", "order10", "flights", "timestep", "taylor",
-            "orifice", "replicates", "gas", "led", "lower")  # fmt: skip
+            "damped", "tables", "orifice", "replicates", "gas", "led", "lower")  # fmt: skip
 
 
 def main(sections):
@@ -1504,6 +1617,10 @@ def main(sections):
             timestep()
         elif name == "taylor":
             taylor()
+        elif name == "damped":
+            damped()
+        elif name == "tables":
+            damper_tables()
         elif name == "orifice":
             orifice()
         elif name == "replicates":
