@@ -11,6 +11,7 @@ Gaussian expectations of the forces).
 import dataclasses
 import itertools
 import json
+import math
 import pathlib
 import warnings
 
@@ -664,6 +665,32 @@ def test_where_order_six_has_no_solution_order_eight_is_compared_with_order_four
         assert r.order_change[name] == pytest.approx(r.rms[name] / r4.rms[name] - 1.0, abs=1e-6)
     assert r.mean_change == pytest.approx(r.mean_deflection - r4.mean_deflection,
                                           abs=1e-6 * r.rms["suspension_deflection"])  # fmt: skip
+
+
+def test_a_series_with_no_lower_order_to_compare_with_warns(monkeypatch):
+    """Where neither order 4 nor 6 solves (made so here; a digressive damper table does it,
+    docs/derived-closure.md, section `tables`), order 8 has no estimate of its own error:
+    ``derived-order-change`` says so, in the scalar call and in the batch, and a series asked
+    for at order 4, which has no lower order by construction, does not."""
+    s, road = st.HydropneumaticSuspension.paper(), st.ISO8608Road("D", speed=20.0)
+    series = qc.quasi_moment_closure
+
+    def only_eight(*args, **kw):
+        if kw["order"] in (4, 6):
+            raise st.ConvergenceError("the quasi-moment closure's reference did not settle")
+        return series(*args, **kw)
+
+    monkeypatch.setattr(qc, "quasi_moment_closure", only_eight)
+    with pytest.warns(st.SuspensionTFWarning, match=r"derived-order-change: the derived "
+                      r"closure has no estimate of its own error.*below 8"):  # fmt: skip
+        r = st.linearize(s, road, closure="non-gaussian")
+    assert r.order_change is None or math.isnan(r.order_change)
+    batch = st.linearize_batch({"road_class": ["D"]}, closure="non-gaussian")
+    assert "derived-order-change" in str(batch["warnings"][0])
+    monkeypatch.setattr(qc, "quasi_moment_closure", series)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", st.SuspensionTFWarning)
+        st.linearize(s, road, closure="non-gaussian", closure_order=4)
 
 
 def _liftoff_design(i):

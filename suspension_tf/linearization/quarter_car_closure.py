@@ -837,7 +837,10 @@ def _own_warnings(s, r, out):
     out["order_change"] = math.nan if change is None else change
     out["order_mean_change"] = math.nan if r.mean_change is None else r.mean_change
     out["closure_order"] = float(r.order)
-    if change is not None and not_settled(change, r.mean_change, out["deflection_std"]):
+    if change is None:
+        if r.order >= 6:  # no lower order solved: the series has no estimate of its own error
+            codes.append("derived-order-change")
+    elif not_settled(change, r.mean_change, out["deflection_std"]):
         codes.append("derived-order-change")
     out["derived_gas_tail_share"] = math.nan if r.gas_tail_share is None else r.gas_tail_share
     if abs(out["derived_gas_tail_share"]) > THRESHOLDS["derived-gas-tail"]:

@@ -76,6 +76,7 @@ none.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -370,6 +371,14 @@ def _derived_lift_off(v):
 
 def _derived_order_change(v):
     limit = THRESHOLDS["derived-order-change"]
+    if not math.isfinite(v["order_change"]):
+        return (
+            f"the derived closure has no estimate of its own error: no lower order of its "
+            f"series (below {v['closure_order']:.0f}) has a solution to compare its outputs "
+            "with, and on the designs measured such a series can miss by several per cent "
+            "(docs/derived-closure.md, section `tables`); the Monte Carlo of the nonlinear "
+            "model (simulate, or suspension-tf simulate) checks it"
+        )
     return (
         f"the derived closure's RMS values moved by up to {100 * v['order_change']:.2g} % and "
         f"its mean deflection by {1e3 * v['order_mean_change']:+.3g} mm "
