@@ -55,10 +55,13 @@ REASONS = {
     "derived-order-change": (
         '`closure="non-gaussian"`: an RMS value moved > {pct:g} % from the series\' order '
         "below to its last (6 to 8; 12 to 14 for the grid-led series that continues an order 8 "
-        "not settled), or the mean deflection > {t:g} of the deflection's RMS",
+        "not settled), or the mean deflection > {t:g} of the deflection's RMS; or no order "
+        "below 8 (or below the order asked for, from 6) has a solution to compare with",
         "the series has not settled in its order and its error is likely of that size: the "
         "truncation's own estimate, no Monte Carlo; docs/derived-closure.md counts the designs "
-        "it flags among those that miss the accuracy bar and those that meet it",
+        "it flags among those that miss the accuracy bar and those that meet it. Without a "
+        "lower order the series has no such estimate (a digressive damper table: "
+        "docs/derived-closure.md, section `tables`)",
     ),
     "derived-friction-stick": (
         '`closure="non-gaussian"`: the friction\'s Gaussian equivalent √(2/π) Ff/σ_ż2 > {t:g} '

@@ -42,7 +42,8 @@ Each check has a code, a threshold and a reason (``docs/validity.md`` gives them
     continues an order 8 not settled, where that moves less), or its mean deflection by more
     than 2 % of the deflection's RMS: the series has not settled in its order, and its error
     is of that size (the truncation's own estimate, no Monte Carlo; docs/derived-closure.md
-    compares it with the measured error).
+    compares it with the measured error). Also where no lower order has a solution to compare
+    with (from order 6 on): the series then has no estimate of its own error.
 ``derived-friction-stick``
     (``closure="non-gaussian"``) the Coulomb friction's Gaussian equivalent √(2/π) Ff/σ_ż2
     is more than 0.4 of the derived closure's equivalent damping: the strut sticks often (in
