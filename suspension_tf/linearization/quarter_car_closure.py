@@ -271,8 +271,9 @@ def derived_closure(suspension, road, *, method: str = "quasi-moment", order: in
         it is the reference), ``"taylor"`` the paper's two-term Taylor spring
         k1 z2 + k2 z2² (Eq. 17; ``simulate(..., spring="taylor")`` is its Monte Carlo), with
         the Gaussian linearization of that spring as the reference. The Taylor spring has no
-        gas limit: its force falls again beyond z2 = −k1/(2 k2) in extension, where the
-        Gaussian reference refuses a design whose deflection's spread reaches it.
+        gas limit, but its force falls again beyond z2 = −k1/(2 k2) in extension; the
+        Gaussian reference refuses a design whose deflection's standard deviation exceeds
+        k1/(2 k2).
     tol, max_iter : float, int, optional
         The series: the tolerance on the reference's move (relative, default 1e-5) and the
         moves allowed (100: shortened moves where the full ones do not contract, as
@@ -289,7 +290,7 @@ def derived_closure(suspension, road, *, method: str = "quasi-moment", order: in
     Raises
     ------
     ParameterError
-        A road without a rational spectrum, an unknown method or family, a
+        A road without a rational spectrum, an unknown method, family or spring, a
         ``tire_degree`` below 2 or given to maximum entropy.
     GasVolumeExhaustedError
         The Gaussian linearization (the closure's reference) finds the gas volume exhausted.
@@ -987,7 +988,7 @@ def _gas_tail_share(s, force, res):
     """E[F² 1(z2 > V0/(2A))] / E[F²] under the closure's density (F the strut's force); None
     for the Taylor spring, which has no gas limit."""
     limit = s.gas_limit_deflection
-    if force.spring == "taylor" or not math.isfinite(limit):
+    if getattr(force, "spring", "gaussian") == "taylor" or not math.isfinite(limit):
         return None
     expect = getattr(res, "expect_grid", None) or res.expect
 

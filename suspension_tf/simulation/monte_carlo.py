@@ -1025,6 +1025,12 @@ def check_time_step(
     acc_f, st_f, _ = _run_chunk(fine, states)
     _raise_failures(st_c, dt)
     _raise_failures(st_f, dt / factor)
+    return _paired_check(acc_c, acc_f, dt, factor)
+
+
+def _paired_check(acc_c, acc_f, dt, factor):
+    """The :class:`TimeStepCheck` of the accumulators of the same runs at dt and dt/factor."""
+    runs = acc_c.shape[0]
     m_c, _, mean_c, rms_c, _, _ = _statistics(acc_c)
     m_f, _, mean_f, rms_f, _, _ = _statistics(acc_f)
     # jackknife of the ratio over runs
