@@ -668,6 +668,34 @@ for k, e, s in zip(keys, err, se):
 The errors are the Gaussian closure's, strut by strut: the deflection and its velocity low by
 about 5 %, the accelerations and the tire within about 2 % — the quarter car's documented
 accuracy.
+
+## The corner closure
+
+`closure="non-gaussian"` takes each strut's force as the derived closure (nothing fitted) finds
+it in the strut's corner — the strut, wheel and tire under the strut's static load, on the same
+track — regressed on every state of the corner and put back in the truck, the force it leaves
+added to the body's accelerations (docs/theory.md, section 10; docs/vehicle-closure.md measures
+it on a development set and a test set of whole vehicles). Against the same Monte Carlo:
+"""),
+    code("""
+ng = st.linearize(truck, road, closure="non-gaussian")
+err_ng = np.array([100 * (ng.rms[k] / mc.rms[k] - 1) for k in keys])
+fig, ax = plt.subplots(figsize=(8, 4))
+y = np.arange(len(keys))
+ax.barh(y + 0.2, err, height=0.4, xerr=3 * se, color="C2", label="Gaussian (the paper's method)")
+ax.barh(y - 0.2, err_ng, height=0.4, xerr=3 * se, color="C1", label="corner closure")
+ax.set_yticks(y, keys)
+ax.axvline(0, color="k", lw=0.8)
+ax.set_xlabel("linearized / Monte Carlo − 1, % (bars: ±3 standard errors)")
+ax.legend()
+plt.tight_layout()
+plt.show()
+for k, e, g, s in zip(keys, err_ng, err, se):
+    print(f"{k:32s} corner {e:+6.2f} %, Gaussian {g:+6.2f} % (± {s:.2f} %)")
+for n in truck.wheel_names:
+    m, sm = mc.mean[n + ".suspension_deflection"], mc.mean_stderr[n + ".suspension_deflection"]
+    print(f"{n} mean deflection: Monte Carlo {1e3 * m:+.3f} ± {1e3 * sm:.3f} mm, corner "
+          f"{1e3 * ng.mean_deflection[n]:+.3f} mm, Gaussian {1e3 * res.mean_deflection[n]:+.3f} mm")
 """),
     code("""
 from suspension_tf.linearization.validity import DOCUMENTED_ACCURACY
@@ -684,6 +712,10 @@ for k, e, s in zip(keys, err, se):
     kind = k.split(".")[-1]
     tol = 100 * acc.get(kind, acc["body_acceleration"]) + 3 * s
     assert abs(e) < tol, (k, e, tol)
+for k, e, g, s in zip(keys, err_ng, err, se):  # the corner closure: the quarter car's 2 %
+    assert abs(e) < 2.0 + 3 * s, (k, e)
+    if k.endswith(("suspension_deflection", "suspension_velocity")):
+        assert abs(e) < abs(g), (k, e, g)
 """),
 ]
 

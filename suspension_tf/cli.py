@@ -321,8 +321,10 @@ def _add_closure(p, what="the linearization"):
         default="gaussian",
         help=f"closure of {what}: gaussian = the paper's (Gaussian deflection velocity); "
         "non-gaussian = derived from the moment equations over the whole state, nothing "
-        "fitted, any strut and either tire (docs/derived-closure.md); fitted = the "
-        "semi-empirical closure for the paper's strut (docs/validation.md) (default gaussian)",
+        "fitted, any strut and either tire (docs/derived-closure.md); with analyze "
+        "--vehicle, the corner closure: each strut from the derived closure of its corner, "
+        "bilateral tires (docs/vehicle-closure.md); fitted = the semi-empirical closure for "
+        "the paper's strut (docs/validation.md) (default gaussian)",
     )
     p.add_argument(
         "--closure-order",
@@ -491,23 +493,35 @@ def _analyze(args) -> int:
     return 0
 
 
-def _vehicle_of(args):
-    """The --vehicle file's Vehicle, refusing the quarter car's flags beside it."""
+def _vehicle_of(args, closures=("gaussian", "non-gaussian"), orders=False):
+    """The --vehicle file's Vehicle, refusing the quarter car's flags beside it (a --closure
+    not in ``closures``; --closure-order unless ``orders``, with --closure non-gaussian)."""
     from .model.vehicle_file import read_vehicle
 
     given = [flag for flag, field, _, _ in _SUSPENSION_FLAGS if getattr(args, field) is not None]
-    given += [f"--{n.replace('_', '-')}" for n in ("hydraulic_damping", "orifice_area",
-              "friction", "stroke", "plots", "closure_order")
+    own = ("hydraulic_damping", "orifice_area", "friction", "stroke", "plots")
+    if not orders or args.closure != "non-gaussian":
+        own += ("closure_order",)
+    given += [f"--{n.replace('_', '-')}" for n in own
               if getattr(args, n, None) is not None]  # fmt: skip
     if getattr(args, "loop_profile", False):
         given.append("--loop-profile")
     if getattr(args, "tire_contact", "bilateral") != "bilateral":
         given.append("--tire-contact (give each [[axle]] a tire_contact)")
-    if given or args.closure != "gaussian" or args.road_profile is not None:
-        extra = given[0] if given else ("--closure" if args.closure != "gaussian" else
+    if (
+        orders
+        and getattr(args, "closure_order", None) is not None
+        and args.closure != "non-gaussian"
+    ):
+        raise _UsageError("--closure-order applies with --closure non-gaussian (the series "
+                          "order of the corner closure's corners)")  # fmt: skip
+    closure = args.closure not in closures
+    if given or closure or args.road_profile is not None:
+        extra = given[0] if given else (f"--closure {args.closure}" if closure else
                                         "--road-profile")  # fmt: skip
+        which = " or ".join(closures)
         raise _UsageError(f"{extra} does not apply to --vehicle (the file gives the vehicle; "
-                          "the Gaussian closure on an ISO 8608 road)")  # fmt: skip
+                          f"the {which} closure on an ISO 8608 road)")  # fmt: skip
     return read_vehicle(args.vehicle)
 
 
@@ -518,8 +532,8 @@ def _simulate_vehicle(args) -> int:
     vehicle = _vehicle_of(args)
     res = simulate_vehicle(vehicle, _road(args), duration=args.duration, dt=args.dt,
                            runs=args.runs, seed=args.seed, transient=args.transient,
-                           spring=args.spring, prediction=args.prediction or "taylor",
-                           max_steps=args.max_steps)  # fmt: skip
+                           spring=args.spring, prediction=args.prediction,
+                           max_steps=args.max_steps, closure=args.closure)  # fmt: skip
     if args.json:
         units = {"rms": "heave and point accelerations m/s^2, pitch and roll rad/s^2, "
                  "deflections m, velocities m/s, relative dynamic load 1 (the same for "
@@ -537,10 +551,11 @@ def _analyze_vehicle(args) -> int:
     from .linearization.vehicle import linearize_vehicle
     from .report import vehicle_json, vehicle_text
 
-    vehicle = _vehicle_of(args)
+    vehicle = _vehicle_of(args, orders=True)
     road = _road(args)
-    res = linearize_vehicle(vehicle, road, spring=args.spring or "taylor",
-                            method=args.delay_method, pade_order=args.pade_order)  # fmt: skip
+    res = linearize_vehicle(vehicle, road, spring=args.spring, method=args.delay_method,
+                            pade_order=args.pade_order, closure=args.closure,
+                            closure_order=args.closure_order)  # fmt: skip
     if args.json:
         print(json.dumps(vehicle_json(res, args.vehicle), indent=2))
     else:

@@ -567,6 +567,12 @@ def vehicle_json(res, source="") -> dict:
         "lift_off_probability": res.lift_off_probability,
         "method": res.method,
         "pade_error": res.pade_error,
+        "closure": res.closure,
+        **(
+            {}
+            if res.regression is None
+            else {"regression": res.regression, "residual_force_std": res.residual_force_std}
+        ),
         "road": {
             "roughness": res.road.roughness_coefficient,
             "speed": res.road.speed,
@@ -580,6 +586,15 @@ def vehicle_json(res, source="") -> dict:
             "equivalent_stiffness": "N/m",
             "mean_deflection": "m",
             "mean_pose": "heave m, pitch and roll rad",
+            **(
+                {}
+                if res.regression is None
+                else {
+                    "regression": "per wheel: suspension_deflection N/m, suspension_velocity "
+                    "N*s/m, tire_deflection N/m, sprung_velocity N*s/m, road_displacement N/m",
+                    "residual_force_std": "N",
+                }
+            ),
             "rms": "heave and point accelerations m/s^2, pitch and roll rad/s^2, deflection m, "
             "velocity m/s, tire deflection m, relative dynamic load 1",
             "road": "roughness m^3 (Gd(n0), one-sided spatial), speed m/s, cutoff cycles/m",
@@ -633,7 +648,11 @@ def vehicle_text(res, source="", version="") -> str:
              "system); ") if res.method == "exact" else (
              f"the wheelbase delay by Pade approximants (largest RMS error against exact "
              f"{res.pade_error:.2g}); ")  # fmt: skip
-    lines += ["", f"Newton converged in {res.iterations} iterations; " + delay + tracks +
+    how = (f"Newton converged in {res.iterations} iterations; " if res.closure == "gaussian"
+           else "the corner closure (each strut's force regressed on its corner's states by the "
+           "derived closure of its corner, nothing fitted: lambda and k are its regression on "
+           "the deflection and its velocity; docs/vehicle-closure.md); ")  # fmt: skip
+    lines += ["", how + delay + tracks +
                   "RMS values about the mean; the relative dynamic load is the dynamic tire "
                   "force over the wheel's static load."]  # fmt: skip
     out = []

@@ -773,7 +773,9 @@ def test_closure_order_is_checked_before_any_work(bad):
     with pytest.raises(st.ParameterError, match=r"closure_order = 6 applies to "
                        r"closure='non-gaussian'.*not to closure='gaussian'"):  # fmt: skip
         st.linearize(s, road, closure_order=6)
-    with pytest.raises(st.ParameterError, match="closure_order = 6 does not apply to a Vehicle"):
+    with pytest.raises(st.ParameterError, match=r"closure_order = 6 applies to "
+                       r"closure='non-gaussian' \(the corners' series\), not to "
+                       r"closure='gaussian'"):  # fmt: skip
         st.linearize(st.Vehicle.half_car(1300.0, 2000.0, 1.1, 1.5, st.Strut.paper(), 38.0,
                                           2.0e5), road, closure_order=6)  # fmt: skip
 

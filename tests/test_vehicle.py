@@ -160,10 +160,14 @@ def test_vehicle_files_and_the_command_line(tmp_path, capsys):
         assert needle in err and err.count("\n") == 1, (needle, err)
     assert main(["analyze", "--vehicle", str(root / "truck_2axle.toml"), "--gas-volume", "1"]) == 2
     assert "does not apply to --vehicle" in capsys.readouterr().err
-    # a quarter car's closure option is refused, not ignored
+    # the corners' series order without their closure is refused, not ignored, and so is
+    # the fitted closure (the paper's strut's quarter car only)
     assert main(["analyze", "--vehicle", str(root / "truck_2axle.toml"), "--closure-order",
                  "6"]) == 2  # fmt: skip
-    assert "--closure-order does not apply to --vehicle" in capsys.readouterr().err
+    assert "--closure-order applies with --closure non-gaussian" in capsys.readouterr().err
+    assert main(["analyze", "--vehicle", str(root / "truck_2axle.toml"), "--closure",
+                 "fitted"]) == 2  # fmt: skip
+    assert "--closure fitted does not apply to --vehicle" in capsys.readouterr().err
 
 
 def test_the_exact_delay_against_pade_and_against_no_delay():

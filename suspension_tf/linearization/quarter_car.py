@@ -297,7 +297,8 @@ def linearize(
 
     A :class:`~suspension_tf.Vehicle` is linearized strut by strut at once
     (:func:`~suspension_tf.linearization.vehicle.linearize_vehicle`, its wheelbase delay by
-    ``method`` = ``"exact"`` or ``"pade"`` of ``pade_order``).
+    ``method`` = ``"exact"`` or ``"pade"`` of ``pade_order``; ``closure="non-gaussian"``:
+    the corner closure, each strut from the derived closure of its corner).
 
     Parameters
     ----------
@@ -419,16 +420,13 @@ def _vehicle(vehicle, road, spring, tol, max_iter, nodes, stroke, closure, metho
     """:func:`~.vehicle.linearize_vehicle`, refusing the quarter car's own options."""
     from .vehicle import linearize_vehicle
 
-    for name, value, default in (("stroke", stroke, None), ("closure", closure, "gaussian"),
-                                 ("closure_order", closure_order, None)):  # fmt: skip
-        if value != default:
-            raise ParameterError(
-                f"{name} = {value!r} does not apply to a Vehicle (the Gaussian closure; "
-                "bump stops are fields of each Strut)"
-            )
+    if stroke is not None:
+        raise ParameterError(
+            f"stroke = {stroke!r} does not apply to a Vehicle (bump stops are fields of each Strut)"
+        )
     options = dict(tol=tol, max_iter=max_iter, quadrature_nodes=nodes, method=method,
-                   pade_order=pade_order)  # fmt: skip
-    return linearize_vehicle(vehicle, road, spring or "taylor", **options)
+                   pade_order=pade_order, closure=closure, closure_order=closure_order)  # fmt: skip
+    return linearize_vehicle(vehicle, road, spring, **options)
 
 
 def _checked(suspension, road, spring, tol, max_iter, quadrature_nodes, stroke, closure):

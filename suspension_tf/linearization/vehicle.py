@@ -15,19 +15,22 @@ solved by Newton's method on (log λ, log k) per axle (mirror wheels are alike).
 from __future__ import annotations
 
 import math
+import warnings
 from dataclasses import dataclass
 
 import numpy as np
 from scipy.special import ndtr
 
 from .._threads import one_blas_thread
-from ..errors import ConvergenceError, ParameterError
+from ..errors import ConvergenceError, ParameterError, SuspensionTFWarning
 from ..linear.metrics import output_unit, quantity_lines
 from ..linear.weighting import weighting_matrices
 from ..model.vehicle import Vehicle
 from ..road.iso8608 import ISO8608Road
 from .elements import force_elements
+from .quarter_car_closure import STATES
 from .tire import unilateral_tire
+from .vehicle_closure import check_closure, corner_closures, corner_means, residual_variances
 from .vehicle_covariance import (
     coherence_correction,
     frequency_grid,
@@ -71,6 +74,19 @@ class VehicleLinearizationResult:
         ``tire_deflection`` is the geometric w − z_u about its mean, its
         ``relative_dynamic_load`` the force the tire transmits and ``lift_off_probability``
         the Gaussian time off the road.
+    closure : str
+        ``"gaussian"`` (every strut's Gaussian equivalents at once) or ``"non-gaussian"``
+        (the corner closure, :mod:`.vehicle_closure`: ``equivalent_stiffness`` and
+        ``equivalent_damping`` are then each strut force's regression on its deflection and
+        velocity, and ``iterations`` 0: there is no vehicle fixed point).
+    regression : dict or None
+        ``closure="non-gaussian"``: per wheel, its strut force's regression on its corner's
+        states (keys ``suspension_deflection`` N/m, ``suspension_velocity`` N·s/m,
+        ``tire_deflection`` N/m, ``sprung_velocity`` N·s/m, ``road_displacement`` N/m);
+        None otherwise.
+    residual_force_std : dict or None
+        ``closure="non-gaussian"``: per wheel, the RMS of its strut force beyond that
+        regression, N (added to the body's accelerations).
     """
 
     vehicle: Vehicle
@@ -86,6 +102,9 @@ class VehicleLinearizationResult:
     pade_error: float | None = None
     equivalent_tire_stiffness: dict | None = None
     tire_mean_deflection: dict | None = None
+    closure: str = "gaussian"
+    regression: dict | None = None
+    residual_force_std: dict | None = None
 
     def _repr_pretty_(self, p, cycle):
         """What Jupyter shows: a row per wheel (the equivalent strut and its RMS responses)
@@ -96,8 +115,10 @@ class VehicleLinearizationResult:
                 "RMS tire m", "RMS load")  # fmt: skip
         per = ("suspension_deflection", "suspension_velocity", "tire_deflection",
                "relative_dynamic_load")  # fmt: skip
-        lines = [f"VehicleLinearizationResult ({len(names)} wheels, {self.iterations} "
-                 f"iterations, wheelbase delay {self.method})",
+        how = (f"{self.iterations} iterations" if self.closure == "gaussian"
+               else "the corner closure")  # fmt: skip
+        lines = [f"VehicleLinearizationResult ({len(names)} wheels, {how}, wheelbase delay "
+                 f"{self.method})",
                  f"{'wheel':<{width}}" + "".join(f"{h:>15}" for h in head)]  # fmt: skip
         for n in names:
             values = (self.equivalent_stiffness[n], self.equivalent_damping[n],
@@ -111,16 +132,22 @@ class VehicleLinearizationResult:
     def _vectors(self):
         names = self.vehicle.wheel_names
         tire = self.equivalent_tire_stiffness
+        reg = (
+            None
+            if self.regression is None
+            else np.array([list(self.regression[n].values()) for n in names])
+        )
         return (np.array([self.equivalent_damping[n] for n in names]),
                 np.array([self.equivalent_stiffness[n] for n in names]),
-                None if tire is None else np.array([tire[n] for n in names]))  # fmt: skip
+                None if tire is None else np.array([tire[n] for n in names]), reg)  # fmt: skip
 
     @property
     def system(self):
         """The equivalent linear vehicle as a ``control.StateSpace``: inputs ``road_<wheel>``
         (the road under each wheel, m; the delays and the coherence relate them), the
         unweighted outputs of ``rms`` by name, dots as underscores
-        (``front_suspension_deflection``)."""
+        (``front_suspension_deflection``); with the corner closure, its regressions (the
+        residual forces are not in it)."""
         from .vehicle_spectra import equivalent_system
 
         return equivalent_system(self.vehicle, *self._vectors())
@@ -140,19 +167,21 @@ class VehicleLinearizationResult:
         """
         from .vehicle_spectra import output_psd
 
-        return output_psd(self.vehicle, self.road, *self._vectors(), output, frequency)
+        lam, k, tire, reg = self._vectors()
+        return output_psd(self.vehicle, self.road, lam, k, tire, output, frequency, reg)
 
 
-def _responses(vehicle, road, lam, k, points=False, grid=None, pade_order=None, tire=None):
+def _responses(vehicle, road, lam, k, points=False, grid=None, pade_order=None, tire=None,
+               regression=None):  # fmt: skip
     """Variances of the outputs (dict) and each strut's (σz², σv²), per wheel.
 
     Without ``points`` only the struts' (what the fixed point needs); with it, every output.
-    ``tire``: the wheels' (equivalent) tire stiffnesses, N/m.
+    ``tire``: the wheels' (equivalent) tire stiffnesses, N/m; ``regression``: the corner
+    closure's strut force regressions (:func:`.vehicle_system._matrices`).
     """
-    a, b, jac, _ = _matrices(vehicle, lam, k, tire)
-    n_w = b.shape[1]
-    outs = _outputs(vehicle, a, jac, points)
-    weighted = [row[n_w:] for _, row, wt in outs if wt]
+    a, b, jac, _ = _matrices(vehicle, lam, k, tire, regression)
+    outs = _outputs(vehicle, a, jac, points, b)
+    weighted = [row for _, row, wt in outs if wt]
     big_a, big_b = _with_weighting(a, b, weighted)
     delays = _delays(vehicle, road)
     sources, tracks = _tracks(vehicle, road)
@@ -208,7 +237,7 @@ def _damping(wheel, spring, nodes, sv):
 _IDX = np.array([0])
 
 
-def _equivalents(vehicle, strut_variances, spring, nodes, tire_std=None):
+def _equivalents(vehicle, strut_variances, spring, nodes, tire_std=None, shift=None):
     """Each strut's (λ, k, m) at its deflection and velocity std, the mean pose and the mean
     dynamic strut (and tire) forces F̄.
 
@@ -218,7 +247,8 @@ def _equivalents(vehicle, strut_variances, spring, nodes, tire_std=None):
     m_i(F̄_i) + y_i(F̄_i) + P_i·pose = 0, P_i = (1, x_i[, y_i]), y_i the mean tire deflection
     (F̄_i/kt_i; a unilateral tire's from :mod:`.tire` at its deflection std ``tire_std[i]``),
     by Newton's method (dm_i/dF̄_i = 1/k_i, dy_i/dF̄_i = 1/kt_eq). With two axles on one
-    track that gives F̄ = 0 at once.
+    track that gives F̄ = 0 at once. ``shift``: per wheel, m added to m_i(F̄_i) (the corner
+    closure's, :func:`.vehicle_closure.corner_means`).
     """
     wheels = vehicle.wheels
     n_b = 3 if vehicle.two_tracks else 2
@@ -239,7 +269,7 @@ def _equivalents(vehicle, strut_variances, spring, nodes, tire_std=None):
             if failures:
                 raise failures[0].error(failures[0].message(0))
             m[i], kk[i] = float(mi[0]), float(ki[0])
-        return m, kk
+        return (m, kk) if shift is None else (m + shift, kk)
 
     def tires(f):
         mean, slope = f * compliance, compliance.copy()
@@ -267,10 +297,11 @@ def _equivalents(vehicle, strut_variances, spring, nodes, tire_std=None):
     return [(d[0], float(kk[i]), float(m[i])) for i, d in enumerate(damp)], pose, force
 
 
-def linearize_vehicle(vehicle: Vehicle, road: ISO8608Road | None = None, spring: str = "taylor",
-                      *, tol: float = 1e-10, max_iter: int = 50, quadrature_nodes: int = 20,
-                      method: str = "exact",
-                      pade_order: int = 10) -> VehicleLinearizationResult:  # fmt: skip
+def linearize_vehicle(vehicle: Vehicle, road: ISO8608Road | None = None,
+                      spring: str | None = None, *, tol: float = 1e-10, max_iter: int = 50,
+                      quadrature_nodes: int = 20, method: str = "exact", pade_order: int = 10,
+                      closure: str = "gaussian",
+                      closure_order: int | None = None) -> VehicleLinearizationResult:  # fmt: skip
     """Equivalent linear vehicle: every strut linearized at once, the wheelbase delay exact.
 
     Parameters
@@ -281,8 +312,11 @@ def linearize_vehicle(vehicle: Vehicle, road: ISO8608Road | None = None, spring:
         Filtered model (its road displacement is stationary); class C at 20 m/s by default.
         Its ``coherence`` relates the left and right tracks.
     spring : {"taylor", "gaussian"}, optional
+        The gas law: the paper's Taylor spring, or the exact law in the Gaussian sense
+        (default "taylor" with the Gaussian closure, "gaussian" with the corner closure).
     tol, max_iter, quadrature_nodes
-        As for :func:`~suspension_tf.linearize`.
+        As for :func:`~suspension_tf.linearize` (``tol`` and ``max_iter``: the Gaussian
+        closure's fixed point).
     method : {"exact", "pade"}, optional
         The wheelbase delay: exact (matrix exponentials), or each delay replaced by its
         [N/N] Padé approximant in one Lyapunov equation (then ``pade_error`` reports the
@@ -290,10 +324,26 @@ def linearize_vehicle(vehicle: Vehicle, road: ISO8608Road | None = None, spring:
         coherence's cross-track terms are always integrated with the exact delay.
     pade_order : int, optional
         N, for ``method="pade"`` (1–40).
+    closure : {"gaussian", "non-gaussian"}, optional
+        ``"gaussian"``: every strut's Gaussian equivalents at once (the paper's method).
+        ``"non-gaussian"``: the corner closure (:mod:`.vehicle_closure`): each strut's force
+        from the derived closure of its corner (its strut, wheel and tire under its static
+        load, on the same track), bilateral tires; docs/vehicle-closure.md measures it.
+    closure_order : int, optional
+        With ``"non-gaussian"``: the corners' series order (default the derived closure's).
 
     Returns
     -------
     VehicleLinearizationResult
+
+    Raises
+    ------
+    ParameterError
+        A bad vehicle, road, method, order or closure; the corner closure with a unilateral
+        tire.
+    ConvergenceError
+        The Gaussian fixed point did not converge, or a corner's derived closure has no
+        solution.
 
     Examples
     --------
@@ -304,14 +354,80 @@ def linearize_vehicle(vehicle: Vehicle, road: ISO8608Road | None = None, spring:
     >>> res = linearize_vehicle(truck)
     >>> sorted(res.equivalent_stiffness)
     ['front', 'rear']
+    >>> better = linearize_vehicle(truck, closure="non-gaussian")  # the corner closure
+    >>> round(better.rms["front.suspension_deflection"] * 1e3, 2)  # mm
+    7.55
     """
     road = ISO8608Road("C", speed=20.0) if road is None else road
     _check_inputs(vehicle, road, method, pade_order)
+    check_closure(closure)
+    if spring is None:
+        spring = "taylor" if closure == "gaussian" else "gaussian"
+    if spring not in ("taylor", "gaussian"):
+        raise ParameterError(f"spring must be 'taylor' or 'gaussian', got {spring!r}")
+    if closure == "non-gaussian":
+        with one_blas_thread():
+            return _corner_result(vehicle, road, spring, quadrature_nodes, method, pade_order,
+                                  closure_order)  # fmt: skip
+    if closure_order is not None:
+        raise ParameterError(
+            f"closure_order = {closure_order!r} applies to closure='non-gaussian' (the "
+            "corners' series), not to closure='gaussian'"
+        )
     fp = _FixedPoint(vehicle, road, spring, quadrature_nodes,
                      pade_order if method == "pade" else None)  # fmt: skip
     with one_blas_thread():
         x, (eq, pose, force), iterations = fp.solve(tol, max_iter)
     return fp.result(x, eq, pose, force, iterations, method)
+
+
+def _corner_result(vehicle, road, spring, nodes, method, pade_order, closure_order):
+    """The corner closure (:mod:`.vehicle_closure`): the vehicle with each strut's regression
+    from its corner, the residual forces in the body's accelerations, the corners' means."""
+    corners = corner_closures(vehicle, road, spring, closure_order)
+    for c in {id(c): c for c in corners}.values():  # one warning per axle
+        for w in c.warnings:
+            warnings.warn(SuspensionTFWarning(str(w)), stacklevel=3)
+    reg = np.array([c.regression for c in corners])
+    zeros = np.zeros(len(corners))
+    a, _, jac, inv = _matrices(vehicle, zeros, zeros, None, reg)
+    coherent = _tracks(vehicle, road)[1] is not None
+    grid = frequency_grid(a, _delays(vehicle, road), road) if coherent else None
+    order = pade_order if method == "pade" else None
+
+    def variances(order):
+        var, strut = _responses(vehicle, road, zeros, zeros, points=True, grid=grid,
+                                pade_order=order, regression=reg)  # fmt: skip
+        return residual_variances(vehicle, corners, var, inv, jac), strut
+
+    var, strut = variances(order)
+    axle_of = np.array([w.axle for w in vehicle.wheels])
+    eq, pose, force = corner_means(vehicle, corners, _axle_mean(strut, axle_of), spring, nodes,
+                                   _equivalents)  # fmt: skip
+    rms = {key: math.sqrt(v) for key, v in var.items()}
+    pade_error = None
+    if order is not None:
+        exact, _ = variances(None)
+        pade_error = max(abs(rms[key] / math.sqrt(v) - 1.0) for key, v in exact.items()
+                         if v > 0 and not key.endswith("relative_dynamic_load"))  # fmt: skip
+    names = vehicle.wheel_names
+    wheels = vehicle.wheels
+    return VehicleLinearizationResult(
+        vehicle=vehicle, road=road,
+        equivalent_damping={n: float(c.regression[1]) for n, c in zip(names, corners)},
+        equivalent_stiffness={n: float(c.regression[0]) for n, c in zip(names, corners)},
+        mean_deflection={n: eq[i][2] for i, n in enumerate(names)}, rms=rms,
+        lift_off_probability={n: float(ndtr(-1.0 / rms[f"{n}.relative_dynamic_load"]))
+                              for n in names},
+        iterations=0, mean_pose=dict(zip(("heave", "pitch", "roll"), map(float, pose))),
+        method=method, pade_error=pade_error,
+        equivalent_tire_stiffness={n: float(w.tire_stiffness) for n, w in zip(names, wheels)},
+        tire_mean_deflection={n: float(force[i]) / wheels[i].tire_stiffness
+                              for i, n in enumerate(names)},
+        closure="non-gaussian",
+        regression={n: dict(zip(STATES, map(float, c.regression))) for n, c in zip(names, corners)},
+        residual_force_std={n: math.sqrt(c.residual_variance) for n, c in zip(names, corners)},
+    )  # fmt: skip
 
 
 def _check_inputs(vehicle, road, method, pade_order):

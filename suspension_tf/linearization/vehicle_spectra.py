@@ -20,9 +20,9 @@ from .vehicle_system import _delays, _matrices, _outputs
 __all__ = ["equivalent_system", "output_psd"]
 
 
-def _rows(vehicle, lam, k, tire=None):
-    a, b, jac, _ = _matrices(vehicle, lam, k, tire)
-    outs = _outputs(vehicle, a, jac, points=True)
+def _rows(vehicle, lam, k, tire=None, regression=None):
+    a, b, jac, _ = _matrices(vehicle, lam, k, tire, regression)
+    outs = _outputs(vehicle, a, jac, points=True, b=b)
     g = vehicle.gravity
     for w in vehicle.wheels:
         tire = next(row for name, row, _ in outs if name == f"{w.name}.tire_deflection")
@@ -31,11 +31,12 @@ def _rows(vehicle, lam, k, tire=None):
     return a, b, outs
 
 
-def equivalent_system(vehicle, lam, k, tire=None) -> control.StateSpace:
+def equivalent_system(vehicle, lam, k, tire=None, regression=None) -> control.StateSpace:
     """The equivalent linear vehicle: inputs ``road_<wheel>`` (m), the unweighted outputs of
     the result's ``rms`` with their dots as underscores (python-control's signal names
-    allow no dots): ``front_suspension_deflection``, ``driver_acceleration``, …"""
-    a, b, outs = _rows(vehicle, lam, k, tire)
+    allow no dots): ``front_suspension_deflection``, ``driver_acceleration``, …
+    ``regression``: the corner closure's strut forces (:func:`.vehicle_system._matrices`)."""
+    a, b, outs = _rows(vehicle, lam, k, tire, regression)
     outs = [(name, row) for name, row, weighted in outs if not weighted]
     n_w = b.shape[1]
     c = np.array([row[n_w:] for _, row in outs])
@@ -48,11 +49,12 @@ def equivalent_system(vehicle, lam, k, tire=None) -> control.StateSpace:
                       name="equivalent_vehicle")  # fmt: skip
 
 
-def output_psd(vehicle, road, lam, k, tire, output, frequency):
+def output_psd(vehicle, road, lam, k, tire, output, frequency, regression=None):
     """One-sided temporal PSD per Hz of ``output`` at ``frequency`` (Hz), delays and coherence
     exact: ``2π Σ_ij Y_i Y_j* e^{−jω(τ_i − τ_j)} S_ij(ω)``, S_ij = G(ω) on one track and
-    coh(ω/v) G(ω) across, G the road's one-sided PSD per rad/s."""
-    a, b, outs = _rows(vehicle, lam, k, tire)
+    coh(ω/v) G(ω) across, G the road's one-sided PSD per rad/s (the equivalent linear
+    vehicle's: with the corner closure, without its residual forces)."""
+    a, b, outs = _rows(vehicle, lam, k, tire, regression)
     names = [name for name, _, _ in outs]
     if output not in names:
         raise ParameterError(f"output must be one of {', '.join(names)}, got {output!r}")

@@ -726,15 +726,14 @@ def _simulate_vehicle(vehicle, road, *, stroke, closure, loop, prediction, closu
     """A whole vehicle: :func:`~.vehicle.simulate_vehicle`, refusing the quarter car's options."""
     from .vehicle import simulate_vehicle
 
-    for name, value, default in (("stroke", stroke, None), ("closure", closure, "gaussian"),
-                                 ("loop", loop, False),
+    for name, value, default in (("stroke", stroke, None), ("loop", loop, False),
                                  ("closure_order", closure_order, None)):  # fmt: skip
         if value != default:
             raise ParameterError(
-                f"{name} = {value!r} does not apply to a Vehicle (the Gaussian closure on an "
-                "ISO 8608 road; bump stops are fields of each Strut)"
+                f"{name} = {value!r} does not apply to a Vehicle (an ISO 8608 road; bump stops "
+                "are fields of each Strut)"
             )
-    return simulate_vehicle(vehicle, road, prediction=prediction or "taylor", **options)
+    return simulate_vehicle(vehicle, road, prediction=prediction, closure=closure, **options)
 
 
 def _checked(road, duration, dt, transient, runs, prediction, stroke, max_steps, closure,

@@ -22,6 +22,7 @@ from .._threads import one_blas_thread
 from ..errors import LinearizationError, MissingDependencyError, ParameterError
 from ..linear.metrics import estimate_lines, output_unit
 from ..linearization.vehicle import linearize_vehicle
+from ..linearization.vehicle_closure import check_closure
 from ..model.vehicle import Vehicle
 from ..road.iso8608 import ISO8608Road
 from ..road.tracks import track_ensemble
@@ -291,10 +292,10 @@ def _statistics(acc, n_out):
 
 def simulate_vehicle(vehicle: Vehicle, road: ISO8608Road | None = None, *, duration: float = 60.0,
                      dt: float = 1e-3, runs: int = 16, seed: int = 0, transient: float = 5.0,
-                     spring: str = "exact", prediction: str = "taylor",
+                     spring: str = "exact", prediction: str | None = None,
                      executor: concurrent.futures.Executor | None = None,
-                     chunk_size: int | None = None,
-                     max_steps: float = 2e11) -> VehicleMonteCarloResult:  # fmt: skip
+                     chunk_size: int | None = None, max_steps: float = 2e11,
+                     closure: str = "gaussian") -> VehicleMonteCarloResult:  # fmt: skip
     """Monte Carlo ensemble of the nonlinear vehicle on ``road`` (see the module docstring).
 
     Parameters
@@ -311,13 +312,18 @@ def simulate_vehicle(vehicle: Vehicle, road: ISO8608Road | None = None, *, durat
     spring : {"exact", "taylor"}, optional
         The gas law, or its two-term Taylor series.
     prediction : {"taylor", "gaussian"}, optional
-        Spring of the linearization reported beside the Monte Carlo values.
+        Spring of the linearization reported beside the Monte Carlo values (default "taylor"
+        with the Gaussian closure, "gaussian", the exact law, with the corner closure).
     executor : concurrent.futures.Executor, optional
         Run chunks of runs on it (a process pool made with the "spawn" context).
     chunk_size : int, optional
         Runs per chunk (default: all at once locally, 8 chunks on an executor).
     max_steps : float, optional
         Largest number of trajectory-steps the call may take.
+    closure : {"gaussian", "non-gaussian"}, optional
+        The linearization reported beside the Monte Carlo values: every strut's Gaussian
+        equivalents at once, or the corner closure (``linearize(vehicle,
+        closure="non-gaussian")``).
 
     Returns
     -------
@@ -339,12 +345,15 @@ def simulate_vehicle(vehicle: Vehicle, road: ISO8608Road | None = None, *, durat
         raise ParameterError("the vehicle's simulation needs an ISO8608Road with model='filtered'")
     if spring not in SIM_SPRINGS:
         raise ParameterError(f"spring must be one of {SIM_SPRINGS}, got {spring!r}")
+    check_closure(closure)
+    if prediction is None:
+        prediction = "taylor" if closure == "gaussian" else "gaussian"
     if prediction not in ("taylor", "gaussian"):
         raise ParameterError(f"prediction must be 'taylor' or 'gaussian', got {prediction!r}")
     duration, dt, transient, runs = _validate(duration, dt, transient, runs)
     _check_step_count(runs, duration, transient, dt, max_steps)
     with one_blas_thread():  # its idle threads would take the cores from the kernel's
-        lin, note = _linearization(vehicle, road, prediction)
+        lin, note = _linearization(vehicle, road, prediction, closure)
         scale = [
             4.0 * (lin.rms[f"{w.name}.suspension_velocity"] if lin else 1.0) for w in vehicle.wheels
         ]
@@ -371,12 +380,14 @@ def simulate_vehicle(vehicle: Vehicle, road: ISO8608Road | None = None, *, durat
     return _result(vehicle, spec, acc, lin, note, runs, duration, transient, seed, elapsed)
 
 
-def _linearization(vehicle, road, prediction):
+def _linearization(vehicle, road, prediction, closure="gaussian"):
+    how = ("statistical linearization of every strut" if closure == "gaussian"
+           else "the corner closure of every strut")  # fmt: skip
     try:
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
-            return linearize_vehicle(vehicle, road, spring=prediction), (
-                f"statistical linearization of every strut, {prediction} spring"
+            return linearize_vehicle(vehicle, road, spring=prediction, closure=closure), (
+                f"{how}, {prediction} spring"
             )
     except LinearizationError as exc:
         return None, f"no linearization: {exc}"
