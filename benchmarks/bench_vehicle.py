@@ -9,7 +9,9 @@ Run by hand:  python benchmarks/bench_vehicle.py
    (period 1/τ in f), and the trapezoidal rule. A half car (one track) and a full car (two
    tracks, the Löhe–Zehelein coherence of class C). Printed: our time, the baseline's, their
    ratio (> 1: we are faster) and the baseline's λ, k against ours.
-   Then the full car with BLAS threads free (no threadpoolctl limit) against one thread.
+   Then the corner closure (``closure="non-gaussian"``) of each against the Gaussian
+   linearization with the same gas law, and the full car with BLAS threads free (no
+   threadpoolctl limit) against one thread.
 2. Monte Carlo. Trajectory-steps per second of the half car and the full car against the
    quarter car's in the same rounds, per degree of freedom (quarter car 2, half car 4, full car
    7): the median and the range over interleaved rounds. Then the same with OpenBLAS's threads
@@ -96,6 +98,15 @@ def _linearization(name, car, aim):
     print(f"  ratio baseline / ours:     {t_theirs / t_ours:8.1f}")
 
 
+def _corner_closure(name, car):
+    """The corner closure (``closure="non-gaussian"``) against the Gaussian linearization of
+    the same vehicle with the same gas law (the exact one), in the same run."""
+    t_g = _best(lambda: st.linearize(car, ROAD, spring="gaussian"), number=1)
+    t_ng = _best(lambda: st.linearize(car, ROAD, closure="non-gaussian"), number=1)
+    print(f"{name}, corner closure: {t_ng * 1e3:8.1f} ms; Gaussian (exact gas law) "
+          f"{t_g * 1e3:6.1f} ms; ratio {t_ng / t_g:5.1f} (the quarter car's bar: 20)")  # fmt: skip
+
+
 def _mc_rounds(rounds=5):
     """Per-DOF speed of the half and the full car over the quarter car's, in interleaved rounds
     (quarter, half, full, quarter: the quarter car's mean rate of the round is the baseline),
@@ -160,6 +171,8 @@ def main():
     warnings.simplefilter("ignore")
     _linearization("half car (one track)", half_car(), 20)
     _linearization("full car (Löhe–Zehelein C)", full_car(), 100)
+    _corner_closure("half car (one track)", half_car())
+    _corner_closure("full car (Löhe–Zehelein C)", full_car())
     _blas_threads()
     _monte_carlo()
 
