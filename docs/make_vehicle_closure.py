@@ -2,11 +2,11 @@
 
 Run:  python docs/make_vehicle_closure.py > docs/vehicle-closure.md      (about a minute)
 
-Two sets, each against its stored Monte Carlo of the nonlinear vehicle (exact gas law): the
+Three sets, each against its stored Monte Carlo of the nonlinear vehicle (exact gas law): the
 twelve vehicles of docs/vehicle_validation.json (docs/make_vehicle_validation.py), on which the
-corner closure was developed, and the vehicles of docs/vehicle_test_grid.json
-(docs/make_vehicle_test_grid.py), drawn after it was written and never used to choose
-anything. Beside it, the paper's method (the Gaussian linearization of every strut at once,
+corner closure was developed, and the vehicles of docs/vehicle_test_grid.json and of
+docs/vehicle_test_grid_unilateral.json (docs/make_vehicle_test_grid.py, the latter with tires
+that only push), drawn after it was written and never used to choose anything. Beside it, the paper's method (the Gaussian linearization of every strut at once,
 Taylor spring), which ``linearize(vehicle)`` gives by default.
 """
 
@@ -41,8 +41,11 @@ def development():
         yield f"{name}, {road.road_class} {road.speed:g} m/s{tracks}", vehicle, road, mc
 
 
-def test_grid():
-    data = json.loads((DOCS / "vehicle_test_grid.json").read_text(encoding="utf-8"))
+UNILATERAL = "vehicle_test_grid_unilateral.json"
+
+
+def test_grid(name="vehicle_test_grid.json"):
+    data = json.loads((DOCS / name).read_text(encoding="utf-8"))
     for i, d in enumerate(data["vehicles"]):
         tracks = f", {d['coherence']}" if d["coherence"] else ""
         label = f"{i}: {d['kind']}, {d['road_class']} {d['speed']:.0f} m/s{tracks}"
@@ -73,60 +76,94 @@ def _pct(x):
     return "–" if x is None else f"{100 * x:+.2f}"
 
 
+def _off_road(res, mc, vehicle):
+    """(closure, Monte Carlo) time off the road of the wheel that leaves it most often."""
+    names = [w.name for w in vehicle.wheels]
+    worst = max(names, key=lambda n: mc["events"][f"{n}.lift_off_fraction"])
+    return res.lift_off_probability[worst], mc["events"][f"{worst}.lift_off_fraction"]
+
+
 def measure(label, vehicle, road, mc):
-    with warnings.catch_warnings(record=True) as caught:
-        warnings.simplefilter("always", st.SuspensionTFWarning)
-        ng = st.linearize(vehicle, road, closure="non-gaussian")
-    codes = sorted({str(w.message).split(":")[0] for w in caught})
     warnings.simplefilter("ignore", st.SuspensionTFWarning)
     paper = st.linearize(vehicle, road)
+    paper_errs = [e for e in (_worst(paper, mc, test) for _, test in KINDS) if e is not None]
+    row = {"label": label, "paper_worst": max(map(abs, paper_errs)),
+           "paper_mean": _mean(paper, mc, vehicle)[0], "error": None}  # fmt: skip
+    unilateral = any(w.tire_contact == "unilateral" for w in vehicle.wheels)
+    if unilateral:
+        row["mc_off"] = max(mc["events"][f"{w.name}.lift_off_fraction"] for w in vehicle.wheels)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", st.SuspensionTFWarning)
+        try:
+            ng = st.linearize(vehicle, road, closure="non-gaussian")
+        except st.ConvergenceError as err:
+            return {**row, "error": f"{type(err).__name__}: {str(err)[:110]}"}
+    codes = sorted({str(w.message).split(":")[0] for w in caught})
+    warnings.simplefilter("ignore", st.SuspensionTFWarning)
     t_ng = min(timeit.repeat(lambda: st.linearize(vehicle, road, closure="non-gaussian"),
                              number=1, repeat=3))  # fmt: skip
     t_g = min(timeit.repeat(lambda: st.linearize(vehicle, road, spring="gaussian"), number=1,
                             repeat=3))  # fmt: skip
     errs = [_worst(ng, mc, test) for _, test in KINDS]
-    paper_errs = [e for e in (_worst(paper, mc, test) for _, test in KINDS) if e is not None]
     mean, z, mean_ok = _mean(ng, mc, vehicle)
-    paper_mean = _mean(paper, mc, vehicle)[0]
     worst = max(abs(e) for e in errs if e is not None)
-    return {"label": label, "errs": errs, "mean": mean, "z": z, "worst": worst,
-            "meets": worst <= 0.02 and mean_ok, "paper_worst": max(map(abs, paper_errs)),
-            "paper_mean": paper_mean, "cost": t_ng / t_g,
-            "codes": ", ".join(f"`{c}`" for c in codes) or "–"}  # fmt: skip
+    row.update(errs=errs, mean=mean, z=z, worst=worst, meets=worst <= 0.02 and mean_ok,
+               cost=t_ng / t_g, codes=", ".join(f"`{c}`" for c in codes) or "–",
+               off=_off_road(ng, mc, vehicle) if unilateral else None)  # fmt: skip
+    return row
 
 
 def table(title, rows, intro):
     print(f"## {title}\n\n{intro}\n")
+    off = "off_road" if any("mc_off" in r for r in rows) else None
     print("| vehicle | " + " | ".join(k for k, _ in KINDS) + " | mean % (SE) | meets the bar "
-          "| the paper's method: worst RMS %, mean % | cost × Gaussian | warnings |")  # fmt: skip
-    print("|---" * (len(KINDS) + 6) + "|")
+          + ("| off the road (worst wheel): closure / MC " if off else "")
+          + "| the paper's method: worst RMS %, mean % | cost × Gaussian | warnings |")  # fmt: skip
+    print("|---" * (len(KINDS) + 6 + bool(off)) + "|")
     for r in rows:
+        paper = f"{100 * r['paper_worst']:.1f}, {_pct(r['paper_mean'])}"
+        if r["error"] is not None:
+            blanks = " | " * (len(KINDS) + 1 + bool(off))
+            print(f"| {r['label']} | {r['error']}{blanks}{paper} | | |")
+            continue
+        lift = f" {r['off'][0]:.2g} / {r['off'][1]:.2g} |" if off else ""
         print(f"| {r['label']} | " + " | ".join(_pct(e) for e in r["errs"])
-              + f" | {_pct(r['mean'])} ({r['z']:+.1f}) | {'yes' if r['meets'] else 'no'} | "
-              f"{100 * r['paper_worst']:.1f}, {_pct(r['paper_mean'])} | {r['cost']:.1f} | "
-              f"{r['codes']} |")  # fmt: skip
+              + f" | {_pct(r['mean'])} ({r['z']:+.1f}) | {'yes' if r['meets'] else 'no'} |"
+              f"{lift} {paper} | {r['cost']:.1f} | {r['codes']} |")  # fmt: skip
     n = len(rows)
-    meets = sum(r["meets"] for r in rows)
-    worst = sorted(r["worst"] for r in rows)
+    solved = [r for r in rows if r["error"] is None]
+    ns = len(solved)
+    meets = sum(r["meets"] for r in solved)
+    worst = sorted(r["worst"] for r in solved)
     within = sum(w <= 0.02 for w in worst)
-    means = [r["mean"] for r in rows]
+    means = [r["mean"] for r in solved]
     paper = [r["paper_worst"] for r in rows]
-    costs = sorted(r["cost"] for r in rows)
-    warned = [r for r in rows if r["codes"] != "–"]
-    missed = [r for r in rows if not r["meets"]]
-    print(f"\n{meets} of {n} vehicles meet the bar (every RMS output within 2 % of Monte Carlo "
-          f"and every strut's mean deflection within 5 % or 3 standard errors); every RMS "
-          f"within 2 % on {within} of {n}. The corner closure's worst RMS error "
-          f"{100 * worst[0]:.2f}–{100 * worst[-1]:.2f} % (median {100 * worst[n // 2]:.2f} %), "
-          f"its worst strut mean {_pct(min(means))} to {_pct(max(means))} %; the paper's "
-          f"method's worst RMS error {100 * min(paper):.1f}–{100 * max(paper):.1f} %, its "
-          f"worst strut mean {_pct(min(r['paper_mean'] for r in rows))} to "
+    costs = sorted(r["cost"] for r in solved)
+    warned = [r for r in solved if r["codes"] != "–"]
+    missed = [r for r in solved if not r["meets"]]
+    print(f"\nThe corner closure solves {ns} of {n} vehicles; {meets} of {n} meet the bar "
+          f"(every RMS output within 2 % of Monte Carlo and every strut's mean deflection "
+          f"within 5 % or 3 standard errors); every RMS within 2 % on {within} of {n}. Its "
+          f"worst RMS error {100 * worst[0]:.2f}–{100 * worst[-1]:.2f} % (median "
+          f"{100 * worst[ns // 2]:.2f} %), its worst strut mean {_pct(min(means))} to "
+          f"{_pct(max(means))} %; the paper's method's worst RMS error {100 * min(paper):.1f}–"
+          f"{100 * max(paper):.1f} %, its worst strut mean "
+          f"{_pct(min(r['paper_mean'] for r in rows))} to "
           f"{_pct(max(r['paper_mean'] for r in rows))} %. Cost: {costs[0]:.1f}–{costs[-1]:.1f} "
           f"× the Gaussian linearization of the same vehicle (exact gas law, best of 3 each, "
-          f"this run; median {costs[n // 2]:.1f}). The corners' validity warnings (each "
+          f"this run; median {costs[ns // 2]:.1f}). The corners' validity warnings (each "
           f"corner's own derived-closure warnings, named by wheel) fire on {len(warned)} of "
-          f"the {n} vehicles: on {sum(not r['meets'] for r in warned)} of the {len(missed)} "
-          f"that miss the bar.\n")  # fmt: skip
+          f"the {ns} solved vehicles: on {sum(not r['meets'] for r in warned)} of the "
+          f"{len(missed)} that miss the bar.")  # fmt: skip
+    if off:
+        on = [r for r in rows if r["mc_off"] <= 0.01]
+        print(f"On the {len(on)} vehicles whose wheels are on the road at least 99 % of the "
+              f"time (Monte Carlo) {sum(r['error'] is None for r in on)} are solved and "
+              f"{sum(bool(r.get('meets')) for r in on)} meet the bar; on the {n - len(on)} "
+              f"others {sum(r['error'] is None for r in rows if r['mc_off'] > 0.01)} are "
+              f"solved and {sum(bool(r.get('meets')) for r in rows if r['mc_off'] > 0.01)} "
+              "of them meet it.")  # fmt: skip
+    print()
 
 
 def _corner_alone():
@@ -157,7 +194,7 @@ def main():
           "vehicle changes in the Gaussian sense (docs/theory.md, section 10). Nothing is "
           "fitted; it is exact where the corners decouple (a half car whose pitch inertia is "
           "M a b: `tests/test_vehicle_closure.py`), an approximation elsewhere, measured here. "
-          "Bilateral tires only, so far. Entries: the worst linearized / Monte Carlo − 1 in "
+          "A unilateral tire's clip is closed in its corner too. Entries: the worst linearized / Monte Carlo − 1 in "
           "% over the outputs of each kind (body: heave, pitch, roll accelerations; points: "
           "the named body points' vertical acceleration, and Wk-weighted; then every strut's "
           "deflection and velocity and every tire's deflection; the relative dynamic load is "
@@ -177,6 +214,13 @@ def main():
           f"and heavy trucks, half cars, full cars and three-axle trucks, struts drawn as the "
           f"quarter-car test grid draws them, classes B–E, bilateral tires), "
           f"{data['runs']} runs × {data['duration']:g} s each; only measured.")  # fmt: skip
+    data = json.loads((DOCS / UNILATERAL).read_text(encoding="utf-8"))
+    table(f"Test set, unilateral tires (docs/{UNILATERAL}; never used to choose)",
+          [measure(*d) for d in test_grid(UNILATERAL)],
+          f"{len(data['vehicles'])} vehicles drawn the same way from seed {data['seed']}, "
+          "their tires unilateral (the wheels leave the road), drawn after the corner closure "
+          f"took such tires and only measured; {data['runs']} runs × {data['duration']:g} s "
+          "each.")  # fmt: skip
 
 
 if __name__ == "__main__":

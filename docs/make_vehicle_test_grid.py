@@ -1,6 +1,8 @@
 """Build docs/vehicle_test_grid.json: whole vehicles drawn once, never used to choose anything.
 
 Run:  python docs/make_vehicle_test_grid.py        (a few minutes on two cores)
+      python docs/make_vehicle_test_grid.py --unilateral --seed 2028 \
+          --out docs/vehicle_test_grid_unilateral.json   (the same draw, tires that only push)
 
 The corner closure (``linearize(vehicle, closure="non-gaussian")``, docs/vehicle-closure.md)
 was developed on the twelve vehicles of docs/vehicle_validation.json. These vehicles are drawn
@@ -11,7 +13,8 @@ Iy/(M a b) of 0.7–1.3; each axle's strut drawn for its static load as the quar
 draws one (docs/make_test_grid.py: a static gas pressure of 3–8 MPa, a gas volume 0.5–3 times
 one that puts the corner at 1–1.6 Hz, an orifice 0.5–5 times a base of damping ratio 0.3,
 friction up to 3 % of the load, a third with an asymmetric orifice up to Rr/Rc = 4, a quarter
-with bump stops at 1.5–4 σ of the deflection); bilateral tires; ISO 8608 classes B–E at
+with bump stops at 1.5–4 σ of the deflection); bilateral tires (with --unilateral, tires that
+only push: the wheels leave the road); ISO 8608 classes B–E at
 10–30 m/s, the two tracks of a full car identical, uncorrelated or Löhe–Zehelein. The nonlinear
 vehicle with the exact gas law, 128 runs × 120 s after a 5 s transient, dt = 1 ms (or half the step the simulator allows, the
 smaller), seeds fixed.
@@ -20,6 +23,7 @@ A draw that the Gaussian linearization cannot take (its gas volume exhausted) is
 
 from __future__ import annotations
 
+import argparse
 import json
 import math
 import pathlib
@@ -70,7 +74,7 @@ def _strut(rng, load, stop_sigma=None):
     return d
 
 
-def draw(rng):
+def draw(rng, tire_contact="bilateral"):
     """One vehicle's inputs (SI units), from the ranges of the module docstring."""
     kind = str(rng.choice(list(KINDS)))
     (m_lo, m_hi), (l_lo, l_hi), (mu_lo, mu_hi), (kt_lo, kt_hi), width, n_axles = KINDS[kind]
@@ -95,6 +99,7 @@ def draw(rng):
               "tire_stiffness": rng.uniform(kt_lo, kt_hi), "strut": None}
              for x in positions]  # fmt: skip
     d = {"kind": kind, "body_mass": mass, "pitch_inertia": pitch, "dynamic_index": index,
+         "tire_contact": tire_contact,
          "track_width": track, "axles": axles, "axle_load_shares": loads,
          "roll_inertia": None if track is None else mass * (rng.uniform(0.3, 0.45) * track) ** 2,
          "road_class": str(rng.choice(["B", "C", "D", "E"], p=[0.15, 0.35, 0.3, 0.2])),
@@ -125,9 +130,10 @@ def vehicle_of(d, sigmas=None):
         return st.Strut(**fields)
 
     def build(struts):
+        width = {} if d["track_width"] is None else {"track_width": d["track_width"]}
+        contact = d.get("tire_contact", "bilateral")
         axles = [st.Axle(a["position"], a["unsprung_mass"], a["tire_stiffness"], s,
-                         **({} if d["track_width"] is None else
-                            {"track_width": d["track_width"]}))
+                         tire_contact=contact, **width)
                  for a, s in zip(d["axles"], struts)]  # fmt: skip
         shares = d["axle_load_shares"]
         total = d["body_mass"] * st.STANDARD_GRAVITY
@@ -146,11 +152,11 @@ def vehicle_of(d, sigmas=None):
     return build([strut(a, i) for i, a in enumerate(d["axles"])])
 
 
-def drawn(rng):
+def drawn(rng, tire_contact="bilateral"):
     """(inputs, vehicle, road) of the next vehicle the Gaussian linearization can take (a
     draw whose gas volume it finds exhausted is drawn again: it has no reference to compare)."""
     while True:
-        d = draw(rng)
+        d = draw(rng, tire_contact)
         try:
             vehicle, road = vehicle_of(d), road_of(d)
             st.linearize(vehicle, road, spring="gaussian")
@@ -172,19 +178,21 @@ def road_of(d):
     return st.ISO8608Road(d["road_class"], speed=d["speed"], **extra)
 
 
-def main(seed=SEED, path=OUT):
+def main(seed=SEED, path=OUT, tire_contact="bilateral"):
     warnings.simplefilter("ignore", st.SuspensionTFWarning)
     rng = np.random.default_rng(seed)
     out = {"made_by": "python docs/make_vehicle_test_grid.py", "suspension_tf": st.__version__,
            "python": platform.python_version(), "runs": RUNS, "duration": DURATION,
-           "transient": TRANSIENT, "dt": DT, "seed": seed, "vehicles": []}  # fmt: skip
+           "transient": TRANSIENT, "dt": DT, "seed": seed, "tire_contact": tire_contact,
+           "vehicles": []}  # fmt: skip
     for i in range(COUNT):
-        d, vehicle, road = drawn(rng)
+        d, vehicle, road = drawn(rng, tire_contact)
         dt = time_step(vehicle, road)
         mc = simulate_vehicle(vehicle, road, duration=DURATION, transient=TRANSIENT, dt=dt,
                               runs=RUNS, seed=seed + i)  # fmt: skip
         out["vehicles"].append({**d, "dt": dt, "rms": mc.rms, "rms_stderr": mc.rms_stderr,
                                 "mean": mc.mean, "mean_stderr": mc.mean_stderr,
+                                "events": mc.events,
                                 "elapsed": mc.elapsed})  # fmt: skip
         print(f"{i:2d} {d['kind']}, class {d['road_class']} at {d['speed']:.0f} m/s: "
               f"{mc.elapsed:.1f} s", flush=True)  # fmt: skip
@@ -192,4 +200,9 @@ def main(seed=SEED, path=OUT):
 
 
 if __name__ == "__main__":
-    main()
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--seed", type=int, default=SEED)
+    parser.add_argument("--out", type=pathlib.Path, default=OUT)
+    parser.add_argument("--unilateral", action="store_true", help="tires that only push")
+    args = parser.parse_args()
+    main(args.seed, args.out, "unilateral" if args.unilateral else "bilateral")

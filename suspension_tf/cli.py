@@ -323,7 +323,7 @@ def _add_closure(p, what="the linearization"):
         "non-gaussian = derived from the moment equations over the whole state, nothing "
         "fitted, any strut and either tire (docs/derived-closure.md); with analyze "
         "--vehicle, the corner closure: each strut from the derived closure of its corner, "
-        "bilateral tires (docs/vehicle-closure.md); fitted = the semi-empirical closure for "
+        "either tire (docs/vehicle-closure.md); fitted = the semi-empirical closure for "
         "the paper's strut (docs/validation.md) (default gaussian)",
     )
     p.add_argument(

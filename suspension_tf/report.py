@@ -555,6 +555,16 @@ def road_text(profile, fit, iri_result, version: str = "") -> str:
 def vehicle_json(res, source="") -> dict:
     """The JSON of ``suspension-tf analyze --vehicle``: per wheel and body, SI units."""
     v = res.vehicle
+    corner, corner_units = {}, {}
+    if res.regression is not None:  # the corner closure's own
+        corner = {"regression": res.regression, "residual_force_std": res.residual_force_std,
+                  "tire_regression": res.tire_regression}  # fmt: skip
+        corner_units = {
+            "regression": "per wheel: suspension_deflection N/m, suspension_velocity N*s/m, "
+            "tire_deflection N/m, sprung_velocity N*s/m, road_displacement N/m",
+            "residual_force_std": "N",
+            "tire_regression": "per wheel, as regression (zeros: a bilateral tire)",
+        }
     return {
         "vehicle": str(source),
         "wheels": list(v.wheel_names),
@@ -568,11 +578,8 @@ def vehicle_json(res, source="") -> dict:
         "method": res.method,
         "pade_error": res.pade_error,
         "closure": res.closure,
-        **(
-            {}
-            if res.regression is None
-            else {"regression": res.regression, "residual_force_std": res.residual_force_std}
-        ),
+        "mean_strut_force": res.mean_strut_force,
+        **corner,
         "road": {
             "roughness": res.road.roughness_coefficient,
             "speed": res.road.speed,
@@ -586,15 +593,8 @@ def vehicle_json(res, source="") -> dict:
             "equivalent_stiffness": "N/m",
             "mean_deflection": "m",
             "mean_pose": "heave m, pitch and roll rad",
-            **(
-                {}
-                if res.regression is None
-                else {
-                    "regression": "per wheel: suspension_deflection N/m, suspension_velocity "
-                    "N*s/m, tire_deflection N/m, sprung_velocity N*s/m, road_displacement N/m",
-                    "residual_force_std": "N",
-                }
-            ),
+            "mean_strut_force": "N",
+            **corner_units,
             "rms": "heave and point accelerations m/s^2, pitch and roll rad/s^2, deflection m, "
             "velocity m/s, tire deflection m, relative dynamic load 1",
             "road": "roughness m^3 (Gd(n0), one-sided spatial), speed m/s, cutoff cycles/m",

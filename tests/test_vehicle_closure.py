@@ -1,5 +1,6 @@
 """The corner closure of whole vehicles (suspension_tf.linearization.vehicle_closure)."""
 
+import dataclasses
 import json
 import pathlib
 import warnings
@@ -52,6 +53,34 @@ def test_decoupled_half_car_is_its_two_corners_exactly():
         )
         assert res.mean_deflection[wheel.name] == pytest.approx(q.mean_deflection, rel=1e-8)
         assert res.regression[wheel.name] == pytest.approx(q.regression, rel=1e-12)
+
+
+def test_decoupled_half_car_with_unilateral_tires_is_its_two_corners():
+    # the same with tires that only push, on a road that lifts the wheels off 0.1-0.2 % of
+    # the time: each tire's clip regressed on its corner's states acts on its wheel, and the
+    # transmitted load, the time off the road and the tire's mean are the corner's; not to
+    # round-off, because the corner's closure integrates the clip along zt exactly but
+    # reports its regression from the grid (1e-5 here, 0.5 % on class E at 15 m/s)
+    axles = [dataclasses.replace(a, tire_contact="unilateral") for a in _half_car().axles]
+    vehicle = st.Vehicle(M, M * A * B, axles,
+                         points={"over_front": (A, 0.0), "over_rear": (-B, 0.0)})  # fmt: skip
+    road = st.ISO8608Road("D", speed=25.0)
+    res = st.linearize(vehicle, road, closure="non-gaussian")
+    for wheel, point in zip(vehicle.wheels, ("over_front", "over_rear")):
+        q = st.linearize(corner_suspension(vehicle, wheel), road, closure="non-gaussian")
+        assert 1e-3 < q.lift_off_fraction < 3e-3
+        n = wheel.name
+        pairs = ((res.rms[f"{n}.suspension_deflection"], q.rms["suspension_deflection"]),
+                 (res.rms[f"{n}.tire_deflection"], q.rms["tire_deflection"]),
+                 (res.rms[f"{n}.relative_dynamic_load"], q.rms["relative_dynamic_load"]),
+                 (res.rms[f"{point}.weighted_acceleration"], q.rms["weighted_body_acceleration"]),
+                 (res.mean_deflection[n], q.mean_deflection),
+                 (res.lift_off_probability[n], q.lift_off_fraction),
+                 (res.tire_mean_deflection[n], q.tire_mean_deflection),
+                 (res.equivalent_tire_stiffness[n], q.equivalent_tire_stiffness))  # fmt: skip
+        for mine, theirs in pairs:
+            assert mine == pytest.approx(theirs, rel=1e-4)
+    assert res.tire_regression["front"]["tire_deflection"] < 0.0  # the clip softens the tire
 
 
 def test_linear_struts_give_the_gaussian_vehicle():
@@ -130,8 +159,6 @@ def test_mirror_wheels_share_their_axle_s_corner():
 
 def test_bad_input_names_what_the_corner_closure_cannot_take():
     road = st.ISO8608Road("C", speed=20.0)
-    with pytest.raises(st.ParameterError, match=r"wheel 'front'.*unilateral"):
-        st.linearize(_half_car(tire_contact="unilateral"), road, closure="non-gaussian")
     with pytest.raises(st.ParameterError, match="closure must be 'gaussian' or 'non-gaussian'"):
         st.linearize(_half_car(), road, closure="fitted")
     with pytest.raises(st.ParameterError, match=r"closure_order .* closure='non-gaussian'"):
@@ -180,3 +207,82 @@ def test_simulate_reports_the_corner_closure_beside_the_monte_carlo(capsys):
     assert main(argv) == 0
     out = json.loads(capsys.readouterr().out)
     assert "corner closure" in out["prediction_note"]
+
+
+def test_unilateral_truck_against_monte_carlo():
+    # the truck on class D at 25 m/s with tires that only push (off the road 0.1-0.4 % of the
+    # time): the corner closure's struts and tire loads within the quarter car's bar, closer
+    # than the Gaussian vehicle's strut deflections (which miss by about 6 %)
+    axles = [dataclasses.replace(a, tire_contact="unilateral") for a in _half_car().axles]
+    vehicle = st.Vehicle(M, 2.2e4, axles, points={"driver": (2.6, 0.0)})
+    road = st.ISO8608Road("D", speed=25.0)
+    mc = simulate_vehicle(vehicle, road, duration=60.0, runs=32, seed=5)
+    ng = st.linearize(vehicle, road, closure="non-gaussian")
+    g = st.linearize(vehicle, road)
+    for name in vehicle.wheel_names:
+        for r in ("suspension_deflection", "suspension_velocity", "relative_dynamic_load"):
+            key = f"{name}.{r}"
+            assert abs(ng.rms[key] - mc.rms[key]) < 0.02 * mc.rms[key] + 3.0 * mc.rms_stderr[key]
+        key = f"{name}.suspension_deflection"
+        assert abs(ng.rms[key] / mc.rms[key] - 1.0) < abs(g.rms[key] / mc.rms[key] - 1.0)
+        m, se = mc.mean[key], mc.mean_stderr[key]
+        assert abs(ng.mean_deflection[name] - m) < max(0.05 * abs(m), 3.0 * se)
+
+
+def test_corner_tires_move_the_corner_by_the_gaussian_change():
+    # the formula of corner_tires, against unilateral_tire itself: a corner whose tire
+    # deflection std is half the vehicle's, with a mean force F̄ in the vehicle
+    from suspension_tf.linearization.tire import unilateral_tire
+    from suspension_tf.linearization.vehicle_closure import corner_tires
+
+    axles = [dataclasses.replace(a, tire_contact="unilateral") for a in _half_car().axles]
+    vehicle = st.Vehicle(M, 2.2e4, axles)
+    road = st.ISO8608Road("D", speed=25.0)
+    corners = corner_closures(vehicle, road)
+    sigma = [2.0 * c.tire_deflection_std for c in corners]
+    var = {f"{w.name}.tire_deflection": s * s for w, s in zip(vehicle.wheels, sigma)}
+    force = np.array([500.0, -300.0])
+    out = corner_tires(vehicle, corners, var, force)
+    for i, (w, c) in enumerate(zip(vehicle.wheels, corners)):
+        load = w.static_load + w.unsprung_mass * vehicle.gravity
+        here = unilateral_tire(w.tire_stiffness, load, sigma[i], force[i])
+        there = unilateral_tire(w.tire_stiffness, load, c.tire_deflection_std, 0.0)
+        assert out[i]["force_std"] == pytest.approx(
+            c.transmitted_force_std * float(here["force_std"] / there["force_std"]), rel=1e-12
+        )
+        assert out[i]["mean_deflection"] == pytest.approx(
+            c.tire_mean_deflection + float(here["mean_deflection"] - there["mean_deflection"]),
+            rel=1e-12,
+        )
+        assert out[i]["lift_off"] == pytest.approx(
+            c.lift_off_fraction + float(here["lift_off"] - there["lift_off"]), rel=1e-12
+        )
+        assert out[i]["lift_off"] > c.lift_off_fraction  # a wider tire deflection lifts more
+
+
+def test_three_axles_share_the_mean_force_with_the_unilateral_tires_compliance():
+    # three axles on one track are statically indeterminate: the mean strut forces F̄ and the
+    # pose solve the body's equilibria (Σ P_i F̄_i = 0) and each wheel's compatibility
+    # m_i + y_i(F̄_i) + P_i·pose = 0 with the tire's mean deflection y_i of a unilateral tire
+    # at its deflection std (a bilateral tire's F̄_i/kt would not close it)
+    from suspension_tf.linearization.tire import unilateral_tire
+
+    strut = st.Strut.paper()
+    axles = [st.Axle(x, 600.0, 7.8e5, strut, tire_contact="unilateral") for x in (2.5, -1.0, -2.3)]
+    weight = 12000.0 * st.STANDARD_GRAVITY
+    tandem = weight / (2.0 + (1.0 + 2.3) / 2.5)  # each tandem axle's: no moment about the CG
+    loads = [weight - 2.0 * tandem, tandem, tandem]
+    truck = st.Vehicle(12000.0, 4.0e4, axles, axle_loads=loads)
+    road = st.ISO8608Road("D", speed=20.0)
+    res = st.linearize(truck, road, closure="non-gaussian")
+    force = np.array([res.mean_strut_force[n] for n in truck.wheel_names])
+    assert np.max(np.abs(force)) > 10.0  # indeterminate: F̄ is not zero
+    rows = np.array([(1.0, w.x) for w in truck.wheels])
+    assert np.max(np.abs(rows.T @ force)) < 1e-6 * np.max(np.abs(force))
+    pose = np.array([res.mean_pose["heave"], res.mean_pose["pitch"]])
+    for i, w in enumerate(truck.wheels):
+        load = w.static_load + w.unsprung_mass * truck.gravity
+        sigma = res.rms[f"{w.name}.tire_deflection"]
+        y = float(unilateral_tire(w.tire_stiffness, load, sigma, force[i])["mean_deflection"])
+        gap = res.mean_deflection[w.name] + y + rows[i] @ pose
+        assert abs(gap) < 1e-9 * abs(res.mean_deflection[w.name])

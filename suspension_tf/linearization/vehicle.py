@@ -30,7 +30,13 @@ from ..road.iso8608 import ISO8608Road
 from .elements import force_elements
 from .quarter_car_closure import STATES
 from .tire import unilateral_tire
-from .vehicle_closure import check_closure, corner_closures, corner_means, residual_variances
+from .vehicle_closure import (
+    check_closure,
+    corner_closures,
+    corner_means,
+    corner_tires,
+    residual_variances,
+)
 from .vehicle_covariance import (
     coherence_correction,
     frequency_grid,
@@ -87,6 +93,14 @@ class VehicleLinearizationResult:
     residual_force_std : dict or None
         ``closure="non-gaussian"``: per wheel, the RMS of its strut force beyond that
         regression, N (added to the body's accelerations).
+    mean_strut_force : dict or None
+        Per wheel, F̄, N: the mean dynamic strut force the body's equilibria share out (zero on
+        two axles of one track; three axles, four wheels: statically indeterminate), with the
+        mean pose.
+    tire_regression : dict or None
+        ``closure="non-gaussian"``: per wheel, its tire's clip force (what keeps a unilateral
+        tire from pulling) regressed on the same states, SI (zeros for a bilateral tire);
+        ``equivalent_tire_stiffness`` is then kt plus its term in the tire deflection.
     """
 
     vehicle: Vehicle
@@ -105,6 +119,8 @@ class VehicleLinearizationResult:
     closure: str = "gaussian"
     regression: dict | None = None
     residual_force_std: dict | None = None
+    tire_regression: dict | None = None
+    mean_strut_force: dict | None = None
 
     def _repr_pretty_(self, p, cycle):
         """What Jupyter shows: a row per wheel (the equivalent strut and its RMS responses)
@@ -130,16 +146,18 @@ class VehicleLinearizationResult:
         p.text("\n".join(lines))
 
     def _vectors(self):
+        """(λ, k, tire stiffness, strut regressions, tire clip regressions) per wheel: the
+        corner closure's tires are kt with their clip's regression, not kt_eq."""
         names = self.vehicle.wheel_names
-        tire = self.equivalent_tire_stiffness
-        reg = (
-            None
-            if self.regression is None
-            else np.array([list(self.regression[n].values()) for n in names])
-        )
+
+        def rows(d):
+            return None if d is None else np.array([list(d[n].values()) for n in names])
+
+        tire = None if self.regression is not None else self.equivalent_tire_stiffness
         return (np.array([self.equivalent_damping[n] for n in names]),
                 np.array([self.equivalent_stiffness[n] for n in names]),
-                None if tire is None else np.array([tire[n] for n in names]), reg)  # fmt: skip
+                None if tire is None else np.array([tire[n] for n in names]),
+                rows(self.regression), rows(self.tire_regression))  # fmt: skip
 
     @property
     def system(self):
@@ -167,19 +185,19 @@ class VehicleLinearizationResult:
         """
         from .vehicle_spectra import output_psd
 
-        lam, k, tire, reg = self._vectors()
-        return output_psd(self.vehicle, self.road, lam, k, tire, output, frequency, reg)
+        lam, k, tire, reg, clip = self._vectors()
+        return output_psd(self.vehicle, self.road, lam, k, tire, output, frequency, reg, clip)
 
 
 def _responses(vehicle, road, lam, k, points=False, grid=None, pade_order=None, tire=None,
-               regression=None):  # fmt: skip
+               regression=None, clip=None):  # fmt: skip
     """Variances of the outputs (dict) and each strut's (σz², σv²), per wheel.
 
     Without ``points`` only the struts' (what the fixed point needs); with it, every output.
     ``tire``: the wheels' (equivalent) tire stiffnesses, N/m; ``regression``: the corner
-    closure's strut force regressions (:func:`.vehicle_system._matrices`).
+    closure's strut force regressions and ``clip`` its tires' (:func:`.vehicle_system._matrices`).
     """
-    a, b, jac, _ = _matrices(vehicle, lam, k, tire, regression)
+    a, b, jac, _ = _matrices(vehicle, lam, k, tire, regression, clip)
     outs = _outputs(vehicle, a, jac, points, b)
     weighted = [row for _, row, wt in outs if wt]
     big_a, big_b = _with_weighting(a, b, weighted)
@@ -328,7 +346,7 @@ def linearize_vehicle(vehicle: Vehicle, road: ISO8608Road | None = None,
         ``"gaussian"``: every strut's Gaussian equivalents at once (the paper's method).
         ``"non-gaussian"``: the corner closure (:mod:`.vehicle_closure`): each strut's force
         from the derived closure of its corner (its strut, wheel and tire under its static
-        load, on the same track), bilateral tires; docs/vehicle-closure.md measures it.
+        load, on the same track), either tire; docs/vehicle-closure.md measures it.
     closure_order : int, optional
         With ``"non-gaussian"``: the corners' series order (default the derived closure's).
 
@@ -339,8 +357,7 @@ def linearize_vehicle(vehicle: Vehicle, road: ISO8608Road | None = None,
     Raises
     ------
     ParameterError
-        A bad vehicle, road, method, order or closure; the corner closure with a unilateral
-        tire.
+        A bad vehicle, road, method, order or closure.
     ConvergenceError
         The Gaussian fixed point did not converge, or a corner's derived closure has no
         solution.
@@ -382,51 +399,64 @@ def linearize_vehicle(vehicle: Vehicle, road: ISO8608Road | None = None,
 
 
 def _corner_result(vehicle, road, spring, nodes, method, pade_order, closure_order):
-    """The corner closure (:mod:`.vehicle_closure`): the vehicle with each strut's regression
-    from its corner, the residual forces in the body's accelerations, the corners' means."""
+    """The corner closure (:mod:`.vehicle_closure`): the vehicle with each strut's and each
+    unilateral tire's regression from its corner, the residual forces in the body's
+    accelerations, the corners' means and tire loads moved by the vehicle's Gaussian change."""
     corners = corner_closures(vehicle, road, spring, closure_order)
     for c in {id(c): c for c in corners}.values():  # one warning per axle
         for w in c.warnings:
             warnings.warn(SuspensionTFWarning(str(w)), stacklevel=3)
     reg = np.array([c.regression for c in corners])
+    clip = np.array([c.clip_regression for c in corners])
     zeros = np.zeros(len(corners))
-    a, _, jac, inv = _matrices(vehicle, zeros, zeros, None, reg)
+    a, _, jac, inv = _matrices(vehicle, zeros, zeros, None, reg, clip)
     coherent = _tracks(vehicle, road)[1] is not None
     grid = frequency_grid(a, _delays(vehicle, road), road) if coherent else None
     order = pade_order if method == "pade" else None
 
     def variances(order):
         var, strut = _responses(vehicle, road, zeros, zeros, points=True, grid=grid,
-                                pade_order=order, regression=reg)  # fmt: skip
+                                pade_order=order, regression=reg, clip=clip)  # fmt: skip
         return residual_variances(vehicle, corners, var, inv, jac), strut
 
     var, strut = variances(order)
-    axle_of = np.array([w.axle for w in vehicle.wheels])
+    wheels, names = vehicle.wheels, vehicle.wheel_names
+    uni = [i for i, w in enumerate(wheels) if w.tire_contact == "unilateral"]
+    tire_std = {i: math.sqrt(var[f"{names[i]}.tire_deflection"]) for i in uni} or None
+    axle_of = np.array([w.axle for w in wheels])
     eq, pose, force = corner_means(vehicle, corners, _axle_mean(strut, axle_of), spring, nodes,
-                                   _equivalents)  # fmt: skip
+                                   _equivalents, tire_std)  # fmt: skip
+    tires = corner_tires(vehicle, corners, var, force)
+    for i, t in tires.items():  # the force the tire transmits
+        load = wheels[i].static_load + wheels[i].unsprung_mass * vehicle.gravity
+        var[f"{names[i]}.relative_dynamic_load"] = (t["force_std"] / load) ** 2
     rms = {key: math.sqrt(v) for key, v in var.items()}
     pade_error = None
     if order is not None:
         exact, _ = variances(None)
         pade_error = max(abs(rms[key] / math.sqrt(v) - 1.0) for key, v in exact.items()
                          if v > 0 and not key.endswith("relative_dynamic_load"))  # fmt: skip
-    names = vehicle.wheel_names
-    wheels = vehicle.wheels
+    lift = {n: float(ndtr(-1.0 / rms[f"{n}.relative_dynamic_load"])) for n in names}
+    lift.update({names[i]: t["lift_off"] for i, t in tires.items()})
+    tire_mean = [tires[i]["mean_deflection"] if i in tires
+                 else float(force[i]) / w.tire_stiffness for i, w in enumerate(wheels)]  # fmt: skip
     return VehicleLinearizationResult(
         vehicle=vehicle, road=road,
         equivalent_damping={n: float(c.regression[1]) for n, c in zip(names, corners)},
         equivalent_stiffness={n: float(c.regression[0]) for n, c in zip(names, corners)},
         mean_deflection={n: eq[i][2] for i, n in enumerate(names)}, rms=rms,
-        lift_off_probability={n: float(ndtr(-1.0 / rms[f"{n}.relative_dynamic_load"]))
-                              for n in names},
-        iterations=0, mean_pose=dict(zip(("heave", "pitch", "roll"), map(float, pose))),
+        lift_off_probability=lift, iterations=0,
+        mean_pose=dict(zip(("heave", "pitch", "roll"), map(float, pose))),
+        mean_strut_force=dict(zip(names, map(float, force))),
         method=method, pade_error=pade_error,
-        equivalent_tire_stiffness={n: float(w.tire_stiffness) for n, w in zip(names, wheels)},
-        tire_mean_deflection={n: float(force[i]) / wheels[i].tire_stiffness
-                              for i, n in enumerate(names)},
+        equivalent_tire_stiffness={n: float(w.tire_stiffness + c.clip_regression[2])
+                                   for n, w, c in zip(names, wheels, corners)},
+        tire_mean_deflection=dict(zip(names, map(float, tire_mean))),
         closure="non-gaussian",
         regression={n: dict(zip(STATES, map(float, c.regression))) for n, c in zip(names, corners)},
         residual_force_std={n: math.sqrt(c.residual_variance) for n, c in zip(names, corners)},
+        tire_regression={n: dict(zip(STATES, map(float, c.clip_regression)))
+                         for n, c in zip(names, corners)},
     )  # fmt: skip
 
 
@@ -533,6 +563,7 @@ class _FixedPoint:
             lift_off_probability=lift,
             iterations=iterations,
             mean_pose=dict(zip(("heave", "pitch", "roll"), map(float, pose))),
+            mean_strut_force=dict(zip(names, map(float, force))),
             method=method,
             pade_error=pade_error,
             equivalent_tire_stiffness=dict(zip(names, map(float, self.tire))),

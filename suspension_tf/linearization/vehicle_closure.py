@@ -14,7 +14,10 @@ scales its own. The mean deflection is the corner's, moved by what the vehicle c
 Gaussian sense: m_i = m_i,corner + m_G(σ_i; F̄_i) − m_G(σ_i,corner; 0), with m_G the Gaussian
 mean deflection of the strut's force elements at a deflection and velocity std, σ_i the
 vehicle's, and F̄_i the mean strut force the body's equilibria share out (three axles, four
-wheels), solved with the mean pose.
+wheels), solved with the mean pose. A unilateral tire's clip force (what keeps it from
+pulling) is regressed on the same states in its corner and acts on its wheel alone; the force
+the tire transmits, its time off the road and its mean deflection are the corner's, moved by
+the vehicle's Gaussian change in the same way (:func:`corner_tires`).
 
 It is an approximation of the vehicle's density, not its closure: exact where the corners
 decouple (the strut's corner is then the vehicle's quarter), measured against Monte Carlo of
@@ -32,7 +35,8 @@ from ..errors import ConvergenceError, ParameterError
 from ..model.suspension import HydropneumaticSuspension
 from ..road.iso8608 import ISO8608Road
 from .quarter_car_closure import _own_warnings, derived_closure
-from .validity import ValidityWarning, messages
+from .tire import unilateral_tire
+from .validity import THRESHOLDS, ValidityWarning, messages
 
 __all__ = ["CornerClosure", "corner_closures", "corner_suspension"]
 
@@ -56,6 +60,12 @@ class CornerClosure:
         The corner's mean deflection (m), deflection RMS (m) and velocity RMS (m/s).
     warnings : tuple of ValidityWarning
         The corner's own derived-closure warnings (``derived-order-change``, …).
+    clip_regression : ndarray
+        A unilateral tire's clip force (what keeps the tire from pulling) regressed on the same
+        states (zeros for a bilateral tire, or where the closure keeps the clip off its grid).
+    tire_deflection_std, tire_mean_deflection, transmitted_force_std, lift_off_fraction : float
+        The corner's tire deflection RMS (m) and mean (m), the RMS of the force its tire
+        transmits (N) and its time off the road.
     """
 
     suspension: HydropneumaticSuspension
@@ -65,6 +75,11 @@ class CornerClosure:
     deflection_std: float
     velocity_std: float
     warnings: tuple = ()
+    clip_regression: np.ndarray | None = None
+    tire_deflection_std: float = 0.0
+    tire_mean_deflection: float = 0.0
+    transmitted_force_std: float = 0.0
+    lift_off_fraction: float = 0.0
 
 
 def corner_suspension(vehicle, wheel) -> HydropneumaticSuspension:
@@ -94,7 +109,6 @@ def corner_closures(vehicle, road: ISO8608Road, spring: str = "gaussian",
     Parameters
     ----------
     vehicle : Vehicle
-        Its tires bilateral.
     road : ISO8608Road
         Each track's road (filtered model).
     spring : {"gaussian", "taylor"}, optional
@@ -104,10 +118,9 @@ def corner_closures(vehicle, road: ISO8608Road, spring: str = "gaussian",
 
     Raises
     ------
-    ParameterError
-        A unilateral tire (not in the corner closure yet).
     ConvergenceError
-        A corner's closure has no solution (the message names the wheel).
+        A corner's closure has no solution, or its tire's equivalent stiffness is not
+        positive (the message names the wheel).
 
     Examples
     --------
@@ -118,13 +131,6 @@ def corner_closures(vehicle, road: ISO8608Road, spring: str = "gaussian",
     >>> round(front.deflection_std * 1e3, 2)  # mm
     8.67
     """
-    for w in vehicle.wheels:
-        if w.tire_contact != "bilateral":
-            raise ParameterError(
-                f"wheel {w.name!r}: tire_contact = {w.tire_contact!r}; the corner closure "
-                "(closure='non-gaussian' of a vehicle) takes bilateral tires only, so far "
-                "(closure='gaussian' linearizes the unilateral tire)"
-            )
     by_axle = {}
     out = []
     for w in vehicle.wheels:
@@ -151,14 +157,33 @@ def _corner(vehicle, wheel, road, spring, order):
     residual = variance - float(c @ mo.covariance @ c)
     row = {"deflection_std": r.rms["suspension_deflection"],
            "velocity_std": r.rms["suspension_velocity"],
-           "equivalent_damping": float(c[1])}  # fmt: skip
+           "equivalent_damping": float(c[1]), "lift_off_fraction": r.lift_off_fraction}  # fmt: skip
     _own_warnings(s, r, row)
+    unilateral = s.tire_contact == "unilateral"
+    clip = np.zeros_like(c)
+    if unilateral:
+        lift = r.lift_off_fraction
+        if lift > THRESHOLDS["derived-lift-off"] or lift < 0.0:
+            row["derived_warnings"].append("derived-lift-off")
+        clip = np.asarray(mo.force_regression[:, 1], dtype=float)
+        if not s.tire_stiffness + clip[2] > 0.0:
+            raise ConvergenceError(
+                f"the corner of wheel {wheel.name!r}: its tire's equivalent stiffness "
+                f"{s.tire_stiffness + clip[2]:.4g} N/m (the tire force's regression on its "
+                "deflection) is not > 0: the corner's series is far from a density there; "
+                "closure='gaussian' linearizes the vehicle"
+            )
     found = tuple(ValidityWarning(w.code, f"wheel {wheel.name!r}'s corner: {w.message}")
                   for w in messages(row.pop("derived_warnings"), row))  # fmt: skip
+    weight = (s.unsprung_mass + s.sprung_mass) * s.gravity
     return CornerClosure(suspension=s, regression=c, residual_variance=max(residual, 0.0),
                          mean_deflection=r.mean_deflection,
                          deflection_std=r.rms["suspension_deflection"],
-                         velocity_std=r.rms["suspension_velocity"], warnings=found)  # fmt: skip
+                         velocity_std=r.rms["suspension_velocity"], warnings=found,
+                         clip_regression=clip, tire_deflection_std=r.rms["tire_deflection"],
+                         tire_mean_deflection=float(mo.mean[2]),
+                         transmitted_force_std=r.rms["relative_dynamic_load"] * weight,
+                         lift_off_fraction=r.lift_off_fraction)  # fmt: skip
 
 
 def residual_variances(vehicle, corners, var, inverse_mass, jac):
@@ -189,11 +214,12 @@ def residual_variances(vehicle, corners, var, inverse_mass, jac):
     return out
 
 
-def corner_means(vehicle, corners, strut_variances, spring, nodes, equivalents):
+def corner_means(vehicle, corners, strut_variances, spring, nodes, equivalents, tire_std=None):
     """Each strut's shift of the Gaussian mean deflection to its corner's: m_i,corner −
     m_G(σ_i,corner; 0), the Gaussian mean of its force elements at the corner's own deflection
     and velocity std with no mean strut force (``equivalents``: the vehicle's Gaussian
-    :func:`~.vehicle._equivalents`, which adds m_G at the vehicle's σ_i and F̄_i)."""
+    :func:`~.vehicle._equivalents`, which adds m_G at the vehicle's σ_i and F̄_i; ``tire_std``:
+    its unilateral tires' deflection std, by wheel index)."""
     from .elements import force_elements
 
     shifts = []
@@ -209,7 +235,32 @@ def corner_means(vehicle, corners, strut_variances, spring, nodes, equivalents):
         if failures:
             raise failures[0].error(failures[0].message(0))
         shifts.append(c.mean_deflection - float(m[0]))
-    return equivalents(vehicle, strut_variances, spring, nodes, shift=np.array(shifts))
+    return equivalents(vehicle, strut_variances, spring, nodes, tire_std, shift=np.array(shifts))
+
+
+def corner_tires(vehicle, corners, var, force):
+    """Per unilateral wheel (by index): its tire's corner values moved by what the vehicle
+    changes in the Gaussian sense (:func:`.tire.unilateral_tire` at the vehicle's tire
+    deflection std and mean force F̄ against the corner's own std and none): the mean
+    deflection and the time off the road shifted (the latter floored at 0), the transmitted
+    force's RMS scaled."""
+    out = {}
+    for i, (w, c) in enumerate(zip(vehicle.wheels, corners)):
+        if w.tire_contact != "unilateral":
+            continue
+        load = w.static_load + w.unsprung_mass * vehicle.gravity
+        sigma = var[f"{w.name}.tire_deflection"] ** 0.5
+        here = unilateral_tire(w.tire_stiffness, load, sigma, force[i])
+        there = unilateral_tire(w.tire_stiffness, load, c.tire_deflection_std, 0.0)
+        ratio = float(here["force_std"]) / float(there["force_std"])
+        out[i] = {
+            "mean_deflection": c.tire_mean_deflection + float(here["mean_deflection"])
+            - float(there["mean_deflection"]),
+            "lift_off": max(c.lift_off_fraction + float(here["lift_off"])
+                            - float(there["lift_off"]), 0.0),
+            "force_std": c.transmitted_force_std * ratio,
+        }  # fmt: skip
+    return out
 
 
 def check_closure(closure):

@@ -20,8 +20,8 @@ from .vehicle_system import _delays, _matrices, _outputs
 __all__ = ["equivalent_system", "output_psd"]
 
 
-def _rows(vehicle, lam, k, tire=None, regression=None):
-    a, b, jac, _ = _matrices(vehicle, lam, k, tire, regression)
+def _rows(vehicle, lam, k, tire=None, regression=None, clip=None):
+    a, b, jac, _ = _matrices(vehicle, lam, k, tire, regression, clip)
     outs = _outputs(vehicle, a, jac, points=True, b=b)
     g = vehicle.gravity
     for w in vehicle.wheels:
@@ -31,12 +31,14 @@ def _rows(vehicle, lam, k, tire=None, regression=None):
     return a, b, outs
 
 
-def equivalent_system(vehicle, lam, k, tire=None, regression=None) -> control.StateSpace:
+def equivalent_system(vehicle, lam, k, tire=None, regression=None,
+                      clip=None) -> control.StateSpace:  # fmt: skip
     """The equivalent linear vehicle: inputs ``road_<wheel>`` (m), the unweighted outputs of
     the result's ``rms`` with their dots as underscores (python-control's signal names
     allow no dots): ``front_suspension_deflection``, ``driver_acceleration``, …
-    ``regression``: the corner closure's strut forces (:func:`.vehicle_system._matrices`)."""
-    a, b, outs = _rows(vehicle, lam, k, tire, regression)
+    ``regression``, ``clip``: the corner closure's strut and tire forces
+    (:func:`.vehicle_system._matrices`)."""
+    a, b, outs = _rows(vehicle, lam, k, tire, regression, clip)
     outs = [(name, row) for name, row, weighted in outs if not weighted]
     n_w = b.shape[1]
     c = np.array([row[n_w:] for _, row in outs])
@@ -49,12 +51,12 @@ def equivalent_system(vehicle, lam, k, tire=None, regression=None) -> control.St
                       name="equivalent_vehicle")  # fmt: skip
 
 
-def output_psd(vehicle, road, lam, k, tire, output, frequency, regression=None):
+def output_psd(vehicle, road, lam, k, tire, output, frequency, regression=None, clip=None):
     """One-sided temporal PSD per Hz of ``output`` at ``frequency`` (Hz), delays and coherence
     exact: ``2π Σ_ij Y_i Y_j* e^{−jω(τ_i − τ_j)} S_ij(ω)``, S_ij = G(ω) on one track and
     coh(ω/v) G(ω) across, G the road's one-sided PSD per rad/s (the equivalent linear
     vehicle's: with the corner closure, without its residual forces)."""
-    a, b, outs = _rows(vehicle, lam, k, tire, regression)
+    a, b, outs = _rows(vehicle, lam, k, tire, regression, clip)
     names = [name for name, _, _ in outs]
     if output not in names:
         raise ParameterError(f"output must be one of {', '.join(names)}, got {output!r}")

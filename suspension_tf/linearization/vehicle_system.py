@@ -19,13 +19,15 @@ import numpy as np
 from ..linear.weighting import weighting_matrices
 
 
-def _matrices(vehicle, lam, k, tire=None, regression=None):
+def _matrices(vehicle, lam, k, tire=None, regression=None, clip=None):
     """(A, input columns B_i, strut rows J, inverse mass matrix) of the equivalent vehicle.
 
     q = (z, θ[, φ], z_u per wheel); strut i: z2_i = J_i q, J_i = (−1, −x_i[, −y_i], e_i).
     ``tire``: each wheel's (equivalent) tire stiffness, N/m (default: the wheels' kt).
     ``regression``: (wheels, 5) strut force regressions on (z2, ż2, zt, ż_s, w) of each corner
-    (N/m, N·s/m, N/m, N·s/m, N/m), in place of ``lam`` and ``k``.
+    (N/m, N·s/m, N/m, N·s/m, N/m), in place of ``lam`` and ``k``; ``clip``: with it, (wheels,
+    5) regressions of each unilateral tire's clip (the force that keeps it from pulling) on the
+    same states, a force on the wheel alone.
     """
     wheels = vehicle.wheels
     tires = tire
@@ -58,6 +60,11 @@ def _matrices(vehicle, lam, k, tire=None, regression=None):
         stiff = jac.T @ on_q + np.diag(tire)
         damp = jac.T @ on_v
         inputs = inputs - jac.T * (c[:, 2] + c[:, 4])[None, :]
+        if clip is not None:  # + e_i (clip_i): the tire's clip pushes the wheel alone
+            t = np.asarray(clip, dtype=float)
+            stiff = stiff - wheel_rows.T @ (t[:, :1] * jac - t[:, 2:3] * wheel_rows)
+            damp = damp - wheel_rows.T @ (t[:, 1:2] * jac + t[:, 3:4] * body_rows)
+            inputs = inputs + wheel_rows.T * (t[:, 2] + t[:, 4])[None, :]
     inv = 1.0 / mass
     a = np.block(
         [[np.zeros((n_q, n_q)), np.eye(n_q)], [-inv[:, None] * stiff, -inv[:, None] * damp]]
