@@ -60,7 +60,7 @@ def test_decoupled_half_car_with_unilateral_tires_is_its_two_corners():
     # the time: each tire's clip regressed on its corner's states acts on its wheel, and the
     # transmitted load, the time off the road and the tire's mean are the corner's; not to
     # round-off, because the corner's closure integrates the clip along zt exactly but
-    # reports its regression from the grid (1e-5 here, 0.5 % on class E at 15 m/s)
+    # reports its regression from the grid (up to 7e-5 here, 0.5 % on class E at 15 m/s)
     axles = [dataclasses.replace(a, tire_contact="unilateral") for a in _half_car().axles]
     vehicle = st.Vehicle(M, M * A * B, axles,
                          points={"over_front": (A, 0.0), "over_rear": (-B, 0.0)})  # fmt: skip
@@ -98,8 +98,8 @@ def test_linear_struts_give_the_gaussian_vehicle():
     road = st.ISO8608Road("D", speed=15.0)
     ng = st.linearize(car, road, closure="non-gaussian")
     g = st.linearize(car, road, spring="gaussian")
-    for key, value in g.rms.items():
-        assert ng.rms[key] == pytest.approx(value, rel=2e-3), key
+    for key, value in g.rms.items():  # 4e-6 apart
+        assert ng.rms[key] == pytest.approx(value, rel=1e-4), key
     for name in car.wheel_names:  # N: next to the damper's force λ σv
         damper = ng.equivalent_damping[name] * ng.rms[f"{name}.suspension_velocity"]
         assert ng.residual_force_std[name] < 1e-2 * damper
