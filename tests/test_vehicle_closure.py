@@ -286,3 +286,16 @@ def test_three_axles_share_the_mean_force_with_the_unilateral_tires_compliance()
         y = float(unilateral_tire(w.tire_stiffness, load, sigma, force[i])["mean_deflection"])
         gap = res.mean_deflection[w.name] + y + rows[i] @ pose
         assert abs(gap) < 1e-9 * abs(res.mean_deflection[w.name])
+
+
+def test_closure_order_reaches_the_corners():
+    # the corners' series order: the decoupled half car at order 6 is its corners at order 6
+    vehicle, road = _half_car(), st.ISO8608Road("C", speed=20.0)
+    res = st.linearize(vehicle, road, closure="non-gaussian", closure_order=6)
+    default = st.linearize(vehicle, road, closure="non-gaussian")
+    for wheel in vehicle.wheels:
+        q = st.linearize(corner_suspension(vehicle, wheel), road, closure="non-gaussian",
+                         closure_order=6)  # fmt: skip
+        assert res.regression[wheel.name] == pytest.approx(q.regression, rel=1e-12)
+        assert res.regression[wheel.name] != pytest.approx(default.regression[wheel.name],
+                                                           rel=1e-6)  # fmt: skip
