@@ -321,9 +321,8 @@ def _add_closure(p, what="the linearization"):
         default="gaussian",
         help=f"closure of {what}: gaussian = the paper's (Gaussian deflection velocity); "
         "non-gaussian = derived from the moment equations over the whole state, nothing "
-        "fitted, any strut and either tire (docs/derived-closure.md); with analyze "
-        "--vehicle, the corner closure: each strut from the derived closure of its corner, "
-        "either tire (docs/vehicle-closure.md); fitted = the semi-empirical closure for "
+        "fitted, any strut and either tire (docs/derived-closure.md; with --vehicle, each "
+        "strut's corner: docs/vehicle-closure.md); fitted = the semi-empirical closure for "
         "the paper's strut (docs/validation.md) (default gaussian)",
     )
     p.add_argument(

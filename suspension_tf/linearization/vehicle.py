@@ -377,20 +377,11 @@ def linearize_vehicle(vehicle: Vehicle, road: ISO8608Road | None = None,
     """
     road = ISO8608Road("C", speed=20.0) if road is None else road
     _check_inputs(vehicle, road, method, pade_order)
-    check_closure(closure)
-    if spring is None:
-        spring = "taylor" if closure == "gaussian" else "gaussian"
-    if spring not in ("taylor", "gaussian"):
-        raise ParameterError(f"spring must be 'taylor' or 'gaussian', got {spring!r}")
+    spring = _checked_closure(closure, spring, closure_order)
     if closure == "non-gaussian":
         with one_blas_thread():
             return _corner_result(vehicle, road, spring, quadrature_nodes, method, pade_order,
                                   closure_order)  # fmt: skip
-    if closure_order is not None:
-        raise ParameterError(
-            f"closure_order = {closure_order!r} applies to closure='non-gaussian' (the "
-            "corners' series), not to closure='gaussian'"
-        )
     fp = _FixedPoint(vehicle, road, spring, quadrature_nodes,
                      pade_order if method == "pade" else None)  # fmt: skip
     with one_blas_thread():
@@ -458,6 +449,22 @@ def _corner_result(vehicle, road, spring, nodes, method, pade_order, closure_ord
         tire_regression={n: dict(zip(STATES, map(float, c.clip_regression)))
                          for n, c in zip(names, corners)},
     )  # fmt: skip
+
+
+def _checked_closure(closure, spring, closure_order):
+    """The spring, its default the closure's: the Taylor spring for the Gaussian closure, the
+    exact gas law for the corner closure (the derived closure's own)."""
+    check_closure(closure)
+    if spring is None:
+        spring = "taylor" if closure == "gaussian" else "gaussian"
+    if spring not in ("taylor", "gaussian"):
+        raise ParameterError(f"spring must be 'taylor' or 'gaussian', got {spring!r}")
+    if closure_order is not None and closure != "non-gaussian":
+        raise ParameterError(
+            f"closure_order = {closure_order!r} applies to closure='non-gaussian' (the "
+            "corners' series), not to closure='gaussian'"
+        )
+    return spring
 
 
 def _check_inputs(vehicle, road, method, pade_order):

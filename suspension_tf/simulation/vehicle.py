@@ -340,16 +340,7 @@ def simulate_vehicle(vehicle: Vehicle, road: ISO8608Road | None = None, *, durat
     """
     if not _kernels.HAVE_NUMBA:
         raise MissingDependencyError("the time-domain simulation needs numba")
-    road = ISO8608Road("C", speed=20.0) if road is None else road
-    if not isinstance(road, ISO8608Road) or road.model != "filtered":
-        raise ParameterError("the vehicle's simulation needs an ISO8608Road with model='filtered'")
-    if spring not in SIM_SPRINGS:
-        raise ParameterError(f"spring must be one of {SIM_SPRINGS}, got {spring!r}")
-    check_closure(closure)
-    if prediction is None:
-        prediction = "taylor" if closure == "gaussian" else "gaussian"
-    if prediction not in ("taylor", "gaussian"):
-        raise ParameterError(f"prediction must be 'taylor' or 'gaussian', got {prediction!r}")
+    road, prediction = _checked_options(road, spring, prediction, closure)
     duration, dt, transient, runs = _validate(duration, dt, transient, runs)
     _check_step_count(runs, duration, transient, dt, max_steps)
     with one_blas_thread():  # its idle threads would take the cores from the kernel's
@@ -378,6 +369,23 @@ def simulate_vehicle(vehicle: Vehicle, road: ISO8608Road | None = None, *, durat
         raise SimulationError(f"run {i} {what} at t = {status[i, 1] * dt:.4g} s "
                               f"({bad.size} run(s) failed)")  # fmt: skip
     return _result(vehicle, spec, acc, lin, note, runs, duration, transient, seed, elapsed)
+
+
+def _checked_options(road, spring, prediction, closure):
+    """(road, prediction) with their defaults: class C at 20 m/s, and the spring the closure
+    linearizes by default (the Taylor spring for the Gaussian closure, the exact law for the
+    corner closure)."""
+    road = ISO8608Road("C", speed=20.0) if road is None else road
+    if not isinstance(road, ISO8608Road) or road.model != "filtered":
+        raise ParameterError("the vehicle's simulation needs an ISO8608Road with model='filtered'")
+    if spring not in SIM_SPRINGS:
+        raise ParameterError(f"spring must be one of {SIM_SPRINGS}, got {spring!r}")
+    check_closure(closure)
+    if prediction is None:
+        prediction = "taylor" if closure == "gaussian" else "gaussian"
+    if prediction not in ("taylor", "gaussian"):
+        raise ParameterError(f"prediction must be 'taylor' or 'gaussian', got {prediction!r}")
+    return road, prediction
 
 
 def _linearization(vehicle, road, prediction, closure="gaussian"):
