@@ -58,6 +58,12 @@ def draw(rng):
          "friction_force": rng.uniform(0.0, 0.03) * m2 * g,
          "road_class": str(rng.choice(["B", "C", "D", "E"], p=[0.15, 0.35, 0.3, 0.2])),
          "speed": rng.uniform(10.0, 30.0)}  # fmt: skip
+    return real_strut(rng, d)
+
+
+def real_strut(rng, d):
+    """``d`` (a strut's inputs) made a real strut: a third of the draws an asymmetric orifice
+    (Rr/Rc 1–4, the mean coefficient kept), a quarter bump stops at 1.5–4 σ of the deflection."""
     extra = rng.uniform()
     if extra < 1.0 / 3.0:
         ratio = rng.uniform(1.0, 4.0)

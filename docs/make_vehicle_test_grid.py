@@ -28,12 +28,16 @@ import json
 import math
 import pathlib
 import platform
+import sys
 import warnings
 
 import numpy as np
 
 import suspension_tf as st
 from suspension_tf.simulation.vehicle import simulate_vehicle, vehicle_time_step_limit
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+from make_test_grid import real_strut
 
 RUNS, DURATION, TRANSIENT, DT, SEED, COUNT = 128, 120.0, 5.0, 1e-3, 2027, 32
 OUT = pathlib.Path(__file__).with_name("vehicle_test_grid.json")
@@ -53,7 +57,7 @@ KINDS = {
 }  # fmt: skip
 
 
-def _strut(rng, load, stop_sigma=None):
+def _strut(rng, load):
     """A strut for a static load (N), drawn as docs/make_test_grid.py draws one."""
     g = st.STANDARD_GRAVITY
     m2 = load / g
@@ -64,14 +68,7 @@ def _strut(rng, load, stop_sigma=None):
     d = {"piston_area": area, "gas_volume": volume,
          "hydraulic_damping": 2.5 * m2 * omega * rng.uniform(0.5, 5.0),
          "friction_force": rng.uniform(0.0, 0.03) * load}  # fmt: skip
-    extra = rng.uniform()
-    if extra < 1.0 / 3.0:
-        ratio = rng.uniform(1.0, 4.0)
-        rc = 2.0 * d["hydraulic_damping"] / (1.0 + ratio)
-        d.update(compression_damping=rc, rebound_damping=ratio * rc)
-    elif extra < 1.0 / 3.0 + 0.25:
-        d["clearance_sigmas"] = rng.uniform(1.5, 4.0)
-    return d
+    return real_strut(rng, d)
 
 
 def draw(rng, tire_contact="bilateral"):
