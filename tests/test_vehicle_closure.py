@@ -3,6 +3,7 @@
 import dataclasses
 import json
 import pathlib
+import sys
 import warnings
 
 import numpy as np
@@ -86,16 +87,12 @@ def test_decoupled_half_car_with_unilateral_tires_is_its_two_corners():
 def test_linear_struts_give_the_gaussian_vehicle():
     # the derived closure of a linear force is Gaussian linearization (its regression k, λ
     # and no residual), so the corner closure of a vehicle with linear struts (a linear
-    # damper table, 50 L of gas: the spring's nonlinearity ~1e-3) is the Gaussian vehicle
-    def strut(c):
-        table = st.DamperTable(velocity=[-2.0, 0.0, 2.0], force=[-2.0 * c, 0.0, 2.0 * c])
-        return st.Strut(piston_area=0.0123, gas_volume=0.05, hydraulic_damping=0.0,
-                        damper_table=table)  # fmt: skip
+    # damper table, 50 L of gas: the spring's nonlinearity ~1e-3) is the Gaussian vehicle;
+    # the car of docs/make_vehicle_validation.py, which checks the simulation the same way
+    sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1] / "docs"))
+    from make_vehicle_validation import nearly_linear_full_car
 
-    car = st.Vehicle(6500.0, 1.2e4, [st.Axle(1.8, 650.0, 7.8e5, strut(1.2e4), track_width=2.0),
-                                     st.Axle(-2.2, 600.0, 7.0e5, strut(1.0e4), track_width=2.0)],
-                     roll_inertia=3.5e3, points={"cab": (2.6, 0.7)})  # fmt: skip
-    road = st.ISO8608Road("D", speed=15.0)
+    _, car, road = nearly_linear_full_car()
     ng = st.linearize(car, road, closure="non-gaussian")
     g = st.linearize(car, road, spring="gaussian")
     for key, value in g.rms.items():  # 4e-6 apart
